@@ -1,0 +1,281 @@
+//! The symlab command: builds, serves, tests and cleans a book, with mdBook embedded.
+//!
+//! `symlab` (or `cargo run --release` in the repository) builds the book found in the current
+//! directory or above it: every chapter's `rust,symlab` blocks are compiled and run by the
+//! preprocessor (`mdbook-symlab`, linked in), and the HTML site lands in
+//! `target/book/html/`.
+//!
+//! **Architecture invariant:** output directories are replaced only by a complete build: the
+//! site is rendered into a staging directory next to the old one and swapped in by renames.
+
+mod serve;
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use mdbook_driver::MDBook;
+use mdbook_html::HtmlHandlebars;
+use mdbook_renderer::{RenderContext, Renderer};
+use mdbook_symlab::{BuildReport, ChapterStatus, SymlabPreprocessor};
+
+const USAGE: &str = "\
+symlab — builds a book whose chapters compute their own results
+
+usage: symlab [COMMAND] [--book DIR]
+
+commands:
+  build         compile and run every block, render the HTML site (the default)
+  serve         build, serve on http://127.0.0.1:3000 and rebuild on every change
+                (--port N to choose the port)
+  test          run every block and self-check, render nothing
+  clean         remove the built site and the block cache
+
+The book is the nearest directory with a book.toml, from the current directory upwards,
+or DIR. The site lands in target/book/html/ below the book.";
+
+fn main() {
+    if let Err(error) = run() {
+        eprintln!("error: {error}");
+        for cause in error.chain().skip(1) {
+            eprintln!("  caused by: {cause}");
+        }
+        std::process::exit(1);
+    }
+}
+
+/// Parsed command line.
+struct Invocation {
+    command: String,
+    book: Option<PathBuf>,
+    port: u16,
+}
+
+fn parse_arguments(arguments: &[String]) -> Result<Invocation> {
+    let mut invocation = Invocation {
+        command: "build".to_string(),
+        book: None,
+        port: 3000,
+    };
+    let mut index = 0;
+    let mut command_seen = false;
+    while index < arguments.len() {
+        let argument = arguments[index].as_str();
+        match argument {
+            "--book" => {
+                index += 1;
+                let value = arguments.get(index).context("`--book` needs a directory")?;
+                invocation.book = Some(PathBuf::from(value));
+            }
+            "--port" => {
+                index += 1;
+                let value = arguments.get(index).context("`--port` needs a number")?;
+                invocation.port = value
+                    .parse()
+                    .with_context(|| format!("`--port {value}`: not a port number"))?;
+            }
+            "-h" | "--help" | "help" => {
+                println!("{USAGE}");
+                std::process::exit(0);
+            }
+            "build" | "serve" | "test" | "clean" if !command_seen => {
+                invocation.command = argument.to_string();
+                command_seen = true;
+            }
+            other => bail!("unknown argument `{other}`\n\n{USAGE}"),
+        }
+        index += 1;
+    }
+    Ok(invocation)
+}
+
+fn run() -> Result<()> {
+    let arguments: Vec<String> = std::env::args().skip(1).collect();
+    let invocation = parse_arguments(&arguments)?;
+    let root = find_book_root(invocation.book.as_deref())?;
+    match invocation.command.as_str() {
+        "build" => {
+            let report = build(&root)?;
+            print_summary(&report);
+            Ok(())
+        }
+        "serve" => serve::serve(&root, invocation.port),
+        "test" => {
+            let report = test(&root)?;
+            print_summary(&report);
+            let n_blocks: usize = report.chapters.iter().map(|chapter| chapter.n_blocks).sum();
+            println!(
+                "symlab test: {n_blocks} blocks in {} chapters ran and passed their self-checks",
+                report.chapters.len()
+            );
+            Ok(())
+        }
+        "clean" => clean(&root),
+        _ => unreachable!("parse_arguments accepts only known commands"),
+    }
+}
+
+/// The nearest directory with a `book.toml`, starting at `start` or the current directory.
+fn find_book_root(start: Option<&Path>) -> Result<PathBuf> {
+    let start = match start {
+        Some(directory) => directory.to_path_buf(),
+        None => std::env::current_dir().context("reading the current directory")?,
+    };
+    let start = start
+        .canonicalize()
+        .with_context(|| format!("the book directory {} does not exist", start.display()))?;
+    let mut directory = Some(start.as_path());
+    while let Some(candidate) = directory {
+        if candidate.join("book.toml").is_file() {
+            return Ok(candidate.to_path_buf());
+        }
+        directory = candidate.parent();
+    }
+    bail!(
+        "no book.toml in {} or any directory above it",
+        start.display()
+    )
+}
+
+/// The book with the symlab preprocessor linked in (it replaces the `command` of
+/// `[preprocessor.symlab]`, which is there for stock `mdbook build`).
+fn load_book(root: &Path) -> Result<(MDBook, std::sync::Arc<SymlabPreprocessor>)> {
+    let mut book =
+        MDBook::load(root).with_context(|| format!("loading the book at {}", root.display()))?;
+    let preprocessor = std::sync::Arc::new(SymlabPreprocessor::new());
+    book.with_preprocessor(SharedPreprocessor(preprocessor.clone()));
+    Ok((book, preprocessor))
+}
+
+/// Lets the CLI keep a handle on the preprocessor that mdBook owns, to read its reports.
+struct SharedPreprocessor(std::sync::Arc<SymlabPreprocessor>);
+
+impl mdbook_preprocessor::Preprocessor for SharedPreprocessor {
+    fn name(&self) -> &str {
+        SymlabPreprocessor::NAME
+    }
+    fn run(
+        &self,
+        context: &mdbook_preprocessor::PreprocessorContext,
+        book: mdbook_preprocessor::book::Book,
+    ) -> mdbook_preprocessor::errors::Result<mdbook_preprocessor::book::Book> {
+        self.0.run(context, book)
+    }
+    fn supports_renderer(&self, renderer: &str) -> mdbook_preprocessor::errors::Result<bool> {
+        self.0.supports_renderer(renderer)
+    }
+}
+
+/// The directory the site lands in.
+fn html_directory(book: &MDBook) -> PathBuf {
+    book.root.join(&book.config.build.build_dir).join("html")
+}
+
+/// Builds the HTML site; the previous site stays in place unless this build completes.
+pub fn build(root: &Path) -> Result<BuildReport> {
+    let (book, preprocessor) = load_book(root)?;
+    let renderer = HtmlHandlebars::new();
+    let (processed, context) = book
+        .preprocess_book(&renderer)
+        .context("preparing the chapters")?;
+    let destination = html_directory(&book);
+    let parent = destination
+        .parent()
+        .context("the output directory has no parent")?
+        .to_path_buf();
+    std::fs::create_dir_all(&parent).with_context(|| format!("creating {}", parent.display()))?;
+    let staging = parent.join(".html-staging");
+    let previous = parent.join(".html-previous");
+    for leftover in [&staging, &previous] {
+        if leftover.exists() {
+            std::fs::remove_dir_all(leftover)
+                .with_context(|| format!("removing {}", leftover.display()))?;
+        }
+    }
+    let mut render_context = RenderContext::new(
+        book.root.clone(),
+        processed,
+        book.config.clone(),
+        staging.clone(),
+    );
+    render_context
+        .chapter_titles
+        .extend(context.chapter_titles.borrow_mut().drain());
+    renderer
+        .render(&render_context)
+        .context("rendering the HTML site")?;
+    if destination.exists() {
+        std::fs::rename(&destination, &previous)
+            .with_context(|| format!("moving the old site {} aside", destination.display()))?;
+    }
+    std::fs::rename(&staging, &destination)
+        .with_context(|| format!("putting the new site in {}", destination.display()))?;
+    if previous.exists() {
+        std::fs::remove_dir_all(&previous)
+            .with_context(|| format!("removing {}", previous.display()))?;
+    }
+    let report = preprocessor
+        .reports()
+        .pop()
+        .context("the symlab preprocessor did not run: is [preprocessor.symlab] in book.toml?")?;
+    Ok(report)
+}
+
+/// Runs every block and self-check without rendering.
+fn test(root: &Path) -> Result<BuildReport> {
+    let (book, preprocessor) = load_book(root)?;
+    struct TestRenderer;
+    impl Renderer for TestRenderer {
+        fn name(&self) -> &str {
+            "test"
+        }
+        fn render(&self, _: &RenderContext) -> mdbook_renderer::errors::Result<()> {
+            Ok(())
+        }
+    }
+    book.preprocess_book(&TestRenderer)
+        .context("running the chapters")?;
+    preprocessor
+        .reports()
+        .pop()
+        .context("the symlab preprocessor did not run: is [preprocessor.symlab] in book.toml?")
+}
+
+fn clean(root: &Path) -> Result<()> {
+    let (book, _) = load_book(root)?;
+    for directory in [
+        book.root.join(&book.config.build.build_dir),
+        book.root.join("target").join("symlab"),
+    ] {
+        if directory.exists() {
+            std::fs::remove_dir_all(&directory)
+                .with_context(|| format!("removing {}", directory.display()))?;
+            eprintln!("removed {}", directory.display());
+        }
+    }
+    Ok(())
+}
+
+/// Prints per-chapter times and what was cached, when standard error is a terminal.
+fn print_summary(report: &BuildReport) {
+    if !std::io::stderr().is_terminal() {
+        return;
+    }
+    eprintln!();
+    for chapter in &report.chapters {
+        let status = match chapter.status {
+            ChapterStatus::Cached => "cached".to_string(),
+            ChapterStatus::Ran => format!("ran in {:.2} s", chapter.run_seconds),
+            ChapterStatus::Failed => "failed".to_string(),
+            ChapterStatus::NoBlocks => "no blocks".to_string(),
+        };
+        eprintln!(
+            "  {:<40} {:>3} blocks  {status}",
+            chapter.chapter, chapter.n_blocks
+        );
+    }
+    eprintln!(
+        "symlab: done in {:.2} s (compiling {:.2} s)",
+        report.total_seconds, report.compile_seconds
+    );
+}

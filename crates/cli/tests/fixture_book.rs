@@ -1,0 +1,402 @@
+//! End-to-end tests: the `symlab` binary builds the fixture book in `tests/fixture-book`.
+//!
+//! Each test copies the fixture to a temporary directory, points it at this repository's
+//! engine crate and a chapter build directory shared by all tests (so the engine is compiled
+//! once), and runs the real binary. What ran and what came from the cache is read from
+//! `target/symlab/last-build.json`, never inferred from timing.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::Mutex;
+
+/// Chapter builds share one cargo target directory; one build at a time keeps the
+/// executables of different fixture copies from replacing each other mid-test.
+static ONE_BUILD_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+fn repository_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .unwrap()
+}
+
+struct FixtureBook {
+    directory: tempfile::TempDir,
+}
+
+impl FixtureBook {
+    fn copy() -> FixtureBook {
+        let directory = tempfile::tempdir().unwrap();
+        let source = repository_root().join("tests/fixture-book");
+        copy_directory(&source.join("book"), &directory.path().join("book"));
+        let engine = repository_root().join("crates/symlab");
+        let build_directory = repository_root().join("target/symlab-fixture-build");
+        let manifest = std::fs::read_to_string(source.join("book.toml"))
+            .unwrap()
+            .replace(
+                "engine = \"../../crates/symlab\"",
+                &format!(
+                    "engine = {:?}\nbuild-dir = {:?}",
+                    engine.display().to_string(),
+                    build_directory.display().to_string()
+                ),
+            );
+        std::fs::write(directory.path().join("book.toml"), manifest).unwrap();
+        std::fs::copy(
+            repository_root().join("Cargo.lock"),
+            directory.path().join("Cargo.lock"),
+        )
+        .unwrap();
+        FixtureBook { directory }
+    }
+
+    fn root(&self) -> &Path {
+        self.directory.path()
+    }
+
+    fn write_chapter(&self, name: &str, content: &str) {
+        std::fs::write(self.root().join("book").join(name), content).unwrap();
+    }
+
+    fn add_to_summary(&self, line: &str) {
+        let summary = self.root().join("book/SUMMARY.md");
+        let mut text = std::fs::read_to_string(&summary).unwrap();
+        text.push('\n');
+        text.push_str(line);
+        text.push('\n');
+        std::fs::write(summary, text).unwrap();
+    }
+
+    fn symlab(&self, command: &str) -> Output {
+        let _guard = ONE_BUILD_AT_A_TIME
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        Command::new(env!("CARGO_BIN_EXE_symlab"))
+            .arg(command)
+            .arg("--book")
+            .arg(self.root())
+            .output()
+            .unwrap()
+    }
+
+    fn page(&self, name: &str) -> String {
+        std::fs::read_to_string(self.root().join("target/book/html").join(name)).unwrap()
+    }
+
+    fn statuses(&self) -> Vec<(String, String)> {
+        let report: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(self.root().join("target/symlab/last-build.json")).unwrap(),
+        )
+        .unwrap();
+        report["chapters"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|chapter| {
+                (
+                    chapter["chapter"].as_str().unwrap().to_string(),
+                    chapter["status"].as_str().unwrap().to_string(),
+                )
+            })
+            .collect()
+    }
+}
+
+fn copy_directory(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_directory(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), target).unwrap();
+        }
+    }
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn assert_success(output: &Output) {
+    assert!(
+        output.status.success(),
+        "the build failed:\n{}",
+        stderr(output)
+    );
+}
+
+#[test]
+fn blocks_share_state_and_their_outputs_replace_them() {
+    let book = FixtureBook::copy();
+    assert_success(&book.symlab("build"));
+    let page = book.page("shared-state.html");
+    assert!(
+        page.contains("let first_value = 40;"),
+        "the visible code is shown"
+    );
+    assert!(
+        !page.contains("hidden_offset = 2"),
+        "hidden lines are not shown"
+    );
+    assert!(
+        page.contains("<mn>42</mn>"),
+        "show! of a value computed from a hidden line:\n{page}"
+    );
+    assert!(
+        page.contains("plain output: answer = 42"),
+        "println! output is kept"
+    );
+    assert!(page.contains("The answer is"), "md! prose is rendered");
+    assert!(page.contains("<mfrac>"), "author math is MathML");
+    assert!(
+        !page.contains("$x_{1}"),
+        "no raw LaTeX is left in the outputs"
+    );
+
+    let options = book.page("options.html");
+    assert!(
+        !options.contains("secret_line_of_code = 7"),
+        "a `hide` block shows no code"
+    );
+    assert!(
+        options.contains("hidden block output"),
+        "a `hide` block shows its outputs"
+    );
+    assert!(
+        options.contains("a no_run block is compiled but never run"),
+        "a `no_run` block is shown"
+    );
+    assert!(
+        options.contains("invalid digit found in string"),
+        "the error of an `expect_error` block is its output"
+    );
+    assert!(
+        !options.contains("<script>alert(1)</script>"),
+        "text from a block is escaped"
+    );
+    assert!(options.contains("&lt;script&gt;alert(1)&lt;/script&gt;"));
+    assert!(options.contains("text with &lt;b&gt;markup&lt;/b&gt;"));
+    assert!(
+        book.page("prose-only.html").contains("<math"),
+        "math in a chapter without blocks"
+    );
+}
+
+#[test]
+fn the_site_loads_nothing_from_the_network() {
+    let book = FixtureBook::copy();
+    assert_success(&book.symlab("build"));
+    let mut checked = 0;
+    let mut stack = vec![book.root().join("target/book/html")];
+    while let Some(path) = stack.pop() {
+        if path.is_dir() {
+            stack.extend(
+                std::fs::read_dir(&path)
+                    .unwrap()
+                    .map(|entry| entry.unwrap().path()),
+            );
+            continue;
+        }
+        let extension = path
+            .extension()
+            .and_then(|extension| extension.to_str())
+            .unwrap_or_default();
+        if !["html", "css", "js"].contains(&extension) {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap().replace(' ', "");
+        for pattern in [
+            "src=\"http",
+            "src='http",
+            "url(http",
+            "url(\"http",
+            "url('http",
+            "@importurl",
+            "<linkrel=\"stylesheet\"href=\"http",
+        ] {
+            assert!(
+                !text.contains(pattern),
+                "{} loads from the network: {pattern}",
+                path.display()
+            );
+        }
+        checked += 1;
+    }
+    assert!(
+        checked > 5,
+        "the site has pages, styles and scripts to check"
+    );
+}
+
+#[test]
+fn an_unchanged_book_is_served_from_the_cache_and_an_edit_reruns_one_chapter() {
+    let book = FixtureBook::copy();
+    assert_success(&book.symlab("build"));
+    let first = book.statuses();
+    assert!(first.iter().any(|(_, status)| status == "ran"), "{first:?}");
+
+    assert_success(&book.symlab("build"));
+    let second = book.statuses();
+    assert!(
+        second
+            .iter()
+            .all(|(_, status)| status == "cached" || status == "no_blocks"),
+        "nothing runs the second time: {second:?}"
+    );
+
+    let options = std::fs::read_to_string(book.root().join("book/options.md")).unwrap();
+    book.write_chapter(
+        "options.md",
+        &options.replace(
+            "let secret_line_of_code = 7;",
+            "let secret_line_of_code = 8;",
+        ),
+    );
+    assert_success(&book.symlab("build"));
+    let third = book.statuses();
+    let status_of = |name: &str| {
+        third
+            .iter()
+            .find(|(chapter, _)| chapter.ends_with(name))
+            .unwrap()
+            .1
+            .clone()
+    };
+    assert_eq!(status_of("options.md"), "ran");
+    assert_eq!(status_of("shared-state.md"), "cached");
+}
+
+#[test]
+fn a_compile_error_points_at_the_markdown_line_and_column() {
+    let book = FixtureBook::copy();
+    book.write_chapter(
+        "broken.md",
+        "# Broken\n\n```rust,symlab\nlet a = 1;\nlet b = a + missing_value;\n```\n",
+    );
+    book.add_to_summary("[Broken](broken.md)");
+    let output = book.symlab("build");
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(message.contains("book/broken.md:5:13"), "{message}");
+    assert!(
+        message.contains("let b = a + missing_value;"),
+        "the Markdown line is shown: {message}"
+    );
+    assert!(
+        message.contains("cannot find value `missing_value`"),
+        "{message}"
+    );
+    assert!(
+        !message.contains("main.rs"),
+        "no generated path is mentioned: {message}"
+    );
+}
+
+#[test]
+fn a_panic_and_a_failed_self_check_name_chapter_block_and_line() {
+    let book = FixtureBook::copy();
+    book.write_chapter("panics.md", "# Panics\n\n```rust,symlab\nlet a = 1;\n```\n\n```rust,symlab\nlet values: Vec<i32> = Vec::new();\nlet first = values[0];\n```\n");
+    book.write_chapter("asserts.md", "# Asserts\n\n```rust,symlab\nlet total = 2 + 2;\nassert_eq!(total, 5, \"arithmetic\");\n```\n");
+    book.add_to_summary("[Panics](panics.md)");
+    book.add_to_summary("[Asserts](asserts.md)");
+    let output = book.symlab("build");
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(
+        message.contains("book/panics.md: block 2 (line 7): panicked at book/panics.md:9:"),
+        "{message}"
+    );
+    assert!(message.contains("index out of bounds"), "{message}");
+    assert!(
+        message
+            .contains("book/asserts.md: block 1 (line 3): self-check failed at book/asserts.md:5:"),
+        "{message}"
+    );
+    assert!(message.contains("arithmetic"), "{message}");
+}
+
+#[test]
+fn a_block_that_never_ends_is_stopped_at_the_time_limit() {
+    let book = FixtureBook::copy();
+    let manifest = std::fs::read_to_string(book.root().join("book.toml")).unwrap();
+    std::fs::write(
+        book.root().join("book.toml"),
+        manifest.replace(
+            "[preprocessor.symlab]",
+            "[preprocessor.symlab]\ntimeout = 2",
+        ),
+    )
+    .unwrap();
+    book.write_chapter("forever.md", "# Forever\n\n```rust,symlab\nlet a = 1;\n```\n\n```rust,symlab\nloop { std::thread::sleep(std::time::Duration::from_millis(50)); }\n```\n");
+    book.add_to_summary("[Forever](forever.md)");
+    let output = book.symlab("build");
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(
+        message.contains(
+            "book/forever.md: block 2 (line 7): still running after the time limit of 2 s"
+        ),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_failed_build_leaves_the_previous_site_in_place() {
+    let book = FixtureBook::copy();
+    assert_success(&book.symlab("build"));
+    let before = book.page("shared-state.html");
+    book.write_chapter(
+        "shared-state.md",
+        "# Shared state\n\n```rust,symlab\nassert!(false, \"broken on purpose\");\n```\n",
+    );
+    let output = book.symlab("build");
+    assert!(!output.status.success());
+    assert!(stderr(&output).contains("broken on purpose"));
+    assert_eq!(
+        book.page("shared-state.html"),
+        before,
+        "the old page is still there, unchanged"
+    );
+}
+
+#[test]
+fn bad_block_options_and_exits_are_reported() {
+    let book = FixtureBook::copy();
+    book.write_chapter(
+        "typo.md",
+        "# Typo\n\nText.\n\n```rust,symlab,hidden\nlet a = 1;\n```\n",
+    );
+    book.write_chapter(
+        "exits.md",
+        "# Exits\n\n```rust,symlab\nstd::process::exit(3);\n```\n",
+    );
+    book.add_to_summary("[Typo](typo.md)");
+    book.add_to_summary("[Exits](exits.md)");
+    let output = book.symlab("build");
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(
+        message.contains("book/typo.md:5: unknown block option `hidden`"),
+        "{message}"
+    );
+    assert!(
+        message.contains(
+            "book/exits.md: block 1 (line 3): the chapter program ended early (exit code 3)"
+        ),
+        "{message}"
+    );
+}
+
+#[test]
+fn symlab_test_runs_the_self_checks_without_rendering() {
+    let book = FixtureBook::copy();
+    let output = book.symlab("test");
+    assert_success(&output);
+    assert!(String::from_utf8_lossy(&output.stdout).contains("ran and passed their self-checks"));
+    assert!(
+        !book.root().join("target/book/html").exists(),
+        "test renders nothing"
+    );
+}

@@ -1,0 +1,293 @@
+//! The records a chapter program writes and the preprocessor reads: the one output format of a symlab block.
+//!
+//! A chapter program writes everything it shows to its standard output. Plain `println!` text
+//! goes there unchanged; every structured output is one [`Record`] serialised as JSON on a line
+//! of its own that starts with [`RECORD_MARKER`]. Because both travel through the same stream,
+//! their order is exactly the order in which the program produced them, and the reader never
+//! has to guess which block a line of text belongs to.
+//!
+//! **Invariant:** a record line is `RECORD_MARKER`, one JSON object without raw newlines
+//! (serde_json escapes them), and `\n`. Everything between the end of one record line and the
+//! next marker is plain text output of the block that was current at that point.
+//!
+//! ```
+//! use symlab_outputs::{Record, StreamItem, encode_record, split_stream};
+//!
+//! let mut stream = String::from("hello\n");
+//! stream.push_str(&encode_record(&Record::BlockStart { block: 1 }));
+//! let items = split_stream(&stream);
+//! assert_eq!(items[0], StreamItem::Text("hello\n".to_string()));
+//! assert_eq!(items[1], StreamItem::Record(Record::BlockStart { block: 1 }));
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+/// The ASCII record-separator character that starts every record line.
+pub const RECORD_MARKER: char = '\u{1e}';
+
+/// Environment variable through which the preprocessor tells a chapter program that its
+/// standard output is read as a record stream.
+pub const STREAM_ENV: &str = "SYMLAB_RECORD_STREAM";
+
+/// One formula in the three forms every renderer needs.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Formula {
+    /// LaTeX math (no surrounding `$`), rendered to MathML for HTML.
+    pub latex: String,
+    /// Typst math (no surrounding `$`), used verbatim by the PDF renderer.
+    pub typst: String,
+    /// Plain Unicode text, for terminals, alt text and search.
+    pub text: String,
+}
+
+/// A table cell: prose or a formula.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(tag = "cell", rename_all = "snake_case")]
+pub enum Cell {
+    /// Plain text, escaped by every renderer.
+    Text {
+        /// The text.
+        text: String,
+    },
+    /// A formula, typeset inline.
+    Math {
+        /// The formula.
+        formula: Formula,
+    },
+}
+
+/// Where in the generated chapter program something happened, as the program itself sees it.
+/// The preprocessor maps the line back to the Markdown file.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ProgramLocation {
+    /// The source file as reported by the panic location (the generated `main.rs`).
+    pub file: String,
+    /// 1-based line in that file.
+    pub line: u32,
+    /// 1-based column in that file.
+    pub column: u32,
+}
+
+/// How a block failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FailureKind {
+    /// The block panicked; a failed `assert!` is a failed self-check and lands here.
+    Panic,
+    /// The block returned an error with `?`.
+    Returned,
+}
+
+/// One structured output of a chapter program.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Record {
+    /// The block with this 0-based index (in Markdown order) starts now.
+    BlockStart {
+        /// 0-based index of the block within its chapter.
+        block: usize,
+    },
+    /// A displayed formula, optionally with a label shown before it (`label = formula`).
+    Math {
+        /// The label typeset before ` = formula`, if any.
+        label: Option<Formula>,
+        /// The formula.
+        formula: Formula,
+    },
+    /// Text shown as preformatted output.
+    Text {
+        /// The text.
+        text: String,
+    },
+    /// Prose in Markdown; `inline_math[i]` replaces the placeholder [`math_placeholder`]`(i)`.
+    Markdown {
+        /// The Markdown text with placeholders.
+        markdown: String,
+        /// Formulas referenced by placeholders in `markdown`.
+        inline_math: Vec<Formula>,
+    },
+    /// A table with a header row.
+    Table {
+        /// Header cells.
+        header: Vec<Cell>,
+        /// Body rows.
+        rows: Vec<Vec<Cell>>,
+        /// Optional caption shown under the table.
+        caption: Option<String>,
+    },
+    /// A figure given as a complete SVG document.
+    Figure {
+        /// The SVG source.
+        svg: String,
+        /// Optional caption shown under the figure.
+        caption: Option<String>,
+    },
+    /// The current block failed; the program stops after this record.
+    Failure {
+        /// What failed.
+        failure: FailureKind,
+        /// The panic or error message.
+        message: String,
+        /// Where the panic happened, if known.
+        location: Option<ProgramLocation>,
+    },
+    /// An `expect_error` block failed as it should; the message is shown as its output.
+    ExpectedFailure {
+        /// The panic or error message.
+        message: String,
+    },
+    /// An `expect_error` block did not fail.
+    UnexpectedSuccess,
+    /// Every block ran; the program is about to exit normally.
+    ChapterEnd,
+}
+
+/// One piece of a chapter program's standard output.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StreamItem {
+    /// Plain text printed by the program.
+    Text(String),
+    /// A structured record.
+    Record(Record),
+    /// A record line that could not be decoded (a program that prints the marker itself).
+    Malformed(String),
+}
+
+/// Serialises one record as a complete record line (marker, JSON, newline).
+pub fn encode_record(record: &Record) -> String {
+    let json = serde_json::to_string(record).expect("records always serialise");
+    format!("{RECORD_MARKER}{json}\n")
+}
+
+/// The placeholder that stands for `inline_math[index]` inside a [`Record::Markdown`].
+pub fn math_placeholder(index: usize) -> String {
+    format!("\u{1f}symlab-math-{index}\u{1f}")
+}
+
+/// Splits a complete stream into text and records, in order.
+pub fn split_stream(stream: &str) -> Vec<StreamItem> {
+    let mut items = Vec::new();
+    let mut reader = StreamReader::default();
+    reader.push(stream, &mut items);
+    reader.finish(&mut items);
+    items
+}
+
+/// Incremental reader for a record stream that arrives in chunks.
+///
+/// Text is passed on as soon as it is known not to be part of a record line; a record is
+/// passed on when its terminating newline has arrived.
+#[derive(Debug, Default)]
+pub struct StreamReader {
+    pending: String,
+    in_record: bool,
+}
+
+impl StreamReader {
+    /// Feeds a chunk and appends every complete item to `items`.
+    pub fn push(&mut self, chunk: &str, items: &mut Vec<StreamItem>) {
+        self.pending.push_str(chunk);
+        loop {
+            if self.in_record {
+                let Some(end) = self.pending.find('\n') else {
+                    return;
+                };
+                let line: String = self.pending.drain(..=end).collect();
+                let json = &line[..line.len() - 1];
+                items.push(match serde_json::from_str::<Record>(json) {
+                    Ok(record) => StreamItem::Record(record),
+                    Err(_) => StreamItem::Malformed(json.to_string()),
+                });
+                self.in_record = false;
+            } else {
+                match self.pending.find(RECORD_MARKER) {
+                    Some(start) => {
+                        if start > 0 {
+                            items.push(StreamItem::Text(self.pending[..start].to_string()));
+                        }
+                        self.pending.drain(..start + RECORD_MARKER.len_utf8());
+                        self.in_record = true;
+                    }
+                    None => {
+                        if !self.pending.is_empty() {
+                            items.push(StreamItem::Text(std::mem::take(&mut self.pending)));
+                        }
+                        return;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Flushes what is left at the end of the stream.
+    pub fn finish(&mut self, items: &mut Vec<StreamItem>) {
+        let rest = std::mem::take(&mut self.pending);
+        if self.in_record {
+            items.push(StreamItem::Malformed(rest));
+        } else if !rest.is_empty() {
+            items.push(StreamItem::Text(rest));
+        }
+        self.in_record = false;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_and_records_keep_their_order_across_chunk_boundaries() {
+        let mut stream = String::from("first line\nno newline");
+        stream.push_str(&encode_record(&Record::Text {
+            text: "a\nb".into(),
+        }));
+        stream.push_str("after\n");
+        stream.push_str(&encode_record(&Record::ChapterEnd));
+        let whole = split_stream(&stream);
+        for chunk_size in 1..8 {
+            let mut reader = StreamReader::default();
+            let mut items = Vec::new();
+            let chars: Vec<char> = stream.chars().collect();
+            for chunk in chars.chunks(chunk_size) {
+                reader.push(&chunk.iter().collect::<String>(), &mut items);
+            }
+            reader.finish(&mut items);
+            let merged = merge_text(items);
+            assert_eq!(merged, whole, "chunk size {chunk_size}");
+        }
+        assert_eq!(
+            whole,
+            vec![
+                StreamItem::Text("first line\nno newline".into()),
+                StreamItem::Record(Record::Text {
+                    text: "a\nb".into()
+                }),
+                StreamItem::Text("after\n".into()),
+                StreamItem::Record(Record::ChapterEnd),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_truncated_record_is_reported_as_malformed() {
+        let items = split_stream("\u{1e}{\"kind\":\"chap");
+        assert_eq!(
+            items,
+            vec![StreamItem::Malformed("{\"kind\":\"chap".into())]
+        );
+    }
+
+    fn merge_text(items: Vec<StreamItem>) -> Vec<StreamItem> {
+        let mut merged: Vec<StreamItem> = Vec::new();
+        for item in items {
+            if let (Some(StreamItem::Text(previous)), StreamItem::Text(text)) =
+                (merged.last_mut(), &item)
+            {
+                previous.push_str(text);
+                continue;
+            }
+            merged.push(item);
+        }
+        merged
+    }
+}

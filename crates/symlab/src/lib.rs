@@ -1,0 +1,65 @@
+//! The one crate a book block uses: the prelude, the display macros and the output channel.
+//!
+//! Every chapter of a symlab book is compiled into one program whose blocks run in order and
+//! share their variables. The program starts with `use symlab::prelude::*;` and shows its
+//! results with [`show!`] (any [`Typeset`] value, a [`Table`] or a [`Figure`]) and [`md!`]
+//! (prose with computed values). Those macros write structured records to the output channel
+//! (see [`report`]); the preprocessor turns them into HTML and PDF.
+//!
+//! ```
+//! use symlab::prelude::*;
+//!
+//! let exact = 47;
+//! let approximate = 0.25_f64;
+//! assert_eq!(exact.typeset().latex, "47");
+//! assert_eq!(approximate.typeset().typst, "0.25");
+//! show!("n", exact);
+//! md!("The value is {}.", math(approximate));
+//! let mut table = Table::new(["quantity", "value"]);
+//! table.row([cell("exact"), cell(exact)]);
+//! show!(table);
+//! ```
+
+mod figure;
+pub mod report;
+mod table;
+mod typeset;
+
+pub use figure::Figure;
+pub use report::{BlockError, BlockResult, InlineMath, Show, math};
+pub use symlab_outputs::{Cell, Formula};
+pub use table::{IntoCell, Table, cell};
+pub use typeset::{Typeset, escape_latex_text, escape_typst_text};
+
+/// Everything a book block sees without writing `use` lines.
+pub mod prelude {
+    pub use crate::{
+        BlockError, BlockResult, Figure, Formula, Show, Table, Typeset, cell, math, md, show,
+    };
+}
+
+/// Displays a value below the block: `show!(value)` or `show!("label", value)`.
+///
+/// The value may be anything that implements [`Show`]: every [`Typeset`] value (shown as a
+/// formula), a string (shown as text), a [`Table`] or a [`Figure`]. With a label the formula is
+/// shown as `label = value`.
+#[macro_export]
+macro_rules! show {
+    ($value:expr $(,)?) => {
+        $crate::report::show_value(None, &$value)
+    };
+    ($label:expr, $value:expr $(,)?) => {
+        $crate::report::show_value(Some(&$label), &$value)
+    };
+}
+
+/// Adds prose below the block: `md!("y(10) = {}", math(y_10))`, with `format!` syntax.
+///
+/// The text is Markdown and may contain author-written `$...$` math. Values wrapped in
+/// [`math`] are typeset by the engine's own printers.
+#[macro_export]
+macro_rules! md {
+    ($($argument:tt)*) => {
+        $crate::report::show_markdown(|| ::std::format!($($argument)*))
+    };
+}

@@ -1,0 +1,264 @@
+//! The output channel of a chapter program: block boundaries, shown values, failures.
+//!
+//! The preprocessor generates a `main` that calls [`run_chapter`] with the chapter's blocks in
+//! order, each preceded by [`begin_block`]. Everything shown goes to standard output as
+//! [`Record`] lines (see `symlab_outputs`), interleaved in order with plain `println!` text.
+//!
+//! **Invariant:** a record is written with standard output locked and flushed, so a record
+//! never lands in the middle of another write and every record before a crash is delivered.
+//! Exactly one of `ChapterEnd` or `Failure` ends a program that is not killed from outside.
+
+use std::cell::{Cell as StdCell, RefCell};
+use std::fmt;
+use std::io::Write;
+use std::panic::{self, AssertUnwindSafe};
+
+use symlab_outputs::{
+    FailureKind, Formula, ProgramLocation, Record, encode_record, math_placeholder,
+};
+
+use crate::figure::Figure;
+use crate::table::Table;
+use crate::typeset::{Typeset, label_formula};
+
+/// The error type of a block: any error can be returned from a block with `?`.
+pub type BlockError = Box<dyn std::error::Error + Send + Sync + 'static>;
+
+/// What a chapter (and an `expect_error` block) returns.
+pub type BlockResult = Result<(), BlockError>;
+
+thread_local! {
+    static EXPECTING_FAILURE: StdCell<bool> = const { StdCell::new(false) };
+    static LAST_PANIC_MESSAGE: RefCell<Option<String>> = const { RefCell::new(None) };
+    static INLINE_MATH: RefCell<Option<Vec<Formula>>> = const { RefCell::new(None) };
+}
+
+/// Writes one record to standard output.
+///
+/// When the program does not run under the preprocessor (the stream variable is unset), the
+/// record is printed in a readable text form instead, so a chapter program can be run by hand.
+pub fn emit(record: &Record) {
+    let mut stdout = std::io::stdout().lock();
+    let line = if std::env::var_os(symlab_outputs::STREAM_ENV).is_some() {
+        encode_record(record)
+    } else {
+        readable(record)
+    };
+    // A closed standard output means the preprocessor is gone; there is nobody left to tell.
+    let _ = stdout.write_all(line.as_bytes());
+    let _ = stdout.flush();
+}
+
+fn readable(record: &Record) -> String {
+    match record {
+        Record::BlockStart { block } => format!("--- block {block}\n"),
+        Record::Math {
+            label: Some(label),
+            formula,
+        } => format!("{} = {}\n", label.text, formula.text),
+        Record::Math {
+            label: None,
+            formula,
+        } => format!("{}\n", formula.text),
+        Record::Text { text } => format!("{text}\n"),
+        Record::Markdown {
+            markdown,
+            inline_math,
+        } => {
+            let mut text = markdown.clone();
+            for (index, formula) in inline_math.iter().enumerate() {
+                text = text.replace(&math_placeholder(index), &formula.text);
+            }
+            format!("{text}\n")
+        }
+        Record::Table { header, rows, .. } => {
+            format!("[table: {} columns, {} rows]\n", header.len(), rows.len())
+        }
+        Record::Figure { .. } => "[figure]\n".to_string(),
+        Record::Failure { message, .. } => format!("error: {message}\n"),
+        Record::ExpectedFailure { message } => format!("expected error: {message}\n"),
+        Record::UnexpectedSuccess => "error: the block was expected to fail\n".to_string(),
+        Record::ChapterEnd => String::new(),
+    }
+}
+
+/// Marks the start of block `block` (0-based, in Markdown order).
+pub fn begin_block(block: usize) {
+    emit(&Record::BlockStart { block });
+}
+
+/// Runs a chapter: installs the panic reporter, runs the blocks, reports how it ended and
+/// exits the process with 0 (all blocks ran) or 1 (a block failed).
+pub fn run_chapter(chapter: fn() -> BlockResult) -> ! {
+    panic::set_hook(Box::new(|info| {
+        let message = panic_message(info.payload());
+        if EXPECTING_FAILURE.with(StdCell::get) {
+            LAST_PANIC_MESSAGE.with(|last| *last.borrow_mut() = Some(message));
+            return;
+        }
+        let location = info.location().map(|location| ProgramLocation {
+            file: location.file().to_string(),
+            line: location.line(),
+            column: location.column(),
+        });
+        emit(&Record::Failure {
+            failure: FailureKind::Panic,
+            message,
+            location,
+        });
+    }));
+    match panic::catch_unwind(chapter) {
+        Ok(Ok(())) => {
+            emit(&Record::ChapterEnd);
+            std::process::exit(0)
+        }
+        Ok(Err(error)) => {
+            emit(&Record::Failure {
+                failure: FailureKind::Returned,
+                message: error_chain(error.as_ref()),
+                location: None,
+            });
+            std::process::exit(1)
+        }
+        Err(_) => std::process::exit(1),
+    }
+}
+
+/// Runs an `expect_error` block: it must fail (return an error or panic). Its error becomes
+/// its output; success is reported as a failure of the chapter.
+pub fn expect_failure(block: impl FnOnce() -> BlockResult) {
+    EXPECTING_FAILURE.with(|expecting| expecting.set(true));
+    let outcome = panic::catch_unwind(AssertUnwindSafe(block));
+    EXPECTING_FAILURE.with(|expecting| expecting.set(false));
+    match outcome {
+        Ok(Ok(())) => emit(&Record::UnexpectedSuccess),
+        Ok(Err(error)) => emit(&Record::ExpectedFailure {
+            message: error_chain(error.as_ref()),
+        }),
+        Err(payload) => {
+            let message = LAST_PANIC_MESSAGE
+                .with(|last| last.borrow_mut().take())
+                .unwrap_or_else(|| panic_message(payload.as_ref()));
+            emit(&Record::ExpectedFailure { message });
+        }
+    }
+}
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(text) = payload.downcast_ref::<&str>() {
+        (*text).to_string()
+    } else if let Some(text) = payload.downcast_ref::<String>() {
+        text.clone()
+    } else {
+        "the block panicked with a value that is not text".to_string()
+    }
+}
+
+fn error_chain(error: &(dyn std::error::Error + 'static)) -> String {
+    let mut message = error.to_string();
+    let mut source = error.source();
+    while let Some(cause) = source {
+        message.push_str(": ");
+        message.push_str(&cause.to_string());
+        source = cause.source();
+    }
+    message
+}
+
+/// A value that `show!` can display.
+///
+/// Implemented for every [`Typeset`] value (a formula), for strings (text), [`Table`] and
+/// [`Figure`]. Implement [`to_record`](Show::to_record), the only required method.
+pub trait Show {
+    /// The record that displays this value, with the label `show!` was given.
+    fn to_record(&self, label: Option<&str>) -> Record;
+}
+
+impl<T: Typeset + ?Sized> Show for T {
+    fn to_record(&self, label: Option<&str>) -> Record {
+        Record::Math {
+            label: label.map(label_formula),
+            formula: self.typeset(),
+        }
+    }
+}
+
+impl Show for str {
+    fn to_record(&self, label: Option<&str>) -> Record {
+        let text = match label {
+            Some(label) => format!("{label}: {self}"),
+            None => self.to_string(),
+        };
+        Record::Text { text }
+    }
+}
+
+impl Show for &str {
+    fn to_record(&self, label: Option<&str>) -> Record {
+        (**self).to_record(label)
+    }
+}
+
+impl Show for String {
+    fn to_record(&self, label: Option<&str>) -> Record {
+        self.as_str().to_record(label)
+    }
+}
+
+impl Show for Table {
+    fn to_record(&self, _label: Option<&str>) -> Record {
+        self.to_record()
+    }
+}
+
+impl Show for Figure {
+    fn to_record(&self, _label: Option<&str>) -> Record {
+        self.to_record()
+    }
+}
+
+/// What `show!` calls.
+pub fn show_value<T: Show + ?Sized>(label: Option<&dyn AsRef<str>>, value: &T) {
+    emit(&value.to_record(label.map(|label| label.as_ref())));
+}
+
+/// What `md!` calls: formats the prose, collecting the formulas of [`math`] values.
+pub fn show_markdown(format: impl FnOnce() -> String) {
+    INLINE_MATH.with(|collected| *collected.borrow_mut() = Some(Vec::new()));
+    let markdown = format();
+    let inline_math = INLINE_MATH
+        .with(|collected| collected.borrow_mut().take())
+        .unwrap_or_default();
+    emit(&Record::Markdown {
+        markdown,
+        inline_math,
+    });
+}
+
+/// Wraps a value so that `md!` typesets it as inline math; elsewhere it prints as plain text.
+pub fn math<T: Typeset>(value: T) -> InlineMath {
+    InlineMath {
+        formula: value.typeset(),
+    }
+}
+
+/// A formula to be placed inline in `md!` prose; see [`math`].
+#[derive(Debug, Clone)]
+pub struct InlineMath {
+    formula: Formula,
+}
+
+impl fmt::Display for InlineMath {
+    fn fmt(&self, formatter: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let placeholder = INLINE_MATH.with(|collected| {
+            collected.borrow_mut().as_mut().map(|formulas| {
+                formulas.push(self.formula.clone());
+                math_placeholder(formulas.len() - 1)
+            })
+        });
+        match placeholder {
+            Some(placeholder) => formatter.write_str(&placeholder),
+            None => formatter.write_str(&self.formula.text),
+        }
+    }
+}

@@ -1,0 +1,305 @@
+//! The `Typeset` trait: every value a block can show as a formula, in LaTeX, Typst and text.
+//!
+//! **Invariant:** the three forms of a [`Formula`] always describe the same value; each type
+//! builds them from one decision (for numbers: one choice of plain or scientific notation).
+
+use symlab_outputs::Formula;
+
+/// A value that can be shown as a formula.
+///
+/// Implement [`typeset`](Typeset::typeset); that is the only required method.
+pub trait Typeset {
+    /// The formula in LaTeX, Typst and plain text.
+    fn typeset(&self) -> Formula;
+}
+
+impl<T: Typeset + ?Sized> Typeset for &T {
+    fn typeset(&self) -> Formula {
+        (**self).typeset()
+    }
+}
+
+macro_rules! typeset_integers {
+    ($($integer:ty),*) => {$(
+        impl Typeset for $integer {
+            fn typeset(&self) -> Formula {
+                let text = self.to_string();
+                Formula { latex: text.clone(), typst: text.clone(), text }
+            }
+        }
+    )*};
+}
+typeset_integers!(
+    i8, i16, i32, i64, i128, isize, u8, u16, u32, u64, u128, usize
+);
+
+impl Typeset for f64 {
+    fn typeset(&self) -> Formula {
+        typeset_float(*self)
+    }
+}
+
+impl Typeset for f32 {
+    fn typeset(&self) -> Formula {
+        typeset_float(f64::from(*self))
+    }
+}
+
+impl Typeset for bool {
+    fn typeset(&self) -> Formula {
+        let word = if *self { "true" } else { "false" };
+        Formula {
+            latex: format!("\\text{{{word}}}"),
+            typst: format!("\"{word}\""),
+            text: word.to_string(),
+        }
+    }
+}
+
+impl<T: Typeset> Typeset for [T] {
+    fn typeset(&self) -> Formula {
+        let parts: Vec<Formula> = self.iter().map(Typeset::typeset).collect();
+        let join = |pick: fn(&Formula) -> &str, separator: &str| {
+            parts.iter().map(pick).collect::<Vec<_>>().join(separator)
+        };
+        Formula {
+            latex: format!("\\left[ {} \\right]", join(|f| &f.latex, ",\\ ")),
+            typst: format!("[{}]", join(|f| &f.typst, ", ")),
+            text: format!("[{}]", join(|f| &f.text, ", ")),
+        }
+    }
+}
+
+impl<T: Typeset> Typeset for Vec<T> {
+    fn typeset(&self) -> Formula {
+        self.as_slice().typeset()
+    }
+}
+
+impl<T: Typeset, const N: usize> Typeset for [T; N] {
+    fn typeset(&self) -> Formula {
+        self.as_slice().typeset()
+    }
+}
+
+/// Formats a float the way a lab report prints it: the shortest decimal that reads back as the
+/// same number, switching to `m·10ᵉ` notation outside 10⁻⁴ ≤ |x| < 10⁶.
+fn typeset_float(value: f64) -> Formula {
+    if !value.is_finite() {
+        let (latex, typst, text) = if value.is_nan() {
+            ("\\mathrm{NaN}", "\"NaN\"", "NaN")
+        } else if value > 0.0 {
+            ("\\infty", "infinity", "∞")
+        } else {
+            ("-\\infty", "-infinity", "-∞")
+        };
+        return Formula {
+            latex: latex.into(),
+            typst: typst.into(),
+            text: text.into(),
+        };
+    }
+    let magnitude = value.abs();
+    if magnitude == 0.0 || (1e-4..1e6).contains(&magnitude) {
+        let text = format!("{value}");
+        return Formula {
+            latex: text.clone(),
+            typst: text.clone(),
+            text,
+        };
+    }
+    let scientific = format!("{value:e}");
+    let (mantissa, exponent) = scientific
+        .split_once('e')
+        .expect("`{:e}` always has an exponent");
+    Formula {
+        latex: format!("{mantissa} \\cdot 10^{{{exponent}}}"),
+        typst: format!("{mantissa} dot 10^({exponent})"),
+        text: format!("{mantissa}e{exponent}"),
+    }
+}
+
+/// Makes text safe inside LaTeX `\text{...}` as the MathML converter reads it: that converter
+/// takes text literally and has no escapes, so the three characters that would end or break
+/// the group (`\\`, `{`, `}`) are replaced by look-alikes (∖, ❴, ❵).
+pub fn escape_latex_text(text: &str) -> String {
+    text.chars()
+        .map(|character| match character {
+            '\\' => '∖',
+            '{' => '❴',
+            '}' => '❵',
+            other => other,
+        })
+        .collect()
+}
+
+/// Typesets the label of `show!("label", value)`.
+///
+/// A label that is a variable name follows the book's naming conventions (`m_total` is
+/// m with subscript "total", `W_1` is W₁, Greek names become letters); any other label is
+/// set as text.
+pub fn label_formula(label: &str) -> Formula {
+    let is_name = label
+        .chars()
+        .next()
+        .is_some_and(|first| first.is_ascii_alphabetic())
+        && label
+            .chars()
+            .all(|character| character.is_ascii_alphanumeric() || character == '_')
+        && !label.ends_with('_');
+    if !is_name {
+        return Formula {
+            latex: format!("\\text{{{}}}", escape_latex_text(label)),
+            typst: format!("\"{}\"", escape_typst_text(label)),
+            text: label.to_string(),
+        };
+    }
+    let (base, subscript) = match label.split_once('_') {
+        Some((base, subscript)) => (base, Some(subscript)),
+        None => {
+            let digits = label.trim_end_matches(|character: char| character.is_ascii_digit());
+            if digits.len() < label.len() && !digits.is_empty() {
+                (digits, Some(&label[digits.len()..]))
+            } else {
+                (label, None)
+            }
+        }
+    };
+    let (base_latex, base_typst) = match greek_letter(base) {
+        Some((latex, typst)) => (latex.to_string(), typst.to_string()),
+        None if base.chars().count() == 1 => (base.to_string(), base.to_string()),
+        None => (format!("\\mathrm{{{base}}}"), format!("\"{base}\"")),
+    };
+    match subscript {
+        None => Formula {
+            latex: base_latex,
+            typst: base_typst,
+            text: label.to_string(),
+        },
+        Some(subscript) => {
+            let latex_subscript = subscript.replace('_', "\\_");
+            let typst_subscript = if subscript.chars().count() == 1 {
+                subscript.to_string()
+            } else {
+                format!("\"{subscript}\"")
+            };
+            Formula {
+                latex: format!(
+                    "{base_latex}_{{{}}}",
+                    if subscript.contains('_') {
+                        format!("\\text{{{latex_subscript}}}")
+                    } else {
+                        subscript.to_string()
+                    }
+                ),
+                typst: format!("{base_typst}_({typst_subscript})"),
+                text: label.to_string(),
+            }
+        }
+    }
+}
+
+/// LaTeX and Typst names of a Greek letter spelled out in Latin letters.
+fn greek_letter(name: &str) -> Option<(&'static str, &'static str)> {
+    Some(match name {
+        "alpha" => ("\\alpha", "alpha"),
+        "beta" => ("\\beta", "beta"),
+        "gamma" => ("\\gamma", "gamma"),
+        "delta" => ("\\delta", "delta"),
+        "epsilon" => ("\\varepsilon", "epsilon"),
+        "zeta" => ("\\zeta", "zeta"),
+        "eta" => ("\\eta", "eta"),
+        "theta" => ("\\theta", "theta"),
+        "kappa" => ("\\kappa", "kappa"),
+        "lambda" => ("\\lambda", "lambda"),
+        "mu" => ("\\mu", "mu"),
+        "nu" => ("\\nu", "nu"),
+        "xi" => ("\\xi", "xi"),
+        "pi" => ("\\pi", "pi"),
+        "rho" => ("\\rho", "rho"),
+        "sigma" => ("\\sigma", "sigma"),
+        "tau" => ("\\tau", "tau"),
+        "phi" => ("\\varphi", "phi"),
+        "chi" => ("\\chi", "chi"),
+        "psi" => ("\\psi", "psi"),
+        "omega" => ("\\omega", "omega"),
+        "Gamma" => ("\\Gamma", "Gamma"),
+        "Delta" => ("\\Delta", "Delta"),
+        "Theta" => ("\\Theta", "Theta"),
+        "Lambda" => ("\\Lambda", "Lambda"),
+        "Phi" => ("\\Phi", "Phi"),
+        "Psi" => ("\\Psi", "Psi"),
+        "Omega" => ("\\Omega", "Omega"),
+        _ => return None,
+    })
+}
+
+/// Escapes text for use inside a Typst string literal (`"..."`).
+pub fn escape_typst_text(text: &str) -> String {
+    text.replace('\\', "\\\\").replace('"', "\\\"")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check(value: f64, latex: &str, typst: &str, text: &str) {
+        let formula = value.typeset();
+        assert_eq!(
+            (
+                formula.latex.as_str(),
+                formula.typst.as_str(),
+                formula.text.as_str()
+            ),
+            (latex, typst, text),
+            "typesetting {value}"
+        );
+    }
+
+    #[test]
+    fn floats_use_plain_or_scientific_notation_by_magnitude() {
+        check(0.0, "0", "0", "0");
+        check(-0.2, "-0.2", "-0.2", "-0.2");
+        check(123456.5, "123456.5", "123456.5", "123456.5");
+        check(
+            1.5e-10,
+            "1.5 \\cdot 10^{-10}",
+            "1.5 dot 10^(-10)",
+            "1.5e-10",
+        );
+        check(2.0e6, "2 \\cdot 10^{6}", "2 dot 10^(6)", "2e6");
+        check(f64::INFINITY, "\\infty", "infinity", "∞");
+    }
+
+    #[test]
+    fn lists_join_their_elements_in_each_form() {
+        let formula = vec![1, -2, 3].typeset();
+        assert_eq!(formula.latex, "\\left[ 1,\\ -2,\\ 3 \\right]");
+        assert_eq!(formula.typst, "[1, -2, 3]");
+        assert_eq!(formula.text, "[1, -2, 3]");
+    }
+
+    #[test]
+    fn labels_that_are_names_follow_the_naming_conventions() {
+        let check_label = |label: &str, latex: &str, typst: &str| {
+            let formula = label_formula(label);
+            assert_eq!(
+                (formula.latex.as_str(), formula.typst.as_str()),
+                (latex, typst),
+                "label {label}"
+            );
+        };
+        check_label("W_1", "W_{1}", "W_(1)");
+        check_label("m_total", "m_{total}", "m_(\"total\")");
+        check_label("x1", "x_{1}", "x_(1)");
+        check_label("alpha", "\\alpha", "alpha");
+        check_label("phi_1", "\\varphi_{1}", "phi_(1)");
+        check_label("y(10)", "\\text{y(10)}", "\"y(10)\"");
+    }
+
+    #[test]
+    fn text_escapes_protect_markup_characters() {
+        assert_eq!(escape_latex_text("a_b {c} 50%"), "a_b ❴c❵ 50%");
+        assert_eq!(escape_typst_text("say \"hi\" \\"), "say \\\"hi\\\" \\\\");
+    }
+}

@@ -1,0 +1,739 @@
+//! The mdBook preprocessor that compiles and runs a chapter's rust,symlab blocks and puts their results below them.
+//!
+//! For each chapter the preprocessor collects the ```` ```rust,symlab ```` blocks in order
+//! ([`blocks`]), generates one program in which they run in order and share their variables
+//! ([`generate`]), compiles all changed chapters with one cargo build ([`compile`]), runs
+//! them under a time limit ([`run`]), keeps their outputs in a cache under `target/`
+//! ([`cache`]) and replaces each block by its visible code and its outputs ([`render`]).
+//!
+//! It runs inside the `symlab` CLI and, as the `mdbook-symlab` binary, under a stock
+//! `mdbook build`. It knows the record format of `symlab-outputs`, never the engine.
+//!
+//! ```
+//! use mdbook_symlab::blocks::scan_chapter;
+//! use mdbook_symlab::generate::generate_program;
+//!
+//! let chapter = "# Intro\n\n```rust,symlab\nlet x = 1;\n# let hidden = x;\nshow!(x);\n```\n";
+//! let scan = scan_chapter(chapter).unwrap();
+//! let program = generate_program("book/intro.md", &scan.blocks);
+//! assert!(program.main_rs.contains("symlab::report::begin_block(0);"));
+//! assert!(program.main_rs.contains("let hidden = x;"));
+//! ```
+
+pub mod blocks;
+pub mod cache;
+pub mod compile;
+pub mod error;
+pub mod generate;
+pub mod math;
+pub mod render;
+pub mod run;
+
+use std::collections::BTreeMap;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+use mdbook_preprocessor::book::{Book, BookItem};
+use mdbook_preprocessor::{Preprocessor, PreprocessorContext};
+use serde::Serialize;
+
+use crate::blocks::{ChapterScan, scan_chapter};
+use crate::cache::{KeyBuilder, OutputCache, engine_digest};
+use crate::compile::{ChapterCrate, CompileOutcome, GeneratedWorkspace, render_diagnostics};
+use crate::error::{ChapterFailure, PreprocessError, io_context};
+use crate::generate::{ChapterProgram, generate_program};
+use crate::render::{Target, prose_math_to_mathml, render_block, splice};
+use crate::run::{ChapterOutputs, RunLimits, RunOutcome, run_chapter_program};
+
+pub use crate::error::PreprocessError as Error;
+
+/// The book's `[preprocessor.symlab]` settings.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Settings {
+    /// Time limit of a chapter program.
+    pub timeout: Duration,
+    /// The crate chapter programs depend on, relative to the book root.
+    pub engine: PathBuf,
+    /// How many chapter programs run at once.
+    pub jobs: usize,
+    /// Cargo target directory of the chapter programs, relative to the book root.
+    pub build_directory: PathBuf,
+}
+
+impl Settings {
+    /// Reads `[preprocessor.symlab]`; an unknown key or a value of the wrong kind is an error.
+    pub fn from_context(context: &PreprocessorContext) -> Result<Settings, PreprocessError> {
+        let table: toml::Table = context
+            .config
+            .get("preprocessor.symlab")
+            .map_err(|error| PreprocessError::Config(error.to_string()))?
+            .unwrap_or_default();
+        Settings::from_table(&table)
+    }
+
+    /// Reads the settings from the `[preprocessor.symlab]` table.
+    pub fn from_table(table: &toml::Table) -> Result<Settings, PreprocessError> {
+        let default_jobs = std::thread::available_parallelism()
+            .map(usize::from)
+            .unwrap_or(2);
+        let mut settings = Settings {
+            timeout: Duration::from_secs(120),
+            engine: PathBuf::from("crates/symlab"),
+            jobs: default_jobs,
+            build_directory: PathBuf::from("target/symlab/build"),
+        };
+        for (key, value) in table {
+            match key.as_str() {
+                "timeout" => match value.as_integer() {
+                    Some(seconds) if seconds > 0 => {
+                        settings.timeout = Duration::from_secs(seconds as u64)
+                    }
+                    _ => {
+                        return Err(PreprocessError::Config(format!(
+                            "`timeout = {value}`: give the time limit in whole seconds, e.g. `timeout = 120`"
+                        )));
+                    }
+                },
+                "engine" => match value.as_str() {
+                    Some(path) => settings.engine = PathBuf::from(path),
+                    None => {
+                        return Err(PreprocessError::Config(format!(
+                            "`engine = {value}`: give the path of the symlab crate as a string"
+                        )));
+                    }
+                },
+                "build-dir" => match value.as_str() {
+                    Some(path) => settings.build_directory = PathBuf::from(path),
+                    None => {
+                        return Err(PreprocessError::Config(format!(
+                            "`build-dir = {value}`: give a directory as a string"
+                        )));
+                    }
+                },
+                "jobs" => match value.as_integer() {
+                    Some(jobs) if jobs > 0 => settings.jobs = jobs as usize,
+                    _ => {
+                        return Err(PreprocessError::Config(format!(
+                            "`jobs = {value}`: give a whole number of at least 1"
+                        )));
+                    }
+                },
+                "command" | "before" | "after" | "renderers" | "optional" => {}
+                other => {
+                    return Err(PreprocessError::Config(format!(
+                        "unknown key `{other}`; symlab reads `timeout`, `engine`, `jobs` and `build-dir` (and mdBook reads `command`, `before`, `after`, `renderers`, `optional`)"
+                    )));
+                }
+            }
+        }
+        Ok(settings)
+    }
+}
+
+/// What happened to one chapter in a build.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ChapterStatus {
+    /// Outputs came from the cache: nothing compiled, nothing ran.
+    Cached,
+    /// Compiled and ran.
+    Ran,
+    /// Compiling or running failed.
+    Failed,
+    /// The chapter has no symlab blocks.
+    NoBlocks,
+}
+
+/// One chapter's line in a build report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ChapterReport {
+    /// The chapter file relative to the book root.
+    pub chapter: String,
+    /// What happened.
+    pub status: ChapterStatus,
+    /// Number of symlab blocks.
+    pub n_blocks: usize,
+    /// Seconds spent running its program (0 when cached).
+    pub run_seconds: f64,
+}
+
+/// What one run of the preprocessor did; also written to `target/symlab/last-build.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BuildReport {
+    /// The renderer the book was prepared for.
+    pub renderer: String,
+    /// Per chapter, in book order.
+    pub chapters: Vec<ChapterReport>,
+    /// Seconds spent in the one cargo build (0 when nothing was compiled).
+    pub compile_seconds: f64,
+    /// Seconds for the whole preprocessor run.
+    pub total_seconds: f64,
+}
+
+/// The symlab preprocessor.
+#[derive(Debug, Default)]
+pub struct SymlabPreprocessor {
+    reports: Mutex<Vec<BuildReport>>,
+}
+
+impl SymlabPreprocessor {
+    /// The preprocessor's name in `book.toml`.
+    pub const NAME: &'static str = "symlab";
+
+    /// A preprocessor with no reports yet.
+    pub fn new() -> SymlabPreprocessor {
+        SymlabPreprocessor::default()
+    }
+
+    /// The reports of every run so far (one per renderer), oldest first.
+    pub fn reports(&self) -> Vec<BuildReport> {
+        self.reports
+            .lock()
+            .map(|reports| reports.clone())
+            .unwrap_or_default()
+    }
+}
+
+impl Preprocessor for SymlabPreprocessor {
+    fn name(&self) -> &str {
+        Self::NAME
+    }
+
+    fn run(
+        &self,
+        context: &PreprocessorContext,
+        book: Book,
+    ) -> mdbook_preprocessor::errors::Result<Book> {
+        let settings = Settings::from_context(context)?;
+        let (book, report) = process_book(
+            &context.root,
+            &context.config.book.src,
+            &context.renderer,
+            &settings,
+            book,
+        )?;
+        if let Ok(mut reports) = self.reports.lock() {
+            reports.push(report);
+        }
+        Ok(book)
+    }
+
+    fn supports_renderer(&self, renderer: &str) -> mdbook_preprocessor::errors::Result<bool> {
+        Ok(supports_renderer(renderer))
+    }
+}
+
+/// Whether the preprocessor prepares books for `renderer` (`html`, `pdf`, `test`, `markdown`).
+pub fn supports_renderer(renderer: &str) -> bool {
+    matches!(renderer, "html" | "pdf" | "test" | "markdown")
+}
+
+struct ChapterWork {
+    label: String,
+    content: String,
+    scan: ChapterScan,
+    package: String,
+    program: ChapterProgram,
+    key: String,
+    outputs: Option<ChapterOutputs>,
+    status: ChapterStatus,
+    run_seconds: f64,
+}
+
+/// Prints progress to standard error when it is a terminal.
+struct Progress {
+    enabled: bool,
+}
+
+impl Progress {
+    fn say(&self, message: &str) {
+        if self.enabled {
+            eprintln!("symlab: {message}");
+        }
+    }
+}
+
+/// Runs the whole pipeline on `book` for `renderer`.
+pub fn process_book(
+    root: &Path,
+    source_directory: &Path,
+    renderer: &str,
+    settings: &Settings,
+    mut book: Book,
+) -> Result<(Book, BuildReport), PreprocessError> {
+    let started = Instant::now();
+    let progress = Progress {
+        enabled: std::io::stderr().is_terminal() && std::env::var_os("SYMLAB_QUIET").is_none(),
+    };
+    let target = Target::for_renderer(renderer);
+    let work_directory = root.join("target").join("symlab");
+    let engine_crate = root.join(&settings.engine);
+    if !engine_crate.join("Cargo.toml").exists() {
+        return Err(PreprocessError::Config(format!(
+            "the engine crate `{}` has no Cargo.toml; set `engine` to the path of the symlab crate",
+            settings.engine.display()
+        )));
+    }
+    let engine_crate = engine_crate
+        .canonicalize()
+        .map_err(io_context(format!("finding {}", engine_crate.display())))?;
+    let lock_file = root.join("Cargo.lock");
+    let lock_bytes = std::fs::read(&lock_file).unwrap_or_default();
+    let engine_sources =
+        engine_digest(&engine_crate).map_err(io_context("reading the engine sources"))?;
+    let toolchain = toolchain_version();
+
+    let mut failures = Vec::new();
+    let mut works: Vec<ChapterWork> = Vec::new();
+    let mut used_packages = BTreeMap::new();
+    for item in book.iter() {
+        let BookItem::Chapter(chapter) = item else {
+            continue;
+        };
+        let Some(path) = chapter.source_path.as_ref().or(chapter.path.as_ref()) else {
+            continue;
+        };
+        let label = source_directory
+            .join(path)
+            .display()
+            .to_string()
+            .replace('\\', "/");
+        let scan = match scan_chapter(&chapter.content) {
+            Ok(scan) => scan,
+            Err(error) => {
+                failures.push(ChapterFailure {
+                    chapter: label.into(),
+                    message: error.message,
+                    line: error.line,
+                });
+                continue;
+            }
+        };
+        let package = unique_package_name(path, &mut used_packages);
+        let program = generate_program(&label, &scan.blocks);
+        let options = serde_json::to_string(
+            &scan
+                .blocks
+                .iter()
+                .map(|block| &block.options)
+                .collect::<Vec<_>>(),
+        )
+        .unwrap_or_default();
+        let key = KeyBuilder::default()
+            .part("format", b"symlab-cache-1")
+            .part("preprocessor", env!("CARGO_PKG_VERSION").as_bytes())
+            .part("toolchain", toolchain.as_bytes())
+            .part("lock", &lock_bytes)
+            .part("engine", engine_sources.as_bytes())
+            .part("program", program.main_rs.as_bytes())
+            .part("options", options.as_bytes())
+            .finish();
+        let status = if scan.blocks.is_empty() {
+            ChapterStatus::NoBlocks
+        } else {
+            ChapterStatus::Ran
+        };
+        works.push(ChapterWork {
+            label,
+            content: chapter.content.clone(),
+            scan,
+            package,
+            program,
+            key,
+            outputs: None,
+            status,
+            run_seconds: 0.0,
+        });
+    }
+
+    let cache = OutputCache::new(work_directory.join("cache"));
+    for work in works
+        .iter_mut()
+        .filter(|work| work.status == ChapterStatus::Ran)
+    {
+        if let Some(outputs) = cache.load(&work.package, &work.key)
+            && outputs.blocks.len() == work.scan.blocks.len()
+        {
+            work.outputs = Some(outputs);
+            work.status = ChapterStatus::Cached;
+            progress.say(&format!("{}: cached", work.label));
+        }
+    }
+
+    let workspace = GeneratedWorkspace {
+        directory: work_directory.clone(),
+        target_directory: root.join(&settings.build_directory),
+        engine_crate,
+        lock_file: lock_file.exists().then_some(lock_file),
+    };
+    let all_packages: Vec<String> = works
+        .iter()
+        .filter(|work| work.status != ChapterStatus::NoBlocks)
+        .map(|work| work.package.clone())
+        .collect();
+    let to_build: Vec<&ChapterWork> = works
+        .iter()
+        .filter(|work| work.status == ChapterStatus::Ran)
+        .collect();
+    let crates: Vec<ChapterCrate> = to_build
+        .iter()
+        .map(|work| ChapterCrate {
+            package: work.package.clone(),
+            main_rs: work.program.main_rs.clone(),
+        })
+        .collect();
+    let packages: Vec<String> = crates
+        .iter()
+        .map(|chapter| chapter.package.clone())
+        .collect();
+    let mut compile_seconds = 0.0;
+    let mut executables = BTreeMap::new();
+    if !packages.is_empty() {
+        workspace.write(&all_packages, &crates)?;
+        for work in &to_build {
+            progress.say(&format!("{}: compiling", work.label));
+        }
+        let compile_started = Instant::now();
+        let outcomes = workspace.build(&packages)?;
+        compile_seconds = compile_started.elapsed().as_secs_f64();
+        for work in works
+            .iter_mut()
+            .filter(|work| work.status == ChapterStatus::Ran)
+        {
+            match outcomes.get(&work.package) {
+                Some(CompileOutcome::Built(executable)) => {
+                    executables.insert(work.package.clone(), executable.clone());
+                }
+                Some(CompileOutcome::Failed(diagnostics)) => {
+                    work.status = ChapterStatus::Failed;
+                    failures.push(ChapterFailure {
+                        chapter: work.label.clone().into(),
+                        message: format!(
+                            "the code does not compile:\n\n{}",
+                            render_diagnostics(
+                                diagnostics,
+                                &work.label,
+                                &work.content,
+                                &work.program.line_map
+                            )
+                        ),
+                        line: None,
+                    });
+                }
+                None => work.status = ChapterStatus::Failed,
+            }
+        }
+    }
+
+    run_all(
+        &mut works,
+        &executables,
+        &workspace,
+        settings,
+        &progress,
+        &mut failures,
+    );
+    for work in works
+        .iter()
+        .filter(|work| work.status == ChapterStatus::Ran)
+    {
+        if let Some(outputs) = &work.outputs {
+            cache
+                .store(&work.package, &work.key, outputs)
+                .map_err(io_context(format!(
+                    "writing the cache entry of {}",
+                    work.label
+                )))?;
+        }
+    }
+
+    let mut rendered: BTreeMap<String, String> = BTreeMap::new();
+    for work in &works {
+        match render_chapter(work, target) {
+            Ok(content) => {
+                rendered.insert(work.label.clone(), content);
+            }
+            Err(message) => failures.push(ChapterFailure {
+                chapter: work.label.clone().into(),
+                message,
+                line: None,
+            }),
+        }
+    }
+    let report = BuildReport {
+        renderer: renderer.to_string(),
+        chapters: works
+            .iter()
+            .map(|work| ChapterReport {
+                chapter: work.label.clone(),
+                status: work.status,
+                n_blocks: work.scan.blocks.len(),
+                run_seconds: work.run_seconds,
+            })
+            .collect(),
+        compile_seconds,
+        total_seconds: started.elapsed().as_secs_f64(),
+    };
+    write_report(&work_directory, &report);
+    if !failures.is_empty() {
+        return Err(PreprocessError::Chapters(failures));
+    }
+    book.for_each_chapter_mut(|chapter| {
+        let Some(path) = chapter.source_path.as_ref().or(chapter.path.as_ref()) else {
+            return;
+        };
+        let label = source_directory
+            .join(path)
+            .display()
+            .to_string()
+            .replace('\\', "/");
+        if let Some(content) = rendered.remove(&label) {
+            chapter.content = content;
+        }
+    });
+    Ok((book, report))
+}
+
+fn run_all(
+    works: &mut [ChapterWork],
+    executables: &BTreeMap<String, PathBuf>,
+    workspace: &GeneratedWorkspace,
+    settings: &Settings,
+    progress: &Progress,
+    failures: &mut Vec<ChapterFailure>,
+) {
+    let queue: Mutex<Vec<&mut ChapterWork>> = Mutex::new(
+        works
+            .iter_mut()
+            .filter(|work| {
+                work.status == ChapterStatus::Ran && executables.contains_key(&work.package)
+            })
+            .collect(),
+    );
+    let collected_failures = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..settings.jobs.max(1) {
+            scope.spawn(|| {
+                // The closure drops the lock before the chapter runs.
+                let next_chapter = || queue.lock().ok().and_then(|mut queue| queue.pop());
+                while let Some(work) = next_chapter() {
+                    progress.say(&format!("{}: running", work.label));
+                    let limits = RunLimits {
+                        chapter: settings.timeout,
+                        per_block: work
+                            .scan
+                            .blocks
+                            .iter()
+                            .map(|block| block.options.timeout_seconds.map(Duration::from_secs))
+                            .collect(),
+                    };
+                    let started = Instant::now();
+                    let executable = &executables[&work.package];
+                    let outcome = run_chapter_program(
+                        executable,
+                        &workspace.chapter_directory(&work.package),
+                        work.scan.blocks.len(),
+                        &limits,
+                    );
+                    work.run_seconds = started.elapsed().as_secs_f64();
+                    match outcome {
+                        Ok(RunOutcome::Completed(outputs)) => work.outputs = Some(outputs),
+                        Ok(other) => {
+                            work.status = ChapterStatus::Failed;
+                            if let Ok(mut failures) = collected_failures.lock() {
+                                failures.push(describe_run_failure(work, other));
+                            }
+                        }
+                        Err(error) => {
+                            work.status = ChapterStatus::Failed;
+                            if let Ok(mut failures) = collected_failures.lock() {
+                                failures.push(ChapterFailure {
+                                    chapter: work.label.clone().into(),
+                                    message: format!(
+                                        "could not start the chapter program: {error}"
+                                    ),
+                                    line: None,
+                                });
+                            }
+                        }
+                    }
+                }
+            });
+        }
+    });
+    let mut collected = collected_failures.into_inner().unwrap_or_default();
+    collected.sort_by(|one, other| one.chapter.cmp(&other.chapter));
+    failures.extend(collected);
+}
+
+fn describe_run_failure(work: &ChapterWork, outcome: RunOutcome) -> ChapterFailure {
+    let block_description =
+        |block: Option<usize>| match block.and_then(|index| work.scan.blocks.get(index)) {
+            Some(block) => (
+                format!("block {} (line {})", block.index + 1, block.fence_line),
+                Some(block.fence_line),
+            ),
+            None => ("before the first block".to_string(), None),
+        };
+    let (message, line) = match outcome {
+        RunOutcome::Completed(_) => (String::new(), None),
+        RunOutcome::BlockFailed { block, record } => {
+            let (where_, line) = block_description(Some(block));
+            let message = match record {
+                symlab_outputs::Record::Failure {
+                    failure,
+                    message,
+                    location,
+                } => {
+                    let at = location
+                        .and_then(|location| {
+                            let source = work.program.line_map.lookup(location.line as usize)?;
+                            Some(format!(
+                                " at {}:{}:{}",
+                                work.label,
+                                source.markdown_line,
+                                location.column as usize + source.column_offset
+                            ))
+                        })
+                        .unwrap_or_default();
+                    match failure {
+                        symlab_outputs::FailureKind::Panic if message.starts_with("assertion") => {
+                            format!("{where_}: self-check failed{at}: {message}")
+                        }
+                        symlab_outputs::FailureKind::Panic => {
+                            format!("{where_}: panicked{at}: {message}")
+                        }
+                        symlab_outputs::FailureKind::Returned => {
+                            format!("{where_}: returned an error: {message}")
+                        }
+                    }
+                }
+                _ => format!("{where_} is marked `expect_error` but did not fail"),
+            };
+            (message, line)
+        }
+        RunOutcome::TimedOut { block, limit } => {
+            let (where_, line) = block_description(block);
+            (
+                format!(
+                    "{where_}: still running after the time limit of {} s; raise it with `timeout=N` on the block or `timeout` in [preprocessor.symlab]",
+                    limit.as_secs()
+                ),
+                line,
+            )
+        }
+        RunOutcome::TooMuchOutput { block } => {
+            let (where_, line) = block_description(block);
+            (
+                format!(
+                    "{where_}: printed more than {} MiB; the program was stopped",
+                    run::STREAM_LIMIT / (1024 * 1024)
+                ),
+                line,
+            )
+        }
+        RunOutcome::Vanished {
+            block,
+            status,
+            stderr_tail,
+        } => {
+            let (where_, line) = block_description(block);
+            let stderr = if stderr_tail.is_empty() {
+                String::new()
+            } else {
+                format!("\n{stderr_tail}")
+            };
+            (
+                format!(
+                    "{where_}: the chapter program ended early ({status}) without finishing its blocks; does the block call std::process::exit?{stderr}"
+                ),
+                line,
+            )
+        }
+    };
+    ChapterFailure {
+        chapter: work.label.clone().into(),
+        message,
+        line: line.filter(|_| false),
+    }
+}
+
+fn render_chapter(work: &ChapterWork, target: Target) -> Result<String, String> {
+    let mut replacements: Vec<(std::ops::Range<usize>, String)> = Vec::new();
+    for block in &work.scan.blocks {
+        let shown = work
+            .outputs
+            .as_ref()
+            .and_then(|outputs| outputs.blocks.get(block.index))
+            .map(Vec::as_slice)
+            .unwrap_or(&[]);
+        let replacement = render_block(block, shown, target).map_err(|message| {
+            format!(
+                "block {} (line {}): {message}",
+                block.index + 1,
+                block.fence_line
+            )
+        })?;
+        replacements.push((block.range.clone(), replacement));
+    }
+    if target == Target::Html {
+        for math in &work.scan.math {
+            let mathml = math::latex_to_mathml(&math.latex, math.display).map_err(|error| {
+                format!(
+                    "line {}: this formula cannot be typeset ({error}): {}",
+                    math.line, math.latex
+                )
+            })?;
+            replacements.push((math.range.clone(), mathml));
+        }
+    }
+    replacements.sort_by_key(|(range, _)| range.start);
+    let _ = prose_math_to_mathml;
+    Ok(splice(&work.content, replacements))
+}
+
+fn unique_package_name(path: &Path, used: &mut BTreeMap<String, usize>) -> String {
+    let stem = path.with_extension("").display().to_string();
+    let mut name: String = stem
+        .chars()
+        .map(|character| {
+            if character.is_ascii_alphanumeric() {
+                character.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect();
+    name = name
+        .split('-')
+        .filter(|part| !part.is_empty())
+        .collect::<Vec<_>>()
+        .join("-");
+    let base = format!("chapter-{name}");
+    let count = used.entry(base.clone()).or_insert(0);
+    *count += 1;
+    if *count == 1 {
+        base
+    } else {
+        format!("{base}-{count}")
+    }
+}
+
+fn toolchain_version() -> String {
+    let rustc = std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into());
+    std::process::Command::new(rustc)
+        .arg("-vV")
+        .output()
+        .map(|output| String::from_utf8_lossy(&output.stdout).into_owned())
+        .unwrap_or_default()
+}
+
+fn write_report(work_directory: &Path, report: &BuildReport) {
+    if std::fs::create_dir_all(work_directory).is_ok()
+        && let Ok(json) = serde_json::to_string_pretty(report)
+    {
+        let _ = compile::write_if_changed(&work_directory.join("last-build.json"), &json);
+    }
+}

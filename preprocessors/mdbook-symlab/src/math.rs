@@ -1,0 +1,113 @@
+//! LaTeX to MathML at build time, so the published pages need no script and no network.
+//!
+//! **Invariant:** the MathML returned contains no blank line and no character that Markdown
+//! would interpret (`*`, `_`, `` ` ``, `[`, `]`, `\`, `$`, `~`) outside tags; those are written
+//! as numeric character references. It can therefore be spliced into Markdown prose or HTML
+//! blocks unchanged.
+
+use pulldown_latex::config::DisplayMode;
+use pulldown_latex::{Parser, RenderConfig, Storage, push_mathml};
+
+/// Renders LaTeX math to a `<math>` element; an error names what the LaTeX parser rejected.
+pub fn latex_to_mathml(latex: &str, display: bool) -> Result<String, String> {
+    let storage = Storage::new();
+    let parser = Parser::new(latex, &storage);
+    let mut events = Vec::new();
+    for event in parser {
+        match event {
+            Ok(event) => events.push(Ok::<_, pulldown_latex::ParserError>(event)),
+            Err(error) => return Err(error.to_string()),
+        }
+    }
+    let config = RenderConfig {
+        display_mode: if display {
+            DisplayMode::Block
+        } else {
+            DisplayMode::Inline
+        },
+        ..RenderConfig::default()
+    };
+    let mut mathml = String::new();
+    push_mathml(&mut mathml, events.into_iter(), config).map_err(|error| error.to_string())?;
+    Ok(protect_from_markdown(&mathml))
+}
+
+/// Replaces Markdown-significant characters in text content by character references and
+/// newlines by spaces.
+fn protect_from_markdown(markup: &str) -> String {
+    let mut protected = String::with_capacity(markup.len());
+    let mut inside_tag = false;
+    for character in markup.chars() {
+        match character {
+            '<' => {
+                inside_tag = true;
+                protected.push(character);
+            }
+            '>' => {
+                inside_tag = false;
+                protected.push(character);
+            }
+            '\n' | '\r' => protected.push(' '),
+            '*' | '_' | '`' | '[' | ']' | '\\' | '$' | '~' if !inside_tag => {
+                protected.push_str(&format!("&#{};", character as u32));
+            }
+            _ => protected.push(character),
+        }
+    }
+    protected
+}
+
+/// Escapes text for HTML element content and attribute values.
+pub fn escape_html(text: &str) -> String {
+    let mut escaped = String::with_capacity(text.len());
+    for character in text.chars() {
+        match character {
+            '&' => escaped.push_str("&amp;"),
+            '<' => escaped.push_str("&lt;"),
+            '>' => escaped.push_str("&gt;"),
+            '"' => escaped.push_str("&quot;"),
+            '\'' => escaped.push_str("&#39;"),
+            _ => escaped.push(character),
+        }
+    }
+    escaped
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fractions_become_mathml_fractions() {
+        let mathml = latex_to_mathml("\\frac{47}{31}", false).unwrap();
+        assert!(mathml.starts_with("<math"), "{mathml}");
+        assert!(mathml.contains("<mfrac>"), "{mathml}");
+        assert!(mathml.contains("47") && mathml.contains("31"), "{mathml}");
+    }
+
+    #[test]
+    fn display_math_is_marked_as_block() {
+        let mathml = latex_to_mathml("x^2", true).unwrap();
+        assert!(mathml.contains("display=\"block\""), "{mathml}");
+    }
+
+    #[test]
+    fn markdown_characters_in_text_content_are_references() {
+        let mathml = latex_to_mathml("a * b", false).unwrap();
+        assert!(!mathml.contains('*'), "{mathml}");
+        assert!(!mathml.contains('\n'));
+    }
+
+    #[test]
+    fn malformed_latex_is_an_error() {
+        assert!(latex_to_mathml("\\frac{1}{", false).is_err());
+    }
+
+    #[test]
+    fn html_escaping_covers_markup() {
+        assert_eq!(
+            escape_html("<script>&\"'"),
+            "&lt;script&gt;&amp;&quot;&#39;"
+        );
+    }
+}
