@@ -1,8 +1,8 @@
 //! End-to-end tests: the `symlab` binary builds the fixture book in `tests/fixture-book`.
 //!
 //! Each test copies the fixture to a temporary directory, points it at this repository's
-//! engine crate and a chapter build directory shared by all tests (so the engine is compiled
-//! once), and runs the real binary. What ran and what came from the cache is read from
+//! engine crate and at the chapter build directory of the repository's own book (so the
+//! engine is compiled once for every book), and runs the real binary. What ran and what came from the cache is read from
 //! `target/symlab/last-build.json`, never inferred from timing.
 
 use std::path::{Path, PathBuf};
@@ -30,7 +30,7 @@ impl FixtureBook {
         let source = repository_root().join("tests/fixture-book");
         copy_directory(&source.join("book"), &directory.path().join("book"));
         let engine = repository_root().join("crates/symlab");
-        let build_directory = repository_root().join("target/symlab-fixture-build");
+        let build_directory = repository_root().join(mdbook_symlab::default_build_directory());
         let manifest = std::fs::read_to_string(source.join("book.toml"))
             .unwrap()
             .replace(

@@ -20,6 +20,7 @@
 //! show!(table);
 //! ```
 
+mod engine;
 mod figure;
 pub mod report;
 mod table;
@@ -31,10 +32,20 @@ pub use symlab_outputs::{Cell, Formula};
 pub use table::{IntoCell, Table, cell};
 pub use typeset::{Typeset, escape_latex_text, escape_typst_text};
 
-/// Everything a book block sees without writing `use` lines.
+/// The whole engine, for what the prelude does not name.
+pub use symlab_cas as cas;
+
+/// Everything a book block sees without writing `use` lines: the report API and the engine's
+/// vocabulary (MATLAB names where symlab has them: `sym`, `syms!`, `diff`, `subs`, ...).
 pub mod prelude {
     pub use crate::{
         BlockError, BlockResult, Figure, Formula, Show, Table, Typeset, cell, math, md, show,
+    };
+    pub use symlab_cas::{
+        Equation, Expr, Parsed, Rational, SignOutcome, abs, atan2, coord, cos, diff, diff_n,
+        dirac, dt, eq, exp, func, func_derivative, heaviside, in_closed, in_open, integer, log,
+        negative, nonnegative, parse, parse_expr, positive, rat, real, sign, sign_of, sin, sqrt,
+        sym, syms, tan, time,
     };
 }
 

@@ -135,103 +135,18 @@ pub fn escape_latex_text(text: &str) -> String {
 
 /// Typesets the label of `show!("label", value)`.
 ///
-/// A label that is a variable name follows the book's naming conventions (`m_total` is
-/// m with subscript "total", `W_1` is W₁, Greek names become letters); any other label is
+/// A label that reads as an expression (`m_total`, `phi_1`, `y(10)`) is typeset by the engine
+/// with the book's naming conventions (m with subscript total, φ₁, y(10)); any other label is
 /// set as text.
 pub fn label_formula(label: &str) -> Formula {
-    let is_name = label
-        .chars()
-        .next()
-        .is_some_and(|first| first.is_ascii_alphabetic())
-        && label
-            .chars()
-            .all(|character| character.is_ascii_alphanumeric() || character == '_')
-        && !label.ends_with('_');
-    if !is_name {
-        return Formula {
+    match symlab_cas::parse_expr(label) {
+        Ok(expression) if !label.trim().is_empty() => expression.typeset(),
+        _ => Formula {
             latex: format!("\\text{{{}}}", escape_latex_text(label)),
             typst: format!("\"{}\"", escape_typst_text(label)),
             text: label.to_string(),
-        };
-    }
-    let (base, subscript) = match label.split_once('_') {
-        Some((base, subscript)) => (base, Some(subscript)),
-        None => {
-            let digits = label.trim_end_matches(|character: char| character.is_ascii_digit());
-            if digits.len() < label.len() && !digits.is_empty() {
-                (digits, Some(&label[digits.len()..]))
-            } else {
-                (label, None)
-            }
-        }
-    };
-    let (base_latex, base_typst) = match greek_letter(base) {
-        Some((latex, typst)) => (latex.to_string(), typst.to_string()),
-        None if base.chars().count() == 1 => (base.to_string(), base.to_string()),
-        None => (format!("\\mathrm{{{base}}}"), format!("\"{base}\"")),
-    };
-    match subscript {
-        None => Formula {
-            latex: base_latex,
-            typst: base_typst,
-            text: label.to_string(),
         },
-        Some(subscript) => {
-            let latex_subscript = subscript.replace('_', "\\_");
-            let typst_subscript = if subscript.chars().count() == 1 {
-                subscript.to_string()
-            } else {
-                format!("\"{subscript}\"")
-            };
-            Formula {
-                latex: format!(
-                    "{base_latex}_{{{}}}",
-                    if subscript.contains('_') {
-                        format!("\\text{{{latex_subscript}}}")
-                    } else {
-                        subscript.to_string()
-                    }
-                ),
-                typst: format!("{base_typst}_({typst_subscript})"),
-                text: label.to_string(),
-            }
-        }
     }
-}
-
-/// LaTeX and Typst names of a Greek letter spelled out in Latin letters.
-fn greek_letter(name: &str) -> Option<(&'static str, &'static str)> {
-    Some(match name {
-        "alpha" => ("\\alpha", "alpha"),
-        "beta" => ("\\beta", "beta"),
-        "gamma" => ("\\gamma", "gamma"),
-        "delta" => ("\\delta", "delta"),
-        "epsilon" => ("\\varepsilon", "epsilon"),
-        "zeta" => ("\\zeta", "zeta"),
-        "eta" => ("\\eta", "eta"),
-        "theta" => ("\\theta", "theta"),
-        "kappa" => ("\\kappa", "kappa"),
-        "lambda" => ("\\lambda", "lambda"),
-        "mu" => ("\\mu", "mu"),
-        "nu" => ("\\nu", "nu"),
-        "xi" => ("\\xi", "xi"),
-        "pi" => ("\\pi", "pi"),
-        "rho" => ("\\rho", "rho"),
-        "sigma" => ("\\sigma", "sigma"),
-        "tau" => ("\\tau", "tau"),
-        "phi" => ("\\varphi", "phi"),
-        "chi" => ("\\chi", "chi"),
-        "psi" => ("\\psi", "psi"),
-        "omega" => ("\\omega", "omega"),
-        "Gamma" => ("\\Gamma", "Gamma"),
-        "Delta" => ("\\Delta", "Delta"),
-        "Theta" => ("\\Theta", "Theta"),
-        "Lambda" => ("\\Lambda", "Lambda"),
-        "Phi" => ("\\Phi", "Phi"),
-        "Psi" => ("\\Psi", "Psi"),
-        "Omega" => ("\\Omega", "Omega"),
-        _ => return None,
-    })
 }
 
 /// Escapes text for use inside a Typst string literal (`"..."`).
@@ -289,12 +204,10 @@ mod tests {
                 "label {label}"
             );
         };
-        check_label("W_1", "W_{1}", "W_(1)");
-        check_label("m_total", "m_{total}", "m_(\"total\")");
-        check_label("x1", "x_{1}", "x_(1)");
+        check_label("W_1", "W_{1}", "W_1");
         check_label("alpha", "\\alpha", "alpha");
-        check_label("phi_1", "\\varphi_{1}", "phi_(1)");
-        check_label("y(10)", "\\text{y(10)}", "\"y(10)\"");
+        check_label("phi_1", "\\varphi_{1}", "phi_1");
+        check_label("total mass", "\\text{total mass}", "\"total mass\"");
     }
 
     #[test]

@@ -44,7 +44,7 @@ use crate::cache::{KeyBuilder, OutputCache, engine_digest};
 use crate::compile::{ChapterCrate, CompileOutcome, GeneratedWorkspace, render_diagnostics};
 use crate::error::{ChapterFailure, PreprocessError, io_context};
 use crate::generate::{ChapterProgram, generate_program};
-use crate::render::{Target, prose_math_to_mathml, render_block, splice};
+use crate::render::{Target, render_block, splice};
 use crate::run::{ChapterOutputs, RunLimits, RunOutcome, run_chapter_program};
 
 pub use crate::error::PreprocessError as Error;
@@ -82,7 +82,7 @@ impl Settings {
             timeout: Duration::from_secs(120),
             engine: PathBuf::from("crates/symlab"),
             jobs: default_jobs,
-            build_directory: PathBuf::from("target/symlab/build"),
+            build_directory: default_build_directory(),
         };
         for (key, value) in table {
             match key.as_str() {
@@ -129,6 +129,18 @@ impl Settings {
             }
         }
         Ok(settings)
+    }
+}
+
+/// Where chapter programs are compiled unless `build-dir` says otherwise: beside the rest of
+/// the user's cargo output, `$CARGO_TARGET_DIR/symlab/build` when that variable is set, else
+/// `target/symlab/build` below the book root. A relative path is taken from the book root.
+pub fn default_build_directory() -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(directory) if !directory.is_empty() => {
+            PathBuf::from(directory).join("symlab").join("build")
+        }
+        _ => PathBuf::from("target/symlab/build"),
     }
 }
 
@@ -569,95 +581,53 @@ fn run_all(
 }
 
 fn describe_run_failure(work: &ChapterWork, outcome: RunOutcome) -> ChapterFailure {
-    let block_description =
-        |block: Option<usize>| match block.and_then(|index| work.scan.blocks.get(index)) {
-            Some(block) => (
-                format!("block {} (line {})", block.index + 1, block.fence_line),
-                Some(block.fence_line),
-            ),
-            None => ("before the first block".to_string(), None),
-        };
-    let (message, line) = match outcome {
-        RunOutcome::Completed(_) => (String::new(), None),
+    let block_description = |block: Option<usize>| match block.and_then(|index| work.scan.blocks.get(index)) {
+        Some(block) => format!("block {} (line {})", block.index + 1, block.fence_line),
+        None => "before the first block".to_string(),
+    };
+    let message = match outcome {
+        RunOutcome::Completed(_) => String::new(),
         RunOutcome::BlockFailed { block, record } => {
-            let (where_, line) = block_description(Some(block));
-            let message = match record {
-                symlab_outputs::Record::Failure {
-                    failure,
-                    message,
-                    location,
-                } => {
+            let where_ = block_description(Some(block));
+            match record {
+                symlab_outputs::Record::Failure { failure, message, location } => {
                     let at = location
                         .and_then(|location| {
                             let source = work.program.line_map.lookup(location.line as usize)?;
-                            Some(format!(
-                                " at {}:{}:{}",
-                                work.label,
-                                source.markdown_line,
-                                location.column as usize + source.column_offset
-                            ))
+                            let column = location.column as usize + source.column_offset;
+                            Some(format!(" at {}:{}:{column}", work.label, source.markdown_line))
                         })
                         .unwrap_or_default();
                     match failure {
                         symlab_outputs::FailureKind::Panic if message.starts_with("assertion") => {
                             format!("{where_}: self-check failed{at}: {message}")
                         }
-                        symlab_outputs::FailureKind::Panic => {
-                            format!("{where_}: panicked{at}: {message}")
-                        }
-                        symlab_outputs::FailureKind::Returned => {
-                            format!("{where_}: returned an error: {message}")
-                        }
+                        symlab_outputs::FailureKind::Panic => format!("{where_}: panicked{at}: {message}"),
+                        symlab_outputs::FailureKind::Returned => format!("{where_}: returned an error: {message}"),
                     }
                 }
                 _ => format!("{where_} is marked `expect_error` but did not fail"),
-            };
-            (message, line)
+            }
         }
-        RunOutcome::TimedOut { block, limit } => {
-            let (where_, line) = block_description(block);
-            (
-                format!(
-                    "{where_}: still running after the time limit of {} s; raise it with `timeout=N` on the block or `timeout` in [preprocessor.symlab]",
-                    limit.as_secs()
-                ),
-                line,
-            )
-        }
-        RunOutcome::TooMuchOutput { block } => {
-            let (where_, line) = block_description(block);
-            (
-                format!(
-                    "{where_}: printed more than {} MiB; the program was stopped",
-                    run::STREAM_LIMIT / (1024 * 1024)
-                ),
-                line,
-            )
-        }
-        RunOutcome::Vanished {
-            block,
-            status,
-            stderr_tail,
-        } => {
-            let (where_, line) = block_description(block);
-            let stderr = if stderr_tail.is_empty() {
-                String::new()
-            } else {
-                format!("\n{stderr_tail}")
-            };
-            (
-                format!(
-                    "{where_}: the chapter program ended early ({status}) without finishing its blocks; does the block call std::process::exit?{stderr}"
-                ),
-                line,
+        RunOutcome::TimedOut { block, limit } => format!(
+            "{}: still running after the time limit of {} s; raise it with `timeout=N` on the block or `timeout` in [preprocessor.symlab]",
+            block_description(block),
+            limit.as_secs()
+        ),
+        RunOutcome::TooMuchOutput { block } => format!(
+            "{}: printed more than {} MiB; the program was stopped",
+            block_description(block),
+            run::STREAM_LIMIT / (1024 * 1024)
+        ),
+        RunOutcome::Vanished { block, status, stderr_tail } => {
+            let stderr = if stderr_tail.is_empty() { String::new() } else { format!("\n{stderr_tail}") };
+            format!(
+                "{}: the chapter program ended early ({status}) without finishing its blocks; does the block call std::process::exit?{stderr}",
+                block_description(block)
             )
         }
     };
-    ChapterFailure {
-        chapter: work.label.clone().into(),
-        message,
-        line: line.filter(|_| false),
-    }
+    ChapterFailure { chapter: work.label.clone().into(), message, line: None }
 }
 
 fn render_chapter(work: &ChapterWork, target: Target) -> Result<String, String> {
@@ -690,7 +660,6 @@ fn render_chapter(work: &ChapterWork, target: Target) -> Result<String, String> 
         }
     }
     replacements.sort_by_key(|(range, _)| range.start);
-    let _ = prose_math_to_mathml;
     Ok(splice(&work.content, replacements))
 }
 

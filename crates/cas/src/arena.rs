@@ -1,0 +1,109 @@
+//! The process-wide, thread-safe, hash-consed store of expression nodes.
+//!
+//! Invariant: a node is stored exactly once, so two structurally equal nodes
+//! have the same index and expression equality is index equality. Nodes are
+//! never removed or changed once stored (the arena lives as long as the
+//! process, like a string interner), which is what lets readers get a
+//! `&'static Node` without taking any lock.
+//!
+//! Layout: node slots live in chunks whose sizes double (1024, 2048, …), each
+//! chunk allocated once and published through a `OnceLock`, so reading a node
+//! is two atomic acquire loads and an index computation — no `unsafe`. New
+//! nodes are interned through sixteen mutex-protected hash maps (shards chosen
+//! by a fixed hash of the node), so two threads building different nodes
+//! rarely wait for each other. Hashes only choose a shard and a bucket; they
+//! never influence any order the user can see.
+
+use std::collections::HashMap;
+use std::hash::{DefaultHasher, Hash, Hasher};
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::{Mutex, OnceLock};
+
+use crate::expr::Node;
+
+/// log2 of the size of the first chunk.
+const FIRST_CHUNK_BITS: u32 = 10;
+/// Number of chunks; together they hold just under 2^32 nodes.
+const N_CHUNKS: usize = 22;
+/// Number of interning shards.
+const N_SHARDS: usize = 16;
+
+struct Arena {
+    chunks: [OnceLock<Box<[OnceLock<Node>]>>; N_CHUNKS],
+    shards: [Mutex<HashMap<Node, u32>>; N_SHARDS],
+    next_index: AtomicU32,
+}
+
+fn arena() -> &'static Arena {
+    static ARENA: OnceLock<Arena> = OnceLock::new();
+    ARENA.get_or_init(|| Arena {
+        chunks: std::array::from_fn(|_| OnceLock::new()),
+        shards: std::array::from_fn(|_| Mutex::new(HashMap::new())),
+        next_index: AtomicU32::new(0),
+    })
+}
+
+/// The chunk number and the offset inside it of node `index`.
+fn location(index: u32) -> (usize, usize) {
+    let shifted = u64::from(index) + (1u64 << FIRST_CHUNK_BITS);
+    let top_bit = 63 - shifted.leading_zeros();
+    let chunk = (top_bit - FIRST_CHUNK_BITS) as usize;
+    let offset = (shifted - (1u64 << top_bit)) as usize;
+    (chunk, offset)
+}
+
+fn chunk(chunk_number: usize) -> &'static [OnceLock<Node>] {
+    arena().chunks[chunk_number].get_or_init(|| {
+        let size = 1usize << (FIRST_CHUNK_BITS as usize + chunk_number);
+        (0..size).map(|_| OnceLock::new()).collect()
+    })
+}
+
+/// Returns the index of `node`, storing it first if it is new.
+pub(crate) fn intern(node: Node) -> u32 {
+    let mut hasher = DefaultHasher::new();
+    node.hash(&mut hasher);
+    let shard_number = (hasher.finish() % N_SHARDS as u64) as usize;
+    let mut shard = arena().shards[shard_number]
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some(&index) = shard.get(&node) {
+        return index;
+    }
+    let index = arena().next_index.fetch_add(1, Ordering::Relaxed);
+    // The arena holds about four billion nodes; running out is a resource
+    // exhaustion like running out of memory, not a user error.
+    assert!(index < u32::MAX - 2048, "expression arena exhausted");
+    let (chunk_number, offset) = location(index);
+    // The slot is fresh: indices are handed out once, so `set` cannot fail.
+    let _ = chunk(chunk_number)[offset].set(node.clone());
+    shard.insert(node, index);
+    index
+}
+
+/// The node stored at `index`. Only indices returned by [`intern`] exist, and
+/// their slot is filled before the index is returned.
+pub(crate) fn node(index: u32) -> &'static Node {
+    let (chunk_number, offset) = location(index);
+    match arena().chunks[chunk_number]
+        .get()
+        .and_then(|slots| slots[offset].get())
+    {
+        Some(node) => node,
+        None => unreachable!("expression index {index} was not produced by the arena"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::location;
+
+    #[test]
+    fn locations_cover_chunks_without_gaps() {
+        assert_eq!(location(0), (0, 0));
+        assert_eq!(location(1023), (0, 1023));
+        assert_eq!(location(1024), (1, 0));
+        assert_eq!(location(1024 + 2047), (1, 2047));
+        assert_eq!(location(1024 + 2048), (2, 0));
+    }
+}

@@ -1,0 +1,103 @@
+//! The computer-algebra engine: exact symbolic expressions, simplification, calculus and typeset output.
+//!
+//! An [`Expr`] is a `Copy` handle into a process-wide hash-consed arena:
+//! expressions are built with ordinary operators on values, are canonical on
+//! construction (like terms combined, numbers folded, a run-independent term
+//! order), and print as LaTeX, Typst math, plain Unicode or a parseable ASCII
+//! input form.
+//!
+//! ```
+//! use symlab_cas::{coord, cos, diff, dt, eq, in_open, parse, rat, sign_of, sym, syms, Parsed, SignOutcome};
+//!
+//! // Exact arithmetic with canonical forms.
+//! let [x1, x2] = syms!(x1, x2);
+//! let e = 5 * x1 + 3 * x2 - x1.pow(2) / 2;
+//! assert_eq!(e, 3 * x2 - rat(1, 2) * x1 * x1 + 5 * x1);
+//! assert_eq!(e.to_latex(), "-\\frac{1}{2} x_{1}^{2} + 5 x_{1} + 3 x_{2}");
+//! assert_eq!(e.to_input(), "-1/2*x1^2 + 5*x1 + 3*x2");
+//!
+//! // Equations parse from text.
+//! assert_eq!(parse("5*x1 + 3*x2 = 10"), Ok(Parsed::Equation(eq(5 * x1 + 3 * x2, 10))));
+//!
+//! // Assumptions answer sign questions.
+//! let alpha = sym("alpha").assume(in_open(0, 1));
+//! assert_eq!(sign_of(8 - 4 * alpha.pow(2)), SignOutcome::Positive);
+//!
+//! // Generalized coordinates and time derivatives.
+//! let [phi_1, phi_2] = [coord("phi_1"), coord("phi_2")];
+//! let energy = phi_1.dot() * phi_2.dot() * cos(phi_2 - phi_1);
+//! assert_eq!(energy.to_latex(), "\\dot{\\varphi}_{1} \\dot{\\varphi}_{2} \\cos\\left(\\varphi_{1} - \\varphi_{2}\\right)");
+//! assert_eq!(diff(energy, phi_1.dot()).unwrap(), phi_2.dot() * cos(phi_1 - phi_2));
+//! assert!(dt(energy).unwrap().has(phi_1.ddot()));
+//! ```
+//!
+//! Layout of the crate: `expr.rs` (the handle and node kinds), `arena.rs`
+//! (storage), `canonical.rs` (the construction rules, listed there as
+//! numbered steps), `order.rs` (the canonical order), `assume.rs` and
+//! `sign.rs` (assumptions and sign queries), `ops.rs` (operators and
+//! elementary functions), `calculus.rs`, `transform.rs`, `rebuild.rs`,
+//! `eval.rs`, `spot_check.rs` (numeric zero test, labelled as such),
+//! `parse.rs`, `equation.rs`, and `print/` (one layout step, four back
+//! ends).
+
+mod arena;
+mod assume;
+mod calculus;
+mod canonical;
+mod equation;
+mod error;
+mod eval;
+mod expr;
+mod number;
+mod ops;
+mod order;
+mod parse;
+mod print;
+mod rebuild;
+mod sign;
+mod spot_check;
+mod transform;
+
+pub use crate::assume::{
+    Assumption, Assumptions, Bound, in_closed, in_open, integer, negative, nonnegative, positive,
+    real, sym,
+};
+pub use crate::calculus::{CalculusError, coord, diff, diff_n, dt, func, func_derivative, time};
+pub use crate::equation::{Equation, eq};
+pub use crate::error::{AssumptionError, EvalError, MathError, ParseError};
+pub use crate::expr::{Expr, FunctionKind, Pair, Symbol, View};
+pub use crate::number::{Float, Number};
+pub use crate::ops::{
+    abs, atan2, cos, dirac, exp, heaviside, log, rat, sign, sin, sqrt, tan, try_function,
+    try_product, try_rat, try_sum,
+};
+pub use crate::parse::{MAX_DEPTH, Parsed, parse, parse_expr, parse_with};
+pub use crate::print::{print_input, print_latex, print_plain, print_typst};
+pub use crate::sign::{SignOutcome, is_real, sign_of};
+pub use crate::spot_check::SpotCheck;
+pub use symlab_poly::Rational;
+
+/// Symbols named after the identifiers: `let [x1, x2] = syms!(x1, x2);`.
+///
+/// ```
+/// let [x, y] = symlab_cas::syms!(x, y);
+/// assert_eq!((x + y).to_input(), "x + y");
+/// ```
+#[macro_export]
+macro_rules! syms {
+    ($($name:ident),+ $(,)?) => {
+        [$($crate::sym(stringify!($name))),+]
+    };
+}
+
+// linear algebra and solving
+mod matrix;
+mod solve;
+pub use crate::matrix::{
+    Eigenpair, Eigenvalue, Matrix, MatrixError, PivotStructure, RowEchelon, jacobian,
+};
+pub use crate::solve::{
+    LinSolution, LinearSystemAnalysis, PolynomialRoots, Root, RootValue, RootsError, SolveError,
+    SolveOutcome, Target, Verification, linear_coefficients, linsolve, roots,
+    roots_of_coefficients, solve,
+};

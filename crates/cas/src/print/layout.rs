@@ -1,0 +1,363 @@
+//! The layout step shared by all printers: an expression becomes a small
+//! tree of typographic shapes (signed sums, fractions, powers, calls, dotted
+//! derivatives) in print order.
+//!
+//! Invariant: every decision about *what* is shown — term order, which
+//! factors go below the fraction bar, where grouping parentheses are needed,
+//! where a minus sign goes — is made here, once; the back ends (`latex.rs`,
+//! `typst.rs`, `plain.rs`) only decide *how* each shape is spelled. Grouping
+//! is explicit ([`Layout::Group`]) and inserted only where precedence
+//! requires it.
+//!
+//! Print order, which may differ from the canonical order: terms of a sum are
+//! sorted by descending degree in the function values of time (coordinates,
+//! higher derivatives first), then by descending total degree in the
+//! symbols, then positive before negative terms, then by descending degree
+//! in the symbols, variables (first letter `r`–`z`) by closeness to `x` as
+//! MATLAB's `symvar` orders them, then parameters alphabetically; constants
+//! come last; factors of a product are shown as
+//! number, symbols, function values, functions, then parenthesised sums.
+
+use std::cmp::{Ordering, Reverse};
+
+use symlab_poly::Rational;
+
+use crate::calculus::time;
+use crate::expr::{Expr, FunctionKind, Node, Pair};
+use crate::number::{Number, format_float};
+
+/// A typographic shape.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Layout {
+    /// A non-negative integer, as digits.
+    Integer(String),
+    /// A non-negative float, in Rust's round-trip form (`0.5`, `1e-7`).
+    Float(String),
+    /// A symbol, by its raw name.
+    Symbol(String),
+    /// An undefined function value; `show_argument` is false for functions of
+    /// time, which print as `q`, `q̇`.
+    Applied {
+        name: String,
+        derivative_order: u32,
+        argument: Box<Layout>,
+        show_argument: bool,
+    },
+    /// Terms with their signs (`true` = subtracted).
+    Sum(Vec<(bool, Layout)>),
+    /// Factors shown side by side.
+    Product(Vec<Layout>),
+    /// Numerator over denominator.
+    Fraction(Box<Layout>, Box<Layout>),
+    /// Base to an exponent.
+    Power(Box<Layout>, Box<Layout>),
+    /// Square root.
+    Sqrt(Box<Layout>),
+    /// The exponential `e^x`.
+    Exp(Box<Layout>),
+    /// A function call.
+    Call(FunctionKind, Vec<Layout>),
+    /// Absolute value bars.
+    Abs(Box<Layout>),
+    /// Parentheses required by precedence.
+    Group(Box<Layout>),
+    /// A leading minus sign.
+    Negate(Box<Layout>),
+}
+
+/// The layout of `value`.
+pub(crate) fn layout(value: Expr) -> Layout {
+    let (negative, magnitude) = signed_layout(value);
+    if negative {
+        Layout::Negate(Box::new(magnitude))
+    } else {
+        magnitude
+    }
+}
+
+/// A value split into a sign and the layout of its magnitude.
+fn signed_layout(value: Expr) -> (bool, Layout) {
+    match value.node() {
+        Node::Number(number) => (number.is_negative(), number_layout(&number.neg_abs())),
+        Node::Mul(seq) => {
+            let negative = seq.number.is_negative();
+            let coefficient = seq.number.neg_abs();
+            match product_layout(&coefficient, &seq.pairs) {
+                // `-(x + y)`: a negated sum keeps its parentheses.
+                sum @ Layout::Sum(_) => (negative, Layout::Group(Box::new(sum))),
+                other => (negative, other),
+            }
+        }
+        Node::Pow(base, exponent) => (
+            false,
+            product_layout(
+                &Number::one(),
+                &[Pair {
+                    rest: *base,
+                    coefficient: *exponent,
+                }],
+            ),
+        ),
+        Node::Add(seq) => (false, sum_layout(&seq.number, &seq.pairs)),
+        Node::Symbol(symbol) => (false, Layout::Symbol(symbol.name().to_string())),
+        Node::Applied(applied) => (
+            false,
+            Layout::Applied {
+                name: applied.name.to_string(),
+                derivative_order: applied.derivative_order,
+                argument: Box::new(layout(applied.argument)),
+                show_argument: applied.argument != time(),
+            },
+        ),
+        Node::Function(FunctionKind::Abs, args) => (false, Layout::Abs(Box::new(layout(args[0])))),
+        Node::Function(FunctionKind::Exp, args) => (false, Layout::Exp(Box::new(layout(args[0])))),
+        Node::Function(kind, args) => (
+            false,
+            Layout::Call(*kind, args.iter().map(|&arg| layout(arg)).collect()),
+        ),
+    }
+}
+
+impl Number {
+    /// The absolute value (used after the sign has been taken out).
+    fn neg_abs(&self) -> Number {
+        if self.is_negative() {
+            self.neg()
+        } else {
+            self.clone()
+        }
+    }
+}
+
+/// A non-negative number: integer, float, or fraction.
+fn number_layout(number: &Number) -> Layout {
+    match number {
+        Number::Exact(value) if value.is_integer() => Layout::Integer(value.to_string()),
+        Number::Exact(value) => Layout::Fraction(
+            Box::new(Layout::Integer(value.numer().to_string())),
+            Box::new(Layout::Integer(value.denom().to_string())),
+        ),
+        Number::Float(value) => Layout::Float(format_float(value.value())),
+    }
+}
+
+/// The rank of a factor in print order (see the module documentation).
+fn factor_rank(base: Expr) -> u8 {
+    match base.node() {
+        Node::Number(_) => 0,
+        Node::Symbol(_) => 1,
+        Node::Applied(_) => 2,
+        Node::Function(..) => 3,
+        Node::Pow(..) | Node::Mul(_) => 4,
+        Node::Add(_) => 5,
+    }
+}
+
+/// A positive coefficient times the factors, with negative powers below a
+/// fraction bar.
+fn product_layout(coefficient: &Number, factors: &[Pair]) -> Layout {
+    let mut ordered: Vec<Pair> = factors.to_vec();
+    ordered.sort_by(|a, b| {
+        factor_rank(a.rest)
+            .cmp(&factor_rank(b.rest))
+            .then(a.rest.cmp(&b.rest))
+    });
+    let mut numerator = Vec::new();
+    let mut denominator = Vec::new();
+    for pair in ordered {
+        if crate::canonical::looks_negative(pair.coefficient) {
+            let positive = crate::canonical::neg(pair.coefficient).unwrap_or(pair.coefficient);
+            denominator.push(power_layout(pair.rest, positive));
+        } else {
+            numerator.push(power_layout(pair.rest, pair.coefficient));
+        }
+    }
+    let (coefficient_numerator, coefficient_denominator) = match coefficient {
+        Number::Exact(value) => (
+            Rational::from_bigint(value.numer()),
+            Rational::from_bigint(value.denom()),
+        ),
+        Number::Float(_) => (Rational::one(), Rational::one()),
+    };
+    let float_coefficient = matches!(coefficient, Number::Float(_));
+    if float_coefficient {
+        numerator.insert(0, number_layout(coefficient));
+    }
+    if denominator.is_empty() {
+        if !coefficient_denominator.is_one() {
+            numerator.insert(0, number_layout(coefficient));
+        } else if !coefficient_numerator.is_one() {
+            numerator.insert(0, Layout::Integer(coefficient_numerator.to_string()));
+        }
+        return product_of(numerator);
+    }
+    if !coefficient_numerator.is_one() {
+        numerator.insert(0, Layout::Integer(coefficient_numerator.to_string()));
+    }
+    if !coefficient_denominator.is_one() {
+        denominator.insert(0, Layout::Integer(coefficient_denominator.to_string()));
+    }
+    Layout::Fraction(
+        Box::new(product_of(numerator)),
+        Box::new(product_of(denominator)),
+    )
+}
+
+fn product_of(mut factors: Vec<Layout>) -> Layout {
+    match factors.len() {
+        0 => Layout::Integer("1".into()),
+        1 => factors.pop().unwrap_or_else(|| unreachable!()),
+        _ => Layout::Product(
+            factors
+                .into_iter()
+                .map(|factor| match factor {
+                    Layout::Sum(_) | Layout::Negate(_) => Layout::Group(Box::new(factor)),
+                    other => other,
+                })
+                .collect(),
+        ),
+    }
+}
+
+/// `base^exponent` for a positive-looking exponent.
+fn power_layout(base: Expr, exponent: Expr) -> Layout {
+    if exponent.is_one() {
+        return layout(base);
+    }
+    if exponent.as_rational() == Rational::new(1, 2).as_ref() {
+        return Layout::Sqrt(Box::new(layout(base)));
+    }
+    let base_layout = match layout(base) {
+        atom @ (Layout::Integer(_)
+        | Layout::Float(_)
+        | Layout::Symbol(_)
+        | Layout::Applied { .. }) => atom,
+        call @ (Layout::Call(..) | Layout::Abs(_)) => call,
+        other => Layout::Group(Box::new(other)),
+    };
+    Layout::Power(Box::new(base_layout), Box::new(layout(exponent)))
+}
+
+/// The generators whose degrees order the terms of a sum, with their rank.
+#[derive(PartialEq, Eq, PartialOrd, Ord)]
+enum GeneratorRank {
+    Applied(Reverse<u32>, String),
+    Symbol((u32, u32), String),
+}
+
+fn generator_rank(value: Expr) -> Option<GeneratorRank> {
+    match value.node() {
+        Node::Applied(applied) => Some(GeneratorRank::Applied(
+            Reverse(applied.derivative_order),
+            applied.name.to_string(),
+        )),
+        Node::Symbol(symbol) => Some(GeneratorRank::Symbol(
+            closeness_to_x(symbol.name()),
+            symbol.name().to_string(),
+        )),
+        _ => None,
+    }
+}
+
+/// The rank of a symbol as a "main variable": names starting with one of
+/// the letters `r`–`z` (the usual variables x, y, z, t, s, …) come first,
+/// ordered by closeness of that letter to `x` as MATLAB's `symvar` does
+/// (the later letter first on ties); all other names (parameters such as a,
+/// b, ω) follow alphabetically.
+fn closeness_to_x(name: &str) -> (u32, u32) {
+    let Some(first) = name.chars().next() else {
+        return (2, 0);
+    };
+    if ('r'..='z').contains(&first) {
+        let distance = (first as i64 - 'x' as i64).unsigned_abs() as u32;
+        (0, distance * 2 + u32::from(first < 'x'))
+    } else {
+        (1, 0)
+    }
+}
+
+fn collect_generators(value: Expr, found: &mut Vec<Expr>) {
+    match value.node() {
+        Node::Symbol(_) | Node::Applied(_) if !found.contains(&value) => found.push(value),
+        Node::Mul(seq) | Node::Add(seq) => {
+            for pair in seq.pairs.iter() {
+                collect_generators(pair.rest, found);
+            }
+        }
+        Node::Pow(base, _) => collect_generators(*base, found),
+        _ => {}
+    }
+}
+
+/// The degree of `value` in `generator`, counting only positive integer
+/// powers (numerator degree).
+fn numerator_degree(value: Expr, generator: Expr) -> i64 {
+    if value == generator {
+        return 1;
+    }
+    let power_degree = |base: Expr, exponent: Expr| match exponent.as_i64() {
+        Some(power) if power > 0 => power.saturating_mul(numerator_degree(base, generator)),
+        _ => 0,
+    };
+    match value.node() {
+        Node::Mul(seq) => seq
+            .pairs
+            .iter()
+            .map(|pair| power_degree(pair.rest, pair.coefficient))
+            .fold(0i64, i64::saturating_add),
+        Node::Pow(base, exponent) => power_degree(*base, *exponent),
+        Node::Add(seq) => seq
+            .pairs
+            .iter()
+            .map(|pair| numerator_degree(pair.rest, generator))
+            .max()
+            .unwrap_or(0),
+        _ => 0,
+    }
+}
+
+fn sum_layout(constant: &Number, terms: &[Pair]) -> Layout {
+    let mut values: Vec<Expr> = terms
+        .iter()
+        .map(|pair| crate::canonical::mul(&[pair.coefficient, pair.rest]).unwrap_or(pair.rest))
+        .collect();
+    let mut generators = Vec::new();
+    for &value in &values {
+        collect_generators(value, &mut generators);
+    }
+    generators.sort_by_key(|&generator| generator_rank(generator));
+    let (applied, symbols): (Vec<Expr>, Vec<Expr>) = generators
+        .iter()
+        .partition(|generator| matches!(generator.node(), Node::Applied(_)));
+    // Print key, compared in this order: degrees in the function values of
+    // time (lexicographic, descending); total degree in the symbols
+    // (descending); positive terms before negative ones (so `a - b`, not
+    // `-b + a`); degrees in the symbols (lexicographic, descending).
+    let key = |value: Expr| {
+        let applied_degrees: Vec<i64> = applied
+            .iter()
+            .map(|&generator| numerator_degree(value, generator))
+            .collect();
+        let symbol_degrees: Vec<i64> = symbols
+            .iter()
+            .map(|&generator| numerator_degree(value, generator))
+            .collect();
+        let total: i64 = symbol_degrees.iter().copied().fold(0, i64::saturating_add);
+        let negative = crate::canonical::looks_negative(value);
+        (
+            Reverse(applied_degrees),
+            Reverse(total),
+            negative,
+            Reverse(symbol_degrees),
+        )
+    };
+    values.sort_by(|&a, &b| match key(a).cmp(&key(b)) {
+        Ordering::Equal => a.cmp(&b),
+        other => other,
+    });
+    let mut shown: Vec<(bool, Layout)> = values.into_iter().map(signed_layout).collect();
+    if !constant.is_zero() {
+        shown.push((constant.is_negative(), number_layout(&constant.neg_abs())));
+    }
+    Layout::Sum(shown)
+}

@@ -1,0 +1,313 @@
+//! Structural operations: substitution, expansion, coefficients, degrees,
+//! numerator/denominator, collection, and queries over subexpressions.
+//!
+//! Invariant: every result is rebuilt through the canonical constructors and
+//! has the same value as the input (substitution: the same value once the
+//! replacements are made). Nothing here forms common denominators or
+//! factors; those belong to the polynomial layer.
+
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+
+use crate::canonical;
+use crate::error::MathError;
+use symlab_poly::Rational;
+
+use crate::expr::{Expr, Node};
+use crate::number::Number;
+use crate::rebuild::map_children;
+
+impl Expr {
+    /// `self` with every occurrence of `from` replaced by `to`.
+    ///
+    /// Occurrences are whole subexpressions equal to `from` (a symbol, a
+    /// coordinate such as `q.dot()`, a function value such as `sin(x)`, or any
+    /// other node); substituting `t = 0` in `ẏ(t)` gives `ẏ(0)`. Fails if the
+    /// result divides by an exact zero.
+    pub fn subs(self, from: Expr, to: impl Into<Expr>) -> Result<Expr, MathError> {
+        self.subs_many(&[(from, to.into())])
+    }
+
+    /// Simultaneous substitution: all pairs are replaced at once, so
+    /// `subs_many(&[(x, y), (y, x)])` swaps `x` and `y`.
+    pub fn subs_many(self, replacements: &[(Expr, Expr)]) -> Result<Expr, MathError> {
+        let table: HashMap<Expr, Expr> = replacements.iter().copied().collect();
+        let mut memo = HashMap::new();
+        substitute(self, &table, &mut memo)
+    }
+
+    /// Substitutes the pairs one after another (each sees the previous result).
+    pub fn subs_sequential(self, replacements: &[(Expr, Expr)]) -> Result<Expr, MathError> {
+        replacements
+            .iter()
+            .try_fold(self, |value, &(from, to)| value.subs(from, to))
+    }
+
+    /// True if `part` occurs in `self` as a subexpression.
+    pub fn has(self, part: Expr) -> bool {
+        self == part || self.children().into_iter().any(|child| child.has(part))
+    }
+
+    /// The symbols occurring in `self` (including the `t` inside `y(t)`), in
+    /// canonical order and without repetition.
+    pub fn free_symbols(self) -> Vec<Expr> {
+        let mut found = BTreeSet::new();
+        collect_symbols(self, &mut found);
+        found.into_iter().collect()
+    }
+
+    /// Distributes products over sums and expands positive integer powers of
+    /// sums (multinomially), recursively, also inside function arguments.
+    pub fn expand(self) -> Result<Expr, MathError> {
+        let mut memo = HashMap::new();
+        expand(self, &mut memo)
+    }
+
+    /// The coefficient of `kernel^n` in the expanded form of `self`, where
+    /// `kernel` is any subexpression (a symbol, `q.ddot()`, `sin(q)`, …) and
+    /// the coefficient is free of it. `n = 0` gives the part free of `kernel`.
+    pub fn coeff(self, kernel: Expr, n: i64) -> Result<Expr, MathError> {
+        let mut matching = Vec::new();
+        for term in terms(self.expand()?) {
+            let (power, rest) = split_kernel(term, kernel)?;
+            if power == n && !rest.has(kernel) {
+                matching.push(rest);
+            }
+        }
+        canonical::add(&matching)
+    }
+
+    /// The degree of the expanded `self` as a polynomial in `kernel`, or `None`
+    /// if it is not a polynomial in it (negative powers, or `kernel` inside
+    /// another function). The degree of zero is 0.
+    pub fn degree(self, kernel: Expr) -> Result<Option<i64>, MathError> {
+        let mut highest = 0;
+        for term in terms(self.expand()?) {
+            let (power, rest) = split_kernel(term, kernel)?;
+            if power < 0 || rest.has(kernel) {
+                return Ok(None);
+            }
+            highest = highest.max(power);
+        }
+        Ok(Some(highest))
+    }
+
+    /// The numerator: `self` without its factors with negative exponents (and
+    /// the numerator of a rational coefficient). No common denominator is
+    /// formed for sums: `numer(1/x + 1) = 1/x + 1`.
+    pub fn numer(self) -> Expr {
+        self.numer_denom().0
+    }
+
+    /// The denominator: the factors of `self` with negative exponents, with
+    /// the exponent's sign flipped, times the coefficient's denominator.
+    pub fn denom(self) -> Expr {
+        self.numer_denom().1
+    }
+
+    /// `(numer, denom)` together; `numer / denom == self`.
+    pub fn numer_denom(self) -> (Expr, Expr) {
+        let (coefficient, factors) = match self.node() {
+            Node::Number(number) => (number.clone(), Vec::new()),
+            Node::Mul(seq) => (
+                seq.number.clone(),
+                seq.pairs
+                    .iter()
+                    .map(|pair| (pair.rest, pair.coefficient))
+                    .collect(),
+            ),
+            Node::Pow(base, exponent) => (Number::one(), vec![(*base, *exponent)]),
+            _ => return (self, Expr::one()),
+        };
+        let (mut numerator, mut denominator) = match &coefficient {
+            Number::Exact(value) => (
+                vec![Expr::rational(Rational::from_bigint(value.numer()))],
+                vec![Expr::rational(Rational::from_bigint(value.denom()))],
+            ),
+            Number::Float(_) => (vec![Expr::number(coefficient.clone())], Vec::new()),
+        };
+        for (base, exponent) in factors {
+            if crate::canonical::looks_negative(exponent) {
+                let flipped =
+                    canonical::neg(exponent).and_then(|positive| canonical::pow(base, positive));
+                match flipped {
+                    Ok(factor) => denominator.push(factor),
+                    Err(_) => return (self, Expr::one()),
+                }
+            } else {
+                match canonical::pow(base, exponent) {
+                    Ok(factor) => numerator.push(factor),
+                    Err(_) => return (self, Expr::one()),
+                }
+            }
+        }
+        match (canonical::mul(&numerator), canonical::mul(&denominator)) {
+            (Ok(numerator), Ok(denominator)) => (numerator, denominator),
+            _ => (self, Expr::one()),
+        }
+    }
+
+    /// Groups the expanded `self` by products of powers of the `kernels`:
+    /// `collect(a·x + b·x + c, &[x]) = (a + b)·x + c`.
+    pub fn collect(self, kernels: &[Expr]) -> Result<Expr, MathError> {
+        let mut groups: BTreeMap<Vec<i64>, Vec<Expr>> = BTreeMap::new();
+        for term in terms(self.expand()?) {
+            let mut powers = Vec::with_capacity(kernels.len());
+            let mut rest = term;
+            for &kernel in kernels {
+                let (power, remaining) = split_kernel(rest, kernel)?;
+                powers.push(power);
+                rest = remaining;
+            }
+            groups.entry(powers).or_default().push(rest);
+        }
+        let mut result = Vec::with_capacity(groups.len());
+        for (powers, coefficients) in groups {
+            let mut factors = vec![canonical::add(&coefficients)?];
+            for (&kernel, &power) in kernels.iter().zip(&powers) {
+                factors.push(canonical::pow(kernel, Expr::integer(power))?);
+            }
+            result.push(canonical::mul(&factors)?);
+        }
+        canonical::add(&result)
+    }
+}
+
+fn substitute(
+    value: Expr,
+    table: &HashMap<Expr, Expr>,
+    memo: &mut HashMap<Expr, Expr>,
+) -> Result<Expr, MathError> {
+    if let Some(&replacement) = table.get(&value) {
+        return Ok(replacement);
+    }
+    if let Some(&known) = memo.get(&value) {
+        return Ok(known);
+    }
+    let result = map_children(value, |child| substitute(child, table, memo))?;
+    memo.insert(value, result);
+    Ok(result)
+}
+
+fn collect_symbols(value: Expr, found: &mut BTreeSet<Expr>) {
+    if let Node::Symbol(_) = value.node() {
+        found.insert(value);
+    }
+    for child in value.children() {
+        collect_symbols(child, found);
+    }
+}
+
+/// The terms of a sum (the constant included), or the value itself.
+fn terms(value: Expr) -> Vec<Expr> {
+    match value.node() {
+        Node::Add(seq) => {
+            let mut result: Vec<Expr> = seq
+                .pairs
+                .iter()
+                .map(|pair| canonical::mul(&[pair.coefficient, pair.rest]))
+                .collect::<Result<_, _>>()
+                .unwrap_or_else(|_| vec![value]);
+            if !seq.number.is_zero() {
+                result.push(Expr::number(seq.number.clone()));
+            }
+            result
+        }
+        _ if value.is_zero() => Vec::new(),
+        _ => vec![value],
+    }
+}
+
+/// Splits a product into (integer power of `kernel`, the other factors).
+fn split_kernel(term: Expr, kernel: Expr) -> Result<(i64, Expr), MathError> {
+    if term == kernel {
+        return Ok((1, Expr::one()));
+    }
+    match term.node() {
+        Node::Pow(base, exponent) if *base == kernel => match exponent.as_i64() {
+            Some(power) => Ok((power, Expr::one())),
+            None => Ok((0, term)),
+        },
+        Node::Mul(seq) => {
+            let mut power = 0;
+            let mut others = vec![Expr::number(seq.number.clone())];
+            for pair in seq.pairs.iter() {
+                match (pair.rest == kernel, pair.coefficient.as_i64()) {
+                    (true, Some(exponent)) => power += exponent,
+                    _ => others.push(canonical::pow(pair.rest, pair.coefficient)?),
+                }
+            }
+            Ok((power, canonical::mul(&others)?))
+        }
+        _ => Ok((0, term)),
+    }
+}
+
+fn expand(value: Expr, memo: &mut HashMap<Expr, Expr>) -> Result<Expr, MathError> {
+    if let Some(&known) = memo.get(&value) {
+        return Ok(known);
+    }
+    let result = match value.node() {
+        Node::Number(_) | Node::Symbol(_) => value,
+        Node::Mul(seq) => {
+            let mut product = vec![Expr::number(seq.number.clone())];
+            for pair in seq.pairs.iter() {
+                product = distribute(
+                    &product,
+                    &terms(expand_power(pair.rest, pair.coefficient, memo)?),
+                )?;
+            }
+            canonical::add(&product)?
+        }
+        Node::Pow(base, exponent) => expand_power(*base, *exponent, memo)?,
+        _ => map_children(value, |child| expand(child, memo))?,
+    };
+    memo.insert(value, result);
+    Ok(result)
+}
+
+/// Expands `base^exponent`; a sum to a positive integer power is multiplied
+/// out by repeated squaring of term lists.
+fn expand_power(
+    base: Expr,
+    exponent: Expr,
+    memo: &mut HashMap<Expr, Expr>,
+) -> Result<Expr, MathError> {
+    let expanded_base = expand(base, memo)?;
+    let expanded_exponent = expand(exponent, memo)?;
+    if let (Node::Add(_), Some(power)) = (expanded_base.node(), expanded_exponent.as_i64())
+        && power > 1
+    {
+        let base_terms = terms(expanded_base);
+        let mut result = vec![Expr::one()];
+        let mut square = base_terms;
+        let mut remaining = power;
+        while remaining > 0 {
+            if remaining & 1 == 1 {
+                result = distribute(&result, &square)?;
+            }
+            remaining >>= 1;
+            if remaining > 0 {
+                square = terms(canonical::add(&distribute(&square, &square)?)?);
+            }
+        }
+        return canonical::add(&result);
+    }
+    match canonical::pow(expanded_base, expanded_exponent) {
+        Ok(power) => Ok(power),
+        // The base expanded to zero under a negative power: keep the original
+        // base, which has the same (undefined) value, rather than failing.
+        Err(MathError::DivisionByZero) => canonical::pow(base, expanded_exponent),
+        Err(error) => Err(error),
+    }
+}
+
+/// All products `a·b` for `a` in `left`, `b` in `right`.
+fn distribute(left: &[Expr], right: &[Expr]) -> Result<Vec<Expr>, MathError> {
+    let mut result = Vec::with_capacity(left.len() * right.len());
+    for &a in left {
+        for &b in right {
+            result.push(canonical::mul(&[a, b])?);
+        }
+    }
+    Ok(result)
+}
