@@ -13,9 +13,14 @@
 //! by a fixed hash of the node), so two threads building different nodes
 //! rarely wait for each other. Hashes only choose a shard and a bucket; they
 //! never influence any order the user can see.
+//!
+//! Every construction hashes its node here, so the hash is a cheap fixed
+//! multiply-rotate hash ([`NodeHasher`]) rather than the standard library's
+//! SipHash, which took about half of the time of building a sum of 1000
+//! products (measured with callgrind, `crates/cas/benches/core.rs`).
 
 use std::collections::HashMap;
-use std::hash::{DefaultHasher, Hash, Hasher};
+use std::hash::{BuildHasher, BuildHasherDefault, Hasher};
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::{Mutex, OnceLock};
 
@@ -25,12 +30,68 @@ use crate::expr::Node;
 const FIRST_CHUNK_BITS: u32 = 10;
 /// Number of chunks; together they hold just under 2^32 nodes.
 const N_CHUNKS: usize = 22;
-/// Number of interning shards.
+/// Number of interning shards (a power of two: a shard is chosen by the top
+/// bits of the hash).
 const N_SHARDS: usize = 16;
+
+/// The FxHash function of rustc (the `rustc-hash` crate): each word is mixed
+/// in with a rotate, an xor and a multiplication by a fixed odd constant. It is
+/// fast on the short sequences of small integers a node hashes to, and fixed,
+/// so the arena behaves the same in every run.
+#[derive(Default, Clone, Copy)]
+struct NodeHasher {
+    hash: u64,
+}
+
+impl NodeHasher {
+    const MULTIPLIER: u64 = 0x517c_c1b7_2722_0a95;
+
+    fn add_word(&mut self, word: u64) {
+        self.hash = (self.hash.rotate_left(5) ^ word).wrapping_mul(Self::MULTIPLIER);
+    }
+}
+
+impl Hasher for NodeHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.add_word(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u8(&mut self, value: u8) {
+        self.add_word(u64::from(value));
+    }
+
+    fn write_u16(&mut self, value: u16) {
+        self.add_word(u64::from(value));
+    }
+
+    fn write_u32(&mut self, value: u32) {
+        self.add_word(u64::from(value));
+    }
+
+    fn write_u64(&mut self, value: u64) {
+        self.add_word(value);
+    }
+
+    fn write_usize(&mut self, value: usize) {
+        self.add_word(value as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.hash
+    }
+}
+
+/// A shard: stored node to its index. The key is the node in its arena slot,
+/// which lives as long as the process, so a node is stored only once.
+type NodeMap = HashMap<&'static Node, u32, BuildHasherDefault<NodeHasher>>;
 
 struct Arena {
     chunks: [OnceLock<Box<[OnceLock<Node>]>>; N_CHUNKS],
-    shards: [Mutex<HashMap<Node, u32>>; N_SHARDS],
+    shards: [Mutex<NodeMap>; N_SHARDS],
     next_index: AtomicU32,
 }
 
@@ -38,7 +99,7 @@ fn arena() -> &'static Arena {
     static ARENA: OnceLock<Arena> = OnceLock::new();
     ARENA.get_or_init(|| Arena {
         chunks: std::array::from_fn(|_| OnceLock::new()),
-        shards: std::array::from_fn(|_| Mutex::new(HashMap::new())),
+        shards: std::array::from_fn(|_| Mutex::new(NodeMap::default())),
         next_index: AtomicU32::new(0),
     })
 }
@@ -61,9 +122,9 @@ fn chunk(chunk_number: usize) -> &'static [OnceLock<Node>] {
 
 /// Returns the index of `node`, storing it first if it is new.
 pub(crate) fn intern(node: Node) -> u32 {
-    let mut hasher = DefaultHasher::new();
-    node.hash(&mut hasher);
-    let shard_number = (hasher.finish() % N_SHARDS as u64) as usize;
+    // The top bits: the multiplication leaves the low bits of an FxHash weak.
+    let hash = BuildHasherDefault::<NodeHasher>::default().hash_one(&node);
+    let shard_number = (hash >> (64 - N_SHARDS.trailing_zeros())) as usize;
     let mut shard = arena().shards[shard_number]
         .lock()
         .unwrap_or_else(|poisoned| poisoned.into_inner());
@@ -75,9 +136,9 @@ pub(crate) fn intern(node: Node) -> u32 {
     // exhaustion like running out of memory, not a user error.
     assert!(index < u32::MAX - 2048, "expression arena exhausted");
     let (chunk_number, offset) = location(index);
-    // The slot is fresh: indices are handed out once, so `set` cannot fail.
-    let _ = chunk(chunk_number)[offset].set(node.clone());
-    shard.insert(node, index);
+    // The slot is fresh (indices are handed out once), so this stores `node`.
+    let stored = chunk(chunk_number)[offset].get_or_init(|| node);
+    shard.insert(stored, index);
     index
 }
 

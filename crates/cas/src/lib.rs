@@ -26,7 +26,7 @@
 //! // Generalized coordinates and time derivatives.
 //! let [phi_1, phi_2] = [coord("phi_1"), coord("phi_2")];
 //! let energy = phi_1.dot() * phi_2.dot() * cos(phi_2 - phi_1);
-//! assert_eq!(energy.to_latex(), "\\dot{\\varphi}_{1} \\dot{\\varphi}_{2} \\cos\\left(\\varphi_{1} - \\varphi_{2}\\right)");
+//! assert_eq!(energy.to_latex(), "\\dot{\\varphi}_{1} \\dot{\\varphi}_{2} \\cos(\\varphi_{1} - \\varphi_{2})");
 //! assert_eq!(diff(energy, phi_1.dot()).unwrap(), phi_2.dot() * cos(phi_1 - phi_2));
 //! assert!(dt(energy).unwrap().has(phi_1.ddot()));
 //! ```

@@ -6,7 +6,7 @@
 //! replacements are made). Nothing here forms common denominators or
 //! factors; those belong to the polynomial layer.
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 use crate::canonical;
 use crate::error::MathError;
@@ -251,7 +251,7 @@ fn expand(value: Expr, memo: &mut HashMap<Expr, Expr>) -> Result<Expr, MathError
         Node::Mul(seq) => {
             let mut product = vec![Expr::number(seq.number.clone())];
             for pair in seq.pairs.iter() {
-                product = distribute(
+                product = distribute_combined(
                     &product,
                     &terms(expand_power(pair.rest, pair.coefficient, memo)?),
                 )?;
@@ -278,16 +278,21 @@ fn expand_power(
         && power > 1
     {
         let base_terms = terms(expanded_base);
+        if let Ok(power) = usize::try_from(power)
+            && share_no_kernel(&base_terms)
+        {
+            return multinomial_power(&base_terms, power);
+        }
         let mut result = vec![Expr::one()];
         let mut square = base_terms;
         let mut remaining = power;
         while remaining > 0 {
             if remaining & 1 == 1 {
-                result = distribute(&result, &square)?;
+                result = distribute_combined(&result, &square)?;
             }
             remaining >>= 1;
             if remaining > 0 {
-                square = terms(canonical::add(&distribute(&square, &square)?)?);
+                square = distribute_combined(&square, &square)?;
             }
         }
         return canonical::add(&result);
@@ -301,13 +306,119 @@ fn expand_power(
     }
 }
 
-/// All products `a·b` for `a` in `left`, `b` in `right`.
-fn distribute(left: &[Expr], right: &[Expr]) -> Result<Vec<Expr>, MathError> {
-    let mut result = Vec::with_capacity(left.len() * right.len());
-    for &a in left {
-        for &b in right {
-            result.push(canonical::mul(&[a, b])?);
+/// The kernels (symbols, function values) of a monomial with an exact
+/// coefficient and exact numeric exponents, or `None` for any other term (a
+/// float, a sum or product under a power, a numeric radical, a symbolic
+/// exponent).
+fn monomial_kernels(term: Expr) -> Option<Vec<Expr>> {
+    let is_kernel = |base: Expr| {
+        matches!(
+            base.node(),
+            Node::Symbol(_) | Node::Applied(_) | Node::Function(..)
+        )
+    };
+    let is_exact = |number: Expr| matches!(number.node(), Node::Number(Number::Exact(_)));
+    match term.node() {
+        Node::Number(Number::Exact(_)) => Some(Vec::new()),
+        Node::Symbol(_) | Node::Applied(_) | Node::Function(..) => Some(vec![term]),
+        Node::Pow(base, exponent) => (is_kernel(*base) && is_exact(*exponent)).then(|| vec![*base]),
+        Node::Mul(seq) if matches!(seq.number, Number::Exact(_)) => seq
+            .pairs
+            .iter()
+            .map(|pair| (is_kernel(pair.rest) && is_exact(pair.coefficient)).then_some(pair.rest))
+            .collect(),
+        _ => None,
+    }
+}
+
+/// True if every term is a monomial (see [`monomial_kernels`]) and no kernel
+/// occurs in two terms, as in `x + 2y + sin(z) + 1`.
+fn share_no_kernel(terms: &[Expr]) -> bool {
+    let mut seen = HashSet::new();
+    terms.iter().all(|&term| {
+        monomial_kernels(term)
+            .is_some_and(|kernels| kernels.into_iter().all(|kernel| seen.insert(kernel)))
+    })
+}
+
+/// `(t₁ + … + t_k)^n` by the multinomial theorem: the sum over exponent
+/// vectors `e` with `|e| = n` of `n!/(e₁!…e_k!) · t₁^e₁ … t_k^e_k`.
+///
+/// For terms that share no kernel ([`share_no_kernel`]) every exponent vector
+/// gives a different monomial, so each of the C(n+k−1, k−1) products is a
+/// term of the result and none is formed in vain. Repeated squaring forms
+/// many products that then combine: 19 800 at its last step for
+/// `(x + y + z + 1)^15`, whose result has 816 terms.
+fn multinomial_power(terms: &[Expr], power: usize) -> Result<Expr, MathError> {
+    // powers[j][e] = terms[j]^e.
+    let powers = terms
+        .iter()
+        .map(|&term| {
+            (0..=power)
+                .map(|exponent| canonical::pow(term, Expr::integer(exponent as i64)))
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut products = Vec::new();
+    let mut factors = Vec::with_capacity(terms.len() + 1);
+    push_multinomial_terms(
+        &powers,
+        power,
+        &Rational::one(),
+        &mut factors,
+        &mut products,
+    )?;
+    canonical::add(&products)
+}
+
+/// Pushes `coefficient · Π factors · Π powers[j][e_j]` for every exponent
+/// vector `e` of the remaining terms with `|e| = remaining`, each times its
+/// multinomial coefficient.
+fn push_multinomial_terms(
+    powers: &[Vec<Expr>],
+    remaining: usize,
+    coefficient: &Rational,
+    factors: &mut Vec<Expr>,
+    products: &mut Vec<Expr>,
+) -> Result<(), MathError> {
+    match powers {
+        [] => Ok(()),
+        [last] => {
+            factors.push(last[remaining]);
+            factors.push(Expr::rational(coefficient.clone()));
+            products.push(canonical::mul(factors)?);
+            factors.truncate(factors.len() - 2);
+            Ok(())
+        }
+        [first, others @ ..] => {
+            // C(remaining, exponent), updated as the exponent grows.
+            let mut binomial = Rational::one();
+            for (exponent, &first_power) in first.iter().enumerate().take(remaining + 1) {
+                factors.push(first_power);
+                let scaled = coefficient * &binomial;
+                push_multinomial_terms(others, remaining - exponent, &scaled, factors, products)?;
+                factors.pop();
+                binomial = (&binomial * &Rational::from((remaining - exponent) as u64))
+                    .checked_div(&Rational::from(exponent as u64 + 1))
+                    .ok_or(MathError::DivisionByZero)?;
+            }
+            Ok(())
         }
     }
-    Ok(result)
+}
+
+/// The terms of `(Σ left)·(Σ right)` with like terms combined.
+///
+/// Combining after every multiplication keeps the lists as short as the
+/// partial results: without it, the products of `(x + y + z + 1)^15` by
+/// repeated squaring pile up to 231 000 uncombined terms before the final
+/// sum instead of at most 19 800 products at one step.
+fn distribute_combined(left: &[Expr], right: &[Expr]) -> Result<Vec<Expr>, MathError> {
+    let mut products = Vec::with_capacity(left.len() * right.len());
+    for &a in left {
+        for &b in right {
+            products.push(canonical::mul(&[a, b])?);
+        }
+    }
+    Ok(terms(canonical::add(&products)?))
 }

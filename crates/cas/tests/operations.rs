@@ -336,6 +336,27 @@ fn expansion_and_structure() {
     assert!(!(sin(x) + y).has(cos(x)));
 }
 
+/// Guards the multinomial path of `expand` (used for powers of sums whose terms
+/// share no kernel) against the general path, distribution of a product of
+/// two different sums.
+#[test]
+fn multinomial_expansion_agrees_with_distribution() {
+    let [x, y, z] = syms!(x, y, z);
+    for base in [
+        x + y + z + 1,
+        2 * x - 3 * y + sin(z) + rat(1, 2),
+        x * y - z.pow(2) + 7,
+    ] {
+        for power in 2..=6 {
+            let multinomial = base.pow(power).expand().unwrap();
+            let distributed = (base.pow(power - 1).expand().unwrap() * base)
+                .expand()
+                .unwrap();
+            assert_eq!(multinomial, distributed, "({base:?})^{power}");
+        }
+    }
+}
+
 #[test]
 fn numeric_evaluation() {
     let [x, y] = syms!(x, y);

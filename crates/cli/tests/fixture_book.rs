@@ -179,6 +179,11 @@ fn blocks_share_state_and_their_outputs_replace_them() {
     assert!(options.contains("&lt;script&gt;alert(1)&lt;/script&gt;"));
     assert!(options.contains("text with &lt;b&gt;markup&lt;/b&gt;"));
     assert!(
+        options.contains("<figure class=\"symlab-figure\"><svg"),
+        "a plot is an inline SVG figure"
+    );
+    assert!(options.contains("a parabola"));
+    assert!(
         book.page("prose-only.html").contains("<math"),
         "math in a chapter without blocks"
     );

@@ -5,36 +5,20 @@
 //! Invariant: a [`Factorisation`] always multiplies back to its input
 //! exactly (`expand()` equals the input); every factor is primitive with a
 //! positive leading coefficient and is not constant. What varies is only
-//! how far factors are split:
+//! how far factors are split; [`factor`] documents exactly how far.
 //!
-//! * always: the numeric content (into `unit`), contents with respect to
-//!   every variable, and the square-free decomposition (Yun 1976), so
-//!   factors of different multiplicity are always separated;
-//! * univariate factors: all linear factors (rational root theorem), then
-//!   quadratic factors by Kronecker's method (Kronecker 1882; candidates
-//!   from the divisors of f(0), f(1) and the leading coefficient). Hence every polynomial of degree ≤ 5 in one variable is
-//!   split into irreducible factors over Q; a higher-degree remainder with
-//!   no linear or quadratic factor (e.g. a product of two irreducible
-//!   cubics) is returned unsplit;
-//! * multivariate factors: factors free of some variable (contents in
-//!   each variable, recursively; this includes every factor in a single
-//!   variable, such as `x − 2` in `(x − 2)(x y + z)`, which is then split
-//!   like a univariate polynomial), and — for homogeneous polynomials —
-//!   everything found for the dehomogenised polynomial (so `x² − y²` gives
-//!   `(x − y)(x + y)`).
-//!   Other multivariate factors (e.g. `x² − y` times `x² + y`) are not
-//!   separated: there is no Hensel lifting here.
-//!
-//! Divisor lists used for candidate roots are capped (see `integer.rs`):
-//! for integers with very many divisors a root can be missed, never
-//! invented, because every candidate is verified exactly.
+//! Candidate lists are capped (`DIVISOR_LIMIT`, `ROOT_CANDIDATE_LIMIT`,
+//! `QUADRATIC_CANDIDATE_LIMIT` below; integers are factored by trial
+//! division and Pollard's rho in `integer.rs`): for coefficients with very
+//! many divisors a factor can be missed, never invented, because every
+//! candidate is verified exactly.
 
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 use crate::error::PolyError;
-use crate::gcd::gcd;
+use crate::gcd::{MAX_DENSE_DEGREE, gcd};
 use crate::integer::positive_divisors;
 use crate::poly::Poly;
 use crate::rational::Rational;
@@ -119,7 +103,34 @@ pub fn square_free(poly: &Poly) -> Factorisation {
     finish(poly, pieces)
 }
 
-/// Factorises `poly` as far as described in the module documentation.
+/// Factorises `poly` over Q. The result always multiplies back to `poly`
+/// exactly; how far it is split:
+///
+/// * always: the numeric content (into `unit`), contents with respect to
+///   every variable, and the square-free decomposition (Yun 1976), so
+///   factors of different multiplicity are always separated;
+/// * univariate factors: all linear factors (rational root theorem), then
+///   quadratic factors by Kronecker's method (Kronecker 1882; candidates
+///   from the divisors of f(0), f(1) and the leading coefficient). Hence
+///   every polynomial of degree ≤ 5 in one variable is split into
+///   irreducible factors over Q; a higher-degree remainder with no linear
+///   or quadratic factor (e.g. a product of two irreducible cubics) is
+///   returned unsplit;
+/// * multivariate factors: factors free of some variable (contents in
+///   each variable, recursively; this includes every factor in a single
+///   variable, such as `x − 2` in `(x − 2)(x y + z)`, which is then split
+///   like a univariate polynomial); a polynomial of degree 1 in some
+///   variable is then known to be irreducible; a polynomial of degree 2 in
+///   some variable is split when its discriminant in that variable is a
+///   perfect square (so `(x + y + 1)(x − y + 2)` and `(x² − y)(x² + y)` are
+///   found); and for homogeneous polynomials everything found for the
+///   dehomogenised polynomial is used (so `x³ − y³` gives
+///   `(x − y)(x² + xy + y²)`). Other multivariate factors, e.g. of
+///   `(x² + y² + 1)(x³ + y³ + 2)`, are not separated: there is no Hensel
+///   lifting here.
+///
+/// Candidate lists are capped: for coefficients with very many divisors a
+/// factor can be missed, never invented.
 ///
 /// ```
 /// use symlab_poly::{factor, Poly};
@@ -151,7 +162,8 @@ pub fn factor(poly: &Poly) -> Factorisation {
 ///
 /// Constants (and the zero polynomial, whose roots are not isolated) give
 /// an empty list; a polynomial in two or more variables is
-/// [`PolyError::NotUnivariate`].
+/// [`PolyError::NotUnivariate`]. Above degree 2²⁰ only the root 0 is
+/// looked for (the search needs the dense coefficient list).
 ///
 /// ```
 /// use symlab_poly::{rational_roots, Poly, Rational};
@@ -209,6 +221,9 @@ const QUADRATIC_CANDIDATE_LIMIT: usize = 400_000;
 /// Verified rational roots of a univariate integer polynomial with nonzero
 /// constant term, each listed once.
 fn candidate_roots(poly: &Poly, variable: usize) -> Vec<Rational> {
+    if poly.degree(variable) > MAX_DENSE_DEGREE {
+        return Vec::new();
+    }
     let coefficients = integer_coefficients(poly, variable);
     let degree = coefficients.len().saturating_sub(1);
     if degree == 0 {
@@ -440,6 +455,9 @@ fn split_univariate(poly: &Poly, variable: usize) -> Vec<Poly> {
 /// these determine `g(−1) = 2(a + c) − g(1)`, which must divide `f(−1)`,
 /// and `g(2)` must divide `f(2)`; survivors are checked by exact division.
 fn find_quadratic_factor(poly: &Poly, variable: usize) -> Option<Poly> {
+    if poly.degree(variable) > MAX_DENSE_DEGREE {
+        return None;
+    }
     let poly = poly.primitive_part();
     let coefficients = integer_coefficients(&poly, variable);
     let leading = coefficients.last()?.clone();
@@ -510,10 +528,114 @@ fn split_multivariate(poly: &Poly, variables: &[usize]) -> Vec<Poly> {
             return parts;
         }
     }
+    // Primitive in every variable now. Linear in one of them means
+    // irreducible: a factorisation would put a factor free of that
+    // variable, which would divide the content.
+    if variables.iter().any(|&variable| poly.degree(variable) == 1) {
+        return vec![poly.clone()];
+    }
+    if let Some(parts) = split_quadratic_in_a_variable(poly, variables) {
+        return parts;
+    }
     if let Some(parts) = split_homogeneous(poly, variables) {
         return parts;
     }
     vec![poly.clone()]
+}
+
+/// For a polynomial primitive in `x` of degree 2 in `x`,
+/// `A x² + B x + C = (2A x + B − S)(2A x + B + S) / (4A)` when the
+/// discriminant `B² − 4AC` is the square `S²` of a polynomial; the
+/// primitive parts in `x` of the two linear factors are then the factors
+/// (Gauss's lemma). Tried for every variable of degree 2.
+fn split_quadratic_in_a_variable(poly: &Poly, variables: &[usize]) -> Option<Vec<Poly>> {
+    let n_vars = poly.n_vars();
+    for &variable in variables {
+        if poly.degree(variable) != 2 {
+            continue;
+        }
+        let coefficients = poly.coefficients_in(variable);
+        let [constant, linear, quadratic] = coefficients.as_slice() else {
+            continue;
+        };
+        let discriminant = &(linear * linear) - &(quadratic * constant).scale(&Rational::from(4));
+        let Some(root) = polynomial_square_root(&discriminant) else {
+            continue;
+        };
+        let doubled_leading = quadratic.scale(&Rational::from(2)).shift_in(variable, 1);
+        let first = &(&doubled_leading + linear) - &root;
+        let first = first.primitive_part_in(variable);
+        if first.degree(variable) != 1 {
+            continue;
+        }
+        let quotient = poly.exact_div(&first)?;
+        let mut parts = vec![first];
+        parts.extend(split_square_free(&quotient.primitive_part()));
+        debug_assert!(parts.iter().all(|part| part.n_vars() == n_vars));
+        return Some(parts);
+    }
+    None
+}
+
+/// The exact square root of a polynomial over Q, or `None` when it is not
+/// a square. Term by term from the leading term, like long division: if
+/// `D = (s₁ + s₂ + …)²` then the leading term of `D − (s₁ + … + s_k)²` is
+/// `2 s₁ s_{k+1}`. Every term of a root has exponents at most half those
+/// of `D`, which bounds the search.
+fn polynomial_square_root(poly: &Poly) -> Option<Poly> {
+    let n_vars = poly.n_vars();
+    if poly.is_zero() {
+        return Some(Poly::zero(n_vars));
+    }
+    let half_degrees: Vec<u32> = (0..n_vars).map(|v| poly.degree(v) / 2).collect();
+    let leading_exponents = poly.leading_exponents()?;
+    if leading_exponents.iter().any(|e| e % 2 == 1) {
+        return None;
+    }
+    let root_exponents: Vec<u32> = leading_exponents.iter().map(|e| e / 2).collect();
+    let root_coefficient = rational_square_root(&poly.leading_coefficient())?;
+    let doubled_leading_inverse = (&root_coefficient * &Rational::from(2)).recip()?;
+    let mut root = Poly::monomial(&root_exponents, root_coefficient, n_vars);
+    let mut remainder = poly - &(&root * &root);
+    let mut steps = 0usize;
+    let step_limit = poly.n_terms().saturating_mul(4).saturating_add(8);
+    while let Some(remainder_leading) = remainder.leading_exponents() {
+        steps += 1;
+        if steps > step_limit {
+            return None;
+        }
+        let mut term_exponents = Vec::with_capacity(n_vars);
+        for variable in 0..n_vars {
+            let exponent = remainder_leading[variable].checked_sub(root_exponents[variable])?;
+            if exponent > half_degrees[variable] {
+                return None;
+            }
+            term_exponents.push(exponent);
+        }
+        let term_coefficient = &remainder.leading_coefficient() * &doubled_leading_inverse;
+        let term = Poly::monomial(&term_exponents, term_coefficient, n_vars);
+        // (root + t)² = root² + 2·root·t + t²
+        let increment = &(&root.scale(&Rational::from(2)) * &term) + &(&term * &term);
+        remainder = &remainder - &increment;
+        root = &root + &term;
+    }
+    Some(root)
+}
+
+/// The square root of a nonnegative rational that is a square.
+fn rational_square_root(value: &Rational) -> Option<Rational> {
+    if value.is_negative() {
+        return None;
+    }
+    let (numerator, denominator) = value.to_bigint_pair();
+    let numerator_root = numerator.sqrt();
+    let denominator_root = denominator.sqrt();
+    if &numerator_root * &numerator_root != numerator
+        || &denominator_root * &denominator_root != denominator
+    {
+        return None;
+    }
+    Rational::from_bigints(numerator_root, denominator_root)
 }
 
 /// For a homogeneous polynomial not divisible by its last variable `w`,
@@ -608,11 +730,74 @@ mod tests {
             ((&x - &y).pow(2) * (&x + &z), "(x + z)*(x - y)^2"),
             ((&x - &constant(2)) * (&(&x * &y) + &z), "(x - 2)*(x*y + z)"),
             ((&(&x * &y) + &one).pow(3) * &y.pow(2), "y^2*(x*y + 1)^3"),
-            ((&x.pow(2) - &y) * (&x.pow(2) + &y), "x^4 - y^2"),
+            ((&x.pow(2) - &y) * (&x.pow(2) + &y), "(x^2 - y)*(x^2 + y)"),
+            (
+                (&x + &y + &one) * (&x - &y + &constant(2)),
+                "(x - y + 2)*(x + y + 1)",
+            ),
+            (
+                (&(&x * &y) + &z.pow(2)) * (&(&x * &z) - &y.pow(2) + &one),
+                "(x*z - y^2 + 1)*(x*y + z^2)",
+            ),
+            // s² + 2ζωs + ω²: the discriminant 4ω²(ζ² − 1) is not a square.
+            (
+                &(&x.pow(2) + &(&(&x * &y) * &z).scale(&Rational::from(2))) + &z.pow(2),
+                "x^2 + 2*x*y*z + z^2",
+            ),
+            ((&x.pow(2) * &y) + &(&x * &z) + &one, "x^2*y + x*z + 1"),
         ];
         for (poly, expected) in cases {
             assert_eq!(factored(&poly), expected, "factor({})", text(&poly));
         }
+    }
+
+    #[test]
+    fn huge_sparse_degrees_do_not_allocate_dense_vectors() {
+        let (x, y, _) = xyz();
+        let huge = &x.pow(3_000_000_000) - &constant(1);
+        assert_eq!(
+            rational_roots(&(&huge * &x)).unwrap(),
+            vec![(Rational::zero(), 1)]
+        );
+        assert!(gcd(&huge, &(&x + &y)).is_one());
+    }
+
+    #[test]
+    fn documented_limit_of_multivariate_splitting() {
+        let (x, y, _) = xyz();
+        let one = constant(1);
+        let first = &(&x.pow(2) + &y.pow(2)) + &one;
+        let second = &(&x.pow(3) + &y.pow(3)) + &constant(2);
+        let factorisation = factor(&(&first * &second));
+        assert_eq!(factorisation.expand(), &first * &second);
+        assert_eq!(
+            factorisation.factors.len(),
+            1,
+            "if this splits now, update the module docs"
+        );
+        assert_eq!(
+            factored(&(&x.pow(3) - &y.pow(3))),
+            "(x - y)*(x^2 + x*y + y^2)"
+        );
+    }
+
+    #[test]
+    fn polynomial_square_roots() {
+        let (x, y, z) = xyz();
+        let root = &(&(&x * &y) - &z.scale(&Rational::new(2, 3).unwrap())) + &constant(5);
+        assert_eq!(
+            polynomial_square_root(&(&root * &root)).map(|r| text(&r)),
+            Some(text(&root))
+        );
+        assert_eq!(polynomial_square_root(&(&(&root * &root) + &x)), None);
+        assert_eq!(polynomial_square_root(&(-&x.pow(2))), None);
+        assert_eq!(polynomial_square_root(&x), None);
+        assert_eq!(polynomial_square_root(&Poly::zero(3)), Some(Poly::zero(3)));
+        assert_eq!(
+            rational_square_root(&Rational::new(9, 4).unwrap()),
+            Rational::new(3, 2)
+        );
+        assert_eq!(rational_square_root(&Rational::from(2)), None);
     }
 
     #[test]

@@ -37,6 +37,15 @@ use crate::rational::Rational;
 /// positive leading coefficient. `gcd(0, b)` is `b` normalised and
 /// `gcd(0, 0) = 0`. The result has `max(a.n_vars(), b.n_vars())` variables.
 ///
+/// Never a guess: candidates from the fast methods are accepted only after
+/// exact division of both inputs. In order: trivial cases; degree bounds
+/// from images modulo a prime, which prove most coprime pairs coprime at
+/// once; reduction to a content when a variable occurs in one input only;
+/// the heuristic gcd GCDHEU (Char, Geddes & Gonnet 1989) for few
+/// variables; evaluation and interpolation (Brown 1971) for many; and the
+/// exact recursive subresultant algorithm (Collins 1967, Brown & Traub
+/// 1971) as the last resort.
+///
 /// ```
 /// use symlab_poly::{gcd, Poly, Rational};
 /// let x = Poly::var(0, 2);
@@ -79,10 +88,12 @@ pub fn gcd(a: &Poly, b: &Poly) -> Poly {
         };
     }
     let mut budget = HEURISTIC_EVALUATION_BUDGET;
-    if let Some(candidate) = heuristic_integer_gcd(&a, &b, &mut budget) {
+    if heuristic_is_promising(&a, &b)
+        && let Some(candidate) = heuristic_integer_gcd(&a, &b, &mut budget)
+    {
         return candidate.primitive_part();
     }
-    if let Some(candidate) = interpolation_gcd(&a, &b) {
+    if let Some(candidate) = interpolation_gcd(&a, &b, &degree_bounds) {
         return candidate;
     }
     recursive_gcd(&a, &b, &degree_bounds)
@@ -301,7 +312,8 @@ fn gcd_degree_bounds(a: &Poly, b: &Poly) -> Vec<u32> {
         .map(|variable| a.degree(variable).min(b.degree(variable)))
         .collect();
     for (variable, bound) in bounds.iter_mut().enumerate() {
-        if *bound == 0 {
+        let image_length = a.degree(variable).max(b.degree(variable));
+        if *bound == 0 || image_length > MAX_DENSE_DEGREE {
             continue;
         }
         for attempt in 0..3 {
@@ -326,6 +338,10 @@ fn gcd_degree_bounds(a: &Poly, b: &Poly) -> Vec<u32> {
     }
     bounds
 }
+
+/// Degrees above this are not expanded into dense coefficient vectors
+/// (the bound is then just the degree).
+pub(crate) const MAX_DENSE_DEGREE: u32 = 1 << 20;
 
 /// The prime 2³¹ − 1: residues multiply without overflowing `u64`.
 const BOUND_PRIME: u64 = 2_147_483_647;
@@ -535,8 +551,9 @@ const INTERPOLATION_MAX_POINTS: i64 = 64;
 
 /// gcd by evaluation and interpolation over Q (Brown 1971, "On Euclid's
 /// algorithm and the computation of polynomial greatest common divisors",
-/// the dense evaluation scheme, here over Q instead of Z_p): the last
-/// variable `w` is replaced by integers α, the gcds of the images (one
+/// the dense evaluation scheme, here over Q instead of Z_p, with early
+/// termination once the interpolant predicts the next image): the variable
+/// `w` with the smallest gcd degree bound is replaced by integers α, the gcds of the images (one
 /// variable fewer, computed by [`gcd`]) are scaled so that their leading
 /// coefficient is `γ(α)` with `γ = gcd(lc(a), lc(b)) ∈ Q[w]`, and their
 /// coefficients are interpolated in `w`. Images whose leading monomial is
@@ -548,7 +565,7 @@ const INTERPOLATION_MAX_POINTS: i64 = 64;
 ///
 /// Inputs are nonzero, primitive, with the same variables; `None` when the
 /// inputs are univariate or the point budget runs out.
-fn interpolation_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
+fn interpolation_gcd(a: &Poly, b: &Poly, degree_bounds: &[u32]) -> Option<Poly> {
     let n_vars = a.n_vars();
     let used: Vec<usize> = (0..n_vars)
         .filter(|&variable| a.depends_on(variable) || b.depends_on(variable))
@@ -556,29 +573,52 @@ fn interpolation_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
     if used.len() < 2 {
         return None;
     }
-    let last = *used.last()?;
-    let a_groups = coefficients_in_last_variable(a, last);
-    let b_groups = coefficients_in_last_variable(b, last);
-    let a_content = univariate_gcd_of_all(a_groups.iter().map(|(_, c)| c), last)?;
-    let b_content = univariate_gcd_of_all(b_groups.iter().map(|(_, c)| c), last)?;
+    // Evaluate the variable in which the gcd has the smallest degree bound:
+    // it needs the fewest images.
+    let variable = used.iter().copied().min_by_key(|&variable| {
+        let bound = degree_bounds.get(variable).copied().unwrap_or(u32::MAX);
+        (bound, a.degree(variable).max(b.degree(variable)), variable)
+    })?;
+    let a_groups = coefficients_over_other_variables(a, variable);
+    let b_groups = coefficients_over_other_variables(b, variable);
+    let a_content = univariate_gcd_of_all(a_groups.iter().map(|(_, c)| c), variable)?;
+    let b_content = univariate_gcd_of_all(b_groups.iter().map(|(_, c)| c), variable)?;
     let a_primitive = a.exact_div(&a_content)?;
     let b_primitive = b.exact_div(&b_content)?;
     let a_leading = a_groups.first()?.1.exact_div(&a_content)?;
     let b_leading = b_groups.first()?.1.exact_div(&b_content)?;
-    let content_gcd = primitive_univariate_gcd(a_content, b_content, last);
-    let leading_gcd = primitive_univariate_gcd(a_leading, b_leading, last);
-    let degree_bound = (a_primitive.degree(last).min(b_primitive.degree(last))
-        + leading_gcd.degree(last)) as usize;
+    let content_gcd = primitive_univariate_gcd(a_content, b_content, variable);
+    let leading_gcd = primitive_univariate_gcd(a_leading, b_leading, variable);
+    let gcd_degree = a_primitive
+        .degree(variable)
+        .min(b_primitive.degree(variable))
+        .min(degree_bounds.get(variable).copied().unwrap_or(u32::MAX));
+    let degree_bound = (gcd_degree + leading_gcd.degree(variable)) as usize;
+    if degree_bound as i64 >= INTERPOLATION_MAX_POINTS {
+        return None;
+    }
+    let accept = |interpolated: &Poly| -> Option<Poly> {
+        let groups = coefficients_over_other_variables(interpolated, variable);
+        let content = univariate_gcd_of_all(groups.iter().map(|(_, c)| c), variable)?;
+        let candidate = interpolated.exact_div(&content)?.primitive_part();
+        if a_primitive.exact_div_integer(&candidate).is_some()
+            && b_primitive.exact_div_integer(&candidate).is_some()
+        {
+            Some((&content_gcd * &candidate).primitive_part())
+        } else {
+            None
+        }
+    };
     let mut images: Vec<(Rational, Poly)> = Vec::new();
     let mut image_leading_monomial: Option<Vec<u32>> = None;
     for point in 1..=INTERPOLATION_MAX_POINTS {
         let point = Rational::from(point);
-        let leading_value = leading_gcd.evaluate(last, &point).constant_value()?;
+        let leading_value = leading_gcd.evaluate(variable, &point).constant_value()?;
         if leading_value.is_zero() {
             continue;
         }
-        let a_image = a_primitive.evaluate(last, &point);
-        let b_image = b_primitive.evaluate(last, &point);
+        let a_image = a_primitive.evaluate(variable, &point);
+        let b_image = b_primitive.evaluate(variable, &point);
         if a_image.is_zero() || b_image.is_zero() {
             continue;
         }
@@ -591,49 +631,53 @@ fn interpolation_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
             .map(|known| monomial.cmp(known))
         {
             Some(std::cmp::Ordering::Greater) => continue,
-            Some(std::cmp::Ordering::Equal) => images.push((point, image_gcd)),
+            Some(std::cmp::Ordering::Equal) => {
+                // Early termination: when the interpolant through the
+                // earlier images already predicts this one, try it.
+                if images.len() <= degree_bound {
+                    let earlier = newton_interpolation(&images, variable, n_vars);
+                    if earlier.evaluate(variable, &point) == image_gcd
+                        && let Some(result) = accept(&earlier)
+                    {
+                        return Some(result);
+                    }
+                }
+                images.push((point, image_gcd));
+            }
             _ => {
                 image_leading_monomial = Some(monomial);
                 images = vec![(point, image_gcd)];
             }
         }
         if images.len() > degree_bound {
-            let interpolated = newton_interpolation(&images, last, n_vars);
-            let groups = coefficients_in_last_variable(&interpolated, last);
-            let content = univariate_gcd_of_all(groups.iter().map(|(_, c)| c), last)?;
-            let candidate = interpolated.exact_div(&content)?.primitive_part();
-            if a_primitive.exact_div_integer(&candidate).is_some()
-                && b_primitive.exact_div_integer(&candidate).is_some()
-            {
-                return Some((&content_gcd * &candidate).primitive_part());
+            let interpolated = newton_interpolation(&images, variable, n_vars);
+            if let Some(result) = accept(&interpolated) {
+                return Some(result);
             }
         }
     }
     None
 }
 
-/// `poly` seen as a polynomial in all variables but `last` with
-/// coefficients in Q[last]: `(exponents with last set to 0, coefficient)`,
-/// leading monomial first. Terms sharing the other exponents are adjacent
-/// in lex order because `last` is the last variable that occurs.
-fn coefficients_in_last_variable(poly: &Poly, last: usize) -> Vec<(Vec<u32>, Poly)> {
+/// `poly` seen as a polynomial in all variables but `variable` with
+/// coefficients in Q[variable]: `(exponents with variable set to 0,
+/// coefficient)`, leading monomial (in lex order) first.
+fn coefficients_over_other_variables(poly: &Poly, variable: usize) -> Vec<(Vec<u32>, Poly)> {
     let n_vars = poly.n_vars();
-    let mut groups: Vec<(Vec<u32>, Poly)> = Vec::new();
+    let mut groups: std::collections::BTreeMap<Vec<u32>, Poly> = std::collections::BTreeMap::new();
     for (exponents, coefficient) in poly.terms() {
         let mut others = exponents.to_vec();
-        let power = others[last];
-        others[last] = 0;
+        let power = others[variable];
+        others[variable] = 0;
         let mut univariate_exponents = vec![0; n_vars];
-        univariate_exponents[last] = power;
-        let term = Poly::monomial(&univariate_exponents, coefficient.clone(), n_vars);
-        match groups.last_mut() {
-            Some((group_exponents, group)) if *group_exponents == others => {
-                *group = &*group + &term;
-            }
-            _ => groups.push((others, term)),
-        }
+        univariate_exponents[variable] = power;
+        // Terms sharing the other exponents arrive with decreasing powers.
+        groups
+            .entry(others)
+            .or_insert_with(|| Poly::zero(n_vars))
+            .push_term_unchecked(&univariate_exponents, coefficient.clone());
     }
-    groups
+    groups.into_iter().rev().collect()
 }
 
 /// The primitive gcd of univariate polynomials in `variable`; `None` for
@@ -702,6 +746,28 @@ fn newton_interpolation(images: &[(Rational, Poly)], variable: usize, n_vars: us
     }
     Poly::from_terms(n_vars, terms)
 }
+
+/// GCDHEU evaluates one variable per level and the size of the integers
+/// is multiplied by about `degree + 1` at each level, so with many
+/// variables of higher degree it almost always gives up after a lot of
+/// work. Measured on random and structured inputs: worth trying when the
+/// product of `degree + 1` over the variables is moderate, or with at
+/// most four variables.
+fn heuristic_is_promising(a: &Poly, b: &Poly) -> bool {
+    let mut used_variables = 0;
+    let mut degree_product: u64 = 1;
+    for variable in 0..a.n_vars() {
+        let degree = a.degree(variable).max(b.degree(variable)) as u64;
+        if degree > 0 {
+            used_variables += 1;
+            degree_product = degree_product.saturating_mul(degree + 1);
+        }
+    }
+    used_variables <= 4 || degree_product <= HEURISTIC_MAX_DEGREE_PRODUCT
+}
+
+/// See [`heuristic_is_promising`].
+const HEURISTIC_MAX_DEGREE_PRODUCT: u64 = 20_000;
 
 /// How many evaluations the heuristic may spend before giving up.
 const HEURISTIC_EVALUATION_BUDGET: usize = 64;
@@ -1055,7 +1121,7 @@ mod tests {
                 if a.is_constant() || b.is_constant() || !same_variables {
                     return Ok(());
                 }
-                if let Some(interpolated) = interpolation_gcd(&a, &b) {
+                if let Some(interpolated) = interpolation_gcd(&a, &b, &gcd_degree_bounds(&a, &b)) {
                     let exact = recursive_gcd(&a, &b, &gcd_degree_bounds(&a, &b));
                     prop_assert_eq!(interpolated, exact);
                 }
@@ -1068,7 +1134,10 @@ mod tests {
         let common = &(&(&x * &z) + &y.pow(2)) - &constant(3);
         let a = &common * &(&(&x * &y) + &z.pow(2));
         let b = &common * &(&(&x.pow(2) * &z) - &y);
-        assert_eq!(interpolation_gcd(&a, &b), Some(common.primitive_part()));
+        assert_eq!(
+            interpolation_gcd(&a, &b, &gcd_degree_bounds(&a, &b)),
+            Some(common.primitive_part())
+        );
     }
 
     #[test]

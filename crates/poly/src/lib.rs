@@ -33,11 +33,21 @@
 //! * Exponents are `u32`. An operation whose result would need a larger
 //!   exponent panics with a message saying so; that is the only panic
 //!   reachable from this API.
+//! * Costs grow with the degree, not only with the number of terms:
+//!   division, remainders and root finding walk through the powers of one
+//!   variable, so `x^1000000 - 1` is representable but slow to factor.
+//! * [`gcd`] is fast when the inputs are coprime (the common case when
+//!   cancelling) and for few variables. A nontrivial gcd in many variables
+//!   uses dense evaluation and interpolation, whose cost grows like the
+//!   product of `degree + 1` over the variables (about 40 ms for random
+//!   eight-variable inputs of degree 4 in a release build); there is no
+//!   sparse (Zippel) interpolation yet.
 //! * [`factor`] splits contents, multiplicities, linear and quadratic
-//!   univariate factors, linear factors with a numeric root, and
-//!   homogeneous polynomials; it does not split every multivariate
-//!   polynomial into irreducibles (no Hensel lifting). The `factor` module
-//!   documentation lists exactly what is found.
+//!   univariate factors, polynomials quadratic in some variable with a
+//!   square discriminant, and homogeneous polynomials; it does not split
+//!   every multivariate polynomial into irreducibles (no Hensel lifting),
+//!   nor univariate products of irreducible cubics or higher. The
+//!   documentation of [`factor`] lists exactly what is found.
 //!
 //! # Example
 //!

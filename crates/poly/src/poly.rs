@@ -89,9 +89,11 @@ impl Poly {
     /// The variable `x_index`. The result has `max(n_vars, index + 1)`
     /// variables, so an index out of range widens instead of failing.
     pub fn var(index: usize, n_vars: usize) -> Poly {
-        let n_vars = n_vars.max(index + 1);
+        let n_vars = n_vars.max(index.saturating_add(1));
         let mut exponents = vec![0; n_vars];
-        exponents[index] = 1;
+        if let Some(exponent) = exponents.get_mut(index) {
+            *exponent = 1;
+        }
         Poly {
             n_vars,
             exponents,

@@ -383,6 +383,33 @@ impl Rational {
         if other.is_zero() {
             return self.abs();
         }
+        // Machine words: contents and gcds take the gcd of every coefficient,
+        // and the path through `BigInt` took a sixth of a multivariate gcd.
+        if let (
+            Representation::Small {
+                numer: left_numer,
+                denom: left_denom,
+            },
+            Representation::Small {
+                numer: right_numer,
+                denom: right_denom,
+            },
+        ) = (&self.0, &other.0)
+        {
+            let numer = gcd_u128(
+                u128::from(left_numer.unsigned_abs()),
+                u128::from(right_numer.unsigned_abs()),
+            );
+            let (left_denom, right_denom) = (
+                u128::from(left_denom.unsigned_abs()),
+                u128::from(right_denom.unsigned_abs()),
+            );
+            // Below 2^126: both denominators are below 2^63.
+            let denom = left_denom / gcd_u128(left_denom, right_denom) * right_denom;
+            if let (Ok(numer), Ok(denom)) = (i128::try_from(numer), i128::try_from(denom)) {
+                return Self::from_i128_pair(numer, denom).unwrap_or_else(Rational::zero);
+            }
+        }
         let numer = self.numer().gcd(&other.numer());
         let denom = self.denom().lcm(&other.denom());
         Self::from_bigints(numer, denom).unwrap_or_else(Rational::zero)

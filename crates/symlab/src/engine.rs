@@ -10,18 +10,220 @@ use crate::typeset::Typeset;
 
 impl Typeset for Expr {
     fn typeset(&self) -> Formula {
-        Formula { latex: self.to_latex(), typst: self.to_typst(), text: self.to_plain() }
+        Formula {
+            latex: self.to_latex(),
+            typst: self.to_typst(),
+            text: self.to_plain(),
+        }
     }
 }
 
 impl Typeset for Equation {
     fn typeset(&self) -> Formula {
-        Formula { latex: self.to_latex(), typst: self.to_typst(), text: self.to_plain() }
+        Formula {
+            latex: self.to_latex(),
+            typst: self.to_typst(),
+            text: self.to_plain(),
+        }
     }
 }
 
 impl Typeset for Rational {
     fn typeset(&self) -> Formula {
         Expr::from(self.clone()).typeset()
+    }
+}
+
+// Linear algebra and solving: matrices, solutions and roots print through the engine's own
+// matrix and solution printers; numeric results typeset their floats like every `f64`.
+
+use symlab_cas::{
+    Eigenpair, LinSolution, LinearSystemAnalysis, Matrix, PolynomialRoots, Root, SolveOutcome,
+    Target, Verification,
+};
+use symlab_numeric::{Complex, DMatrix, NumericMethod, NumericSolution};
+
+/// The three forms of a value that renders itself per [`Target`].
+fn rendered(render: impl Fn(Target) -> String) -> Formula {
+    Formula {
+        latex: render(Target::Latex),
+        typst: render(Target::Typst),
+        text: render(Target::Plain),
+    }
+}
+
+impl Typeset for Matrix {
+    fn typeset(&self) -> Formula {
+        Formula {
+            latex: self.to_latex(),
+            typst: self.to_typst(),
+            text: self.to_plain(),
+        }
+    }
+}
+
+impl Typeset for LinSolution {
+    fn typeset(&self) -> Formula {
+        rendered(|target| self.render(target))
+    }
+}
+
+impl Typeset for LinearSystemAnalysis {
+    fn typeset(&self) -> Formula {
+        rendered(|target| self.render(target))
+    }
+}
+
+impl Typeset for SolveOutcome {
+    fn typeset(&self) -> Formula {
+        rendered(|target| self.render(target))
+    }
+}
+
+impl Typeset for Root {
+    fn typeset(&self) -> Formula {
+        rendered(|target| self.render(target))
+    }
+}
+
+impl Typeset for PolynomialRoots {
+    fn typeset(&self) -> Formula {
+        self.roots.typeset()
+    }
+}
+
+impl Typeset for Eigenpair {
+    /// `λ, [v₁, v₂, …]`: the eigenvalue and its eigenvectors.
+    fn typeset(&self) -> Formula {
+        let value = self.eigenvalue.typeset();
+        let vectors = self.eigenvectors.typeset();
+        Formula {
+            latex: format!("{},\\quad {}", value.latex, vectors.latex),
+            typst: format!("{},quad {}", value.typst, vectors.typst),
+            text: format!("{}, {}", value.text, vectors.text),
+        }
+    }
+}
+
+impl Typeset for Verification {
+    fn typeset(&self) -> Formula {
+        let words = match self {
+            Verification::HoldsExactly => "every equation holds exactly".to_string(),
+            Verification::HoldsNumerically { points } => {
+                format!("every equation holds at {points} sample points (numeric check)")
+            }
+            Verification::Fails { equation, .. } => format!("equation {} fails", equation + 1),
+        };
+        Formula {
+            latex: format!("\\text{{{}}}", crate::typeset::escape_latex_text(&words)),
+            typst: format!("\"{}\"", crate::typeset::escape_typst_text(&words)),
+            text: words,
+        }
+    }
+}
+
+impl Typeset for DMatrix<f64> {
+    /// A bracketed matrix of floats, each typeset like an `f64`.
+    fn typeset(&self) -> Formula {
+        let cells: Vec<Vec<Formula>> = (0..self.nrows())
+            .map(|row| {
+                (0..self.ncols())
+                    .map(|col| self[(row, col)].typeset())
+                    .collect()
+            })
+            .collect();
+        let join = |pick: fn(&Formula) -> &str, cell_separator: &str, row_separator: &str| {
+            cells
+                .iter()
+                .map(|row| {
+                    row.iter()
+                        .map(pick)
+                        .collect::<Vec<_>>()
+                        .join(cell_separator)
+                })
+                .collect::<Vec<_>>()
+                .join(row_separator)
+        };
+        Formula {
+            latex: format!(
+                "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+                join(|f| &f.latex, " & ", " \\\\ ")
+            ),
+            typst: format!("mat(delim: \"[\", {})", join(|f| &f.typst, ", ", "; ")),
+            text: format!("[{}]", join(|f| &f.text, ", ", "; ")),
+        }
+    }
+}
+
+impl Typeset for Complex<f64> {
+    /// `a + b i` (just `a` for a real value).
+    fn typeset(&self) -> Formula {
+        let real = self.re.typeset();
+        if self.im == 0.0 {
+            return real;
+        }
+        let imaginary = self.im.abs().typeset();
+        let sign = if self.im < 0.0 { "-" } else { "+" };
+        Formula {
+            latex: format!("{} {sign} {} \\mathrm{{i}}", real.latex, imaginary.latex),
+            typst: format!("{} {sign} {} upright(i)", real.typst, imaginary.typst),
+            text: format!("{} {sign} {}i", real.text, imaginary.text),
+        }
+    }
+}
+
+impl Typeset for NumericSolution {
+    /// The solution vector (its residual and condition number are fields to show separately).
+    fn typeset(&self) -> Formula {
+        self.x.typeset()
+    }
+}
+
+impl Typeset for NumericMethod {
+    fn typeset(&self) -> Formula {
+        let words = self.description();
+        Formula {
+            latex: format!("\\text{{{words}}}"),
+            typst: format!("\"{words}\""),
+            text: words.to_string(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod linear_algebra_tests {
+    use super::*;
+    use symlab_cas::{Matrix, linsolve, matrix, rat};
+
+    #[test]
+    fn matrices_typeset_as_bracketed_matrices_in_every_form() {
+        let formula = matrix![[1, rat(1, 2)], [0, -3]].typeset();
+        assert_eq!(
+            formula.latex,
+            "\\begin{bmatrix} 1 & \\frac{1}{2} \\\\ 0 & -3 \\end{bmatrix}"
+        );
+        assert_eq!(formula.typst, "mat(delim: \"[\", 1, 1/2; 0, -3)");
+        assert_eq!(formula.text, "[1, 1/2; 0, −3]");
+    }
+
+    #[test]
+    fn solutions_typeset_by_outcome() {
+        let a = matrix![[1, 2], [2, 4]];
+        let family = linsolve(&a, &Matrix::column([1, 2])).unwrap();
+        assert_eq!(family.typeset().text, "[1; 0] + t₁·[−2; 1], t₁ ∈ ℝ");
+        let none = linsolve(&a, &Matrix::column([1, 0])).unwrap();
+        assert_eq!(none.typeset().latex, "\\text{no solution}");
+    }
+
+    #[test]
+    fn numeric_values_typeset_like_floats() {
+        let values = DMatrix::from_row_slice(2, 1, &[0.5, 2.0e-7]);
+        assert_eq!(values.typeset().text, "[0.5; 2e-7]");
+        let root = Complex::new(-1.0, -2.0);
+        assert_eq!(root.typeset().text, "-1 - 2i");
+        assert_eq!(
+            NumericMethod::LuPartialPivoting.typeset().text,
+            "LU with partial pivoting"
+        );
     }
 }

@@ -42,11 +42,18 @@ pub mod prelude {
         BlockError, BlockResult, Figure, Formula, Show, Table, Typeset, cell, math, md, show,
     };
     pub use symlab_cas::{
-        Equation, Expr, Parsed, Rational, SignOutcome, abs, atan2, coord, cos, diff, diff_n,
-        dirac, dt, eq, exp, func, func_derivative, heaviside, in_closed, in_open, integer, log,
-        negative, nonnegative, parse, parse_expr, positive, rat, real, sign, sign_of, sin, sqrt,
-        sym, syms, tan, time,
+        Eigenpair, Eigenvalue, Equation, Expr, LinSolution, LinearSystemAnalysis, Matrix,
+        MatrixError, Parsed, PolynomialRoots, Rational, Root, RootValue, RowEchelon, SignOutcome,
+        SolveError, SolveOutcome, Verification, abs, atan2, coord, cos, diff, diff_n, dirac, dt,
+        eq, exp, func, func_derivative, heaviside, in_closed, in_open, integer, jacobian,
+        linear_coefficients, linsolve, log, matrix, negative, nonnegative, parse, parse_expr,
+        positive, rat, real, roots, sign, sign_of, sin, solve, sqrt, sym, syms, tan, time,
     };
+    pub use symlab_numeric::{
+        NumericError, NumericMethod, NumericSolution, condition_number, eigenvalues_numeric,
+        from_nalgebra, solve_by_inverse, solve_numeric, to_nalgebra,
+    };
+    pub use symlab_plot::{LinePlot, TrajectoryPlot3, plot, plot3};
 }
 
 /// Displays a value below the block: `show!(value)` or `show!("label", value)`.
@@ -70,7 +77,10 @@ macro_rules! show {
 /// [`math`] are typeset by the engine's own printers.
 #[macro_export]
 macro_rules! md {
-    ($($argument:tt)*) => {
-        $crate::report::show_markdown(|| ::std::format!($($argument)*))
-    };
+    ($($argument:tt)*) => {{
+        // The arguments are evaluated here, in the block, so `?` works inside them.
+        let collecting = $crate::report::InlineMathCollector::start();
+        let markdown = ::std::format!($($argument)*);
+        collecting.finish(markdown);
+    }};
 }

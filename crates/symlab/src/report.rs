@@ -217,22 +217,62 @@ impl Show for Figure {
     }
 }
 
+impl Show for symlab_plot::LinePlot {
+    fn to_record(&self, _label: Option<&str>) -> Record {
+        plot_record(self.to_svg())
+    }
+}
+
+impl Show for symlab_plot::TrajectoryPlot3 {
+    fn to_record(&self, _label: Option<&str>) -> Record {
+        plot_record(self.to_svg())
+    }
+}
+
+/// A drawn plot becomes a figure; a plot that cannot be drawn fails its block with the
+/// reason (the preprocessor stops the build at the first failure record).
+fn plot_record(drawn: Result<String, symlab_plot::PlotError>) -> Record {
+    match drawn {
+        Ok(svg) => Record::Figure { svg, caption: None },
+        Err(error) => Record::Failure {
+            failure: FailureKind::Returned,
+            message: error.to_string(),
+            location: None,
+        },
+    }
+}
+
 /// What `show!` calls.
 pub fn show_value<T: Show + ?Sized>(label: Option<&dyn AsRef<str>>, value: &T) {
     emit(&value.to_record(label.map(|label| label.as_ref())));
 }
 
-/// What `md!` calls: formats the prose, collecting the formulas of [`math`] values.
-pub fn show_markdown(format: impl FnOnce() -> String) {
-    INLINE_MATH.with(|collected| *collected.borrow_mut() = Some(Vec::new()));
-    let markdown = format();
-    let inline_math = INLINE_MATH
-        .with(|collected| collected.borrow_mut().take())
-        .unwrap_or_default();
-    emit(&Record::Markdown {
-        markdown,
-        inline_math,
-    });
+/// What `md!` uses: collects the formulas of [`math`] values while the prose is formatted.
+///
+/// `start` begins collecting; `finish` takes the formatted prose and the formulas and shows
+/// them as one Markdown record.
+#[derive(Debug)]
+pub struct InlineMathCollector {
+    _private: (),
+}
+
+impl InlineMathCollector {
+    /// Begins collecting formulas for one piece of prose.
+    pub fn start() -> InlineMathCollector {
+        INLINE_MATH.with(|collected| *collected.borrow_mut() = Some(Vec::new()));
+        InlineMathCollector { _private: () }
+    }
+
+    /// Shows `markdown` with the formulas collected since `start`.
+    pub fn finish(self, markdown: String) {
+        let inline_math = INLINE_MATH
+            .with(|collected| collected.borrow_mut().take())
+            .unwrap_or_default();
+        emit(&Record::Markdown {
+            markdown,
+            inline_math,
+        });
+    }
 }
 
 /// Wraps a value so that `md!` typesets it as inline math; elsewhere it prints as plain text.

@@ -581,29 +581,41 @@ fn run_all(
 }
 
 fn describe_run_failure(work: &ChapterWork, outcome: RunOutcome) -> ChapterFailure {
-    let block_description = |block: Option<usize>| match block.and_then(|index| work.scan.blocks.get(index)) {
-        Some(block) => format!("block {} (line {})", block.index + 1, block.fence_line),
-        None => "before the first block".to_string(),
-    };
+    let block_description =
+        |block: Option<usize>| match block.and_then(|index| work.scan.blocks.get(index)) {
+            Some(block) => format!("block {} (line {})", block.index + 1, block.fence_line),
+            None => "before the first block".to_string(),
+        };
     let message = match outcome {
         RunOutcome::Completed(_) => String::new(),
         RunOutcome::BlockFailed { block, record } => {
             let where_ = block_description(Some(block));
             match record {
-                symlab_outputs::Record::Failure { failure, message, location } => {
+                symlab_outputs::Record::Failure {
+                    failure,
+                    message,
+                    location,
+                } => {
                     let at = location
                         .and_then(|location| {
                             let source = work.program.line_map.lookup(location.line as usize)?;
                             let column = location.column as usize + source.column_offset;
-                            Some(format!(" at {}:{}:{column}", work.label, source.markdown_line))
+                            Some(format!(
+                                " at {}:{}:{column}",
+                                work.label, source.markdown_line
+                            ))
                         })
                         .unwrap_or_default();
                     match failure {
                         symlab_outputs::FailureKind::Panic if message.starts_with("assertion") => {
                             format!("{where_}: self-check failed{at}: {message}")
                         }
-                        symlab_outputs::FailureKind::Panic => format!("{where_}: panicked{at}: {message}"),
-                        symlab_outputs::FailureKind::Returned => format!("{where_}: returned an error: {message}"),
+                        symlab_outputs::FailureKind::Panic => {
+                            format!("{where_}: panicked{at}: {message}")
+                        }
+                        symlab_outputs::FailureKind::Returned => {
+                            format!("{where_}: returned an error: {message}")
+                        }
                     }
                 }
                 _ => format!("{where_} is marked `expect_error` but did not fail"),
@@ -619,15 +631,27 @@ fn describe_run_failure(work: &ChapterWork, outcome: RunOutcome) -> ChapterFailu
             block_description(block),
             run::STREAM_LIMIT / (1024 * 1024)
         ),
-        RunOutcome::Vanished { block, status, stderr_tail } => {
-            let stderr = if stderr_tail.is_empty() { String::new() } else { format!("\n{stderr_tail}") };
+        RunOutcome::Vanished {
+            block,
+            status,
+            stderr_tail,
+        } => {
+            let stderr = if stderr_tail.is_empty() {
+                String::new()
+            } else {
+                format!("\n{stderr_tail}")
+            };
             format!(
                 "{}: the chapter program ended early ({status}) without finishing its blocks; does the block call std::process::exit?{stderr}",
                 block_description(block)
             )
         }
     };
-    ChapterFailure { chapter: work.label.clone().into(), message, line: None }
+    ChapterFailure {
+        chapter: work.label.clone().into(),
+        message,
+        line: None,
+    }
 }
 
 fn render_chapter(work: &ChapterWork, target: Target) -> Result<String, String> {

@@ -2,13 +2,14 @@
 //! exact eigenvalues.
 //!
 //! Invariant: the eigenvalues are the roots of the characteristic polynomial from Berkowitz's
-//! algorithm, found by [`roots_of_coefficients`], so each says whether it is exact or numeric;
-//! a triangular matrix's eigenvalues are read off its diagonal (exact, also for symbols).
+//! algorithm, found by [`roots_of_coefficients`], so each says whether it is exact or numeric.
+//! A block-triangular matrix is split into its diagonal blocks first (its characteristic
+//! polynomial is their product), so a triangular matrix's eigenvalues are read off its
+//! diagonal, exact also for symbolic entries.
 //! Eigenvectors are computed only for exact real eigenvalues, as the nullspace of `A − λI`.
 
-use crate::expr::Expr;
 use crate::matrix::{Matrix, MatrixError};
-use crate::solve::{Root, RootValue, roots_of_coefficients};
+use crate::solve::{Root, RootValue, roots_of_coefficients, sort_roots};
 
 /// An eigenvalue with its algebraic multiplicity: the same type as a polynomial root, so it
 /// says whether it is exact ([`RootValue::Exact`], [`RootValue::ConjugatePair`]) or numeric.
@@ -39,26 +40,30 @@ impl Matrix {
     /// ```
     pub fn eig(&self) -> Result<Vec<Eigenvalue>, MatrixError> {
         self.require_square("eig")?;
-        if let Some(diagonal) = self.triangular_diagonal() {
-            let mut found: Vec<Eigenvalue> = Vec::new();
-            for value in diagonal {
-                let value = value.expand()?;
+        let mut found: Vec<Eigenvalue> = Vec::new();
+        for block in self.diagonal_blocks() {
+            let block_values = if block.n_rows() == 1 {
+                vec![Root {
+                    value: RootValue::Exact(block[(0, 0)].expand()?),
+                    multiplicity: 1,
+                }]
+            } else {
+                let mut coefficients = block.charpoly_coefficients()?;
+                coefficients.reverse();
+                roots_of_coefficients(&coefficients)?.roots
+            };
+            for root in block_values {
                 match found
                     .iter_mut()
-                    .find(|earlier| earlier.value == RootValue::Exact(value))
+                    .find(|earlier| earlier.value.is_exact() && earlier.value == root.value)
                 {
-                    Some(earlier) => earlier.multiplicity += 1,
-                    None => found.push(Root {
-                        value: RootValue::Exact(value),
-                        multiplicity: 1,
-                    }),
+                    Some(earlier) => earlier.multiplicity += root.multiplicity,
+                    None => found.push(root),
                 }
             }
-            return Ok(found);
         }
-        let mut coefficients = self.charpoly_coefficients()?;
-        coefficients.reverse();
-        Ok(roots_of_coefficients(&coefficients)?.roots)
+        sort_roots(&mut found);
+        Ok(found)
     }
 
     /// The eigenvalues with eigenspace bases for the exact real ones (MATLAB's
@@ -89,11 +94,27 @@ impl Matrix {
         Ok(pairs)
     }
 
-    /// The diagonal, if the matrix is upper or lower triangular.
-    fn triangular_diagonal(&self) -> Option<Vec<Expr>> {
+    /// The diagonal blocks of a block-triangular form without reordering: the matrix is split
+    /// at the first `k` where the block below (or above) the diagonal blocks `..k` and `k..` is
+    /// zero, recursively. The eigenvalues are those of the blocks (the characteristic
+    /// polynomial factors accordingly), so a triangular matrix gives its diagonal entries.
+    fn diagonal_blocks(&self) -> Vec<Matrix> {
         let n = self.n_rows();
-        let upper = (0..n).all(|row| (0..row).all(|col| self[(row, col)].is_zero()));
-        let lower = (0..n).all(|row| (row + 1..n).all(|col| self[(row, col)].is_zero()));
-        (upper || lower).then(|| (0..n).map(|index| self[(index, index)]).collect())
+        for k in 1..n {
+            let lower_zero = (k..n).all(|row| (0..k).all(|col| self[(row, col)].is_zero()));
+            let upper_zero = (0..k).all(|row| (k..n).all(|col| self[(row, col)].is_zero()));
+            if lower_zero || upper_zero {
+                let head: Vec<usize> = (0..k).collect();
+                let tail: Vec<usize> = (k..n).collect();
+                let mut blocks = Vec::new();
+                for indices in [head, tail] {
+                    if let Some(block) = self.select(&indices, &indices) {
+                        blocks.extend(block.diagonal_blocks());
+                    }
+                }
+                return blocks;
+            }
+        }
+        vec![self.clone()]
     }
 }

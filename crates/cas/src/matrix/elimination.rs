@@ -15,7 +15,9 @@
 //! check (identities such as sin² + cos² = 1 that expansion alone does not see).
 
 use crate::error::MathError;
-use crate::expr::Expr;
+use symlab_poly::Rational;
+
+use crate::expr::{Expr, View};
 use crate::matrix::berkowitz;
 use crate::matrix::exact::{IncrementalPivots, RationalMatrix};
 use crate::matrix::{Matrix, MatrixError};
@@ -141,25 +143,59 @@ pub(crate) fn solve_with_block(
 }
 
 /// `numerator / determinant` with the numerator expanded; a numeric determinant is folded in.
+/// For a symbolic determinant, the common rational content of numerator and determinant is
+/// divided out and the determinant's sign made positive (`2/(−2a − 2) → −1/(a + 1)`): only
+/// numbers are moved, so the denominator is still `det` up to a numeric factor.
 pub(crate) fn over_determinant(numerator: Expr, determinant: Expr) -> Result<Expr, MathError> {
     let numerator = numerator.expand()?;
     if numerator.is_zero() {
         return Ok(numerator);
     }
-    numerator
-        .try_div(determinant)?
-        .expand_if_numeric_denominator(determinant)
+    if determinant.is_number() {
+        return numerator.try_div(determinant)?.expand();
+    }
+    let content = numeric_content(numerator).gcd(&numeric_content(determinant));
+    let sign = if crate::canonical::looks_negative(determinant) {
+        -Rational::one()
+    } else {
+        Rational::one()
+    };
+    let scale = match (sign * Rational::one()).checked_div(&content) {
+        Some(scale) if !content.is_zero() => Expr::rational(scale),
+        _ => Expr::one(),
+    };
+    if scale.is_one() {
+        return numerator.try_div(determinant);
+    }
+    let numerator = numerator.try_mul(scale)?.expand()?;
+    let determinant = determinant.try_mul(scale)?.expand()?;
+    numerator.try_div(determinant)
 }
 
-impl Expr {
-    /// Distributes a numeric factor over a sum (`(2x + 4)/2 → x + 2`) when the divisor was a
-    /// number; symbolic quotients stay `numerator · det⁻¹`.
-    fn expand_if_numeric_denominator(self, determinant: Expr) -> Result<Expr, MathError> {
-        if determinant.is_number() {
-            self.expand()
-        } else {
-            Ok(self)
+/// The gcd of the numeric coefficients of an expanded expression (its terms' coefficients
+/// and constant for a sum, the coefficient for a product, the value for a number, else 1).
+pub(crate) fn numeric_content(value: Expr) -> Rational {
+    let number_of = |expression: Expr| expression.as_rational().cloned();
+    match value.view() {
+        View::Add { constant, terms } => {
+            let mut content = constant.as_exact().cloned().unwrap_or_else(Rational::zero);
+            for term in terms {
+                match number_of(term.coefficient) {
+                    Some(coefficient) => content = content.gcd(&coefficient),
+                    None => return Rational::one(),
+                }
+            }
+            if constant.as_exact().is_none() {
+                Rational::one()
+            } else {
+                content
+            }
         }
+        View::Mul { coefficient, .. } => coefficient
+            .as_exact()
+            .map_or_else(Rational::one, Rational::abs),
+        View::Number(number) => number.as_exact().map_or_else(Rational::one, Rational::abs),
+        _ => Rational::one(),
     }
 }
 

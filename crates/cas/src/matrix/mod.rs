@@ -19,7 +19,7 @@ mod error;
 pub(crate) mod exact;
 mod print;
 
-use std::ops::{Add, Index, Mul, Neg, Sub};
+use std::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
 
 use crate::calculus::{CalculusError, diff};
 use crate::error::MathError;
@@ -433,6 +433,30 @@ impl Matrix {
         })
     }
 
+    /// The `exponent`-th power of a square matrix by repeated squaring (MATLAB's `A^n`), with
+    /// the entries expanded after each product; `A⁰ = I`.
+    ///
+    /// ```
+    /// use symlab_cas::matrix;
+    /// assert_eq!(matrix![[1, 1], [0, 1]].pow(5).unwrap(), matrix![[1, 5], [0, 1]]);
+    /// ```
+    pub fn pow(&self, exponent: u32) -> Result<Matrix, MatrixError> {
+        self.require_square("pow")?;
+        let mut result = Matrix::identity(self.n_rows);
+        let mut square = self.clone();
+        let mut remaining = exponent;
+        while remaining > 0 {
+            if remaining & 1 == 1 {
+                result = result.try_mul(&square)?.expand()?;
+            }
+            remaining >>= 1;
+            if remaining > 0 {
+                square = square.try_mul(&square)?.expand()?;
+            }
+        }
+        Ok(result)
+    }
+
     /// Every entry multiplied by `factor`.
     pub fn try_scale(&self, factor: Expr) -> Result<Matrix, MathError> {
         self.map(|entry| entry.try_mul(factor))
@@ -485,6 +509,19 @@ impl Index<(usize, usize)> for Matrix {
             self.n_cols
         );
         &self.entries[row * self.n_cols + col]
+    }
+}
+
+impl IndexMut<(usize, usize)> for Matrix {
+    /// The entry `(row, col)` for assignment, `m[(0, 1)] = x`. Panics outside the matrix.
+    fn index_mut(&mut self, (row, col): (usize, usize)) -> &mut Expr {
+        assert!(
+            row < self.n_rows && col < self.n_cols,
+            "matrix index ({row}, {col}) is outside the {}×{} matrix",
+            self.n_rows,
+            self.n_cols
+        );
+        &mut self.entries[row * self.n_cols + col]
     }
 }
 

@@ -132,6 +132,20 @@ fn construction_blocks_and_elementwise_operations() {
 }
 
 #[test]
+fn powers_and_entry_assignment() {
+    let a = sym("a");
+    let mut m = matrix![[a, 1], [0, a]];
+    assert_eq!(m.pow(0).unwrap(), Matrix::identity(2));
+    assert_eq!(
+        m.pow(3).unwrap(),
+        matrix![[a.pow(3), 3 * a.pow(2)], [0, a.pow(3)]]
+    );
+    m[(1, 0)] = Expr::one();
+    assert_eq!(m.det().unwrap(), a.pow(2) - 1);
+    assert!(matrix![[1, 2]].pow(2).is_err());
+}
+
+#[test]
 fn jacobian_of_a_pendulum_like_vector_field() {
     let [q, w] = [sym("q"), sym("w")];
     let field = Matrix::column([w, -sin(q) - w / 2]);
@@ -275,10 +289,11 @@ fn double_pendulum_mass_matrix_inverse_divides_only_by_the_determinant() {
         .iter()
         .chain(mass.inv().unwrap().entries())
     {
-        assert_eq!(
-            entry.denom(),
-            determinant,
-            "the only denominator of {entry} is det M"
+        let denominator = entry.denom();
+        let is_det = denominator == determinant || denominator == (-determinant).expand().unwrap();
+        assert!(
+            is_det,
+            "the only denominator of {entry} is ±det M, not {denominator}"
         );
         assert!(
             !has_division(entry.numer()),
@@ -446,4 +461,19 @@ proptest! {
             prop_assert_eq!(inverse_at_point, at_point.inv().unwrap());
         }
     }
+}
+
+#[test]
+fn block_triangular_matrices_split_into_their_diagonal_blocks() {
+    let [k, c, tau] = ["k", "c", "tau"].map(|name| sym(name).assume(positive()));
+    // A mass–spring–damper driven through a first-order lag: block upper triangular.
+    let system = matrix![[0, 1, 0], [-k, -c, 1], [0, 0, -1 / tau]];
+    let eigenvalues = system.eig().unwrap();
+    assert_eq!(eigenvalues.iter().map(Eigenvalue::count).sum::<usize>(), 3);
+    assert!(eigenvalues.contains(&Eigenvalue {
+        value: RootValue::Exact(-1 / tau),
+        multiplicity: 1
+    }));
+    let upper = matrix![[1, 2, 3], [0, 1, 5], [0, 0, 2]].eig().unwrap();
+    assert_eq!(upper, exact_roots(&[(1.into(), 2), (2.into(), 1)]));
 }

@@ -22,6 +22,7 @@ use crate::matrix::{Matrix, MatrixError, PivotStructure};
 
 pub use self::equations::{SolveOutcome, linear_coefficients, solve};
 pub use self::print::Target;
+pub(crate) use self::roots::sort_roots;
 pub use self::roots::{PolynomialRoots, Root, RootValue, RootsError, roots, roots_of_coefficients};
 pub use self::verify::Verification;
 

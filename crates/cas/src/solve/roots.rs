@@ -297,7 +297,7 @@ fn symbolic_low_degree_roots(coefficients: &[Expr]) -> Result<Vec<Root>, RootsEr
             match sign_of(discriminant) {
                 SignOutcome::Negative => {
                     let imaginary =
-                        sqrt(discriminant.try_mul(Expr::integer(-1))?).try_div(two_a)?;
+                        square_root(discriminant.try_mul(Expr::integer(-1))?)?.try_div(two_a)?;
                     let imaginary = match sign_of(imaginary) {
                         SignOutcome::Negative => imaginary.try_mul(Expr::integer(-1))?,
                         _ => imaginary,
@@ -311,7 +311,7 @@ fn symbolic_low_degree_roots(coefficients: &[Expr]) -> Result<Vec<Root>, RootsEr
                     }])
                 }
                 _ => {
-                    let offset = sqrt(discriminant).try_div(two_a)?;
+                    let offset = square_root(discriminant)?.try_div(two_a)?;
                     Ok(vec![
                         single(try_sum(&[vertex, offset.try_mul(Expr::integer(-1))?])?, 1),
                         single(try_sum(&[vertex, offset])?, 1),
@@ -328,6 +328,20 @@ fn symbolic_low_degree_roots(coefficients: &[Expr]) -> Result<Vec<Root>, RootsEr
                 .join(", "),
         }),
     }
+}
+
+/// `√radicand` with the radicand expanded and its numeric content written as a factor, so
+/// that square factors leave the root: `√(32 − 16α²) = 4·√(2 − α²)`.
+fn square_root(radicand: Expr) -> Result<Expr, MathError> {
+    let radicand = radicand.expand()?;
+    let content = crate::matrix::elimination::numeric_content(radicand);
+    if radicand.is_number() || content.is_zero() || content.is_one() {
+        return Ok(sqrt(radicand));
+    }
+    let primitive = radicand
+        .try_div(Expr::rational(content.clone()))?
+        .expand()?;
+    Ok(sqrt(Expr::rational(content).try_mul(primitive)?))
 }
 
 /// A complex number for the numeric iteration.
@@ -451,7 +465,8 @@ fn sort_key(root: &Root) -> (u8, f64, f64) {
     (rank, re, im)
 }
 
-fn sort_roots(found: &mut [Root]) {
+/// Sorts roots: exact real roots by value, then conjugate pairs, then numeric roots.
+pub(crate) fn sort_roots(found: &mut [Root]) {
     found.sort_by(|a, b| {
         let (ka, kb) = (sort_key(a), sort_key(b));
         ka.0.cmp(&kb.0)

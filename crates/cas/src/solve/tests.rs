@@ -141,9 +141,9 @@ fn symbolic_coefficients_are_extracted_and_solved() {
     let equations = [eq(k * x + y, 1), eq(x - m * y, 0)];
     let outcome = solve(&equations, &[x, y]).unwrap();
     let values = outcome.unique_values().expect("generically unique");
-    // Cramer with det = −k·m − 1 as the one denominator.
-    let determinant = -k * m - 1;
-    assert_eq!(values[0].1.denom(), determinant.expand().unwrap());
+    // Cramer with det = −k·m − 1 as the one denominator, its sign made positive.
+    assert_eq!(values[0].1.denom(), k * m + 1);
+    assert_eq!(values[0].1, m / (k * m + 1));
     assert!(outcome.verify(&equations).holds_exactly());
 }
 
@@ -197,4 +197,32 @@ fn a_wrong_right_hand_side_shape_is_an_error() {
         error.to_string(),
         "linsolve: A is 2×2 but b is 3×1; b must be a column with one entry per row of A"
     );
+}
+
+/// Lagrange-style equations `M(φ)·φ̈ = f(φ, φ̇)` solved for the accelerations, which are
+/// function values: the coefficients involve cos(φ₁ − φ₂), the answer divides only by det M.
+#[test]
+fn equations_in_accelerations_are_solved_with_det_m_as_the_denominator() {
+    let [phi_1, phi_2] = [
+        crate::calculus::coord("phi_1"),
+        crate::calculus::coord("phi_2"),
+    ];
+    let [a, b, c] = [sym("a"), sym("b"), sym("c")];
+    let coupling = c * crate::ops::cos(phi_1 - phi_2);
+    let equations = [
+        eq(
+            a * phi_1.ddot() + coupling * phi_2.ddot(),
+            -c * sin(phi_1 - phi_2) * phi_2.dot().pow(2),
+        ),
+        eq(
+            coupling * phi_1.ddot() + b * phi_2.ddot(),
+            c * sin(phi_1 - phi_2) * phi_1.dot().pow(2),
+        ),
+    ];
+    let outcome = solve(&equations, &[phi_1.ddot(), phi_2.ddot()]).unwrap();
+    let determinant = (a * b - coupling * coupling).expand().unwrap();
+    for (_, value) in outcome.unique_values().expect("generically unique") {
+        assert_eq!(value.denom(), determinant);
+    }
+    assert!(outcome.verify(&equations).holds_exactly());
 }

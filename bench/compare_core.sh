@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Compares the engine core of symlab with SymPy on this machine (issue 3,
+# "Quality gates"): runs the divan benchmarks crates/cas/benches/core.rs and
+# bench/sympy_core.py, the same operations on the same inputs, one after the
+# other in this run, and prints a table of symlab's median time, SymPy's best
+# time and the ratio SymPy / symlab for each operation (goal: >= 50x).
+#
+# Usage: bench/compare_core.sh        (from anywhere; honours CARGO_TARGET_DIR)
+# SymPy is installed from PyPI into target/bench-venv on the first run.
+# Raw outputs are kept in target/bench-core/ (divan.txt, sympy.jsonl).
+set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$repo"
+venv="$repo/target/bench-venv"
+out="$repo/target/bench-core"
+# Pinned so that reruns compare against the same SymPy; override to try another.
+sympy_spec="${SYMPY_SPEC:-sympy==1.14.0}"
+mkdir -p "$out"
+
+if [[ ! -x "$venv/bin/python" ]]; then
+    python3 -m venv "$venv"
+fi
+if ! "$venv/bin/python" -c "import sympy" 2>/dev/null; then
+    "$venv/bin/pip" install --quiet "$sympy_spec"
+fi
+
+echo "machine: $(nproc) cores, load average at start: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+echo "== cargo bench -p symlab-cas --bench core" >&2
+cargo bench -p symlab-cas --bench core -- --color never | tee "$out/divan.txt" >&2
+echo "== bench/sympy_core.py" >&2
+"$venv/bin/python" bench/sympy_core.py | tee "$out/sympy.jsonl" >&2
+echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+
+"$venv/bin/python" - "$out/divan.txt" "$out/sympy.jsonl" <<'PY'
+"""Joins divan's medians with SymPy's best times into a Markdown table."""
+import json
+import re
+import sys
+
+UNITS = {"ns": 1e-9, "µs": 1e-6, "μs": 1e-6, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+def seconds(text):
+    value, unit = text.split()
+    return float(value) * UNITS[unit]
+
+
+def divan_medians(path):
+    """Bench name -> median seconds, from divan's table (columns: fastest,
+    slowest, median, mean, samples, iters)."""
+    medians = {}
+    for line in open(path, encoding="utf-8"):
+        columns = [column.strip() for column in line.split("│")]
+        if len(columns) != 6:
+            continue
+        match = re.match(r"^[\s│├╰─]*(\w+)\s+(\S+ \S+)$", columns[0])
+        if match:
+            medians[match.group(1)] = seconds(columns[2])
+    return medians
+
+
+def show(value):
+    if value is None:
+        return "—"
+    for unit, scale in (("s", 1.0), ("ms", 1e-3), ("µs", 1e-6)):
+        if value >= scale:
+            return f"{value / scale:.3g} {unit}"
+    return f"{value / 1e-9:.3g} ns"
+
+
+def ratio(sympy_time, symlab_time):
+    if sympy_time is None or symlab_time is None:
+        return "—"
+    return f"{sympy_time / symlab_time:.3g}×"
+
+
+medians = divan_medians(sys.argv[1])
+records = [json.loads(line) for line in open(sys.argv[2], encoding="utf-8")]
+print(f"SymPy {records[0]['sympy']}; symlab: divan median; SymPy: timeit best of N;")
+print("ratio = SymPy / symlab; the goal (>= 50×) is judged on the cold columns.")
+print()
+print("| operation | symlab cold | SymPy cold | ratio cold | goal | "
+      "symlab warm | SymPy warm | ratio warm |")
+print("|---|---:|---:|---:|:-:|---:|---:|---:|")
+for record in records:
+    name = record["operation"]
+    # An operation without arena work (gcd) has one bench for both columns.
+    cold = medians.get(f"{name}_cold", medians.get(name))
+    warm = medians.get(f"{name}_warm", medians.get(name))
+    if cold is None:
+        goal = "not measured"
+    else:
+        goal = "met" if record["cold_s"] / cold >= 50 else "missed"
+    print(f"| {name} | {show(cold)} | {show(record['cold_s'])} | "
+          f"{ratio(record['cold_s'], cold)} | {goal} | {show(warm)} | "
+          f"{show(record['warm_s'])} | {ratio(record['warm_s'], warm)} |")
+PY

@@ -1,0 +1,286 @@
+//! A normal form for polynomials in sines and cosines, the zero test that the checks of this
+//! crate (RᵀR = I, det R = 1, S + Sᵀ = 0, energies equal to the sheet's) are proved with.
+//!
+//! Invariant: [`trig_normal_form`] never changes the value of an expression, and for a
+//! polynomial in `sin(aⱼ)`, `cos(aⱼ)` and other kernels, where every angle is an integer
+//! combination of independent atoms `aⱼ` (coordinates such as φ₁(t), symbols), the result is
+//! unique: two such expressions are equal exactly when their normal forms are the same handle.
+//! So a normal form equal to 0 is a proof, not a sample.
+//!
+//! The reduction (the classical basis of the ring `Q[sin a, cos a]/(sin²a + cos²a − 1)`, see
+//! Cox, Little and O'Shea, *Ideals, Varieties, and Algorithms*, §5.2):
+//!
+//! 1. angles that are sums are split by the addition theorems
+//!    `sin(a + b) = sin a cos b + cos a sin b`, `cos(a + b) = cos a cos b − sin a sin b`, and
+//!    integer multiples `n·a` (|n| ≤ [`MAX_ANGLE_MULTIPLE`]) as `(n − 1)·a + a`;
+//! 2. the result is expanded ([`Expr::expand`]);
+//! 3. every power `sinᵏ(a)` with `k ≥ 2` becomes `sin^(k mod 2)(a)·(1 − cos²a)^⌊k/2⌋`, and the
+//!    result is expanded again, so that every monomial has degree ≤ 1 in each sine.
+//!
+//! This is a small local reduction: the engine's `simplify` (rational normal form plus trig
+//! rules) was not available when this crate was written. Quotients are not brought to a
+//! common denominator; the checks here only meet polynomials in sines and cosines.
+
+use std::collections::HashMap;
+
+use symlab_cas::{Expr, FunctionKind, MathError, SpotCheck, View, cos, sin, try_function, try_sum};
+
+/// The largest integer multiple `n` in `sin(n·a)` that step 1 expands; larger multiples stay
+/// kernels of their own (the normal form is then unique only among expressions that use them
+/// in the same way).
+pub const MAX_ANGLE_MULTIPLE: i64 = 12;
+
+/// Which normal form proved an identity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NormalFormMethod {
+    /// [`trig_normal_form`]: addition theorems, expansion and `sin² = 1 − cos²` per angle.
+    LocalTrigReduction,
+}
+
+/// Whether an expression is zero, and how that is known.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ZeroCheck {
+    /// The normal form is exactly 0: a proof.
+    Zero {
+        /// The normal form used.
+        method: NormalFormMethod,
+    },
+    /// The normal form is not 0, but the expression vanished at every sample point of the
+    /// engine's numeric spot check: evidence, not proof (the expression is outside the class
+    /// where the normal form is unique, e.g. it has quotients).
+    NumericallyZero {
+        /// The normal form that was not recognised as zero.
+        normal_form: Expr,
+        /// How many sample points were evaluated.
+        points: usize,
+    },
+    /// The expression is not zero.
+    Nonzero {
+        /// Its normal form.
+        normal_form: Expr,
+    },
+}
+
+impl ZeroCheck {
+    /// True for [`ZeroCheck::Zero`] (proved) only.
+    pub fn is_proved_zero(&self) -> bool {
+        matches!(self, ZeroCheck::Zero { .. })
+    }
+}
+
+/// The normal form of `value` described in the module documentation.
+///
+/// ```
+/// use symlab_cas::{coord, cos, sin};
+/// use symlab_mechanics::trig_normal_form;
+/// let [a, b] = [coord("phi_1"), coord("phi_2")];
+/// let left = cos(b - a);
+/// let right = cos(a) * cos(b) + sin(a) * sin(b);
+/// assert_eq!(trig_normal_form(left - right).unwrap(), 0.into());
+/// assert_eq!(trig_normal_form(sin(a).pow(2) + cos(a).pow(2)).unwrap(), 1.into());
+/// ```
+pub fn trig_normal_form(value: Expr) -> Result<Expr, MathError> {
+    let split = TrigRewriter::new(Rewrite::SplitAngles).rewrite(value)?;
+    let expanded = split.expand()?;
+    let reduced = TrigRewriter::new(Rewrite::ReduceSinePowers).rewrite(expanded)?;
+    reduced.expand()
+}
+
+/// Whether `value` is zero: by [`trig_normal_form`], falling back to the engine's numeric spot
+/// check (labelled as evidence) when the normal form is not 0.
+pub fn zero_check(value: Expr) -> Result<ZeroCheck, MathError> {
+    let normal_form = trig_normal_form(value)?;
+    if normal_form.is_zero() {
+        return Ok(ZeroCheck::Zero {
+            method: NormalFormMethod::LocalTrigReduction,
+        });
+    }
+    Ok(match normal_form.spot_check_zero() {
+        SpotCheck::NumericallyZero { points } => ZeroCheck::NumericallyZero {
+            normal_form,
+            points,
+        },
+        SpotCheck::Nonzero { .. } | SpotCheck::Undecided => ZeroCheck::Nonzero { normal_form },
+    })
+}
+
+/// The rewrite a [`TrigRewriter`] applies at each node.
+#[derive(Clone, Copy)]
+enum Rewrite {
+    /// Step 1: addition theorems on the angles of sin and cos.
+    SplitAngles,
+    /// Step 3: `sinᵏ = sin^(k mod 2)·(1 − cos²)^⌊k/2⌋`.
+    ReduceSinePowers,
+}
+
+/// A bottom-up rebuild of an expression with one rewrite, memoised per node.
+struct TrigRewriter {
+    rewrite: Rewrite,
+    memo: HashMap<Expr, Expr>,
+}
+
+impl TrigRewriter {
+    fn new(rewrite: Rewrite) -> TrigRewriter {
+        TrigRewriter {
+            rewrite,
+            memo: HashMap::new(),
+        }
+    }
+
+    fn rewrite(&mut self, value: Expr) -> Result<Expr, MathError> {
+        if let Some(&known) = self.memo.get(&value) {
+            return Ok(known);
+        }
+        let result = match value.view() {
+            View::Number(_) | View::Symbol(_) | View::Applied { .. } => value,
+            View::Add { constant, terms } => {
+                let mut parts = vec![Expr::number(constant.clone())];
+                for term in terms {
+                    parts.push(self.rewrite(term.rest)?.try_mul(term.coefficient)?);
+                }
+                try_sum(&parts)?
+            }
+            View::Mul {
+                coefficient,
+                factors,
+            } => {
+                let mut product = Expr::number(coefficient.clone());
+                for factor in factors {
+                    product = product.try_mul(self.power(factor.rest, factor.coefficient)?)?;
+                }
+                product
+            }
+            View::Pow { base, exponent } => self.power(base, exponent)?,
+            View::Function { kind, args } => {
+                let args = args
+                    .iter()
+                    .map(|&argument| self.rewrite(argument))
+                    .collect::<Result<Vec<_>, _>>()?;
+                match (self.rewrite, kind) {
+                    (Rewrite::SplitAngles, FunctionKind::Sin) => split_sine(args[0])?,
+                    (Rewrite::SplitAngles, FunctionKind::Cos) => split_cosine(args[0])?,
+                    _ => rebuild_function(kind, &args, value)?,
+                }
+            }
+        };
+        self.memo.insert(value, result);
+        Ok(result)
+    }
+
+    /// `base^exponent` with both parts rewritten, and step 3 applied to sine powers.
+    fn power(&mut self, base: Expr, exponent: Expr) -> Result<Expr, MathError> {
+        let base = self.rewrite(base)?;
+        let exponent = self.rewrite(exponent)?;
+        if let (Rewrite::ReduceSinePowers, Some(power)) = (self.rewrite, exponent.as_i64())
+            && power >= 2
+            && let View::Function {
+                kind: FunctionKind::Sin,
+                args,
+            } = base.view()
+        {
+            let cosine_squared = cos(args[0]).try_pow(Expr::integer(2))?;
+            let one_minus = Expr::one().try_sub(cosine_squared)?;
+            return base
+                .try_pow(Expr::integer(power % 2))?
+                .try_mul(one_minus.try_pow(Expr::integer(power / 2))?);
+        }
+        base.try_pow(exponent)
+    }
+}
+
+/// A known function rebuilt on new arguments (the original if the arity does not fit, which
+/// cannot happen for arguments taken from a canonical node).
+fn rebuild_function(kind: FunctionKind, args: &[Expr], original: Expr) -> Result<Expr, MathError> {
+    try_function(kind, args).unwrap_or(Ok(original))
+}
+
+/// An angle split into a first part and the rest, `angle = first + rest`, or `None` if it is
+/// an atom for step 1.
+fn split_angle(angle: Expr) -> Result<Option<(Expr, Expr)>, MathError> {
+    match angle.view() {
+        View::Add { constant, terms } => {
+            let first = if constant.is_zero() && !terms.is_empty() {
+                terms[0].rest.try_mul(terms[0].coefficient)?
+            } else {
+                Expr::number(constant.clone())
+            };
+            Ok(Some((first, angle.try_sub(first)?)))
+        }
+        View::Mul {
+            coefficient,
+            factors,
+        } => {
+            let Some(multiple) = Expr::number(coefficient.clone()).as_i64() else {
+                return Ok(None);
+            };
+            if multiple.abs() < 2 || multiple.abs() > MAX_ANGLE_MULTIPLE || factors.is_empty() {
+                return Ok(None);
+            }
+            let unit = angle.try_div(Expr::integer(multiple))?;
+            let step = if multiple > 0 { unit } else { unit.try_mul(Expr::integer(-1))? };
+            Ok(Some((step, angle.try_sub(step)?)))
+        }
+        _ => Ok(None),
+    }
+}
+
+/// Step 1 for `sin(angle)`.
+fn split_sine(angle: Expr) -> Result<Expr, MathError> {
+    match split_angle(angle)? {
+        None => Ok(sin(angle)),
+        Some((first, rest)) => {
+            let (sin_first, cos_first) = (split_sine(first)?, split_cosine(first)?);
+            let (sin_rest, cos_rest) = (split_sine(rest)?, split_cosine(rest)?);
+            sin_first
+                .try_mul(cos_rest)?
+                .try_add(cos_first.try_mul(sin_rest)?)
+        }
+    }
+}
+
+/// Step 1 for `cos(angle)`.
+fn split_cosine(angle: Expr) -> Result<Expr, MathError> {
+    match split_angle(angle)? {
+        None => Ok(cos(angle)),
+        Some((first, rest)) => {
+            let (sin_first, cos_first) = (split_sine(first)?, split_cosine(first)?);
+            let (sin_rest, cos_rest) = (split_sine(rest)?, split_cosine(rest)?);
+            cos_first
+                .try_mul(cos_rest)?
+                .try_sub(sin_first.try_mul(sin_rest)?)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use symlab_cas::{coord, sym};
+
+    /// Identities that the normal form must prove, one per line: `left => right`.
+    #[test]
+    fn proves_the_trig_identities_the_checks_need() {
+        let [a, b, c] = [coord("phi_1"), coord("phi_2"), sym("c")];
+        let cases: Vec<(&str, Expr, Expr)> = vec![
+            ("pythagoras", sin(a).pow(2) + cos(a).pow(2), 1.into()),
+            ("difference angle", cos(b - a), cos(a) * cos(b) + sin(a) * sin(b)),
+            ("odd difference", sin(a - b), -sin(b - a)),
+            ("double angle", sin(2 * a), 2 * sin(a) * cos(a)),
+            ("triple sum", cos(a + b + c), cos(a) * cos(b + c) - sin(a) * sin(b + c)),
+            ("fourth power", sin(a).pow(4), (1 - cos(a).pow(2)).pow(2)),
+            ("negative multiple", cos(-3 * a), cos(3 * a)),
+        ];
+        for (name, left, right) in cases {
+            assert_eq!(trig_normal_form(left - right).unwrap(), Expr::zero(), "{name}");
+        }
+    }
+
+    #[test]
+    fn zero_check_distinguishes_proof_evidence_and_nonzero() {
+        let a = coord("phi_1");
+        assert!(zero_check(sin(a).pow(2) + cos(a).pow(2) - 1).unwrap().is_proved_zero());
+        assert!(matches!(zero_check(sin(a) - cos(a)).unwrap(), ZeroCheck::Nonzero { .. }));
+        let quotient = sin(a) / cos(a) - sin(a) * cos(a) / cos(a).pow(2);
+        assert!(!matches!(zero_check(quotient).unwrap(), ZeroCheck::Nonzero { .. }));
+    }
+}
