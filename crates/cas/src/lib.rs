@@ -72,7 +72,10 @@ pub use crate::ops::{
     try_product, try_rat, try_sum,
 };
 pub use crate::parse::{MAX_DEPTH, Parsed, parse, parse_expr, parse_with};
-pub use crate::print::{print_input, print_latex, print_plain, print_typst};
+pub use crate::print::{
+    DISPLAY_LINE_WIDTH, print_input, print_latex, print_latex_display, print_plain, print_typst,
+    print_typst_display,
+};
 pub use crate::sign::{SignOutcome, is_real, sign_of};
 pub use crate::spot_check::SpotCheck;
 pub use symlab_poly::Rational;

@@ -16,6 +16,14 @@ impl Typeset for Expr {
             text: self.to_plain(),
         }
     }
+
+    fn typeset_display(&self) -> Formula {
+        Formula {
+            latex: self.to_latex_display(),
+            typst: self.to_typst_display(),
+            text: self.to_plain(),
+        }
+    }
 }
 
 impl Typeset for Equation {
@@ -23,6 +31,14 @@ impl Typeset for Equation {
         Formula {
             latex: self.to_latex(),
             typst: self.to_typst(),
+            text: self.to_plain(),
+        }
+    }
+
+    fn typeset_display(&self) -> Formula {
+        Formula {
+            latex: self.to_latex_display(),
+            typst: self.to_typst_display(),
             text: self.to_plain(),
         }
     }

@@ -178,7 +178,7 @@ impl<T: Typeset + ?Sized> Show for T {
     fn to_record(&self, label: Option<&str>) -> Record {
         Record::Math {
             label: label.map(label_formula),
-            formula: self.typeset(),
+            formula: self.typeset_display(),
         }
     }
 }

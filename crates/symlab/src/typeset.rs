@@ -11,11 +11,21 @@ use symlab_outputs::Formula;
 pub trait Typeset {
     /// The formula in LaTeX, Typst and plain text.
     fn typeset(&self) -> Formula;
+
+    /// The formula as a display on its own line (what `show!` uses); long formulas may be
+    /// broken across lines here. By default the same as [`typeset`](Typeset::typeset).
+    fn typeset_display(&self) -> Formula {
+        self.typeset()
+    }
 }
 
 impl<T: Typeset + ?Sized> Typeset for &T {
     fn typeset(&self) -> Formula {
         (**self).typeset()
+    }
+
+    fn typeset_display(&self) -> Formula {
+        (**self).typeset_display()
     }
 }
 

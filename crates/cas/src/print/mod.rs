@@ -42,7 +42,146 @@ pub fn print_input(value: Expr) -> String {
     out
 }
 
+/// How wide a line of display math may be, in characters of the plain form, before a sum
+/// is broken across lines. About what fits the text width of the HTML book and an A4 page.
+pub const DISPLAY_LINE_WIDTH: usize = 72;
+
+/// The terms of a top-level sum, grouped into lines of at most `max_width` plain characters
+/// (a single wider term gets a line of its own); `None` when `value` is not a sum that needs
+/// breaking.
+fn broken_sum_lines(value: Expr, max_width: usize) -> Option<Vec<layout::Layout>> {
+    let layout::Layout::Sum(terms) = layout::layout(value) else {
+        return None;
+    };
+    let width_of = |term: &layout::Layout| {
+        let mut text = String::new();
+        plain::render(term, plain::Style::Unicode, &mut text);
+        text.chars().count() + 3
+    };
+    if terms.iter().map(|(_, term)| width_of(term)).sum::<usize>() <= max_width {
+        return None;
+    }
+    let mut lines: Vec<Vec<(bool, layout::Layout)>> = vec![Vec::new()];
+    let mut line_width = 0;
+    for (negative, term) in terms {
+        let width = width_of(&term);
+        let current = lines.last_mut().expect("there is always a current line");
+        if !current.is_empty() && line_width + width > max_width {
+            lines.push(Vec::new());
+            line_width = 0;
+        }
+        line_width += width;
+        lines
+            .last_mut()
+            .expect("a line was just ensured")
+            .push((negative, term));
+    }
+    Some(lines.into_iter().map(layout::Layout::Sum).collect())
+}
+
+/// Renders broken lines with `render`, each continuation line starting with its sign:
+/// `(first line, [(negative, rest of line)])`.
+fn render_lines(
+    lines: Vec<layout::Layout>,
+    render: impl Fn(&layout::Layout) -> String,
+) -> (String, Vec<(bool, String)>) {
+    let mut rendered = lines.into_iter().map(|line| {
+        let layout::Layout::Sum(mut terms) = line else {
+            unreachable!("lines are sums")
+        };
+        let negative = terms.first().is_some_and(|(negative, _)| *negative);
+        if let Some(first) = terms.first_mut() {
+            first.0 = false;
+        }
+        (negative, render(&layout::Layout::Sum(terms)))
+    });
+    let (first_negative, first) = rendered.next().unwrap_or_default();
+    let first = if first_negative {
+        format!("-{first}")
+    } else {
+        first
+    };
+    (first, rendered.collect())
+}
+
+/// LaTeX for display math: like [`print_latex`], but a sum wider than `max_width` plain
+/// characters is set over several lines in an `aligned` environment, each continuation line
+/// starting with its sign.
+pub fn print_latex_display(value: Expr, max_width: usize) -> String {
+    latex_display_with_prefix(None, value, max_width)
+}
+
+fn latex_display_with_prefix(left_side: Option<String>, value: Expr, max_width: usize) -> String {
+    let Some(lines) = broken_sum_lines(value, max_width) else {
+        return match left_side {
+            Some(left) => format!("{left} = {}", print_latex(value)),
+            None => print_latex(value),
+        };
+    };
+    let (first, rest) = render_lines(lines, |line| {
+        let mut out = String::new();
+        latex::render(line, &mut out);
+        out
+    });
+    let mut out = String::from("\\begin{aligned}");
+    match &left_side {
+        Some(left) => out.push_str(&format!(" {left} &= {first}")),
+        None => out.push_str(&format!(" & {first}")),
+    }
+    for (negative, line) in rest {
+        let sign = if negative { "-" } else { "+" };
+        let indent = if left_side.is_some() {
+            "&\\quad {}"
+        } else {
+            "& {}"
+        };
+        out.push_str(&format!(" \\\\ {indent}{sign} {line}"));
+    }
+    out.push_str(" \\end{aligned}");
+    out
+}
+
+/// Typst math for display: like [`print_typst`], with sums wider than `max_width` plain
+/// characters broken over lines (`\` line breaks, `&` alignment points).
+pub fn print_typst_display(value: Expr, max_width: usize) -> String {
+    typst_display_with_prefix(None, value, max_width)
+}
+
+fn typst_display_with_prefix(left_side: Option<String>, value: Expr, max_width: usize) -> String {
+    let Some(lines) = broken_sum_lines(value, max_width) else {
+        return match left_side {
+            Some(left) => format!("{left} = {}", print_typst(value)),
+            None => print_typst(value),
+        };
+    };
+    let (first, rest) = render_lines(lines, |line| {
+        let mut out = String::new();
+        typst::render(line, &mut out);
+        out
+    });
+    let mut out = match &left_side {
+        Some(left) => format!("{left} &= {first}"),
+        None => format!("& {first}"),
+    };
+    for (negative, line) in rest {
+        let sign = if negative { "-" } else { "+" };
+        let indent = if left_side.is_some() { "& quad" } else { "&" };
+        out.push_str(&format!(" \\\n{indent} {sign} {line}"));
+    }
+    out
+}
+
 impl Expr {
+    /// LaTeX for display math with long sums broken, see [`print_latex_display`].
+    pub fn to_latex_display(self) -> String {
+        print_latex_display(self, DISPLAY_LINE_WIDTH)
+    }
+
+    /// Typst for display math with long sums broken, see [`print_typst_display`].
+    pub fn to_typst_display(self) -> String {
+        print_typst_display(self, DISPLAY_LINE_WIDTH)
+    }
+
     /// LaTeX math, see [`print_latex`].
     pub fn to_latex(self) -> String {
         print_latex(self)
@@ -65,6 +204,18 @@ impl Expr {
 }
 
 impl Equation {
+    /// LaTeX for display math, `lhs = rhs` with a long right-hand side broken across aligned
+    /// lines.
+    pub fn to_latex_display(&self) -> String {
+        latex_display_with_prefix(Some(print_latex(self.lhs)), self.rhs, DISPLAY_LINE_WIDTH)
+    }
+
+    /// Typst for display math, `lhs = rhs` with a long right-hand side broken across aligned
+    /// lines.
+    pub fn to_typst_display(&self) -> String {
+        typst_display_with_prefix(Some(print_typst(self.lhs)), self.rhs, DISPLAY_LINE_WIDTH)
+    }
+
     /// LaTeX math, `lhs = rhs`.
     pub fn to_latex(&self) -> String {
         format!("{} = {}", print_latex(self.lhs), print_latex(self.rhs))
