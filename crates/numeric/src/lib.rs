@@ -1,4 +1,4 @@
-//! f64 work: numeric linear algebra with nalgebra, and later compiled evaluation and ODE integration.
+//! f64 work: numeric linear algebra with nalgebra, compiled evaluation of expressions and ODE integration.
 //!
 //! The bridge between the exact engine and floating point: [`to_nalgebra`] turns a
 //! [`Matrix`] of numbers into an nalgebra [`DMatrix<f64>`] (an error names the first entry that
@@ -9,7 +9,12 @@
 //! * [`solve_by_inverse`] — `inv(A)*b`, for comparison;
 //! * both report the residual `‖A·x − b‖₂` and the condition number `κ₂(A) = σ_max/σ_min`,
 //!   the two numbers that explain why the backslash is preferred;
-//! * [`eigenvalues_numeric`] — eigenvalues from the real Schur form.
+//! * [`eigenvalues_numeric`] — eigenvalues from the real Schur form;
+//! * [`CompiledFunction`] — expressions compiled to straight-line register code with shared
+//!   subexpressions, for right-hand sides evaluated many times;
+//! * [`integrate`], [`ode45`], [`ode23s`] — initial value problems with adaptive steps:
+//!   Dormand–Prince 5(4) (through the `ode_solvers` crate) and MATLAB's `ode23s` Rosenbrock
+//!   method for stiff systems.
 //!
 //! ```
 //! use symlab_cas::matrix;
@@ -32,13 +37,18 @@
 //! SVD), §7.5 (the QR algorithm), and §2.6 and §3.5 for the condition number and why
 //! `inv(A)*b` has residuals of order `κ(A)·ε` where the LU solve has order `ε`.
 
+mod compiled;
+mod ode;
+
+pub use compiled::{CompiledFunction, Evaluator};
 pub use nalgebra;
 pub use nalgebra::{Complex, DMatrix};
+pub use ode::{OdeMethod, OdeOptions, Trajectory, integrate, ode23s, ode45};
 use symlab_cas::{Expr, Matrix};
 use thiserror::Error;
 
 /// Why a numeric operation has no result.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[derive(Debug, Clone, PartialEq, Error)]
 pub enum NumericError {
     /// An entry is not a number (a symbol remained, or the value is not finite).
     #[error(
@@ -92,6 +102,43 @@ pub enum NumericError {
     /// The singular value decomposition did not converge.
     #[error("the singular value decomposition did not converge")]
     NoConvergence,
+    /// A leaf of the expressions being compiled is not one of the inputs.
+    #[error("compile: `{leaf}` occurs in the expressions but is not one of the inputs")]
+    MissingInput {
+        /// The leaf, in plain text.
+        leaf: String,
+    },
+    /// A function has no numeric value (the Dirac delta).
+    #[error("compile: `{expression}` has no numeric value")]
+    NoNumericValue {
+        /// The expression, in plain text.
+        expression: String,
+    },
+    /// A compiled function was called with slices of the wrong lengths.
+    #[error(
+        "evaluate: given {inputs} inputs and room for {outputs} outputs, but the function has {expected_inputs} inputs and {expected_outputs} outputs"
+    )]
+    EvaluationShape {
+        /// Inputs given.
+        inputs: usize,
+        /// Inputs the function takes.
+        expected_inputs: usize,
+        /// Output slots given.
+        outputs: usize,
+        /// Outputs the function has.
+        expected_outputs: usize,
+    },
+    /// The ODE problem is malformed (empty state, bad interval, bad tolerances).
+    #[error("ode: {0}")]
+    OdeProblem(String),
+    /// The integrator could not reach the end of the interval.
+    #[error("ode: stopped at t = {time}: {reason}")]
+    OdeFailed {
+        /// Where it stopped.
+        time: f64,
+        /// Why.
+        reason: String,
+    },
 }
 
 /// How a numeric solution was computed.

@@ -50,8 +50,9 @@ pub mod prelude {
         positive, rat, real, roots, sign, sign_of, sin, solve, sqrt, sym, syms, tan, time,
     };
     pub use symlab_numeric::{
-        NumericError, NumericMethod, NumericSolution, condition_number, eigenvalues_numeric,
-        from_nalgebra, solve_by_inverse, solve_numeric, to_nalgebra,
+        CompiledFunction, NumericError, NumericMethod, NumericSolution, OdeMethod, OdeOptions,
+        Trajectory, condition_number, eigenvalues_numeric, from_nalgebra, integrate, ode23s, ode45,
+        solve_by_inverse, solve_numeric, to_nalgebra,
     };
     pub use symlab_plot::{LinePlot, TrajectoryPlot3, plot, plot3};
 }

@@ -1,0 +1,569 @@
+//! Compiled evaluation: expressions turned into straight-line code over a flat array of f64
+//! registers, for right-hand sides that are evaluated millions of times.
+//!
+//! Compilation walks the expression DAG once in post-order. Because the engine hash-conses
+//! expressions, equal subexpressions are the same handle, so each is computed once and kept in
+//! its own register: common subexpressions are shared across all outputs for free.
+//!
+//! **Invariant:** an instruction only reads registers written by earlier instructions (or the
+//! inputs, registers `0..n_inputs`), so one forward pass evaluates everything; evaluation
+//! allocates nothing.
+
+use std::collections::HashMap;
+
+use symlab_cas::{Expr, FunctionKind, Number, View};
+
+use crate::NumericError;
+
+/// One step of a compiled function. `target` and the operands are register indices.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Instruction {
+    Constant {
+        target: usize,
+        value: f64,
+    },
+    /// `target = accumulator + factor · operand` (sums are chains of these).
+    MultiplyAdd {
+        target: usize,
+        accumulator: usize,
+        operand: usize,
+        factor: f64,
+    },
+    /// `target = constant + factor · operand` (the first term of a sum).
+    ScaleShift {
+        target: usize,
+        operand: usize,
+        factor: f64,
+        constant: f64,
+    },
+    Multiply {
+        target: usize,
+        left: usize,
+        right: usize,
+    },
+    Scale {
+        target: usize,
+        operand: usize,
+        factor: f64,
+    },
+    PowerInteger {
+        target: usize,
+        base: usize,
+        exponent: i32,
+    },
+    Sqrt {
+        target: usize,
+        operand: usize,
+    },
+    PowerReal {
+        target: usize,
+        base: usize,
+        exponent: f64,
+    },
+    PowerGeneral {
+        target: usize,
+        base: usize,
+        exponent: usize,
+    },
+    Unary {
+        target: usize,
+        operand: usize,
+        function: UnaryFunction,
+    },
+    Atan2 {
+        target: usize,
+        y: usize,
+        x: usize,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum UnaryFunction {
+    Sin,
+    Cos,
+    Tan,
+    Exp,
+    Log,
+    Abs,
+    Sign,
+    Heaviside,
+}
+
+/// A vector of expressions compiled for fast numeric evaluation at many points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompiledFunction {
+    n_inputs: usize,
+    n_registers: usize,
+    instructions: Vec<Instruction>,
+    outputs: Vec<usize>,
+}
+
+impl CompiledFunction {
+    /// Compiles `outputs` as functions of `inputs` (symbols, coordinates such as φ₁(t) or
+    /// velocities such as φ̇₁: anything that is a leaf of the expressions).
+    ///
+    /// An error names a leaf that is not among the inputs, or a function that has no numeric
+    /// value (the Dirac delta).
+    pub fn compile(outputs: &[Expr], inputs: &[Expr]) -> Result<CompiledFunction, NumericError> {
+        let mut compiler = Compiler {
+            registers: HashMap::new(),
+            instructions: Vec::new(),
+            n_registers: inputs.len(),
+        };
+        for (index, input) in inputs.iter().enumerate() {
+            compiler.registers.entry(*input).or_insert(index);
+        }
+        let mut output_registers = Vec::with_capacity(outputs.len());
+        for output in outputs {
+            output_registers.push(compiler.register_of(*output)?);
+        }
+        Ok(CompiledFunction {
+            n_inputs: inputs.len(),
+            n_registers: compiler.n_registers,
+            instructions: compiler.instructions,
+            outputs: output_registers,
+        })
+    }
+
+    /// Number of inputs.
+    pub fn n_inputs(&self) -> usize {
+        self.n_inputs
+    }
+
+    /// Number of outputs.
+    pub fn n_outputs(&self) -> usize {
+        self.outputs.len()
+    }
+
+    /// Number of instructions (a measure of the work per evaluation).
+    pub fn n_instructions(&self) -> usize {
+        self.instructions.len()
+    }
+
+    /// A reusable evaluator with its own registers.
+    pub fn evaluator(&self) -> Evaluator<'_> {
+        Evaluator {
+            function: self,
+            registers: vec![0.0; self.n_registers],
+        }
+    }
+
+    /// Evaluates once at `inputs` (allocates; use an [`Evaluator`] in loops).
+    pub fn eval(&self, inputs: &[f64]) -> Result<Vec<f64>, NumericError> {
+        let mut outputs = vec![0.0; self.outputs.len()];
+        self.evaluator().eval_into(inputs, &mut outputs)?;
+        Ok(outputs)
+    }
+}
+
+/// Registers for evaluating one [`CompiledFunction`] repeatedly without allocating.
+#[derive(Debug, Clone)]
+pub struct Evaluator<'a> {
+    function: &'a CompiledFunction,
+    registers: Vec<f64>,
+}
+
+impl Evaluator<'_> {
+    /// Evaluates at `inputs`, writing the outputs; the slices' lengths must match the
+    /// function's (an error says which does not).
+    pub fn eval_into(&mut self, inputs: &[f64], outputs: &mut [f64]) -> Result<(), NumericError> {
+        let function = self.function;
+        if inputs.len() != function.n_inputs || outputs.len() != function.outputs.len() {
+            return Err(NumericError::EvaluationShape {
+                inputs: inputs.len(),
+                expected_inputs: function.n_inputs,
+                outputs: outputs.len(),
+                expected_outputs: function.outputs.len(),
+            });
+        }
+        self.run(inputs);
+        for (output, register) in outputs.iter_mut().zip(&function.outputs) {
+            *output = self.registers[*register];
+        }
+        Ok(())
+    }
+
+    fn run(&mut self, inputs: &[f64]) {
+        let registers = &mut self.registers;
+        registers[..inputs.len()].copy_from_slice(inputs);
+        for instruction in &self.function.instructions {
+            match *instruction {
+                Instruction::Constant { target, value } => registers[target] = value,
+                Instruction::MultiplyAdd {
+                    target,
+                    accumulator,
+                    operand,
+                    factor,
+                } => {
+                    registers[target] = registers[accumulator] + factor * registers[operand];
+                }
+                Instruction::ScaleShift {
+                    target,
+                    operand,
+                    factor,
+                    constant,
+                } => {
+                    registers[target] = constant + factor * registers[operand];
+                }
+                Instruction::Multiply {
+                    target,
+                    left,
+                    right,
+                } => registers[target] = registers[left] * registers[right],
+                Instruction::Scale {
+                    target,
+                    operand,
+                    factor,
+                } => registers[target] = factor * registers[operand],
+                Instruction::PowerInteger {
+                    target,
+                    base,
+                    exponent,
+                } => registers[target] = registers[base].powi(exponent),
+                Instruction::Sqrt { target, operand } => {
+                    registers[target] = registers[operand].sqrt()
+                }
+                Instruction::PowerReal {
+                    target,
+                    base,
+                    exponent,
+                } => registers[target] = registers[base].powf(exponent),
+                Instruction::PowerGeneral {
+                    target,
+                    base,
+                    exponent,
+                } => {
+                    registers[target] = registers[base].powf(registers[exponent]);
+                }
+                Instruction::Unary {
+                    target,
+                    operand,
+                    function,
+                } => {
+                    let value = registers[operand];
+                    registers[target] = match function {
+                        UnaryFunction::Sin => value.sin(),
+                        UnaryFunction::Cos => value.cos(),
+                        UnaryFunction::Tan => value.tan(),
+                        UnaryFunction::Exp => value.exp(),
+                        UnaryFunction::Log => value.ln(),
+                        UnaryFunction::Abs => value.abs(),
+                        UnaryFunction::Sign => {
+                            if value > 0.0 {
+                                1.0
+                            } else if value < 0.0 {
+                                -1.0
+                            } else {
+                                0.0
+                            }
+                        }
+                        UnaryFunction::Heaviside => {
+                            if value > 0.0 {
+                                1.0
+                            } else if value < 0.0 {
+                                0.0
+                            } else {
+                                0.5
+                            }
+                        }
+                    };
+                }
+                Instruction::Atan2 { target, y, x } => {
+                    registers[target] = registers[y].atan2(registers[x])
+                }
+            }
+        }
+    }
+}
+
+struct Compiler {
+    registers: HashMap<Expr, usize>,
+    instructions: Vec<Instruction>,
+    n_registers: usize,
+}
+
+impl Compiler {
+    fn new_register(&mut self) -> usize {
+        self.n_registers += 1;
+        self.n_registers - 1
+    }
+
+    fn constant(&mut self, value: f64) -> usize {
+        let target = self.new_register();
+        self.instructions
+            .push(Instruction::Constant { target, value });
+        target
+    }
+
+    /// The register holding `expression`, compiling it (and its children, iteratively in
+    /// post-order, so deep expressions cannot overflow the stack) if needed.
+    fn register_of(&mut self, expression: Expr) -> Result<usize, NumericError> {
+        let mut stack = vec![(expression, false)];
+        while let Some((current, children_done)) = stack.pop() {
+            if self.registers.contains_key(&current) {
+                continue;
+            }
+            if !children_done {
+                stack.push((current, true));
+                for child in current.children() {
+                    if !self.registers.contains_key(&child) {
+                        stack.push((child, false));
+                    }
+                }
+                continue;
+            }
+            let register = self.emit(current)?;
+            self.registers.insert(current, register);
+        }
+        Ok(self.registers[&expression])
+    }
+
+    fn emit(&mut self, expression: Expr) -> Result<usize, NumericError> {
+        let register = |compiler: &Compiler, child: Expr| compiler.registers[&child];
+        Ok(match expression.view() {
+            View::Number(number) => self.constant(number_value(number)),
+            View::Symbol(_) | View::Applied { .. } => {
+                return Err(NumericError::MissingInput {
+                    leaf: expression.to_plain(),
+                });
+            }
+            View::Add { constant, terms } => {
+                let constant = number_value(constant);
+                let mut accumulator: Option<usize> = None;
+                for term in terms {
+                    let factor = number_of(term.coefficient);
+                    let operand = register(self, term.rest);
+                    let target = self.new_register();
+                    self.instructions.push(match accumulator {
+                        None => Instruction::ScaleShift {
+                            target,
+                            operand,
+                            factor,
+                            constant,
+                        },
+                        Some(accumulator) => Instruction::MultiplyAdd {
+                            target,
+                            accumulator,
+                            operand,
+                            factor,
+                        },
+                    });
+                    accumulator = Some(target);
+                }
+                match accumulator {
+                    Some(register) => register,
+                    None => self.constant(constant),
+                }
+            }
+            View::Mul {
+                coefficient,
+                factors,
+            } => {
+                let mut product: Option<usize> = None;
+                for factor in factors {
+                    let power = self.power(factor.coefficient, register(self, factor.rest))?;
+                    product = Some(match product {
+                        None => power,
+                        Some(left) => {
+                            let target = self.new_register();
+                            self.instructions.push(Instruction::Multiply {
+                                target,
+                                left,
+                                right: power,
+                            });
+                            target
+                        }
+                    });
+                }
+                let coefficient = number_value(coefficient);
+                match product {
+                    Some(operand) if coefficient == 1.0 => operand,
+                    Some(operand) => {
+                        let target = self.new_register();
+                        self.instructions.push(Instruction::Scale {
+                            target,
+                            operand,
+                            factor: coefficient,
+                        });
+                        target
+                    }
+                    None => self.constant(coefficient),
+                }
+            }
+            View::Pow { base, exponent } => self.power(exponent, register(self, base))?,
+            View::Function { kind, args } => {
+                let target = self.new_register();
+                let unary = |function| Instruction::Unary {
+                    target,
+                    operand: register(self, args[0]),
+                    function,
+                };
+                let instruction = match kind {
+                    FunctionKind::Sin => unary(UnaryFunction::Sin),
+                    FunctionKind::Cos => unary(UnaryFunction::Cos),
+                    FunctionKind::Tan => unary(UnaryFunction::Tan),
+                    FunctionKind::Exp => unary(UnaryFunction::Exp),
+                    FunctionKind::Log => unary(UnaryFunction::Log),
+                    FunctionKind::Abs => unary(UnaryFunction::Abs),
+                    FunctionKind::Sign => unary(UnaryFunction::Sign),
+                    FunctionKind::Heaviside => unary(UnaryFunction::Heaviside),
+                    FunctionKind::Atan2 => Instruction::Atan2 {
+                        target,
+                        y: register(self, args[0]),
+                        x: register(self, args[1]),
+                    },
+                    FunctionKind::Dirac => {
+                        return Err(NumericError::NoNumericValue {
+                            expression: expression.to_plain(),
+                        });
+                    }
+                };
+                self.instructions.push(instruction);
+                target
+            }
+        })
+    }
+
+    /// `base ^ exponent` with the base already in `base_register`.
+    fn power(&mut self, exponent: Expr, base_register: usize) -> Result<usize, NumericError> {
+        let target;
+        let instruction = match exponent.view() {
+            View::Number(Number::Exact(value)) if value.is_one() => return Ok(base_register),
+            View::Number(Number::Exact(value))
+                if value.is_integer()
+                    && value
+                        .to_i64()
+                        .is_some_and(|n| n.unsigned_abs() <= i32::MAX as u64) =>
+            {
+                target = self.new_register();
+                Instruction::PowerInteger {
+                    target,
+                    base: base_register,
+                    exponent: value.to_i64().unwrap_or_default() as i32,
+                }
+            }
+            View::Number(number) => {
+                let value = number_value(number);
+                target = self.new_register();
+                if value == 0.5 {
+                    Instruction::Sqrt {
+                        target,
+                        operand: base_register,
+                    }
+                } else {
+                    Instruction::PowerReal {
+                        target,
+                        base: base_register,
+                        exponent: value,
+                    }
+                }
+            }
+            _ => {
+                let exponent_register = self.register_of(exponent)?;
+                target = self.new_register();
+                Instruction::PowerGeneral {
+                    target,
+                    base: base_register,
+                    exponent: exponent_register,
+                }
+            }
+        };
+        self.instructions.push(instruction);
+        Ok(target)
+    }
+}
+
+fn number_value(number: &Number) -> f64 {
+    number.to_f64()
+}
+
+fn number_of(expression: Expr) -> f64 {
+    match expression.view() {
+        View::Number(number) => number.to_f64(),
+        _ => f64::NAN,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashMap as Map;
+    use symlab_cas::{atan2, coord, cos, exp, rat, sin, sqrt, sym};
+
+    fn check(expression: Expr, inputs: &[Expr], points: &[&[f64]]) {
+        let compiled = CompiledFunction::compile(&[expression], inputs).unwrap();
+        for point in points {
+            let values: Map<Expr, f64> =
+                inputs.iter().copied().zip(point.iter().copied()).collect();
+            let expected = expression.eval_f64(&values).unwrap();
+            let got = compiled.eval(point).unwrap()[0];
+            assert!(
+                (got - expected).abs() <= 1e-12 * expected.abs().max(1.0),
+                "{} at {point:?}: {got} vs {expected}",
+                expression.to_plain()
+            );
+        }
+    }
+
+    #[test]
+    fn compiled_values_agree_with_the_engine_evaluator() {
+        let [x, y] = [sym("x"), sym("y")];
+        let points: &[&[f64]] = &[&[0.3, -1.2], &[2.0, 0.5], &[-0.7, 3.1]];
+        for expression in [
+            3 * x.pow(2) * y - x / y + rat(1, 3),
+            sin(x * y) + cos(x).pow(2) - exp(-x) * y.pow(3),
+            sqrt(x * x + y * y) + atan2(y, x),
+            (x + 1).pow(y) + x.pow(rat(3, 2)).pow(2),
+            x.pow(-3) + 2.5 * y,
+        ] {
+            check(expression, &[x, y], points);
+        }
+    }
+
+    #[test]
+    fn coordinates_and_velocities_are_inputs_and_shared_subexpressions_are_computed_once() {
+        let phi = coord("phi_1");
+        let shared = sin(phi - 1) * phi.dot();
+        let outputs = [shared + 1, shared * 2, shared.pow(2)];
+        let compiled = CompiledFunction::compile(&outputs, &[phi, phi.dot()]).unwrap();
+        let values = compiled.eval(&[0.4, 2.0]).unwrap();
+        let expected = (0.4f64 - 1.0).sin() * 2.0;
+        assert!((values[0] - (expected + 1.0)).abs() < 1e-14);
+        assert!((values[1] - 2.0 * expected).abs() < 1e-14);
+        assert!((values[2] - expected * expected).abs() < 1e-14);
+        let sines = compiled
+            .instructions
+            .iter()
+            .filter(|instruction| {
+                matches!(
+                    instruction,
+                    Instruction::Unary {
+                        function: UnaryFunction::Sin,
+                        ..
+                    }
+                )
+            })
+            .count();
+        assert_eq!(
+            sines, 1,
+            "sin(φ₁ − 1) is computed once for all three outputs"
+        );
+    }
+
+    #[test]
+    fn a_leaf_that_is_not_an_input_is_an_error_naming_it() {
+        let [x, y] = [sym("x"), sym("y")];
+        let error = CompiledFunction::compile(&[x + y], &[x]).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "compile: `y` occurs in the expressions but is not one of the inputs"
+        );
+        let mut evaluator_source = CompiledFunction::compile(&[x], &[x]).unwrap();
+        let error = evaluator_source
+            .evaluator()
+            .eval_into(&[1.0, 2.0], &mut [0.0])
+            .unwrap_err();
+        assert!(error.to_string().contains("2 inputs"), "{error}");
+        evaluator_source.n_inputs = 1;
+    }
+}
