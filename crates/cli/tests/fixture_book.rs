@@ -183,6 +183,16 @@ fn blocks_share_state_and_their_outputs_replace_them() {
         "a plot is an inline SVG figure"
     );
     assert!(options.contains("a parabola"));
+    let script_tags = |page: &str| page.matches("<script").count();
+    assert_eq!(
+        script_tags(&options),
+        script_tags(&book.page("prose-only.html")),
+        "a symbol named <script> adds no script tag: the page has only mdBook's own"
+    );
+    assert!(
+        options.contains("<mo>&lt;</mo>"),
+        "the symbol's angle brackets are escaped in the formula"
+    );
     assert!(
         book.page("prose-only.html").contains("<math"),
         "math in a chapter without blocks"
@@ -392,6 +402,63 @@ fn bad_block_options_and_exits_are_reported() {
         ),
         "{message}"
     );
+}
+
+#[test]
+fn a_block_that_exhausts_memory_is_stopped_by_the_limit() {
+    let book = FixtureBook::copy();
+    let manifest = std::fs::read_to_string(book.root().join("book.toml")).unwrap();
+    std::fs::write(
+        book.root().join("book.toml"),
+        manifest.replace(
+            "[preprocessor.symlab]",
+            "[preprocessor.symlab]\nmemory-limit = 512",
+        ),
+    )
+    .unwrap();
+    book.write_chapter("hungry.md", "# Hungry\n\n```rust,symlab\nlet mut blocks = Vec::new();\nloop { blocks.push(vec![1u8; 64 << 20]); }\n```\n");
+    book.add_to_summary("[Hungry](hungry.md)");
+    let output = book.symlab("build");
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(message.contains("book/hungry.md: block 1 (line 3): ran out of memory: the chapter program may use at most 512 MiB"), "{message}");
+}
+
+#[test]
+fn two_builds_of_the_same_sources_give_identical_sites() {
+    let book = FixtureBook::copy();
+    assert_success(&book.symlab("build"));
+    let first = site_digest(&book.root().join("target/book/html"));
+    std::fs::remove_dir_all(book.root().join("target/symlab/cache")).unwrap();
+    assert_success(&book.symlab("build"));
+    let second = site_digest(&book.root().join("target/book/html"));
+    assert!(
+        book.statuses().iter().any(|(_, status)| status == "ran"),
+        "the second build really ran the blocks again"
+    );
+    assert_eq!(first, second, "every file of the site is byte-identical");
+}
+
+/// Every file below `directory` with its contents, in a stable order.
+fn site_digest(directory: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut files = Vec::new();
+    let mut stack = vec![directory.to_path_buf()];
+    while let Some(path) = stack.pop() {
+        if path.is_dir() {
+            stack.extend(
+                std::fs::read_dir(&path)
+                    .unwrap()
+                    .map(|entry| entry.unwrap().path()),
+            );
+        } else {
+            files.push((
+                path.strip_prefix(directory).unwrap().to_path_buf(),
+                std::fs::read(&path).unwrap(),
+            ));
+        }
+    }
+    files.sort();
+    files
 }
 
 #[test]

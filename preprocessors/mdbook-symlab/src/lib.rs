@@ -60,6 +60,8 @@ pub struct Settings {
     pub jobs: usize,
     /// Cargo target directory of the chapter programs, relative to the book root.
     pub build_directory: PathBuf,
+    /// Address-space limit of a chapter program, in MiB (0 = no limit).
+    pub memory_limit_mib: u64,
 }
 
 impl Settings {
@@ -83,6 +85,7 @@ impl Settings {
             engine: PathBuf::from("crates/symlab"),
             jobs: default_jobs,
             build_directory: default_build_directory(),
+            memory_limit_mib: 4096,
         };
         for (key, value) in table {
             match key.as_str() {
@@ -101,6 +104,16 @@ impl Settings {
                     None => {
                         return Err(PreprocessError::Config(format!(
                             "`engine = {value}`: give the path of the symlab crate as a string"
+                        )));
+                    }
+                },
+                "memory-limit" => match value.as_integer() {
+                    Some(mebibytes) if mebibytes >= 0 => {
+                        settings.memory_limit_mib = mebibytes as u64
+                    }
+                    _ => {
+                        return Err(PreprocessError::Config(format!(
+                            "`memory-limit = {value}`: give the limit in MiB as a whole number, e.g. `memory-limit = 4096` (0 for none)"
                         )));
                     }
                 },
@@ -123,7 +136,7 @@ impl Settings {
                 "command" | "before" | "after" | "renderers" | "optional" => {}
                 other => {
                     return Err(PreprocessError::Config(format!(
-                        "unknown key `{other}`; symlab reads `timeout`, `engine`, `jobs` and `build-dir` (and mdBook reads `command`, `before`, `after`, `renderers`, `optional`)"
+                        "unknown key `{other}`; symlab reads `timeout`, `memory-limit`, `engine`, `jobs` and `build-dir` (and mdBook reads `command`, `before`, `after`, `renderers`, `optional`)"
                     )));
                 }
             }
@@ -252,6 +265,7 @@ struct ChapterWork {
     outputs: Option<ChapterOutputs>,
     status: ChapterStatus,
     run_seconds: f64,
+    memory_limit_mib: u64,
 }
 
 /// Prints progress to standard error when it is a terminal.
@@ -357,6 +371,7 @@ pub fn process_book(
             outputs: None,
             status,
             run_seconds: 0.0,
+            memory_limit_mib: settings.memory_limit_mib,
         });
     }
 
@@ -540,6 +555,8 @@ fn run_all(
                             .iter()
                             .map(|block| block.options.timeout_seconds.map(Duration::from_secs))
                             .collect(),
+                        memory_bytes: (settings.memory_limit_mib > 0)
+                            .then(|| settings.memory_limit_mib * 1024 * 1024),
                     };
                     let started = Instant::now();
                     let executable = &executables[&work.package];
@@ -641,10 +658,18 @@ fn describe_run_failure(work: &ChapterWork, outcome: RunOutcome) -> ChapterFailu
             } else {
                 format!("\n{stderr_tail}")
             };
-            format!(
-                "{}: the chapter program ended early ({status}) without finishing its blocks; does the block call std::process::exit?{stderr}",
-                block_description(block)
-            )
+            if stderr_tail.contains("memory allocation of") {
+                format!(
+                    "{}: ran out of memory: the chapter program may use at most {} MiB (`memory-limit` in [preprocessor.symlab]){stderr}",
+                    block_description(block),
+                    work.memory_limit_mib
+                )
+            } else {
+                format!(
+                    "{}: the chapter program ended early ({status}) without finishing its blocks; does the block call std::process::exit?{stderr}",
+                    block_description(block)
+                )
+            }
         }
     };
     ChapterFailure {

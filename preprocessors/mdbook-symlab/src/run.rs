@@ -87,6 +87,8 @@ pub struct RunLimits {
     pub chapter: Duration,
     /// Per-block limits from `timeout=N`, by block index.
     pub per_block: Vec<Option<Duration>>,
+    /// Address-space limit of the program in bytes (enforced on Unix).
+    pub memory_bytes: Option<u64>,
 }
 
 /// Runs `executable` in `working_directory` and collects its outputs.
@@ -97,7 +99,9 @@ pub fn run_chapter_program(
     limits: &RunLimits,
 ) -> std::io::Result<RunOutcome> {
     std::fs::create_dir_all(working_directory)?;
-    let mut child = Command::new(executable)
+    let mut command = Command::new(executable);
+    limit_memory(&mut command, limits.memory_bytes);
+    let mut child = command
         .current_dir(working_directory)
         .env(STREAM_ENV, "1")
         .stdin(Stdio::null())
@@ -189,6 +193,32 @@ pub fn run_chapter_program(
     let stderr_bytes = stderr_reader.join().unwrap_or_default();
     Ok(collector.finish(status, &stderr_bytes))
 }
+
+/// Caps the child's address space so that a block that allocates without bound fails with an
+/// allocation error instead of exhausting the machine.
+#[cfg(unix)]
+fn limit_memory(command: &mut Command, bytes: Option<u64>) {
+    use std::os::unix::process::CommandExt;
+    let Some(bytes) = bytes else { return };
+    // SAFETY: the closure runs in the child between fork and exec, where only
+    // async-signal-safe functions may be called; setrlimit is one, and the closure neither
+    // allocates nor takes locks.
+    unsafe {
+        command.pre_exec(move || {
+            let limit = libc::rlimit {
+                rlim_cur: bytes as libc::rlim_t,
+                rlim_max: bytes as libc::rlim_t,
+            };
+            if libc::setrlimit(libc::RLIMIT_AS, &limit) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+}
+
+#[cfg(not(unix))]
+fn limit_memory(_command: &mut Command, _bytes: Option<u64>) {}
 
 /// Length of the longest prefix that does not end inside a UTF-8 sequence.
 fn decodable_prefix(bytes: &[u8]) -> usize {
