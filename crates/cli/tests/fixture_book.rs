@@ -102,16 +102,30 @@ impl FixtureBook {
     }
 }
 
-fn copy_directory(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for entry in std::fs::read_dir(from).unwrap() {
-        let entry = entry.unwrap();
-        let target = to.join(entry.file_name());
-        if entry.file_type().unwrap().is_dir() {
-            copy_directory(&entry.path(), &target);
+/// Every file below `directory`, as paths relative to it, sorted.
+fn files_below(directory: &Path) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    let mut stack = vec![directory.to_path_buf()];
+    while let Some(path) = stack.pop() {
+        if path.is_dir() {
+            stack.extend(
+                std::fs::read_dir(&path)
+                    .unwrap()
+                    .map(|entry| entry.unwrap().path()),
+            );
         } else {
-            std::fs::copy(entry.path(), target).unwrap();
+            files.push(path.strip_prefix(directory).unwrap().to_path_buf());
         }
+    }
+    files.sort();
+    files
+}
+
+fn copy_directory(from: &Path, to: &Path) {
+    for relative in files_below(from) {
+        let target = to.join(&relative);
+        std::fs::create_dir_all(target.parent().unwrap()).unwrap();
+        std::fs::copy(from.join(&relative), target).unwrap();
     }
 }
 
@@ -204,16 +218,9 @@ fn the_site_loads_nothing_from_the_network() {
     let book = FixtureBook::copy();
     assert_success(&book.symlab("build"));
     let mut checked = 0;
-    let mut stack = vec![book.root().join("target/book/html")];
-    while let Some(path) = stack.pop() {
-        if path.is_dir() {
-            stack.extend(
-                std::fs::read_dir(&path)
-                    .unwrap()
-                    .map(|entry| entry.unwrap().path()),
-            );
-            continue;
-        }
+    let site = book.root().join("target/book/html");
+    for relative in files_below(&site) {
+        let path = site.join(relative);
         let extension = path
             .extension()
             .and_then(|extension| extension.to_str())
@@ -441,24 +448,13 @@ fn two_builds_of_the_same_sources_give_identical_sites() {
 
 /// Every file below `directory` with its contents, in a stable order.
 fn site_digest(directory: &Path) -> Vec<(PathBuf, Vec<u8>)> {
-    let mut files = Vec::new();
-    let mut stack = vec![directory.to_path_buf()];
-    while let Some(path) = stack.pop() {
-        if path.is_dir() {
-            stack.extend(
-                std::fs::read_dir(&path)
-                    .unwrap()
-                    .map(|entry| entry.unwrap().path()),
-            );
-        } else {
-            files.push((
-                path.strip_prefix(directory).unwrap().to_path_buf(),
-                std::fs::read(&path).unwrap(),
-            ));
-        }
-    }
-    files.sort();
-    files
+    files_below(directory)
+        .into_iter()
+        .map(|relative| {
+            let contents = std::fs::read(directory.join(&relative)).unwrap();
+            (relative, contents)
+        })
+        .collect()
 }
 
 #[test]

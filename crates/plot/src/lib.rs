@@ -110,6 +110,26 @@ pub(crate) fn tick_label(value: &f64) -> String {
     }
 }
 
+/// Draws the legend of a chart in the house style: upper right, on a light box.
+pub(crate) fn draw_legend<'area, DB, CT>(
+    chart: &mut plotters::chart::ChartContext<'area, DB, CT>,
+) -> Result<(), PlotError>
+where
+    DB: plotters::prelude::DrawingBackend + 'area,
+    CT: plotters::coord::CoordTranslate,
+{
+    use plotters::prelude::*;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .legend_area_size(30 * OVERSAMPLING)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.3))
+        .label_font(font(14))
+        .draw()
+        .map_err(|error| PlotError::Drawing(error.to_string()))
+}
+
 /// Checks one series and returns its number of points.
 pub(crate) fn check_series(name: &str, axes: &[&[f64]]) -> Result<usize, PlotError> {
     let length = axes[0].len();

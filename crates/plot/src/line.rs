@@ -6,7 +6,9 @@
 
 use plotters::prelude::*;
 
-use crate::{OVERSAMPLING, PALETTE, PlotError, check_series, font, padded_range, tick_label};
+use crate::{
+    OVERSAMPLING, PALETTE, PlotError, check_series, draw_legend, font, padded_range, tick_label,
+};
 
 /// A 2-D plot of one or more line series.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -122,15 +124,7 @@ impl LinePlot {
                     });
             }
             if self.series.len() > 1 || !self.series[0].0.is_empty() {
-                chart
-                    .configure_series_labels()
-                    .position(SeriesLabelPosition::UpperRight)
-                    .legend_area_size(30 * OVERSAMPLING)
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK.mix(0.3))
-                    .label_font(font(14))
-                    .draw()
-                    .map_err(|error| drawing(&error))?;
+                draw_legend(&mut chart)?;
             }
             area.present().map_err(|error| drawing(&error))?;
         }

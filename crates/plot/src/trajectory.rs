@@ -6,7 +6,9 @@
 
 use plotters::prelude::*;
 
-use crate::{OVERSAMPLING, PALETTE, PlotError, check_series, font, padded_range, tick_label};
+use crate::{
+    OVERSAMPLING, PALETTE, PlotError, check_series, draw_legend, font, padded_range, tick_label,
+};
 
 /// A 3-D plot of one or more curves.
 #[derive(Debug, Clone, PartialEq)]
@@ -160,15 +162,7 @@ impl TrajectoryPlot3 {
             }
             let named = self.curves.iter().any(|curve| !curve.name.is_empty());
             if named {
-                chart
-                    .configure_series_labels()
-                    .position(SeriesLabelPosition::UpperRight)
-                    .legend_area_size(30 * OVERSAMPLING)
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK.mix(0.3))
-                    .label_font(font(14))
-                    .draw()
-                    .map_err(|error| drawing(&error))?;
+                draw_legend(&mut chart)?;
             }
             let axis_names: Vec<String> = ["x", "y", "z"]
                 .iter()

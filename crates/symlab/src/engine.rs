@@ -8,41 +8,23 @@ use symlab_outputs::Formula;
 
 use crate::typeset::Typeset;
 
-impl Typeset for Expr {
-    fn typeset(&self) -> Formula {
-        Formula {
-            latex: self.to_latex(),
-            typst: self.to_typst(),
-            text: self.to_plain(),
-        }
-    }
+/// Expressions and equations have the same four printers (inline and display, LaTeX and
+/// Typst); their `Typeset` impls differ only in the type.
+macro_rules! typeset_through_printers {
+    ($($printable:ty),*) => {$(
+        impl Typeset for $printable {
+            fn typeset(&self) -> Formula {
+                Formula { latex: self.to_latex(), typst: self.to_typst(), text: self.to_plain() }
+            }
 
-    fn typeset_display(&self) -> Formula {
-        Formula {
-            latex: self.to_latex_display(),
-            typst: self.to_typst_display(),
-            text: self.to_plain(),
+            fn typeset_display(&self) -> Formula {
+                Formula { latex: self.to_latex_display(), typst: self.to_typst_display(), text: self.to_plain() }
+            }
         }
-    }
+    )*};
 }
 
-impl Typeset for Equation {
-    fn typeset(&self) -> Formula {
-        Formula {
-            latex: self.to_latex(),
-            typst: self.to_typst(),
-            text: self.to_plain(),
-        }
-    }
-
-    fn typeset_display(&self) -> Formula {
-        Formula {
-            latex: self.to_latex_display(),
-            typst: self.to_typst_display(),
-            text: self.to_plain(),
-        }
-    }
-}
+typeset_through_printers!(Expr, Equation);
 
 impl Typeset for Rational {
     fn typeset(&self) -> Formula {
@@ -78,29 +60,18 @@ impl Typeset for Matrix {
     }
 }
 
-impl Typeset for LinSolution {
-    fn typeset(&self) -> Formula {
-        rendered(|target| self.render(target))
-    }
+/// Values that render themselves per [`Target`] get their three forms from one call each.
+macro_rules! typeset_through_render {
+    ($($renderable:ty),*) => {$(
+        impl Typeset for $renderable {
+            fn typeset(&self) -> Formula {
+                rendered(|target| self.render(target))
+            }
+        }
+    )*};
 }
 
-impl Typeset for LinearSystemAnalysis {
-    fn typeset(&self) -> Formula {
-        rendered(|target| self.render(target))
-    }
-}
-
-impl Typeset for SolveOutcome {
-    fn typeset(&self) -> Formula {
-        rendered(|target| self.render(target))
-    }
-}
-
-impl Typeset for Root {
-    fn typeset(&self) -> Formula {
-        rendered(|target| self.render(target))
-    }
-}
+typeset_through_render!(LinSolution, LinearSystemAnalysis, SolveOutcome, Root);
 
 impl Typeset for PolynomialRoots {
     fn typeset(&self) -> Formula {
