@@ -104,3 +104,9 @@ pub use crate::solve::{
     SolveOutcome, Target, Verification, linear_coefficients, linsolve, roots,
     roots_of_coefficients, solve,
 };
+
+// ordinary differential equations
+mod dsolve;
+pub use crate::dsolve::{
+    DsolveError, OdeCheck, OdeSolution, Stability, dsolve, dsolve_with_initial_values,
+};

@@ -177,6 +177,18 @@ impl Typeset for NumericMethod {
     }
 }
 
+// Ordinary differential equations: a solution shows as y(t) = …, broken across lines when long.
+
+impl Typeset for symlab_cas::OdeSolution {
+    fn typeset(&self) -> Formula {
+        self.as_equation().typeset()
+    }
+
+    fn typeset_display(&self) -> Formula {
+        self.as_equation().typeset_display()
+    }
+}
+
 #[cfg(test)]
 mod linear_algebra_tests {
     use super::*;
