@@ -167,4 +167,13 @@ mod tests {
         assert_eq!(location(1024 + 2047), (1, 2047));
         assert_eq!(location(1024 + 2048), (2, 0));
     }
+
+    /// Every stored node takes a slot of this size, and a process builds
+    /// millions. Fresh slots cost page faults: with symbols stored inline
+    /// (176-byte slots), building new expressions took a third longer.
+    #[test]
+    fn node_slots_stay_small() {
+        let slot = std::mem::size_of::<std::sync::OnceLock<crate::expr::Node>>();
+        assert!(slot <= 104, "a node slot takes {slot} bytes");
+    }
 }

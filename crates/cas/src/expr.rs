@@ -154,7 +154,9 @@ pub(crate) struct Applied {
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub(crate) enum Node {
     Number(Number),
-    Symbol(Symbol),
+    /// Boxed: a symbol's assumptions are large, and every node takes the
+    /// size of the largest kind in the arena.
+    Symbol(Box<Symbol>),
     Applied(Applied),
     Function(FunctionKind, Box<[Expr]>),
     Pow(Expr, Expr),
@@ -280,10 +282,10 @@ impl Expr {
     }
 
     pub(crate) fn raw_symbol(name: &str, assumptions: Assumptions) -> Expr {
-        Expr::intern(Node::Symbol(Symbol {
+        Expr::intern(Node::Symbol(Box::new(Symbol {
             name: name.into(),
             assumptions,
-        }))
+        })))
     }
 
     pub(crate) fn raw_applied(name: &str, derivative_order: u32, argument: Expr) -> Expr {
@@ -305,7 +307,7 @@ impl Expr {
     /// The symbol, if this expression is one.
     pub fn as_symbol(self) -> Option<&'static Symbol> {
         match self.node() {
-            Node::Symbol(symbol) => Some(symbol),
+            Node::Symbol(symbol) => Some(&**symbol),
             _ => None,
         }
     }

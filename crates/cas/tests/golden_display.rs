@@ -68,3 +68,13 @@ fn the_sheets_rotation_matrices_print_as_bracketed_matrices() {
         .collect();
     insta::assert_snapshot!("sheet_rotation_matrices", rendered.join("\n\n"));
 }
+
+#[test]
+fn names_with_a_dot_prefix_print_with_a_dot_accent() {
+    // The lab sheet names ẏ(0) `dot_y0` (Table 1.1).
+    let name = sym("dot_y0");
+    assert_eq!(name.to_latex(), "\\dot{y}_{0}");
+    assert_eq!(name.to_typst(), "dot(y)_0");
+    assert_eq!(name.to_plain(), "y\u{307}₀");
+    assert_eq!(sym("ddot_phi_1").to_latex(), "\\ddot{\\varphi}_{1}");
+}

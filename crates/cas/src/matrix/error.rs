@@ -56,6 +56,14 @@ pub enum MatrixError {
         /// Its rank.
         rank: usize,
     },
+    /// The operation has no closed form for this matrix with what the engine knows.
+    #[error("{operation}: {reason}")]
+    NoClosedForm {
+        /// The operation, e.g. `expm`.
+        operation: &'static str,
+        /// Why, and what would help.
+        reason: String,
+    },
     /// The eigenvalues could not be found (see [`RootsError`]).
     #[error("eig: {0}")]
     Roots(#[from] RootsError),

@@ -10,13 +10,15 @@
 //! Submodules: `exact` (rational matrices: Bareiss determinant, incremental elimination),
 //! `berkowitz` (division-free determinant, characteristic polynomial and adjugate for symbolic
 //! entries), `elimination` (rank, rref, nullspace and inverse on top of both), `eigen`
-//! (eigenvalues and eigenvectors), `print` (LaTeX, Typst and plain text).
+//! (eigenvalues and eigenvectors), `exponential` (the matrix exponential e^{At}), `print`
+//! (LaTeX, Typst and plain text).
 
 mod berkowitz;
 mod eigen;
 pub(crate) mod elimination;
 mod error;
 pub(crate) mod exact;
+mod exponential;
 mod print;
 
 use std::ops::{Add, Index, IndexMut, Mul, Neg, Sub};

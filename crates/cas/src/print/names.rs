@@ -4,7 +4,19 @@
 //! Invariant: a name is split the same way for every back end — `phi_1` is
 //! the base `phi` with subscript `1`, `J_G1xx` is `J` with `G1xx`, `x1` is `x`
 //! with `1`, `phi_x_t` is `phi` with the subscript name `x_t` (split again
-//! recursively) — so the three outputs always agree.
+//! recursively) — so the three outputs always agree. A name that starts with `dot_` or
+//! `ddot_` is the rest of the name with one or two dots over its base (`dot_y0` is ẏ₀, the
+//! lab sheet's name for ẏ(0)).
+
+/// The time-derivative accent a name asks for with a `dot_`/`ddot_` prefix, and the rest.
+fn accent(name: &str) -> (u32, &str) {
+    for (prefix, dots) in [("ddot_", 2), ("dot_", 1)] {
+        if let Some(rest) = name.strip_prefix(prefix).filter(|rest| !rest.is_empty()) {
+            return (dots, rest);
+        }
+    }
+    (0, name)
+}
 
 /// A name split into a base and an optional subscript name.
 pub(crate) struct SplitName<'a> {
@@ -118,12 +130,15 @@ pub(crate) fn latex_subscript(subscript: Option<&str>) -> String {
 
 /// A whole name in LaTeX.
 pub(crate) fn latex_name(name: &str) -> String {
+    let (dots, name) = accent(name);
     let parts = split(name);
-    format!(
-        "{}{}",
-        latex_base(parts.base),
-        latex_subscript(parts.subscript)
-    )
+    let base = latex_base(parts.base);
+    let base = match dots {
+        1 => format!("\\dot{{{base}}}"),
+        2 => format!("\\ddot{{{base}}}"),
+        _ => base,
+    };
+    format!("{base}{}", latex_subscript(parts.subscript))
 }
 
 /// The base in Typst math: a Greek name, a single letter, or a quoted word.
@@ -162,12 +177,15 @@ pub(crate) fn typst_subscript(subscript: Option<&str>) -> String {
 
 /// A whole name in Typst math.
 pub(crate) fn typst_name(name: &str) -> String {
+    let (dots, name) = accent(name);
     let parts = split(name);
-    format!(
-        "{}{}",
-        typst_base(parts.base),
-        typst_subscript(parts.subscript)
-    )
+    let base = typst_base(parts.base);
+    let base = match dots {
+        1 => format!("dot({base})"),
+        2 => format!("dot.double({base})"),
+        _ => base,
+    };
+    format!("{base}{}", typst_subscript(parts.subscript))
 }
 
 /// The base in Unicode: a Greek letter or the text itself.
@@ -200,9 +218,15 @@ pub(crate) fn unicode_subscript(subscript: Option<&str>) -> String {
 
 /// A whole name in Unicode, e.g. `φ₁`, `l_S1`.
 pub(crate) fn unicode_name(name: &str) -> String {
+    let (dots, name) = accent(name);
     let parts = split(name);
+    let accent_marks = match dots {
+        1 => "\u{307}",
+        2 => "\u{308}",
+        _ => "",
+    };
     format!(
-        "{}{}",
+        "{}{accent_marks}{}",
         unicode_base(parts.base),
         unicode_subscript(parts.subscript)
     )
