@@ -110,3 +110,7 @@ mod dsolve;
 pub use crate::dsolve::{
     DsolveError, OdeCheck, OdeSolution, Stability, dsolve, dsolve_with_initial_values,
 };
+
+// Laplace transforms
+mod laplace;
+pub use crate::laplace::{LaplaceError, ilaplace, laplace};

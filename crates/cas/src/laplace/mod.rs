@@ -1,0 +1,436 @@
+//! Laplace transforms: `laplace` by linearity over a table, `ilaplace` of rational functions by
+//! partial fractions, both with delays e^{−Ts} ↔ H(t − T).
+//!
+//! Forward (Doetsch, *Introduction to the Theory and Application of the Laplace
+//! Transformation*, table of §37): L{tⁿ e^{at}} = n!/(s − a)ⁿ⁺¹,
+//! L{e^{at} cos bt} = (s − a)/((s − a)² + b²), L{e^{at} sin bt} = b/((s − a)² + b²), a factor
+//! tⁿ is (−1)ⁿ dⁿ/dsⁿ, L{H(t − T) g(t)} = e^{−Ts} L{g(t + T)}, L{δ(t − T)} = e^{−Ts}, and
+//! L{y⁽ⁿ⁾} = sⁿ Y(s) − Σ sⁿ⁻¹⁻ᵏ y⁽ᵏ⁾(0).
+//!
+//! Inverse: each term N(s)/D(s) is split over the roots of D (`roots`, the discriminant's sign
+//! from assumptions). A real root r of multiplicity m contributes the residue of
+//! F(s)e^{st} at r, Σⱼ C(m−1, j) Gʲ(r) t^{m−1−j} e^{rt}/(m−1)! with G = (s − r)ᵐ F; a simple
+//! conjugate pair α ± iβ contributes 2e^{αt}(Re R cos βt − Im R sin βt) with R the residue at
+//! α + iβ, computed with i² = −1. Results are real.
+//!
+//! **Invariant:** linearity is term by term: a term outside the table is an error naming it,
+//! never an unevaluated transform that swallows the rest of the sum.
+
+mod terms;
+#[cfg(test)]
+mod tests;
+
+use crate::assume::sym;
+use crate::calculus::{diff, func, func_derivative};
+use crate::error::MathError;
+use crate::expr::{Expr, FunctionKind, View};
+use crate::ops::{cos, dirac, exp, heaviside, sin};
+use crate::sign::{SignOutcome, sign_of};
+use crate::solve::{RootValue, RootsError, roots};
+
+use terms::{Oscillation, classify, terms_of};
+
+/// Why a transform could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LaplaceError {
+    /// A term of the time function is not in the table.
+    #[error(
+        "laplace: the term {term} is outside the table (sums of c·tⁿ·e^(a·t)·cos/sin(b·t), heaviside(t − T)·g(t), dirac(t − T) and derivatives of y(t))"
+    )]
+    OutsideTable {
+        /// The term, in input form.
+        term: String,
+    },
+    /// A delay or shift with a time that may be negative.
+    #[error(
+        "laplace: the shift {shift} must be known to be ≥ 0 (add an assumption such as `positive()`)"
+    )]
+    NegativeShift {
+        /// The shift.
+        shift: String,
+    },
+    /// A term of the image function is not a rational function of s (times a delay).
+    #[error(
+        "ilaplace: the term {term} is not a rational function of {variable} (possibly times e^(−T·{variable}))"
+    )]
+    NotRational {
+        /// The term.
+        term: String,
+        /// The variable s.
+        variable: String,
+    },
+    /// The numerator's degree is not below the denominator's.
+    #[error(
+        "ilaplace: the term {term} is not strictly proper (its inverse would contain derivatives of the Dirac delta)"
+    )]
+    Improper {
+        /// The term.
+        term: String,
+    },
+    /// The denominator's roots have no closed form, or repeated complex roots.
+    #[error("ilaplace: the denominator {denominator} has {reason}")]
+    Roots {
+        /// The denominator.
+        denominator: String,
+        /// What is wrong with its roots.
+        reason: String,
+    },
+    /// Finding roots failed.
+    #[error("ilaplace: {0}")]
+    RootFinding(#[from] RootsError),
+    /// An expression operation failed.
+    #[error("laplace: {0}")]
+    Math(#[from] MathError),
+    /// Differentiation failed.
+    #[error("laplace: {0}")]
+    Calculus(#[from] crate::calculus::CalculusError),
+}
+
+/// The Laplace transform of `f(t)` as a function of `s`.
+pub fn laplace(f: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
+    let mut parts = Vec::new();
+    for term in terms_of(f.expand()?) {
+        parts.push(laplace_term(term, t, s)?);
+    }
+    Ok(crate::ops::try_sum(&parts)?)
+}
+
+fn laplace_term(term: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
+    if !term.has(t) {
+        return Ok(term / s);
+    }
+    if let Some((shift, rest)) = split_shifted(term, t, FunctionKind::Heaviside)? {
+        let moved = rest.subs(t, t + shift)?.expand()?;
+        return Ok(exp(-shift * s) * laplace(moved, t, s)?);
+    }
+    if let Some((shift, rest)) = split_shifted(term, t, FunctionKind::Dirac)? {
+        return Ok(rest.subs(t, shift)? * exp(-shift * s));
+    }
+    if let Some(transform) = derivative_transform(term, t, s)? {
+        return Ok(transform);
+    }
+    let outside = || LaplaceError::OutsideTable {
+        term: term.to_input(),
+    };
+    let classified = classify(term, t).ok_or_else(outside)?;
+    let shifted = s - classified.rate;
+    let base = match classified.oscillation {
+        Oscillation::None => {
+            let factorial: i64 = (1..=i64::from(classified.power)).product();
+            return Ok(classified.coefficient * Expr::from(factorial)
+                / shifted.pow(classified.power as i32 + 1));
+        }
+        Oscillation::Cos(frequency) => shifted / (shifted.pow(2) + frequency.pow(2)),
+        Oscillation::Sin(frequency) => frequency / (shifted.pow(2) + frequency.pow(2)),
+    };
+    let mut transform = base;
+    for _ in 0..classified.power {
+        transform = -diff(transform, s)?;
+    }
+    Ok(classified.coefficient * transform)
+}
+
+/// Splits c·F(t − T)·rest for F = heaviside or dirac into (T, c·rest).
+fn split_shifted(
+    term: Expr,
+    t: Expr,
+    kind: FunctionKind,
+) -> Result<Option<(Expr, Expr)>, LaplaceError> {
+    let factors: Vec<Expr> = match term.view() {
+        View::Mul { .. } => term.children(),
+        _ => vec![term],
+    };
+    for factor in factors {
+        let View::Function { kind: found, args } = factor.view() else {
+            continue;
+        };
+        if found != kind {
+            continue;
+        }
+        let argument = args[0].expand()?;
+        if argument.coeff(t, 1)? != Expr::from(1) {
+            return Err(LaplaceError::OutsideTable {
+                term: term.to_input(),
+            });
+        }
+        let shift = (t - argument).expand()?;
+        if shift.has(t) {
+            return Err(LaplaceError::OutsideTable {
+                term: term.to_input(),
+            });
+        }
+        if !matches!(
+            sign_of(shift),
+            SignOutcome::Positive | SignOutcome::Zero | SignOutcome::Nonnegative
+        ) {
+            return Err(LaplaceError::NegativeShift {
+                shift: shift.to_input(),
+            });
+        }
+        let rest = (term / factor).expand()?;
+        return Ok(Some((shift, rest)));
+    }
+    Ok(None)
+}
+
+/// L{c·y⁽ⁿ⁾(t)} = c(sⁿ Y(s) − Σ sⁿ⁻¹⁻ᵏ y⁽ᵏ⁾(0)) with Y the capitalised name.
+fn derivative_transform(term: Expr, t: Expr, s: Expr) -> Result<Option<Expr>, LaplaceError> {
+    let (coefficient, function) = match term.view() {
+        View::Mul { .. } => {
+            let children = term.children();
+            let applied: Vec<Expr> = children
+                .iter()
+                .copied()
+                .filter(|child| matches!(child.view(), View::Applied { .. }))
+                .collect();
+            if applied.len() != 1 {
+                return Ok(None);
+            }
+            ((term / applied[0]).expand()?, applied[0])
+        }
+        View::Applied { .. } => (Expr::from(1), term),
+        _ => return Ok(None),
+    };
+    let View::Applied {
+        name,
+        derivative_order,
+        argument,
+    } = function.view()
+    else {
+        return Ok(None);
+    };
+    if argument != t || coefficient.has(t) {
+        return Ok(None);
+    }
+    let mut capitalised = name.to_string();
+    if let Some(first) = capitalised.get_mut(0..1) {
+        first.make_ascii_uppercase();
+    }
+    let image = func(&capitalised, s);
+    let mut transform = s.pow(derivative_order as i32) * image;
+    for order in 0..derivative_order {
+        let initial = if order == 0 {
+            func(name, 0)
+        } else {
+            func_derivative(name, order, 0)
+        };
+        transform = transform - s.pow((derivative_order - 1 - order) as i32) * initial;
+    }
+    Ok(Some(coefficient * transform))
+}
+
+/// The inverse Laplace transform of `image(s)` as a function of `t`.
+pub fn ilaplace(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
+    let mut parts = Vec::new();
+    for term in terms_of(image) {
+        parts.push(ilaplace_term(term, s, t)?);
+    }
+    Ok(crate::ops::try_sum(&parts)?)
+}
+
+fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
+    let not_rational = || LaplaceError::NotRational {
+        term: term.to_input(),
+        variable: s.to_input(),
+    };
+    // A delay e^{−Ts}: the inverse of the rest, shifted and switched on at T.
+    if let View::Mul { .. } = term.view() {
+        for factor in term.children() {
+            if let View::Function {
+                kind: FunctionKind::Exp,
+                args,
+            } = factor.view()
+            {
+                let exponent = args[0].expand()?;
+                let shift = (-exponent.coeff(s, 1)?).expand()?;
+                if (exponent + shift * s).expand()?.has(s) || shift.has(s) {
+                    return Err(not_rational());
+                }
+                let rest = (term / factor).expand()?;
+                let undelayed = ilaplace(rest, s, t)?;
+                return Ok(undelayed.subs(t, t - shift)? * heaviside(t - shift));
+            }
+        }
+    }
+    if !term.has(s) {
+        return Ok(term * dirac(t));
+    }
+    let (numerator, denominator) = term.numer_denom();
+    let (numerator, denominator) = (numerator.expand()?, denominator.expand()?);
+    let numerator_degree = numerator.degree(s)?.ok_or_else(not_rational)?;
+    let denominator_degree = denominator.degree(s)?.ok_or_else(not_rational)?;
+    if numerator_degree >= denominator_degree {
+        return Err(LaplaceError::Improper {
+            term: term.to_input(),
+        });
+    }
+    let (leading, found) = denominator_roots(term.numer_denom().1, s)?;
+    // The factors of D: (s − r)^m for real roots, ((s − α)² + β²)^m for pairs.
+    let factors: Vec<(Expr, u32)> = found
+        .iter()
+        .map(|root| match &root.value {
+            RootValue::Exact(value) => Ok((s - *value, root.multiplicity)),
+            RootValue::ConjugatePair {
+                real_part,
+                imaginary_part,
+            } => Ok((
+                (s - *real_part).pow(2) + imaginary_part.pow(2),
+                root.multiplicity,
+            )),
+            RootValue::Numeric { .. } => Err(LaplaceError::Roots {
+                denominator: denominator.to_input(),
+                reason: "roots without a closed form".to_string(),
+            }),
+        })
+        .collect::<Result<_, _>>()?;
+    let others = |skip: usize| -> Expr {
+        let mut product = leading;
+        for (index, (factor, multiplicity)) in factors.iter().enumerate() {
+            if index != skip {
+                product = product * factor.pow(*multiplicity as i32);
+            }
+        }
+        product
+    };
+    let mut parts = Vec::new();
+    for (index, root) in found.iter().enumerate() {
+        let cofactor = numerator / others(index);
+        match &root.value {
+            RootValue::Exact(value) => {
+                let multiplicity = root.multiplicity;
+                let mut derivative = cofactor;
+                let mut sum = Vec::new();
+                for order in 0..multiplicity {
+                    if order > 0 {
+                        derivative = diff(derivative, s)?;
+                    }
+                    let binomial = binomial(multiplicity - 1, order);
+                    let at_root = derivative.subs(s, *value)?;
+                    let factorial: i64 = (1..=i64::from(multiplicity - 1)).product();
+                    sum.push(
+                        at_root * Expr::from(binomial) / Expr::from(factorial)
+                            * t.pow((multiplicity - 1 - order) as i32),
+                    );
+                }
+                parts.push(crate::ops::try_sum(&sum)? * exp(*value * t));
+            }
+            RootValue::ConjugatePair {
+                real_part,
+                imaginary_part,
+            } => {
+                if root.multiplicity > 1 {
+                    return Err(LaplaceError::Roots {
+                        denominator: denominator.to_input(),
+                        reason: "repeated complex roots, which are not supported yet".to_string(),
+                    });
+                }
+                // R = G(α + iβ) / (2iβ), the residue at α + iβ.
+                let unit = sym("imaginary_unit_i");
+                let point = *real_part + unit * *imaginary_part;
+                let (cofactor_numerator, cofactor_denominator) = cofactor.numer_denom();
+                let top = complex_parts(cofactor_numerator.subs(s, point)?, unit)?;
+                let bottom = complex_parts(
+                    (cofactor_denominator * 2 * unit * *imaginary_part).subs(s, point)?,
+                    unit,
+                )?;
+                let (real, imaginary) = complex_divide(top, bottom)?;
+                let envelope = exp(*real_part * t);
+                parts.push(
+                    2 * envelope
+                        * (real * cos(*imaginary_part * t) - imaginary * sin(*imaginary_part * t)),
+                );
+            }
+            RootValue::Numeric { .. } => unreachable!("numeric roots were rejected above"),
+        }
+    }
+    Ok(crate::ops::try_sum(&parts)?)
+}
+
+/// The roots of a denominator and its leading coefficient, found factor by factor: a
+/// denominator such as (s + a)⁴ has symbolic coefficients once expanded, but each of its
+/// factors has degree ≤ 2, which `roots` solves in closed form.
+fn denominator_roots(
+    denominator: Expr,
+    s: Expr,
+) -> Result<(Expr, Vec<crate::solve::Root>), LaplaceError> {
+    let factors: Vec<(Expr, Expr)> = match denominator.view() {
+        View::Mul {
+            coefficient,
+            factors,
+        } => {
+            let mut all: Vec<(Expr, Expr)> = factors
+                .iter()
+                .map(|pair| (pair.rest, pair.coefficient))
+                .collect();
+            all.push((Expr::number(coefficient.clone()), Expr::from(1)));
+            all
+        }
+        View::Pow { base, exponent } => vec![(base, exponent)],
+        _ => vec![(denominator, Expr::from(1))],
+    };
+    let mut leading = Expr::from(1);
+    let mut found: Vec<crate::solve::Root> = Vec::new();
+    for (base, exponent) in factors {
+        if !base.has(s) {
+            leading = leading * base.pow(exponent);
+            continue;
+        }
+        let power = exponent
+            .as_i64()
+            .and_then(|value| u32::try_from(value).ok())
+            .ok_or_else(|| LaplaceError::NotRational {
+                term: denominator.to_input(),
+                variable: s.to_input(),
+            })?;
+        let expanded = base.expand()?;
+        let degree = expanded.degree(s)?.unwrap_or(0);
+        leading = leading * expanded.coeff(s, degree)?.pow(power as i32);
+        for mut root in roots(expanded, s)?.roots {
+            root.multiplicity *= power;
+            match found.iter_mut().find(|earlier| earlier.value == root.value) {
+                Some(earlier) => earlier.multiplicity += root.multiplicity,
+                None => found.push(root),
+            }
+        }
+    }
+    Ok((leading, found))
+}
+
+fn binomial(n: u32, k: u32) -> i64 {
+    (0..k).fold(1i64, |product, index| {
+        product * i64::from(n - index) / i64::from(index + 1)
+    })
+}
+
+/// Real and imaginary parts of a polynomial in the imaginary unit `unit` (i² = −1).
+fn complex_parts(value: Expr, unit: Expr) -> Result<(Expr, Expr), LaplaceError> {
+    let expanded = value.expand()?;
+    let degree = expanded.degree(unit)?.unwrap_or(0);
+    let mut real = Vec::new();
+    let mut imaginary = Vec::new();
+    for power in 0..=degree {
+        let coefficient = expanded.coeff(unit, power)?;
+        let sign = if (power / 2) % 2 == 0 { 1 } else { -1 };
+        if power % 2 == 0 {
+            real.push(coefficient * sign);
+        } else {
+            imaginary.push(coefficient * sign);
+        }
+    }
+    Ok((
+        crate::ops::try_sum(&real)?.expand()?,
+        crate::ops::try_sum(&imaginary)?.expand()?,
+    ))
+}
+
+/// (a + ib)/(c + id) = ((ac + bd) + i(bc − ad))/(c² + d²).
+fn complex_divide(
+    (a, b): (Expr, Expr),
+    (c, d): (Expr, Expr),
+) -> Result<(Expr, Expr), LaplaceError> {
+    let norm = (c.pow(2) + d.pow(2)).expand()?;
+    Ok((
+        ((a * c + b * d).expand()? / norm),
+        ((b * c - a * d).expand()? / norm),
+    ))
+}

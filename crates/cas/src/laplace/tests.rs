@@ -1,0 +1,142 @@
+//! Transform pairs derived by hand (each in its comment), checked in both directions.
+
+use super::*;
+use crate::{positive, rat, sym, time};
+
+fn s() -> Expr {
+    sym("s")
+}
+
+/// `ilaplace(laplace(f)) = f` numerically, and `laplace(f)` equals the hand-derived image.
+fn check_pair(f: Expr, image: Expr) {
+    let t = time();
+    let transformed = laplace(f, t, s()).unwrap();
+    assert!(
+        (transformed - image).expand().unwrap().is_zero()
+            || (transformed - image).is_zero_numerically(),
+        "L{{{}}} = {} but expected {}",
+        f.to_plain(),
+        transformed.to_plain(),
+        image.to_plain()
+    );
+    let back = ilaplace(image, s(), t).unwrap();
+    assert!(
+        (back - f).is_zero_numerically(),
+        "L⁻¹{{{}}} = {} but expected {}",
+        image.to_plain(),
+        back.to_plain(),
+        f.to_plain()
+    );
+}
+
+#[test]
+fn the_lab_sheets_pairs() {
+    let t = time();
+    let (a, omega) = (sym("a").assume(positive()), sym("omega").assume(positive()));
+    // (1.5): L{cos(3ωt) + t³e^{−at}} = s/(s² + 9ω²) + 6/(s + a)⁴.
+    check_pair(
+        cos(3 * omega * t) + t.pow(3) * exp(-a * t),
+        s() / (s().pow(2) + 9 * omega.pow(2)) + 6 / (s() + a).pow(4),
+    );
+    // (1.6): L⁻¹{ω/((s + a)² + ω⁴) + 7/s} = e^{−at} sin(ω²t)/ω + 7.
+    let image = omega / ((s() + a).pow(2) + omega.pow(4)) + 7 / s();
+    let back = ilaplace(image, s(), t).unwrap();
+    let expected = exp(-a * t) * sin(omega.pow(2) * t) / omega + 7;
+    assert!(
+        (back - expected).is_zero_numerically(),
+        "{}",
+        back.to_plain()
+    );
+}
+
+#[test]
+fn table_entries_both_ways() {
+    let t = time();
+    let b = sym("b").assume(positive());
+    let cases = [
+        (Expr::from(1), 1 / s()),
+        (t, 1 / s().pow(2)),
+        (t.pow(4), 24 / s().pow(5)),
+        (exp(-2 * t), 1 / (s() + 2)),
+        (t * exp(3 * t), 1 / (s() - 3).pow(2)),
+        (sin(b * t), b / (s().pow(2) + b.pow(2))),
+        (cos(2 * t), s() / (s().pow(2) + 4)),
+        (exp(-t) * sin(2 * t), 2 / ((s() + 1).pow(2) + 4)),
+        (exp(-t) * cos(2 * t), (s() + 1) / ((s() + 1).pow(2) + 4)),
+        (3 * exp(-t) - 2 * exp(-4 * t), 3 / (s() + 1) - 2 / (s() + 4)),
+        (t * sin(t), 2 * s() / (s().pow(2) + 1).pow(2)),
+    ];
+    for (f, image) in cases {
+        let transformed = laplace(f, t, s()).unwrap();
+        assert!(
+            (transformed - image).is_zero_numerically(),
+            "L{{{}}} = {}",
+            f.to_plain(),
+            transformed.to_plain()
+        );
+    }
+    // Inverse of a sum over a common denominator: 1/((s + 1)(s + 2)) = e^{−t} − e^{−2t}.
+    let back = ilaplace(1 / ((s() + 1) * (s() + 2)), s(), t).unwrap();
+    assert!(
+        (back - (exp(-t) - exp(-2 * t))).is_zero_numerically(),
+        "{}",
+        back.to_plain()
+    );
+    // A repeated root: 1/(s + 1)³ = t²e^{−t}/2.
+    let back = ilaplace(1 / (s() + 1).pow(3), s(), t).unwrap();
+    assert!(
+        (back - t.pow(2) * exp(-t) / 2).expand().unwrap().is_zero(),
+        "{}",
+        back.to_plain()
+    );
+    // A mixed denominator: 1/(s(s² + 1)) = 1 − cos t.
+    let back = ilaplace(1 / (s() * (s().pow(2) + 1)), s(), t).unwrap();
+    assert!(
+        (back - (1 - cos(t))).is_zero_numerically(),
+        "{}",
+        back.to_plain()
+    );
+    let _ = rat;
+}
+
+#[test]
+fn delays_and_derivatives() {
+    let t = time();
+    let delay = sym("T").assume(positive());
+    // L{H(t − T)} = e^{−Ts}/s and back.
+    let transformed = laplace(heaviside(t - delay), t, s()).unwrap();
+    assert!(
+        (transformed - exp(-delay * s()) / s()).is_zero_numerically(),
+        "{}",
+        transformed.to_plain()
+    );
+    let back = ilaplace(exp(-delay * s()) / s(), s(), t).unwrap();
+    assert_eq!(back, heaviside(t - delay));
+    // L{δ(t)} = 1.
+    assert_eq!(laplace(dirac(t), t, s()).unwrap(), Expr::from(1));
+    // L{ÿ} = s²Y − s y(0) − ẏ(0).
+    let y_dd = func_derivative("y", 2, t);
+    let transformed = laplace(y_dd, t, s()).unwrap();
+    let expected = s().pow(2) * func("Y", s()) - s() * func("y", 0) - func_derivative("y", 1, 0);
+    assert_eq!(transformed, expected);
+}
+
+#[test]
+fn terms_outside_the_table_are_errors_naming_them() {
+    let t = time();
+    let error = laplace(exp(t) + crate::log(t), t, s()).unwrap_err();
+    assert!(error.to_string().contains("outside the table"), "{error}");
+    assert!(error.to_string().contains("log(t)"), "{error}");
+    let error = ilaplace(s().pow(2) / (s() + 1), s(), t).unwrap_err();
+    assert!(error.to_string().contains("not strictly proper"), "{error}");
+}
+
+#[test]
+fn the_lab_results_print_in_the_expected_form() {
+    let t = time();
+    let (a, omega) = (sym("a").assume(positive()), sym("omega").assume(positive()));
+    let image = laplace(cos(3 * omega * t) + t.pow(3) * exp(-a * t), t, s()).unwrap();
+    let back = ilaplace(omega / ((s() + a).pow(2) + omega.pow(4)) + 7 / s(), s(), t).unwrap();
+    eprintln!("{}\n{}", image.to_plain(), back.to_plain());
+    assert_eq!(back, exp(-a * t) * sin(omega.pow(2) * t) / omega + 7);
+}
