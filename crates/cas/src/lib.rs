@@ -114,3 +114,7 @@ pub use crate::dsolve::{
 // Laplace transforms
 mod laplace;
 pub use crate::laplace::{LaplaceError, ilaplace, laplace};
+
+// state-space models
+mod state_space;
+pub use crate::state_space::{StateSpace, ss};

@@ -189,6 +189,27 @@ impl Typeset for symlab_cas::OdeSolution {
     }
 }
 
+impl Typeset for symlab_cas::StateSpace {
+    /// ẋ = A x + B u, y = C x + D u with the matrices written out.
+    fn typeset(&self) -> Formula {
+        let [a, b, c, d] = [&self.a, &self.b, &self.c, &self.d].map(|matrix| matrix.typeset());
+        Formula {
+            latex: format!(
+                "\\dot{{x}} = {} x + {} u,\\quad y = {} x + {} u",
+                a.latex, b.latex, c.latex, d.latex
+            ),
+            typst: format!(
+                "dot(x) = {} x + {} u, quad y = {} x + {} u",
+                a.typst, b.typst, c.typst, d.typst
+            ),
+            text: format!(
+                "ẋ = {} x + {} u, y = {} x + {} u",
+                a.text, b.text, c.text, d.text
+            ),
+        }
+    }
+}
+
 #[cfg(test)]
 mod linear_algebra_tests {
     use super::*;

@@ -23,7 +23,7 @@
 //! [`OdeCheck`] says whether the residual was proved zero by normal form or only found zero
 //! numerically at sample points.
 
-mod classify;
+pub(crate) mod classify;
 #[cfg(test)]
 mod tests;
 
@@ -251,7 +251,7 @@ pub fn dsolve_with_initial_values(
         remaining_constants.retain(|constant| solution.has(*constant));
     }
     let check = check_by_substitution(&operator, solution, t)?;
-    let stability = stability_of(&characteristic_roots);
+    let stability = stability_of(&characteristic_roots.roots);
     Ok(OdeSolution {
         equation: *equation,
         solution,
@@ -452,9 +452,11 @@ fn check_by_substitution(
     })
 }
 
-fn stability_of(characteristic_roots: &PolynomialRoots) -> Stability {
+/// The stability verdict from characteristic roots (or eigenvalues): the signs of their real
+/// parts, taken from the assumptions.
+pub(crate) fn stability_of(characteristic_roots: &[crate::solve::Root]) -> Stability {
     let mut verdict = Stability::AsymptoticallyStable;
-    for root in &characteristic_roots.roots {
+    for root in characteristic_roots {
         let real_part_sign = match &root.value {
             RootValue::Exact(value) => sign_of(*value),
             RootValue::ConjugatePair { real_part, .. } => sign_of(*real_part),
