@@ -18,9 +18,25 @@ use crate::NumericError;
 /// One step of a compiled function. `target` and the operands are register indices.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Instruction {
-    Constant {
+    /// `target = left / right` (a factor with exponent −1 in a product).
+    Divide {
         target: usize,
-        value: f64,
+        left: usize,
+        right: usize,
+    },
+    Square {
+        target: usize,
+        operand: usize,
+    },
+    Reciprocal {
+        target: usize,
+        operand: usize,
+    },
+    /// Both `sin` and `cos` of one operand, as one call (they share the argument reduction).
+    SinCos {
+        sine: usize,
+        cosine: usize,
+        operand: usize,
     },
     /// `target = accumulator + factor · operand` (sums are chains of these).
     MultiplyAdd {
@@ -94,6 +110,8 @@ enum UnaryFunction {
 pub struct CompiledFunction {
     n_inputs: usize,
     n_registers: usize,
+    /// Registers holding numbers, set once when an evaluator is made.
+    constants: Vec<(usize, f64)>,
     instructions: Vec<Instruction>,
     outputs: Vec<usize>,
 }
@@ -108,6 +126,7 @@ impl CompiledFunction {
         let mut compiler = Compiler {
             registers: HashMap::new(),
             instructions: Vec::new(),
+            constants: Vec::new(),
             n_registers: inputs.len(),
         };
         for (index, input) in inputs.iter().enumerate() {
@@ -120,7 +139,8 @@ impl CompiledFunction {
         Ok(CompiledFunction {
             n_inputs: inputs.len(),
             n_registers: compiler.n_registers,
-            instructions: compiler.instructions,
+            constants: compiler.constants,
+            instructions: fuse_sines_and_cosines(compiler.instructions),
             outputs: output_registers,
         })
     }
@@ -142,9 +162,13 @@ impl CompiledFunction {
 
     /// A reusable evaluator with its own registers.
     pub fn evaluator(&self) -> Evaluator<'_> {
+        let mut registers = vec![0.0; self.n_registers];
+        for (register, value) in &self.constants {
+            registers[*register] = *value;
+        }
         Evaluator {
             function: self,
-            registers: vec![0.0; self.n_registers],
+            registers,
         }
     }
 
@@ -188,7 +212,28 @@ impl Evaluator<'_> {
         registers[..inputs.len()].copy_from_slice(inputs);
         for instruction in &self.function.instructions {
             match *instruction {
-                Instruction::Constant { target, value } => registers[target] = value,
+                Instruction::Divide {
+                    target,
+                    left,
+                    right,
+                } => {
+                    registers[target] = registers[left] / registers[right];
+                }
+                Instruction::Square { target, operand } => {
+                    registers[target] = registers[operand] * registers[operand];
+                }
+                Instruction::Reciprocal { target, operand } => {
+                    registers[target] = 1.0 / registers[operand];
+                }
+                Instruction::SinCos {
+                    sine,
+                    cosine,
+                    operand,
+                } => {
+                    let (sin, cos) = registers[operand].sin_cos();
+                    registers[sine] = sin;
+                    registers[cosine] = cos;
+                }
                 Instruction::MultiplyAdd {
                     target,
                     accumulator,
@@ -279,7 +324,58 @@ impl Evaluator<'_> {
 struct Compiler {
     registers: HashMap<Expr, usize>,
     instructions: Vec<Instruction>,
+    constants: Vec<(usize, f64)>,
     n_registers: usize,
+}
+
+/// Replaces each pair sin(x), cos(x) of the same operand by one `SinCos` at the place of the
+/// first of them (its operand is computed by then, and nothing reads the second's register
+/// before its own position).
+fn fuse_sines_and_cosines(instructions: Vec<Instruction>) -> Vec<Instruction> {
+    let unary = |instruction: &Instruction, wanted: UnaryFunction| match instruction {
+        Instruction::Unary {
+            target,
+            operand,
+            function,
+        } if *function == wanted => Some((*target, *operand)),
+        _ => None,
+    };
+    let mut fused: Vec<Option<Instruction>> = instructions.iter().copied().map(Some).collect();
+    for first in 0..instructions.len() {
+        for (own, other) in [
+            (UnaryFunction::Sin, UnaryFunction::Cos),
+            (UnaryFunction::Cos, UnaryFunction::Sin),
+        ] {
+            let Some((own_target, operand)) = fused[first]
+                .as_ref()
+                .and_then(|instruction| unary(instruction, own))
+            else {
+                continue;
+            };
+            let partner = (first + 1..instructions.len()).find(|&later| {
+                fused[later]
+                    .as_ref()
+                    .and_then(|instruction| unary(instruction, other))
+                    .is_some_and(|(_, later_operand)| later_operand == operand)
+            });
+            if let Some(later) = partner {
+                let (other_target, _) =
+                    unary(fused[later].as_ref().expect("found above"), other).expect("found above");
+                let (sine, cosine) = if own == UnaryFunction::Sin {
+                    (own_target, other_target)
+                } else {
+                    (other_target, own_target)
+                };
+                fused[first] = Some(Instruction::SinCos {
+                    sine,
+                    cosine,
+                    operand,
+                });
+                fused[later] = None;
+            }
+        }
+    }
+    fused.into_iter().flatten().collect()
 }
 
 impl Compiler {
@@ -290,8 +386,7 @@ impl Compiler {
 
     fn constant(&mut self, value: f64) -> usize {
         let target = self.new_register();
-        self.instructions
-            .push(Instruction::Constant { target, value });
+        self.constants.push((target, value));
         target
     }
 
@@ -359,8 +454,14 @@ impl Compiler {
                 coefficient,
                 factors,
             } => {
+                // Factors with exponent −1 divide instead of multiplying by a reciprocal.
                 let mut product: Option<usize> = None;
+                let mut divisors = Vec::new();
                 for factor in factors {
+                    if exponent_value(factor.coefficient) == Some(-1.0) {
+                        divisors.push(register(self, factor.rest));
+                        continue;
+                    }
                     let power = self.power(factor.coefficient, register(self, factor.rest))?;
                     product = Some(match product {
                         None => power,
@@ -374,6 +475,21 @@ impl Compiler {
                             target
                         }
                     });
+                }
+                for divisor in divisors {
+                    let target = self.new_register();
+                    self.instructions.push(match product {
+                        None => Instruction::Reciprocal {
+                            target,
+                            operand: divisor,
+                        },
+                        Some(left) => Instruction::Divide {
+                            target,
+                            left,
+                            right: divisor,
+                        },
+                    });
+                    product = Some(target);
                 }
                 let coefficient = number_value(coefficient);
                 match product {
@@ -429,6 +545,20 @@ impl Compiler {
         let target;
         let instruction = match exponent.view() {
             View::Number(Number::Exact(value)) if value.is_one() => return Ok(base_register),
+            View::Number(Number::Exact(value)) if value.to_i64() == Some(2) => {
+                target = self.new_register();
+                Instruction::Square {
+                    target,
+                    operand: base_register,
+                }
+            }
+            View::Number(Number::Exact(value)) if value.to_i64() == Some(-1) => {
+                target = self.new_register();
+                Instruction::Reciprocal {
+                    target,
+                    operand: base_register,
+                }
+            }
             View::Number(Number::Exact(value))
                 if value.is_integer()
                     && value
@@ -475,6 +605,14 @@ impl Compiler {
 
 fn number_value(number: &Number) -> f64 {
     number.to_f64()
+}
+
+/// The value of a numeric exponent, if it is a number.
+fn exponent_value(exponent: Expr) -> Option<f64> {
+    match exponent.view() {
+        View::Number(number) => Some(number.to_f64()),
+        _ => None,
+    }
 }
 
 fn number_of(expression: Expr) -> f64 {
@@ -547,6 +685,41 @@ mod tests {
         assert_eq!(
             sines, 1,
             "sin(φ₁ − 1) is computed once for all three outputs"
+        );
+    }
+
+    #[test]
+    fn sine_and_cosine_of_one_argument_are_one_call_and_quotients_divide() {
+        let [x, y] = [sym("x"), sym("y")];
+        let outputs = [sin(x - y) / (1 + cos(x - y).pow(2)), cos(x - y) / y];
+        check(outputs[0], &[x, y], &[&[0.3, 1.7], &[-2.0, 0.4]]);
+        check(outputs[1], &[x, y], &[&[0.3, 1.7], &[-2.0, 0.4]]);
+        let compiled = CompiledFunction::compile(&outputs, &[x, y]).unwrap();
+        let count = |wanted: fn(&Instruction) -> bool| {
+            compiled
+                .instructions
+                .iter()
+                .filter(|instruction| wanted(instruction))
+                .count()
+        };
+        assert_eq!(
+            count(|instruction| matches!(instruction, Instruction::SinCos { .. })),
+            1
+        );
+        assert_eq!(
+            count(|instruction| matches!(
+                instruction,
+                Instruction::Unary {
+                    function: UnaryFunction::Sin | UnaryFunction::Cos,
+                    ..
+                }
+            )),
+            0
+        );
+        assert!(count(|instruction| matches!(instruction, Instruction::Divide { .. })) >= 2);
+        assert_eq!(
+            count(|instruction| matches!(instruction, Instruction::PowerInteger { .. })),
+            0
         );
     }
 
