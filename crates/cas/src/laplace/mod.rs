@@ -148,6 +148,12 @@ fn split_shifted(
             continue;
         }
         let argument = args[0].expand()?;
+        // δ is even, so the canonical form may hold δ(T − t) for δ(t − T).
+        let argument = if kind == FunctionKind::Dirac && argument.coeff(t, 1)? == Expr::from(-1) {
+            (-argument).expand()?
+        } else {
+            argument
+        };
         if argument.coeff(t, 1)? != Expr::from(1) {
             return Err(LaplaceError::OutsideTable {
                 term: term.to_input(),
@@ -223,9 +229,47 @@ fn derivative_transform(term: Expr, t: Expr, s: Expr) -> Result<Option<Expr>, La
 pub fn ilaplace(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
     let mut parts = Vec::new();
     for term in terms_of(image) {
+        // A numerator that mixes delayed and undelayed parts, (1 − e^{−Ts})/D, is split
+        // into one term per delay first.
+        let (numerator, denominator) = term.numer_denom();
+        let expanded_numerator = numerator.expand()?;
+        let numerator_terms = terms_of(expanded_numerator);
+        if numerator_terms.len() > 1 && numerator_terms.iter().any(|part| has_delay(*part, s)) {
+            for part in numerator_terms {
+                parts.push(ilaplace_term(part / denominator, s, t)?);
+            }
+            continue;
+        }
         parts.push(ilaplace_term(term, s, t)?);
     }
     Ok(crate::ops::try_sum(&parts)?)
+}
+
+/// True if `term` has a factor e^{(…)s}.
+fn has_delay(term: Expr, s: Expr) -> bool {
+    let factors = match term.view() {
+        View::Mul { .. } => term.children(),
+        _ => vec![term],
+    };
+    factors.iter().any(|factor| matches!(factor.view(), View::Function { kind: FunctionKind::Exp, args } if args[0].has(s)))
+}
+
+/// True if `term` contains a Dirac delta.
+fn has_dirac(term: Expr) -> bool {
+    let mut stack = vec![term];
+    while let Some(current) = stack.pop() {
+        if matches!(
+            current.view(),
+            View::Function {
+                kind: FunctionKind::Dirac,
+                ..
+            }
+        ) {
+            return true;
+        }
+        stack.extend(current.children());
+    }
+    false
 }
 
 fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
@@ -247,8 +291,18 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
                     return Err(not_rational());
                 }
                 let rest = (term / factor).expand()?;
-                let undelayed = ilaplace(rest, s, t)?;
-                return Ok(undelayed.subs(t, t - shift)? * heaviside(t - shift));
+                let shifted = ilaplace(rest, s, t)?.subs(t, t - shift)?;
+                // An impulse δ(t − T) is already zero before T; every other term is switched on
+                // at T.
+                let mut switched = Vec::new();
+                for part in terms_of(shifted.expand()?) {
+                    switched.push(if has_dirac(part) {
+                        part
+                    } else {
+                        part * heaviside(t - shift)
+                    });
+                }
+                return Ok(crate::ops::try_sum(&switched)?);
             }
         }
     }

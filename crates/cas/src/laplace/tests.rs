@@ -140,3 +140,28 @@ fn the_lab_results_print_in_the_expected_form() {
     eprintln!("{}\n{}", image.to_plain(), back.to_plain());
     assert_eq!(back, exp(-a * t) * sin(omega.pow(2) * t) / omega + 7);
 }
+
+#[test]
+fn a_delayed_impulse_transforms_both_ways() {
+    // Regression: δ(t − T) is stored as δ(T − t) (δ is even), which laplace must still read;
+    // and the inverse of 4e^{−Ts} is 4δ(t − T), not switched on by H(t − T) a second time.
+    let t = time();
+    let delay = sym("T").assume(positive());
+    assert_eq!(
+        laplace(4 * dirac(t - delay), t, s()).unwrap(),
+        4 * exp(-delay * s())
+    );
+    assert_eq!(
+        ilaplace(4 * exp(-delay * s()), s(), t).unwrap(),
+        4 * dirac(t - delay)
+    );
+    // (1 − e^{−Ts})/(s(s + 1)): the undelayed and the delayed part separately.
+    let back = ilaplace((1 - exp(-delay * s())) / (s() * (s() + 1)), s(), t).unwrap();
+    let undelayed = 1 - exp(-t);
+    let delayed = (1 - exp(delay - t)) * heaviside(t - delay);
+    assert!(
+        (back - (undelayed - delayed)).is_zero_numerically(),
+        "{}",
+        back.to_plain()
+    );
+}
