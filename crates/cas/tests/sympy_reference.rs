@@ -35,20 +35,6 @@ struct KnownGap {
 const KNOWN_GAPS: &[KnownGap] = &[
     KnownGap {
         file: "laplace_pairs.json",
-        case: "sine_squared",
-        reason: "products and powers of sin/cos are outside the forward table (no \
-                 product-to-sum rewrite: sin²t = (1 − cos 2t)/2)",
-        fails_with: "the term sin(t)^2 is outside the table",
-    },
-    KnownGap {
-        file: "laplace_pairs.json",
-        case: "step_times_sine",
-        reason: "H(t − 2)·sin t is shifted to sin(t + 2), and the forward table has no \
-                 angle-addition rule to split it into cos 2·sin t + sin 2·cos t",
-        fails_with: "the term sin(t + 2) is outside the table",
-    },
-    KnownGap {
-        file: "laplace_pairs.json",
         case: "double_complex_pair",
         reason: "`ilaplace` does not do repeated complex-conjugate poles ((s² + 1)²)",
         fails_with: "repeated complex roots, which are not supported yet",

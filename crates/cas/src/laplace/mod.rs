@@ -109,6 +109,9 @@ fn laplace_term(term: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
     if let Some(transform) = derivative_transform(term, t, s)? {
         return Ok(transform);
     }
+    if let Some(linear) = linearise_trigonometry(term, t)? {
+        return laplace(linear, t, s);
+    }
     let outside = || LaplaceError::OutsideTable {
         term: term.to_input(),
     };
@@ -128,6 +131,101 @@ fn laplace_term(term: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
         transform = -diff(transform, s)?;
     }
     Ok(classified.coefficient * transform)
+}
+
+/// Rewrites a term whose sin/cos factors are not a single sin(bt) or cos(bt) into a sum that
+/// the table covers: a phase by the addition theorems, sin(bt + φ) = sin φ cos bt +
+/// cos φ sin bt; products and powers by the product-to-sum formulas, e.g.
+/// sin a · sin b = (cos(a − b) − cos(a + b))/2. `None` when the term needs neither.
+fn linearise_trigonometry(term: Expr, t: Expr) -> Result<Option<Expr>, LaplaceError> {
+    let mut factors: Vec<Expr> = Vec::new();
+    match term.view() {
+        View::Mul {
+            coefficient,
+            factors: pairs,
+        } => {
+            factors.push(Expr::number(coefficient.clone()));
+            for pair in pairs {
+                // Powers of sin/cos count once per power, so sin² is a product of two sines.
+                let repeat = match (pair.rest.view(), pair.coefficient.as_i64()) {
+                    (
+                        View::Function {
+                            kind: FunctionKind::Sin | FunctionKind::Cos,
+                            ..
+                        },
+                        Some(power),
+                    ) if power > 1 => power,
+                    _ => {
+                        factors.push(pair.rest.pow(pair.coefficient));
+                        continue;
+                    }
+                };
+                for _ in 0..repeat {
+                    factors.push(pair.rest);
+                }
+            }
+        }
+        View::Pow { base, exponent }
+            if matches!(
+                base.view(),
+                View::Function {
+                    kind: FunctionKind::Sin | FunctionKind::Cos,
+                    ..
+                }
+            ) && exponent.as_i64().is_some_and(|power| power > 1) =>
+        {
+            for _ in 0..exponent.as_i64().unwrap_or(0) {
+                factors.push(base);
+            }
+        }
+        _ => factors.push(term),
+    }
+    let trigonometric = |factor: &Expr| matches!(factor.view(), View::Function { kind: FunctionKind::Sin | FunctionKind::Cos, args } if args[0].has(t));
+    let trig_positions: Vec<usize> = (0..factors.len())
+        .filter(|index| trigonometric(&factors[*index]))
+        .collect();
+    let rest_of = |skip: &[usize]| -> Expr {
+        let mut product = Expr::from(1);
+        for (index, factor) in factors.iter().enumerate() {
+            if !skip.contains(&index) {
+                product = product * *factor;
+            }
+        }
+        product
+    };
+    let parts = |factor: Expr| -> Result<(FunctionKind, Expr), LaplaceError> {
+        match factor.view() {
+            View::Function { kind, args } => Ok((kind, args[0].expand()?)),
+            _ => unreachable!("only sin and cos are collected"),
+        }
+    };
+    if trig_positions.len() >= 2 {
+        let (first_kind, a) = parts(factors[trig_positions[0]])?;
+        let (second_kind, b) = parts(factors[trig_positions[1]])?;
+        let half = crate::ops::rat(1, 2);
+        let combined = match (first_kind, second_kind) {
+            (FunctionKind::Sin, FunctionKind::Sin) => half * (cos(a - b) - cos(a + b)),
+            (FunctionKind::Cos, FunctionKind::Cos) => half * (cos(a - b) + cos(a + b)),
+            (FunctionKind::Sin, FunctionKind::Cos) => half * (sin(a + b) + sin(a - b)),
+            (FunctionKind::Cos, FunctionKind::Sin) => half * (sin(a + b) - sin(a - b)),
+            _ => unreachable!("only sin and cos are collected"),
+        };
+        return Ok(Some((rest_of(&trig_positions[..2]) * combined).expand()?));
+    }
+    if let [position] = trig_positions[..] {
+        let (kind, argument) = parts(factors[position])?;
+        let slope = argument.coeff(t, 1)?;
+        let phase = (argument - slope * t).expand()?;
+        if !phase.is_zero() && !phase.has(t) {
+            let turned = slope * t;
+            let split = match kind {
+                FunctionKind::Sin => sin(phase) * cos(turned) + cos(phase) * sin(turned),
+                _ => cos(phase) * cos(turned) - sin(phase) * sin(turned),
+            };
+            return Ok(Some((rest_of(&[position]) * split).expand()?));
+        }
+    }
+    Ok(None)
 }
 
 /// Splits c·F(t − T)·rest for F = heaviside or dirac into (T, c·rest).

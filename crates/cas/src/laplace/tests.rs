@@ -165,3 +165,30 @@ fn a_delayed_impulse_transforms_both_ways() {
         back.to_plain()
     );
 }
+
+#[test]
+fn phases_products_and_powers_of_sines_are_linearised() {
+    // sin²t = (1 − cos 2t)/2 ⇒ L = 1/(2s) − s/(2(s² + 4)) = 2/(s(s² + 4)).
+    let t = time();
+    let transformed = laplace(sin(t).pow(2), t, s()).unwrap();
+    assert!(
+        (transformed - 2 / (s() * (s().pow(2) + 4))).is_zero_numerically(),
+        "{}",
+        transformed.to_plain()
+    );
+    // sin(t + 2) = sin 2 cos t + cos 2 sin t ⇒ L = (s sin 2 + cos 2)/(s² + 1).
+    let transformed = laplace(sin(t + 2), t, s()).unwrap();
+    let expected = (s() * sin(Expr::from(2)) + cos(Expr::from(2))) / (s().pow(2) + 1);
+    assert!(
+        (transformed - expected).is_zero_numerically(),
+        "{}",
+        transformed.to_plain()
+    );
+    // sin t cos t = sin(2t)/2 ⇒ L = 1/(s² + 4).
+    let transformed = laplace(sin(t) * cos(t), t, s()).unwrap();
+    assert!(
+        (transformed - 1 / (s().pow(2) + 4)).is_zero_numerically(),
+        "{}",
+        transformed.to_plain()
+    );
+}
