@@ -32,14 +32,8 @@ struct KnownGap {
 }
 
 /// The cases symlab cannot do; every other case must pass.
-const KNOWN_GAPS: &[KnownGap] = &[
-    KnownGap {
-        file: "laplace_pairs.json",
-        case: "double_complex_pair",
-        reason: "`ilaplace` does not do repeated complex-conjugate poles ((s² + 1)²)",
-        fails_with: "repeated complex roots, which are not supported yet",
-    },
-];
+/// (Empty at the moment: every reference case passes. A new gap goes here with its reason.)
+const KNOWN_GAPS: &[KnownGap] = &[];
 
 const LAPLACE_PAIRS: (&str, &str) = (
     "laplace_pairs.json",

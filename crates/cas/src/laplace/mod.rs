@@ -470,27 +470,33 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
                 real_part,
                 imaginary_part,
             } => {
-                if root.multiplicity > 1 {
-                    return Err(LaplaceError::Roots {
-                        denominator: denominator.to_input(),
-                        reason: "repeated complex roots, which are not supported yet".to_string(),
-                    });
-                }
-                // R = G(α + iβ) / (2iβ), the residue at α + iβ.
+                // The residue of F(s)e^{st} at p = α + iβ (multiplicity m) with
+                // G = (s − p)ᵐ F = N / (others · (s − p̄)ᵐ); the conjugate pole gives the complex
+                // conjugate, so together they are 2·Re. i is a symbol with i² = −1.
                 let unit = sym("imaginary_unit_i");
                 let point = *real_part + unit * *imaginary_part;
-                let (cofactor_numerator, cofactor_denominator) = cofactor.numer_denom();
-                let top = complex_parts(cofactor_numerator.subs(s, point)?, unit)?;
-                let bottom = complex_parts(
-                    (cofactor_denominator * 2 * unit * *imaginary_part).subs(s, point)?,
-                    unit,
-                )?;
-                let (real, imaginary) = complex_divide(top, bottom)?;
+                let conjugate_factor =
+                    (s - *real_part + unit * *imaginary_part).pow(root.multiplicity as i32);
+                let multiplicity = root.multiplicity;
+                let mut derivative = cofactor / conjugate_factor;
+                let factorial: i64 = (1..=i64::from(multiplicity - 1)).product();
                 let envelope = exp(*real_part * t);
-                parts.push(
-                    2 * envelope
-                        * (real * cos(*imaginary_part * t) - imaginary * sin(*imaginary_part * t)),
-                );
+                let mut sum = Vec::new();
+                for order in 0..multiplicity {
+                    if order > 0 {
+                        derivative = diff(derivative, s)?;
+                    }
+                    let (top, bottom) = derivative.numer_denom();
+                    let top = complex_parts(top.subs(s, point)?, unit)?;
+                    let bottom = complex_parts(bottom.subs(s, point)?, unit)?;
+                    let (real, imaginary) = complex_divide(top, bottom)?;
+                    let weight =
+                        Expr::from(2 * binomial(multiplicity - 1, order)) / Expr::from(factorial);
+                    let oscillation =
+                        real * cos(*imaginary_part * t) - imaginary * sin(*imaginary_part * t);
+                    sum.push(weight * t.pow((multiplicity - 1 - order) as i32) * oscillation);
+                }
+                parts.push(envelope * crate::ops::try_sum(&sum)?);
             }
             RootValue::Numeric { .. } => unreachable!("numeric roots were rejected above"),
         }

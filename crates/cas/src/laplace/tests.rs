@@ -192,3 +192,22 @@ fn phases_products_and_powers_of_sines_are_linearised() {
         transformed.to_plain()
     );
 }
+
+#[test]
+fn a_repeated_complex_pair_gives_t_times_oscillations() {
+    // 1/(s² + 1)² = (sin t − t cos t)/2 (by hand, from L{t sin t} = 2s/(s² + 1)²).
+    let t = time();
+    let back = ilaplace(1 / (s().pow(2) + 1).pow(2), s(), t).unwrap();
+    assert!(
+        (back - (sin(t) - t * cos(t)) / 2).is_zero_numerically(),
+        "{}",
+        back.to_plain()
+    );
+    // A simple pair still works the same way: 1/((s + 1)² + 4) = e^{−t} sin(2t)/2.
+    let back = ilaplace(1 / ((s() + 1).pow(2) + 4), s(), t).unwrap();
+    assert!(
+        (back - exp(-t) * sin(2 * t) / 2).is_zero_numerically(),
+        "{}",
+        back.to_plain()
+    );
+}
