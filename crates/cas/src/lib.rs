@@ -68,8 +68,8 @@ pub use crate::error::{AssumptionError, EvalError, MathError, ParseError};
 pub use crate::expr::{Expr, FunctionKind, Pair, Symbol, View};
 pub use crate::number::{Float, Number};
 pub use crate::ops::{
-    abs, atan2, cos, dirac, exp, heaviside, log, rat, sign, sin, sqrt, tan, try_function,
-    try_product, try_rat, try_sum,
+    abs, atan2, cos, cosh, dirac, exp, heaviside, log, rat, sign, sin, sinh, sqrt, tan,
+    try_function, try_product, try_rat, try_sum,
 };
 pub use crate::parse::{MAX_DEPTH, Parsed, parse, parse_expr, parse_with};
 pub use crate::print::{

@@ -137,6 +137,19 @@ pub fn atan2(y: impl Into<Expr>, x: impl Into<Expr>) -> Expr {
     )
 }
 
+/// The hyperbolic sine, built as (eˣ − e⁻ˣ)/2: the engine has no separate node for it, so
+/// every rule for exponentials (differentiation, Laplace transforms, evaluation) applies.
+pub fn sinh(argument: impl Into<Expr>) -> Expr {
+    let argument = argument.into();
+    (exp(argument) - exp(-argument)) / 2
+}
+
+/// The hyperbolic cosine, built as (eˣ + e⁻ˣ)/2 (see [`sinh`]).
+pub fn cosh(argument: impl Into<Expr>) -> Expr {
+    let argument = argument.into();
+    (exp(argument) + exp(-argument)) / 2
+}
+
 /// The square root `x^(1/2)`: `sqrt(8) = 2√2`, `sqrt(ω⁴) = ω²` for real ω.
 pub fn sqrt(argument: impl Into<Expr>) -> Expr {
     let half = Expr::rational(Rational::new(1, 2).unwrap_or_default());

@@ -211,3 +211,22 @@ fn a_repeated_complex_pair_gives_t_times_oscillations() {
         back.to_plain()
     );
 }
+
+#[test]
+fn hyperbolic_functions_transform_through_their_exponentials() {
+    // L{sinh(bt)} = b/(s² − b²), L{cosh(bt)} = s/(s² − b²) (for s > |b|).
+    let t = time();
+    let b = sym("b").assume(positive());
+    let transformed = laplace(crate::sinh(b * t), t, s()).unwrap();
+    assert!(
+        (transformed - b / (s().pow(2) - b.pow(2))).is_zero_numerically(),
+        "{}",
+        transformed.to_plain()
+    );
+    let transformed = laplace(crate::parse_expr("cosh(2*t)").unwrap(), t, s()).unwrap();
+    assert!(
+        (transformed - s() / (s().pow(2) - 4)).is_zero_numerically(),
+        "{}",
+        transformed.to_plain()
+    );
+}
