@@ -49,7 +49,7 @@ pub mod prelude {
         dsolve_with_initial_values, dt, eq, exp, func, func_derivative, heaviside, ilaplace,
         in_closed, in_open, integer, jacobian, laplace, linear_coefficients, linsolve, log, matrix,
         negative, nonnegative, parse, parse_expr, positive, rat, real, roots, sign, sign_of, sin,
-        solve, sqrt, ss, sym, syms, tan, time,
+        sinh, solve, sqrt, ss, sym, syms, tan, time,
     };
     pub use symlab_numeric::{
         CompiledFunction, NumericError, NumericMethod, NumericSolution, OdeMethod, OdeOptions,
