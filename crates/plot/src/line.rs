@@ -53,7 +53,7 @@ impl LinePlot {
         self
     }
 
-    /// Adds a series `name` through the points (x[i], y[i]).
+    /// Adds a series `name` through the points `(x[i], y[i])`.
     pub fn line(mut self, name: impl Into<String>, x: &[f64], y: &[f64]) -> LinePlot {
         self.series.push((name.into(), x.to_vec(), y.to_vec()));
         self

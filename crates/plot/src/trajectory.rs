@@ -73,7 +73,7 @@ impl TrajectoryPlot3 {
         self
     }
 
-    /// Adds a curve `name` through the points (x[i], y[i], z[i]).
+    /// Adds a curve `name` through the points `(x[i], y[i], z[i])`.
     pub fn curve(
         mut self,
         name: impl Into<String>,

@@ -1,4 +1,4 @@
-//! Reading an equation as L[y] = g(t): the constant coefficients of L, and the right-hand side
+//! Reading an equation as L(y) = g(t): the constant coefficients of L, and the right-hand side
 //! g sorted into groups tᵏ·e^{at}·cos/sin(bt) that share (a, b).
 //!
 //! **Invariant:** `LinearOperator::forcing` is free of the unknown function, and every
@@ -13,7 +13,7 @@ use super::{DsolveError, derivative_of_unknown};
 /// The highest derivative order looked for.
 const MAX_ORDER: u32 = 64;
 
-/// L = Σ aₖ dᵏ/dtᵏ and the forcing g of L[y] = g.
+/// L = Σ aₖ dᵏ/dtᵏ and the forcing g of L(y) = g.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct LinearOperator {
     /// aₖ for k = 0..=order.
@@ -53,7 +53,7 @@ impl LinearOperator {
     }
 }
 
-/// Reads `equation` as L[y] = g for y = `name`(t).
+/// Reads `equation` as L(y) = g for y = `name`(t).
 pub(crate) fn linear_operator(
     equation: &Equation,
     name: &str,

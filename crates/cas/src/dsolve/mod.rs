@@ -4,7 +4,7 @@
 //! The method is the textbook one (e.g. Boyce & DiPrima, *Elementary Differential Equations*,
 //! ch. 3–4):
 //!
-//! 1. Write the equation as L[y] = g(t) with L = Σ aₖ dᵏ/dtᵏ; every aₖ must be free of t and
+//! 1. Write the equation as L(y) = g(t) with L = Σ aₖ dᵏ/dtᵏ; every aₖ must be free of t and
 //!    y (constant coefficients), and y may occur only linearly.
 //! 2. The characteristic polynomial p(λ) = Σ aₖ λᵏ and its roots (`roots`, which takes the
 //!    discriminant's sign from the symbols' assumptions). A real root r of multiplicity m gives
@@ -13,7 +13,7 @@
 //! 3. A particular solution by undetermined coefficients for g made of terms
 //!    c·tᵏ·e^{at}·cos(bt) or sin(bt), with the trial multiplied by t^s where s is the
 //!    multiplicity of a + ib as a characteristic root (resonance).
-//! 4. Coefficients are matched without collecting terms: the residual R = L[y_p] − g lies in
+//! 4. Coefficients are matched without collecting terms: the residual R = L(y_p) − g lies in
 //!    the span V of the functions tʲ e^{at} cos/sin(bt) that occur, which is the solution
 //!    space of a constant-coefficient equation of order dim V. So R ≡ 0 exactly when
 //!    R⁽ʲ⁾(0) = 0 for j < dim V — linear equations in the unknown coefficients. Initial
@@ -116,7 +116,7 @@ pub enum DsolveError {
 /// How a solution was checked by substitution into the equation.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum OdeCheck {
-    /// The residual L[y] − g expands to exactly zero.
+    /// The residual L(y) − g expands to exactly zero.
     Proved,
     /// The residual did not reduce to zero, but is zero (to rounding) at sample points.
     NumericallyZero {
@@ -133,7 +133,7 @@ pub enum OdeCheck {
 /// The stability of the homogeneous equation, from the real parts of its characteristic roots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stability {
-    /// Every root has a negative real part: every solution of L[y] = 0 decays to 0.
+    /// Every root has a negative real part: every solution of L(y) = 0 decays to 0.
     AsymptoticallyStable,
     /// No root has a positive real part, and those on the imaginary axis are simple.
     MarginallyStable,
