@@ -118,3 +118,18 @@ pub use crate::laplace::{LaplaceError, ilaplace, laplace};
 // state-space models
 mod state_space;
 pub use crate::state_space::{StateSpace, ss};
+
+// rational functions and simplification
+mod integrate;
+mod kernels;
+mod partial_fractions;
+mod rational_function;
+mod simplify;
+mod trig;
+pub use crate::integrate::{IntegrationError, integrate, integrate_definite};
+pub use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
+pub use crate::rational_function::{cancel, denom, factor, numer, numer_denom, together};
+pub use crate::simplify::{
+    MAX_AUTOMATIC_FACTOR_DEGREE, MAX_EXPANSION_GROWTH, MAX_GROWTH_RATIO, SIMPLIFY_TERM_BUDGET,
+    ZeroTest, expression_size, is_zero, prove_equal, simplify,
+};

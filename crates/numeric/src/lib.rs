@@ -12,7 +12,7 @@
 //! * [`eigenvalues_numeric`] — eigenvalues from the real Schur form;
 //! * [`CompiledFunction`] — expressions compiled to straight-line register code with shared
 //!   subexpressions, for right-hand sides evaluated many times;
-//! * [`integrate`], [`ode45`], [`ode23s`] — initial value problems with adaptive steps:
+//! * [`integrate_ode`], [`ode45`], [`ode23s`] — initial value problems with adaptive steps:
 //!   Dormand–Prince 5(4) (through the `ode_solvers` crate) and MATLAB's `ode23s` Rosenbrock
 //!   method for stiff systems.
 //!
@@ -43,7 +43,7 @@ mod ode;
 pub use compiled::{CompiledFunction, Evaluator};
 pub use nalgebra;
 pub use nalgebra::{Complex, DMatrix};
-pub use ode::{OdeMethod, OdeOptions, Trajectory, integrate, ode23s, ode45};
+pub use ode::{OdeMethod, OdeOptions, Trajectory, integrate_ode, ode23s, ode45};
 use symlab_cas::{Expr, Matrix};
 use thiserror::Error;
 

@@ -99,7 +99,7 @@ pub fn ode45(
     interval: (f64, f64),
     initial: &[f64],
 ) -> Result<Trajectory, NumericError> {
-    integrate(rhs, interval, initial, OdeOptions::default())
+    integrate_ode(rhs, interval, initial, OdeOptions::default())
 }
 
 /// MATLAB's `ode23s`: the stiff Rosenbrock method with the default tolerances.
@@ -108,7 +108,7 @@ pub fn ode23s(
     interval: (f64, f64),
     initial: &[f64],
 ) -> Result<Trajectory, NumericError> {
-    integrate(
+    integrate_ode(
         rhs,
         interval,
         initial,
@@ -122,7 +122,7 @@ pub fn ode23s(
 }
 
 /// Integrates ẏ = rhs(t, y, ẏ) from `initial` over `interval` = (t₀, t₁), t₁ > t₀.
-pub fn integrate(
+pub fn integrate_ode(
     rhs: impl Fn(f64, &[f64], &mut [f64]),
     interval: (f64, f64),
     initial: &[f64],
@@ -429,7 +429,7 @@ mod tests {
                 state[0]
             );
         }
-        let oscillating = integrate(
+        let oscillating = integrate_ode(
             oscillator,
             (0.0, 10.0),
             &[1.0, 0.0],

@@ -51,10 +51,14 @@ pub mod prelude {
         negative, nonnegative, parse, parse_expr, positive, rat, real, roots, sign, sign_of, sin,
         sinh, solve, sqrt, ss, sym, syms, tan, time,
     };
+    pub use symlab_cas::{
+        IntegrationError, SimplifyError, ZeroTest, cancel, factor, integrate, integrate_definite,
+        is_zero, prove_equal, simplify, together,
+    };
     pub use symlab_numeric::{
         CompiledFunction, NumericError, NumericMethod, NumericSolution, OdeMethod, OdeOptions,
-        Trajectory, condition_number, eigenvalues_numeric, from_nalgebra, integrate, ode23s, ode45,
-        solve_by_inverse, solve_numeric, to_nalgebra,
+        Trajectory, condition_number, eigenvalues_numeric, from_nalgebra, integrate_ode, ode23s,
+        ode45, solve_by_inverse, solve_numeric, to_nalgebra,
     };
     pub use symlab_plot::{LinePlot, TrajectoryPlot3, plot, plot3};
 }

@@ -331,6 +331,11 @@ impl Matrix {
         self.map(Expr::expand)
     }
 
+    /// Every entry simplified (see [`crate::simplify`]), MATLAB's `simplify(A)`.
+    pub fn simplify(&self) -> Result<Matrix, crate::SimplifyError> {
+        self.map(crate::simplify)
+    }
+
     /// The elementwise derivative with respect to `variable`.
     pub fn diff(&self, variable: Expr) -> Result<Matrix, CalculusError> {
         self.map(|entry| diff(entry, variable))

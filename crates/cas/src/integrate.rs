@@ -1,0 +1,569 @@
+//! Symbolic integration: `integrate` (indefinite) and `integrate_definite`
+//! for the two classes of integrands the lab needs, and a precise error for
+//! everything else.
+//!
+//! Invariant: an antiderivative returned from here differentiates back to
+//! the integrand (as an identity of expressions, for generic values of the
+//! other symbols: a parameter in a denominator such as `1/a` in
+//! `∫ exp(a·x) = exp(a·x)/a` is assumed non-zero, as in MATLAB and SymPy).
+//! Nothing is guessed: a term outside the supported classes is an
+//! [`IntegrationError::Unsupported`] naming the term.
+//!
+//! # Supported integrands
+//!
+//! After expansion, the integrand is split into terms (linearity), and each
+//! term must be one of:
+//!
+//! 1. **Exponential–trigonometric–polynomial**: `c · xⁿ · Π exp(uᵢ) ·
+//!    Π sin/cos(vⱼ)^kⱼ` with `c` free of `x`, `n ≥ 0` an integer and all `uᵢ`,
+//!    `vⱼ` linear in `x` (coefficients may be symbolic). The exponentials are
+//!    merged into one `exp(αx + β)`, the trigonometric product is turned
+//!    into a sum of single sines and cosines by the product-to-sum formulas,
+//!    and each `xⁿ e^{αx+β} cos(ωx + φ)` (or `sin`) is integrated in closed
+//!    form from `∫ xⁿ e^{zx} dx = e^{zx} Σₖ (−1)ᵏ n!/(n−k)! x^{n−k} / z^{k+1}`
+//!    with `z = α + iω`, taking real and imaginary parts (repeated
+//!    integration by parts done once in closed form; Gradshteyn and Ryzhik,
+//!    *Table of Integrals, Series, and Products*, 2.321).
+//! 2. **Rational in `x`**: all terms that are rational functions of `x` (with
+//!    coefficients that may be rational functions of other symbols) are
+//!    added into one fraction `P/Q`. Every factor of `Q` over Q that depends
+//!    on `x` must have degree 1 or 2 in `x`. Then polynomial division,
+//!    partial fractions and the classical integrals (`log` for linear
+//!    factors, `log` and `atan` — written `atan2(u, 1)` — for quadratics,
+//!    two `log`s for a quadratic whose `4ac − b²` is known to be negative,
+//!    the reduction formula for powers of quadratics), all computed exactly
+//!    over Q(parameters): see `partial_fractions.rs`.
+//!
+//! Definite integrals are `F(b) − F(a)` with `log|f|` in place of `log f`,
+//! after checking (when both limits are numbers) that no real root of a
+//! denominator factor lies in the closed interval.
+
+use symlab_poly::Rational;
+use thiserror::Error;
+
+use crate::canonical;
+use crate::error::MathError;
+use crate::expr::{Expr, FunctionKind, Node};
+use crate::kernels::{KernelRing, SimplifyError};
+use crate::partial_fractions::RationalIntegral;
+use crate::rational_function::together;
+use crate::simplify::simplify;
+
+/// Why an integral could not be computed.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum IntegrationError {
+    /// The variable of integration is not a symbol.
+    #[error("cannot integrate with respect to `{expression}`: it is not a symbol")]
+    NotAVariable {
+        /// The offending variable, in input form.
+        expression: String,
+    },
+    /// A term of the integrand is outside what `integrate` supports.
+    #[error(
+        "integrate: the term `{term}` is outside what is supported ({reason}); supported are sums of \
+         products of polynomials, exp and sin/cos of linear arguments, and rational functions whose \
+         denominators factor over Q into factors of degree 1 and 2 in the variable"
+    )]
+    Unsupported {
+        /// The term, in input form.
+        term: String,
+        /// Why it is not supported.
+        reason: String,
+    },
+    /// A definite integral whose interval contains a pole of the integrand.
+    #[error(
+        "integrate_definite: the denominator factor `{factor}` vanishes in the interval, so the integral diverges or is improper"
+    )]
+    PoleInInterval {
+        /// The factor of the denominator, in input form.
+        factor: String,
+    },
+    /// The rational normal form could not be computed.
+    #[error(transparent)]
+    Simplify(#[from] SimplifyError),
+    /// Arithmetic failed while building the result.
+    #[error(transparent)]
+    Math(#[from] MathError),
+}
+
+/// An antiderivative of `value` with respect to the symbol `variable` (no
+/// constant of integration is added).
+///
+/// ```
+/// use symlab_cas::{cos, diff, exp, integrate, is_zero, sin, sym, ZeroTest};
+/// let x = sym("x");
+/// assert_eq!(integrate(x.pow(2), x).unwrap(), x.pow(3) / 3);
+/// assert_eq!(integrate(cos(2 * x), x).unwrap(), sin(2 * x) / 2);
+/// let f = x * exp(x) * sin(x);
+/// let antiderivative = integrate(f, x).unwrap();
+/// assert_eq!(is_zero(diff(antiderivative, x).unwrap() - f), ZeroTest::Proved(true));
+/// assert!(integrate(exp(x.pow(2)), x).unwrap_err().to_string().contains("exp(x^2)"));
+/// ```
+pub fn integrate(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> {
+    Integrator::new(variable, LogStyle::Plain)?.integrate(value)
+}
+
+/// The definite integral of `value` for `variable` from `lower` to `upper`,
+/// `F(upper) − F(lower)` simplified, with `log|f|` for the logarithms of an
+/// antiderivative `F`. When both limits are numbers, an interval containing a
+/// real root of a denominator factor is [`IntegrationError::PoleInInterval`];
+/// with symbolic limits the interval is assumed to contain no pole.
+///
+/// ```
+/// use symlab_cas::{exp, integrate_definite, sym, Expr};
+/// let x = sym("x");
+/// assert_eq!(integrate_definite(x * exp(x), x, Expr::zero(), Expr::one()).unwrap(), Expr::one());
+/// assert!(integrate_definite(1 / x, x, Expr::integer(-1), Expr::one()).is_err());
+/// ```
+pub fn integrate_definite(
+    value: Expr,
+    variable: Expr,
+    lower: Expr,
+    upper: Expr,
+) -> Result<Expr, IntegrationError> {
+    let mut integrator = Integrator::new(variable, LogStyle::Absolute)?;
+    integrator.interval = match (lower.as_number(), upper.as_number()) {
+        (Some(a), Some(b)) => Some((a.to_f64().min(b.to_f64()), a.to_f64().max(b.to_f64()))),
+        _ => None,
+    };
+    let antiderivative = integrator.integrate(value)?;
+    let at_upper = antiderivative.subs(variable, upper)?;
+    let at_lower = antiderivative.subs(variable, lower)?;
+    Ok(simplify(canonical::sub(at_upper, at_lower)?)?)
+}
+
+/// How logarithms are written in an antiderivative.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum LogStyle {
+    /// `log(f)`, the usual indefinite form (valid where `f > 0`, and as a
+    /// complex antiderivative everywhere).
+    Plain,
+    /// `log(|f|)`, the real antiderivative used for definite integrals.
+    Absolute,
+}
+
+struct Integrator {
+    variable: Expr,
+    log_style: LogStyle,
+    /// For definite integrals with numeric limits: the interval to check
+    /// for poles.
+    interval: Option<(f64, f64)>,
+}
+
+/// A coefficient times a single sine or cosine (`Some((kind, argument))`)
+/// or times 1 (`None`).
+type TrigTerm = (Expr, Option<(FunctionKind, Expr)>);
+
+/// One term `coefficient · xⁿ · exp(α x + β) · trig` of class 1.
+struct ExponentialTerm {
+    coefficient: Expr,
+    power: u32,
+    exponential_slope: Expr,
+    exponential_intercept: Expr,
+    trig_factors: Vec<(FunctionKind, Expr)>,
+}
+
+impl Integrator {
+    fn new(variable: Expr, log_style: LogStyle) -> Result<Integrator, IntegrationError> {
+        if !matches!(variable.node(), Node::Symbol(_)) {
+            return Err(IntegrationError::NotAVariable {
+                expression: crate::print::print_input(variable),
+            });
+        }
+        Ok(Integrator {
+            variable,
+            log_style,
+            interval: None,
+        })
+    }
+
+    fn unsupported(&self, term: Expr, reason: impl Into<String>) -> IntegrationError {
+        IntegrationError::Unsupported {
+            term: crate::print::print_input(term),
+            reason: reason.into(),
+        }
+    }
+
+    fn integrate(&self, value: Expr) -> Result<Expr, IntegrationError> {
+        let expanded = value.expand()?;
+        let mut results = Vec::new();
+        let mut rational_terms = Vec::new();
+        for term in sum_terms(expanded)? {
+            if !term.has(self.variable) {
+                results.push(canonical::mul(&[term, self.variable])?);
+            } else if let Some(parsed) = self.exponential_term(term)? {
+                results.push(self.integrate_exponential_term(parsed)?);
+            } else if self.is_rational_in_variable(term)? {
+                rational_terms.push(term);
+            } else {
+                return Err(self.unsupported(term, self.reason_for(term)));
+            }
+        }
+        if !rational_terms.is_empty() {
+            results.push(self.integrate_rational(canonical::add(&rational_terms)?)?);
+        }
+        Ok(canonical::add(&results)?)
+    }
+
+    /// A short explanation naming the innermost unsupported part.
+    fn reason_for(&self, term: Expr) -> String {
+        for factor in product_factors(term) {
+            let (base, exponent) = factor;
+            if !base.has(self.variable) && !exponent.has(self.variable) {
+                continue;
+            }
+            if base.has(self.variable) && !exponent.as_rational().is_some_and(Rational::is_integer)
+            {
+                return "a power of the variable with a non-integer exponent is not supported"
+                    .to_string();
+            }
+            if exponent.has(self.variable)
+                && !matches!(base.node(), Node::Function(FunctionKind::Exp, _))
+            {
+                return format!(
+                    "the exponent of `{}` depends on the variable",
+                    crate::print::print_input(canonical::pow(base, exponent).unwrap_or(base))
+                );
+            }
+            if let Node::Function(kind, args) = base.node() {
+                if matches!(
+                    kind,
+                    FunctionKind::Sin | FunctionKind::Cos | FunctionKind::Exp
+                ) {
+                    if self.linear(args[0]).ok().flatten().is_none() {
+                        return format!(
+                            "the argument of {} is not linear in the variable",
+                            kind.name()
+                        );
+                    }
+                    return format!(
+                        "{} of a linear argument times a rational function is not supported",
+                        kind.name()
+                    );
+                }
+                return format!(
+                    "the function {} of the variable is not supported",
+                    kind.name()
+                );
+            }
+        }
+        "it is neither of the supported classes".to_string()
+    }
+
+    /// `argument = slope · x + intercept` with both free of `x`, or `None`.
+    fn linear(&self, argument: Expr) -> Result<Option<(Expr, Expr)>, IntegrationError> {
+        let expanded = argument.expand()?;
+        if expanded
+            .degree(self.variable)?
+            .is_none_or(|degree| degree > 1)
+        {
+            return Ok(None);
+        }
+        let slope = expanded.coeff(self.variable, 1)?;
+        let intercept = expanded.coeff(self.variable, 0)?;
+        if slope.has(self.variable) || intercept.has(self.variable) {
+            return Ok(None);
+        }
+        let rebuilt = canonical::add(&[canonical::mul(&[slope, self.variable])?, intercept])?;
+        if canonical::sub(rebuilt, expanded)?.expand()?.is_zero() {
+            Ok(Some((slope, intercept)))
+        } else {
+            Ok(None)
+        }
+    }
+
+    /// Parses a term of class 1, or `None` if it is not of that form.
+    fn exponential_term(&self, term: Expr) -> Result<Option<ExponentialTerm>, IntegrationError> {
+        let mut parsed = ExponentialTerm {
+            coefficient: Expr::one(),
+            power: 0,
+            exponential_slope: Expr::zero(),
+            exponential_intercept: Expr::zero(),
+            trig_factors: Vec::new(),
+        };
+        let mut constant_factors = Vec::new();
+        let mut slopes = Vec::new();
+        let mut intercepts = Vec::new();
+        for (base, exponent) in product_factors(term) {
+            if !base.has(self.variable) && !exponent.has(self.variable) {
+                constant_factors.push(canonical::pow(base, exponent)?);
+                continue;
+            }
+            if exponent.has(self.variable) {
+                return Ok(None);
+            }
+            let Some(integer_exponent) = exponent.as_i64() else {
+                return Ok(None);
+            };
+            if base == self.variable {
+                match u32::try_from(integer_exponent) {
+                    Ok(power) => parsed.power += power,
+                    Err(_) => return Ok(None),
+                }
+                continue;
+            }
+            let Node::Function(kind, args) = base.node() else {
+                return Ok(None);
+            };
+            let Some((slope, intercept)) = self.linear(args[0])? else {
+                return Ok(None);
+            };
+            match kind {
+                FunctionKind::Exp => {
+                    let multiple = Expr::integer(integer_exponent);
+                    slopes.push(canonical::mul(&[multiple, slope])?);
+                    intercepts.push(canonical::mul(&[multiple, intercept])?);
+                }
+                FunctionKind::Sin | FunctionKind::Cos if (1..=64).contains(&integer_exponent) => {
+                    for _ in 0..integer_exponent {
+                        parsed.trig_factors.push((*kind, args[0]));
+                    }
+                }
+                _ => return Ok(None),
+            }
+        }
+        parsed.coefficient = canonical::mul(&constant_factors)?;
+        parsed.exponential_slope = canonical::add(&slopes)?;
+        parsed.exponential_intercept = canonical::add(&intercepts)?;
+        Ok(Some(parsed))
+    }
+
+    /// Integrates one class-1 term: product-to-sum, then the closed form.
+    fn integrate_exponential_term(&self, term: ExponentialTerm) -> Result<Expr, IntegrationError> {
+        let mut results = Vec::new();
+        for (coefficient, trig) in product_to_sum(&term.trig_factors, self.variable)? {
+            let (kind, slope, intercept) = match trig {
+                None => (None, Expr::zero(), Expr::zero()),
+                Some((kind, argument)) => {
+                    let Some((slope, intercept)) = self.linear(argument)? else {
+                        return Err(
+                            self.unsupported(argument, "a trigonometric argument is not linear")
+                        );
+                    };
+                    (Some(kind), slope, intercept)
+                }
+            };
+            let integral =
+                self.closed_form(term.power, term.exponential_slope, slope, kind, intercept)?;
+            results.push(canonical::mul(&[coefficient, integral])?);
+        }
+        let exponential = canonical::function(
+            FunctionKind::Exp,
+            &[canonical::add(&[
+                canonical::mul(&[term.exponential_slope, self.variable])?,
+                term.exponential_intercept,
+            ])?],
+        )?;
+        Ok(canonical::mul(&[
+            term.coefficient,
+            exponential,
+            canonical::add(&results)?,
+        ])?)
+    }
+
+    /// `∫ xⁿ e^{αx} f(ωx + φ) dx / e^{αx}` for `f` = cos, sin or 1 (see the
+    /// module documentation).
+    fn closed_form(
+        &self,
+        power: u32,
+        alpha: Expr,
+        omega: Expr,
+        kind: Option<FunctionKind>,
+        phi: Expr,
+    ) -> Result<Expr, IntegrationError> {
+        let x = self.variable;
+        let angle = canonical::add(&[canonical::mul(&[omega, x])?, phi])?;
+        let trig_value = |kind: FunctionKind| canonical::function(kind, &[angle]);
+        if alpha.is_zero() && omega.is_zero() {
+            let constant = match kind {
+                None => Expr::one(),
+                Some(kind) => trig_value(kind)?,
+            };
+            let raised = canonical::pow(x, Expr::integer(i64::from(power) + 1))?;
+            return Ok(canonical::mul(&[
+                constant,
+                raised,
+                Expr::rational(
+                    Rational::new(1, i64::from(power) + 1).unwrap_or_else(Rational::one),
+                ),
+            ])?);
+        }
+        // conj(z)^(k+1) / |z|^(2(k+1)), z = α + iω.
+        let modulus_squared = canonical::add(&[
+            canonical::pow(alpha, Expr::integer(2))?,
+            canonical::pow(omega, Expr::integer(2))?,
+        ])?;
+        let conjugate = (alpha, canonical::neg(omega)?);
+        let mut conjugate_power = (Expr::one(), Expr::zero());
+        let mut real_sum = Vec::new();
+        let mut imaginary_sum = Vec::new();
+        let mut falling_factorial = Rational::one();
+        for k in 0..=power {
+            conjugate_power = complex_multiply(conjugate_power, conjugate)?;
+            let sign = if k % 2 == 0 {
+                Rational::one()
+            } else {
+                -Rational::one()
+            };
+            let numeric = &sign * &falling_factorial;
+            let denominator = canonical::pow(modulus_squared, Expr::integer(-(i64::from(k) + 1)))?;
+            let monomial = canonical::pow(x, Expr::integer(i64::from(power - k)))?;
+            let scale = canonical::mul(&[Expr::rational(numeric), monomial, denominator])?;
+            real_sum.push(canonical::mul(&[scale, conjugate_power.0])?);
+            imaginary_sum.push(canonical::mul(&[scale, conjugate_power.1])?);
+            falling_factorial = &falling_factorial * &Rational::from(power - k);
+        }
+        let real_part = together(canonical::add(&real_sum)?)?;
+        let imaginary_part = together(canonical::add(&imaginary_sum)?)?;
+        let bracket = match kind {
+            None => real_part,
+            Some(FunctionKind::Cos) => canonical::sub(
+                canonical::mul(&[trig_value(FunctionKind::Cos)?, real_part])?,
+                canonical::mul(&[trig_value(FunctionKind::Sin)?, imaginary_part])?,
+            )?,
+            Some(_) => canonical::add(&[
+                canonical::mul(&[trig_value(FunctionKind::Sin)?, real_part])?,
+                canonical::mul(&[trig_value(FunctionKind::Cos)?, imaginary_part])?,
+            ])?,
+        };
+        Ok(together(bracket)?)
+    }
+
+    /// True if every kernel of `term` other than the variable is free of it.
+    fn is_rational_in_variable(&self, term: Expr) -> Result<bool, IntegrationError> {
+        let (ring, _) = KernelRing::from_exprs(&[term])?;
+        Ok(ring
+            .kernels()
+            .iter()
+            .all(|&kernel| kernel == self.variable || !kernel.has(self.variable)))
+    }
+
+    /// Integrates a rational function of the variable (class 2, see
+    /// `partial_fractions.rs`).
+    fn integrate_rational(&self, value: Expr) -> Result<Expr, IntegrationError> {
+        let normal_form = together(value)?;
+        let (ring, fractions) = KernelRing::from_exprs(&[normal_form])?;
+        let fraction = fractions
+            .into_iter()
+            .next()
+            .unwrap_or_else(|| unreachable!("one expression gives one fraction"))
+            .normalised();
+        let Some(variable_index) = ring.index_of(self.variable) else {
+            return Ok(canonical::mul(&[normal_form, self.variable])?);
+        };
+        RationalIntegral {
+            ring: &ring,
+            variable: self.variable,
+            variable_index,
+            absolute_logs: self.log_style == LogStyle::Absolute,
+            interval: self.interval,
+        }
+        .integrate(&fraction, normal_form)
+    }
+}
+
+/// `(a + ib)(c + id)` for expressions, expanded.
+fn complex_multiply(left: (Expr, Expr), right: (Expr, Expr)) -> Result<(Expr, Expr), MathError> {
+    let real = canonical::sub(
+        canonical::mul(&[left.0, right.0])?,
+        canonical::mul(&[left.1, right.1])?,
+    )?;
+    let imaginary = canonical::add(&[
+        canonical::mul(&[left.0, right.1])?,
+        canonical::mul(&[left.1, right.0])?,
+    ])?;
+    Ok((real.expand()?, imaginary.expand()?))
+}
+
+/// The terms of a sum (its constant included), or the value itself.
+fn sum_terms(value: Expr) -> Result<Vec<Expr>, MathError> {
+    match value.node() {
+        Node::Add(seq) => {
+            let mut terms = Vec::with_capacity(seq.pairs.len() + 1);
+            for pair in seq.pairs.iter() {
+                terms.push(canonical::mul(&[pair.coefficient, pair.rest])?);
+            }
+            if !seq.number.is_zero() {
+                terms.push(Expr::number(seq.number.clone()));
+            }
+            Ok(terms)
+        }
+        _ if value.is_zero() => Ok(Vec::new()),
+        _ => Ok(vec![value]),
+    }
+}
+
+/// The (base, exponent) factors of a product, a power or a single factor;
+/// the numeric coefficient of a product is one factor with exponent 1.
+fn product_factors(value: Expr) -> Vec<(Expr, Expr)> {
+    match value.node() {
+        Node::Mul(seq) => {
+            let mut factors = vec![(Expr::number(seq.number.clone()), Expr::one())];
+            factors.extend(seq.pairs.iter().map(|pair| (pair.rest, pair.coefficient)));
+            factors
+        }
+        Node::Pow(base, exponent) => vec![(*base, *exponent)],
+        _ => vec![(value, Expr::one())],
+    }
+}
+
+/// A product of sines and cosines as a sum `Σ cᵢ · fᵢ(uᵢ)` of single sines
+/// and cosines (or constants, `None`) by the product-to-sum formulas
+/// `sin A sin B = (cos(A−B) − cos(A+B))/2`, `cos A cos B = (cos(A−B) +
+/// cos(A+B))/2`, `sin A cos B = (sin(A+B) + sin(A−B))/2`.
+fn product_to_sum(
+    factors: &[(FunctionKind, Expr)],
+    variable: Expr,
+) -> Result<Vec<TrigTerm>, IntegrationError> {
+    let half = Expr::rational(Rational::new(1, 2).unwrap_or_default());
+    let mut terms: Vec<TrigTerm> = vec![(Expr::one(), None)];
+    for &(kind, argument) in factors {
+        let mut next = Vec::with_capacity(terms.len() * 2);
+        for (coefficient, trig) in terms {
+            let Some((existing_kind, existing_argument)) = trig else {
+                next.push((coefficient, Some((kind, argument))));
+                continue;
+            };
+            let difference = canonical::sub(existing_argument, argument)?;
+            let sum = canonical::add(&[existing_argument, argument])?;
+            use FunctionKind::{Cos, Sin};
+            // (sign, kind, angle) of the two resulting terms.
+            let pieces: [(i64, FunctionKind, Expr); 2] = match (existing_kind, kind) {
+                (Sin, Sin) => [(1, Cos, difference), (-1, Cos, sum)],
+                (Cos, Cos) => [(1, Cos, difference), (1, Cos, sum)],
+                (Sin, _) => [(1, Sin, sum), (1, Sin, difference)],
+                _ => [(1, Sin, sum), (-1, Sin, difference)],
+            };
+            for (sign, piece_kind, angle) in pieces {
+                let value = canonical::function(piece_kind, &[angle])?;
+                let scale = canonical::mul(&[Expr::integer(sign), half, coefficient])?;
+                next.push(split_trig(value, scale, variable)?);
+            }
+        }
+        terms = next;
+    }
+    Ok(terms)
+}
+
+/// Splits a canonical `sin`/`cos` value (possibly negated by the odd-function
+/// rule, or a constant) into coefficient and function.
+fn split_trig(value: Expr, scale: Expr, variable: Expr) -> Result<TrigTerm, IntegrationError> {
+    let not_split = || IntegrationError::Unsupported {
+        term: crate::print::print_input(value),
+        reason: "a product of sines and cosines did not reduce to single functions".to_string(),
+    };
+    if !value.has(variable) {
+        return Ok((canonical::mul(&[scale, value])?, None));
+    }
+    match value.node() {
+        Node::Function(kind, args) => Ok((scale, Some((*kind, args[0])))),
+        Node::Mul(seq) if seq.pairs.len() == 1 && seq.pairs[0].coefficient.is_one() => {
+            if let Node::Function(kind, args) = seq.pairs[0].rest.node() {
+                let coefficient = canonical::mul(&[scale, Expr::number(seq.number.clone())])?;
+                return Ok((coefficient, Some((*kind, args[0]))));
+            }
+            Err(not_split())
+        }
+        _ => Err(not_split()),
+    }
+}
