@@ -6,17 +6,14 @@
 //! `q̇(t)` in the trig normal form of [`trig_normal_form`], all vectors in inertial coordinates
 //! unless a function says otherwise. Gravity acts along −z_i, as the sheet assumes in (1.24).
 
-use symlab_cas::{Expr, Matrix, jacobian, matrix, rat};
+use symlab_cas::{Expr, Matrix, dt, jacobian, matrix, rat};
 
 use crate::error::MechanicsError;
 use crate::frames::{Frame, require_column, require_shape, translational_velocity};
 use crate::normal_form::trig_normal_form;
 
 /// The symmetric inertia tensor (1.21) from its six entries.
-pub fn inertia_tensor(
-    [j_xx, j_yy, j_zz]: [Expr; 3],
-    [j_xy, j_xz, j_yz]: [Expr; 3],
-) -> Matrix {
+pub fn inertia_tensor([j_xx, j_yy, j_zz]: [Expr; 3], [j_xy, j_xz, j_yz]: [Expr; 3]) -> Matrix {
     matrix![[j_xx, j_xy, j_xz], [j_xy, j_yy, j_yz], [j_xz, j_yz, j_zz]]
 }
 
@@ -64,7 +61,9 @@ pub fn potential_energy(
     gravity: Expr,
 ) -> Result<Expr, MechanicsError> {
     require_shape(position, (3, 1), "a position")?;
-    Ok(trig_normal_form(mass.try_mul(gravity)?.try_mul(position[(2, 0)])?)?)
+    Ok(trig_normal_form(
+        mass.try_mul(gravity)?.try_mul(position[(2, 0)])?,
+    )?)
 }
 
 /// A Rayleigh dissipation term `½·k·vᵀ·v` (1.25) of viscous friction with constant `k`
@@ -88,7 +87,7 @@ pub fn rayleigh_of_coordinates(terms: &[(Expr, Expr)]) -> Result<Expr, Mechanics
     for &(friction_constant, coordinate) in terms {
         total = total.try_add(rayleigh_term(
             friction_constant,
-            &Matrix::column([coordinate.dot()]),
+            &Matrix::column([dt(coordinate)?]),
         )?)?;
     }
     Ok(total)
@@ -128,7 +127,10 @@ fn project_onto_velocities(
     load: &Matrix,
     coordinates: &[Expr],
 ) -> Result<Matrix, MechanicsError> {
-    let velocities: Vec<Expr> = coordinates.iter().map(|&q| q.dot()).collect();
+    let velocities = coordinates
+        .iter()
+        .map(|&q| dt(q))
+        .collect::<Result<Vec<_>, _>>()?;
     let jacobian = jacobian(velocity.entries(), &velocities)?;
     Ok(jacobian.transpose().try_mul(load)?.map(trig_normal_form)?)
 }
@@ -239,8 +241,16 @@ mod tests {
         let rotation = compose(&[(Axis::Z, phi)], RotationConvention::RightHanded).unwrap();
         let turned = inertia_in_inertial_frame(&body, &rotation).unwrap();
         let expected = matrix![
-            [a * cos(phi).pow(2) + b * sin(phi).pow(2), (a - b) * sin(phi) * cos(phi), 0],
-            [(a - b) * sin(phi) * cos(phi), a * sin(phi).pow(2) + b * cos(phi).pow(2), 0],
+            [
+                a * cos(phi).pow(2) + b * sin(phi).pow(2),
+                (a - b) * sin(phi) * cos(phi),
+                0
+            ],
+            [
+                (a - b) * sin(phi) * cos(phi),
+                a * sin(phi).pow(2) + b * cos(phi).pow(2),
+                0
+            ],
             [0, 0, c]
         ];
         let difference = (&turned - &expected).map(trig_normal_form).unwrap();
@@ -300,9 +310,17 @@ mod tests {
         let [q1, q2] = [coord("q_1"), coord("q_2")];
         let [k1, k2] = [sym("k_1"), sym("k_2")];
         let r = rayleigh_of_coordinates(&[(k1, q1), (k2, q2)]).unwrap();
-        assert_eq!(r, rat(1, 2) * k1 * q1.dot().pow(2) + rat(1, 2) * k2 * q2.dot().pow(2));
+        assert_eq!(
+            r,
+            rat(1, 2) * k1 * q1.dot().pow(2) + rat(1, 2) * k2 * q2.dot().pow(2)
+        );
         let relative = Matrix::column([q2.dot() - q1.dot(), 0.into(), 0.into()]);
         let joint = rayleigh_term(k2, &relative).unwrap();
-        assert_eq!(joint, (rat(1, 2) * k2 * (q2.dot() - q1.dot()).pow(2)).expand().unwrap());
+        assert_eq!(
+            joint,
+            (rat(1, 2) * k2 * (q2.dot() - q1.dot()).pow(2))
+                .expand()
+                .unwrap()
+        );
     }
 }

@@ -64,6 +64,36 @@ pub enum MechanicsError {
         /// S_rc + S_cr after the normal form, in input form.
         residual: String,
     },
+    /// An equation is not linear in the accelerations (the kinetic energy is not quadratic
+    /// in the velocities), so there is no mass matrix.
+    #[error(
+        "equation {equation} is not linear in the accelerations: the coefficient of the second derivative of `{coordinate}` still contains accelerations"
+    )]
+    NotLinearInAccelerations {
+        /// 1-based equation index.
+        equation: usize,
+        /// The coordinate, in input form.
+        coordinate: String,
+    },
+    /// An energy, the dissipation function or a generalized force contains an acceleration;
+    /// the Lagrange formalism needs them as functions of q and q̇ (and inputs) only.
+    #[error(
+        "the {what} contains the acceleration of `{coordinate}`; it must depend on q and q̇ only"
+    )]
+    AccelerationInModel {
+        /// Which part of the model, e.g. "kinetic energy".
+        what: &'static str,
+        /// The coordinate, in input form.
+        coordinate: String,
+    },
+    /// Whether Ṙ·Rᵀ is skew-symmetric could not be decided.
+    #[error(
+        "cannot decide whether Ṙ·Rᵀ is skew-symmetric: `{residual}` is neither proved zero nor non-zero at any sample point"
+    )]
+    SkewSymmetryUndecided {
+        /// The undecided entry of S + Sᵀ, in input form.
+        residual: String,
+    },
     /// The mass matrix is singular, so the accelerations are not determined.
     #[error("the mass matrix M(q) is singular (det M = 0): {context}")]
     SingularMassMatrix {

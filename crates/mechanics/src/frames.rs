@@ -110,7 +110,12 @@ pub fn translational_velocity(
     coordinates: &[Expr],
 ) -> Result<Matrix, MechanicsError> {
     require_column(position, "a position")?;
-    let velocities = Matrix::column(coordinates.iter().map(|&q| q.dot()));
+    let velocities = Matrix::column(
+        coordinates
+            .iter()
+            .map(|&q| dt(q))
+            .collect::<Result<Vec<_>, _>>()?,
+    );
     let jacobian = jacobian(position.entries(), coordinates)?;
     Ok(jacobian.try_mul(&velocities)?.expand()?)
 }
@@ -144,6 +149,11 @@ pub enum SkewCheck {
         /// The first entry of `S + Sᵀ` that the normal form left non-zero.
         residual: Expr,
     },
+    /// An entry of `S + Sᵀ` could neither be proved zero nor shown non-zero.
+    Undecided {
+        /// The entry's normal form.
+        residual: Expr,
+    },
     /// An entry of `S + Sᵀ` is not zero.
     NotSkewSymmetric {
         /// 1-based row.
@@ -156,9 +166,12 @@ pub enum SkewCheck {
 }
 
 impl SkewCheck {
-    /// True unless the matrix was found not skew-symmetric.
+    /// True if the matrix was proved skew-symmetric or found so at every sample point.
     pub fn holds(&self) -> bool {
-        !matches!(self, SkewCheck::NotSkewSymmetric { .. })
+        matches!(
+            self,
+            SkewCheck::SkewSymmetric { .. } | SkewCheck::NumericallySkewSymmetric { .. }
+        )
     }
 }
 
@@ -177,6 +190,11 @@ pub fn skew_symmetry(matrix: &Matrix) -> Result<SkewCheck, MechanicsError> {
                     return Ok(SkewCheck::NotSkewSymmetric {
                         row: row + 1,
                         col: col + 1,
+                        residual: normal_form,
+                    });
+                }
+                ZeroCheck::Undecided { normal_form } => {
+                    return Ok(SkewCheck::Undecided {
                         residual: normal_form,
                     });
                 }
@@ -204,12 +222,20 @@ pub fn skew_symmetry(matrix: &Matrix) -> Result<SkewCheck, MechanicsError> {
 /// ```
 pub fn angular_velocity(rotation: &Matrix) -> Result<Matrix, MechanicsError> {
     let skew = angular_velocity_matrix(rotation)?;
-    if let SkewCheck::NotSkewSymmetric { row, col, residual } = skew_symmetry(&skew)? {
-        return Err(MechanicsError::NotSkewSymmetric {
-            row,
-            col,
-            residual: residual.to_input(),
-        });
+    match skew_symmetry(&skew)? {
+        SkewCheck::SkewSymmetric { .. } | SkewCheck::NumericallySkewSymmetric { .. } => {}
+        SkewCheck::NotSkewSymmetric { row, col, residual } => {
+            return Err(MechanicsError::NotSkewSymmetric {
+                row,
+                col,
+                residual: residual.to_input(),
+            });
+        }
+        SkewCheck::Undecided { residual } => {
+            return Err(MechanicsError::SkewSymmetryUndecided {
+                residual: residual.to_input(),
+            });
+        }
     }
     Ok(Matrix::column([skew[(2, 1)], skew[(0, 2)], skew[(1, 0)]]))
 }
@@ -271,11 +297,16 @@ mod tests {
         let rope = tower
             .child(
                 &Matrix::column([0.into(), offset, 0.into()]),
-                &compose(&[(Axis::X, b), (Axis::Y, a - b)], RotationConvention::SheetConvention)
-                    .unwrap(),
+                &compose(
+                    &[(Axis::X, b), (Axis::Y, a - b)],
+                    RotationConvention::SheetConvention,
+                )
+                .unwrap(),
             )
             .unwrap();
-        let load = rope.point(&Matrix::column([0.into(), 0.into(), -length])).unwrap();
+        let load = rope
+            .point(&Matrix::column([0.into(), 0.into(), -length]))
+            .unwrap();
         let by_jacobian = translational_velocity(&load, &[a, b, length]).unwrap();
         assert_eq!(by_jacobian, time_derivative(&load).unwrap());
     }
@@ -283,7 +314,10 @@ mod tests {
     #[test]
     fn angular_velocity_matrices_are_skew_symmetric_and_compose_by_1_20() {
         let [z, x, y] = [coord("phi_z"), coord("phi_x"), coord("phi_y")];
-        for convention in [RotationConvention::SheetConvention, RotationConvention::RightHanded] {
+        for convention in [
+            RotationConvention::SheetConvention,
+            RotationConvention::RightHanded,
+        ] {
             let outer = compose(&[(Axis::Z, z)], convention).unwrap();
             let inner = compose(&[(Axis::X, x), (Axis::Y, y)], convention).unwrap();
             let total = (&outer * &inner).expand().unwrap();
@@ -297,7 +331,11 @@ mod tests {
                 &angular_velocity(&inner).unwrap(),
             )
             .unwrap();
-            assert_eq!(composed, angular_velocity(&total).unwrap(), "{convention:?}");
+            assert_eq!(
+                composed,
+                angular_velocity(&total).unwrap(),
+                "{convention:?}"
+            );
         }
     }
 
@@ -305,15 +343,34 @@ mod tests {
     fn a_single_axis_rotation_has_the_angle_rate_as_angular_velocity() {
         let phi = coord("phi");
         let cases = [
-            (Axis::X, RotationConvention::RightHanded, [phi.dot(), 0.into(), 0.into()]),
-            (Axis::Z, RotationConvention::RightHanded, [0.into(), 0.into(), phi.dot()]),
+            (
+                Axis::X,
+                RotationConvention::RightHanded,
+                [phi.dot(), 0.into(), 0.into()],
+            ),
+            (
+                Axis::Z,
+                RotationConvention::RightHanded,
+                [0.into(), 0.into(), phi.dot()],
+            ),
             // As printed in (1.11), R_z turns the other way: ω = −φ̇ e_z.
-            (Axis::Z, RotationConvention::SheetConvention, [0.into(), 0.into(), -phi.dot()]),
-            (Axis::Y, RotationConvention::SheetConvention, [0.into(), -phi.dot(), 0.into()]),
+            (
+                Axis::Z,
+                RotationConvention::SheetConvention,
+                [0.into(), 0.into(), -phi.dot()],
+            ),
+            (
+                Axis::Y,
+                RotationConvention::SheetConvention,
+                [0.into(), -phi.dot(), 0.into()],
+            ),
         ];
         for (axis, convention, expected) in cases {
             let rotation = compose(&[(axis, phi)], convention).unwrap();
-            assert_eq!(angular_velocity(&rotation).unwrap(), Matrix::column(expected));
+            assert_eq!(
+                angular_velocity(&rotation).unwrap(),
+                Matrix::column(expected)
+            );
         }
     }
 

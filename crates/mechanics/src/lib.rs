@@ -7,6 +7,43 @@
 //! generalized forces (1.26)–(1.27), the Euler–Lagrange equations
 //! `d/dt ∂L/∂q̇ᵢ − ∂L/∂qᵢ + ∂R/∂q̇ᵢ = Qᵢ`, the state space (1.28) and its linearisation.
 //!
+//! The sheet's double pendulum (Exercise 1.8) from first principles — frames, bodies,
+//! energies, friction, Lagrange — in a few lines (`pendulum_on_cart` generates it too):
+//!
+//! ```
+//! use symlab_cas::{coord, sym, Expr, Matrix};
+//! use symlab_mechanics::*;
+//!
+//! let [phi_1, phi_2] = [coord("phi_1"), coord("phi_2")];
+//! let [l_1, l_s1, l_s2, m_1, m_2, j_1, j_2, k_1, k_2, g] =
+//!     ["l_1", "l_S1", "l_S2", "m_G1", "m_G2", "J_G1xx", "J_G2xx", "k_G1", "k_G2", "g"].map(sym);
+//! // Each arm turns about x; its z axis runs along the arm (1.9), (1.11), (1.17).
+//! let turn = |angle| elementary_rotation(Axis::X, angle, RotationConvention::SheetConvention);
+//! let along_z = |distance| Matrix::column([Expr::zero(), Expr::zero(), distance]);
+//! let arm_1 = Frame::inertial().child(&Matrix::zeros(3, 1), &turn(phi_1))?;
+//! let arm_2 = arm_1.child(&along_z(l_1), &turn(phi_2 - phi_1))?;
+//! assert!(is_rotation(arm_2.orientation())?.is_proved());
+//! // Thin arms: inertia J about the x (and y) axis through the centre of gravity (1.21).
+//! let thin = |j| inertia_tensor([j, j, Expr::zero()], [Expr::zero(); 3]);
+//! let bodies = [
+//!     RigidBody::new(m_1, arm_1, along_z(l_s1), thin(j_1))?,
+//!     RigidBody::new(m_2, arm_2, along_z(l_s2), thin(j_2))?,
+//! ];
+//! let q = [phi_1, phi_2];
+//! let (mut kinetic, mut potential) = (Expr::zero(), Expr::zero());
+//! for body in &bodies {
+//!     kinetic = kinetic + body.kinetic_energy(&q)?; // (1.23)
+//!     potential = potential + body.potential_energy(g)?; // (1.24)
+//! }
+//! let friction = rayleigh_of_coordinates(&[(k_1, phi_1), (k_2, phi_2)])?; // (1.15), (1.29)
+//! let model = LagrangeModel::new(&q, kinetic, potential)?.with_dissipation(friction);
+//! let mass = model.mass_matrix()?;
+//! assert_eq!(mass, mass.transpose());
+//! let standard_form = model.accelerations()?; // q̈ = adj(M)·f / det M
+//! assert_eq!(standard_form.determinant, trig_normal_form(mass.det()?)?);
+//! # Ok::<(), MechanicsError>(())
+//! ```
+//!
 //! Layout: `normal_form` (the trig normal form that proves the identities), `rotation`,
 //! `frames` (frames, points, velocities), `energy`, `lagrange`, `linearise`, `pendulum` (the
 //! n-link pendulum on a cart), `error`.
@@ -14,7 +51,10 @@
 mod energy;
 mod error;
 mod frames;
+mod lagrange;
+mod linearise;
 mod normal_form;
+mod pendulum;
 mod rotation;
 
 pub use crate::energy::{
@@ -27,8 +67,15 @@ pub use crate::frames::{
     Frame, SkewCheck, angular_velocity, angular_velocity_matrix, compose_angular_velocity,
     skew_symmetry, time_derivative, translational_velocity,
 };
+pub use crate::lagrange::{Accelerations, EquationsOfMotion, LagrangeModel, StateSpaceModel};
+pub use crate::linearise::{HoldingInput, LinearModel, OperatingPoint, holding_inputs, linearise};
 pub use crate::normal_form::{
-    MAX_ANGLE_MULTIPLE, NormalFormMethod, ZeroCheck, trig_normal_form, zero_check,
+    MAX_ANGLE_MULTIPLE, NormalFormMethod, ZeroCheck, relative_angle_form, trig_normal_form,
+    zero_check,
+};
+pub use crate::pendulum::{
+    CartDrive, JointFriction, LinkModel, LinkParameters, PendulumConfig, PendulumOnCart,
+    pendulum_on_cart,
 };
 pub use crate::rotation::{
     Axis, RotationCheck, RotationConvention, compose, elementary_rotation, inverse_rotation,

@@ -1,5 +1,6 @@
 //! A normal form for polynomials in sines and cosines, the zero test that the checks of this
-//! crate (RᵀR = I, det R = 1, S + Sᵀ = 0, energies equal to the sheet's) are proved with.
+//! crate (RᵀR = I, det R = 1, S + Sᵀ = 0, energies equal to the sheet's) are proved with, and
+//! a readable form in relative angles (cos(φ₂ − φ₁) instead of its expansion) for display.
 //!
 //! Invariant: [`trig_normal_form`] never changes the value of an expression, and for a
 //! polynomial in `sin(aⱼ)`, `cos(aⱼ)` and other kernels, where every angle is an integer
@@ -54,8 +55,15 @@ pub enum ZeroCheck {
         /// How many sample points were evaluated.
         points: usize,
     },
-    /// The expression is not zero.
+    /// The expression is not zero: its normal form is not 0 and it is non-zero at a sample
+    /// point.
     Nonzero {
+        /// Its normal form.
+        normal_form: Expr,
+    },
+    /// The normal form is not 0 and the expression could not be evaluated at any sample point
+    /// (e.g. it divides by zero there): neither proved zero nor shown non-zero.
+    Undecided {
         /// Its normal form.
         normal_form: Expr,
     },
@@ -100,8 +108,45 @@ pub fn zero_check(value: Expr) -> Result<ZeroCheck, MathError> {
             normal_form,
             points,
         },
-        SpotCheck::Nonzero { .. } | SpotCheck::Undecided => ZeroCheck::Nonzero { normal_form },
+        SpotCheck::Nonzero { .. } => ZeroCheck::Nonzero { normal_form },
+        SpotCheck::Undecided => ZeroCheck::Undecided { normal_form },
     })
+}
+
+/// `value` rewritten in relative angles, for reading: the trig normal form of `value` in the
+/// atoms `reference` and `angle − reference` for each pair `(angle, reference)`, with the
+/// relative angle put back as the kernel `angle − reference`. So the double pendulum's
+/// `cos φ₁ cos φ₂ + sin φ₁ sin φ₂` reads `cos(φ₂ − φ₁)` again, and `det M` reads
+/// `a·d − b²·cos²(φ₂ − φ₁)`. Pairs are taken in order, so a chain `[(φ₂, φ₁), (φ₃, φ₂)]`
+/// uses φ₁, φ₂ − φ₁ and φ₃ − φ₂. The value never changes; the result is meant for display
+/// (apply [`trig_normal_form`] again to compare).
+///
+/// ```
+/// use symlab_cas::{coord, cos, sin, sym};
+/// use symlab_mechanics::relative_angle_form;
+/// let [a, b] = [coord("phi_1"), coord("phi_2")];
+/// let l = sym("l");
+/// let expanded = l * (cos(a) * cos(b) + sin(a) * sin(b));
+/// assert_eq!(relative_angle_form(expanded, &[(b, a)]).unwrap(), l * cos(b - a));
+/// ```
+pub fn relative_angle_form(
+    value: Expr,
+    relative_angles: &[(Expr, Expr)],
+) -> Result<Expr, MathError> {
+    let mut forward: Vec<(Expr, Expr)> = Vec::with_capacity(relative_angles.len());
+    let mut backward: Vec<(Expr, Expr)> = Vec::with_capacity(relative_angles.len());
+    for (index, &(angle, reference)) in relative_angles.iter().enumerate() {
+        // A private symbol for the relative angle; it never survives the back-substitution.
+        let relative = symlab_cas::sym(&format!("relative_angle_{}__", index + 1));
+        let resolved_reference = forward
+            .iter()
+            .find(|(earlier, _)| *earlier == reference)
+            .map_or(reference, |&(_, replacement)| replacement);
+        forward.push((angle, resolved_reference.try_add(relative)?));
+        backward.push((relative, angle.try_sub(reference)?));
+    }
+    let in_atoms = trig_normal_form(value.subs_many(&forward)?)?;
+    in_atoms.subs_many(&backward)
 }
 
 /// The rewrite a [`TrigRewriter`] applies at each node.
@@ -217,7 +262,11 @@ fn split_angle(angle: Expr) -> Result<Option<(Expr, Expr)>, MathError> {
                 return Ok(None);
             }
             let unit = angle.try_div(Expr::integer(multiple))?;
-            let step = if multiple > 0 { unit } else { unit.try_mul(Expr::integer(-1))? };
+            let step = if multiple > 0 {
+                unit
+            } else {
+                unit.try_mul(Expr::integer(-1))?
+            };
             Ok(Some((step, angle.try_sub(step)?)))
         }
         _ => Ok(None),
@@ -263,24 +312,68 @@ mod tests {
         let [a, b, c] = [coord("phi_1"), coord("phi_2"), sym("c")];
         let cases: Vec<(&str, Expr, Expr)> = vec![
             ("pythagoras", sin(a).pow(2) + cos(a).pow(2), 1.into()),
-            ("difference angle", cos(b - a), cos(a) * cos(b) + sin(a) * sin(b)),
+            (
+                "difference angle",
+                cos(b - a),
+                cos(a) * cos(b) + sin(a) * sin(b),
+            ),
             ("odd difference", sin(a - b), -sin(b - a)),
             ("double angle", sin(2 * a), 2 * sin(a) * cos(a)),
-            ("triple sum", cos(a + b + c), cos(a) * cos(b + c) - sin(a) * sin(b + c)),
+            (
+                "triple sum",
+                cos(a + b + c),
+                cos(a) * cos(b + c) - sin(a) * sin(b + c),
+            ),
             ("fourth power", sin(a).pow(4), (1 - cos(a).pow(2)).pow(2)),
             ("negative multiple", cos(-3 * a), cos(3 * a)),
         ];
         for (name, left, right) in cases {
-            assert_eq!(trig_normal_form(left - right).unwrap(), Expr::zero(), "{name}");
+            assert_eq!(
+                trig_normal_form(left - right).unwrap(),
+                Expr::zero(),
+                "{name}"
+            );
+        }
+    }
+
+    #[test]
+    fn relative_angles_give_back_the_difference_kernels_of_a_chain() {
+        let [a, b, c] = [coord("phi_1"), coord("phi_2"), coord("phi_3")];
+        let chain = [(b, a), (c, b)];
+        let cases: Vec<(&str, Expr, Expr)> = vec![
+            ("difference", cos(a) * cos(b) + sin(a) * sin(b), cos(b - a)),
+            (
+                "square",
+                (cos(a) * cos(b) + sin(a) * sin(b)).pow(2),
+                cos(b - a).pow(2),
+            ),
+            ("second link", sin(c) * cos(b) - cos(c) * sin(b), sin(c - b)),
+            ("no angle", sym("x"), sym("x")),
+        ];
+        for (name, value, expected) in cases {
+            let readable = relative_angle_form(trig_normal_form(value).unwrap(), &chain).unwrap();
+            assert_eq!(readable, expected, "{name}");
+            let back = trig_normal_form(readable - value).unwrap();
+            assert_eq!(back, Expr::zero(), "{name}: the value is kept");
         }
     }
 
     #[test]
     fn zero_check_distinguishes_proof_evidence_and_nonzero() {
         let a = coord("phi_1");
-        assert!(zero_check(sin(a).pow(2) + cos(a).pow(2) - 1).unwrap().is_proved_zero());
-        assert!(matches!(zero_check(sin(a) - cos(a)).unwrap(), ZeroCheck::Nonzero { .. }));
+        assert!(
+            zero_check(sin(a).pow(2) + cos(a).pow(2) - 1)
+                .unwrap()
+                .is_proved_zero()
+        );
+        assert!(matches!(
+            zero_check(sin(a) - cos(a)).unwrap(),
+            ZeroCheck::Nonzero { .. }
+        ));
         let quotient = sin(a) / cos(a) - sin(a) * cos(a) / cos(a).pow(2);
-        assert!(!matches!(zero_check(quotient).unwrap(), ZeroCheck::Nonzero { .. }));
+        assert!(!matches!(
+            zero_check(quotient).unwrap(),
+            ZeroCheck::Nonzero { .. }
+        ));
     }
 }

@@ -132,6 +132,12 @@ pub enum RotationCheck {
         /// The entry's normal form.
         residual: Expr,
     },
+    /// A residual could neither be proved zero nor shown non-zero (it cannot be evaluated at
+    /// the sample points).
+    Undecided {
+        /// The residual's normal form.
+        residual: Expr,
+    },
     /// RᵀR = I but det R ≠ 1 (a reflection, det R = −1).
     Improper {
         /// The determinant's normal form.
@@ -168,7 +174,11 @@ pub fn is_rotation(matrix: &Matrix) -> Result<RotationCheck, MechanicsError> {
     let mut unproved = None;
     for row in 0..3 {
         for col in 0..3 {
-            let target = if row == col { Expr::one() } else { Expr::zero() };
+            let target = if row == col {
+                Expr::one()
+            } else {
+                Expr::zero()
+            };
             match zero_check(gram[(row, col)].try_sub(target)?)? {
                 ZeroCheck::Zero { .. } => {}
                 ZeroCheck::NumericallyZero { normal_form, .. } => {
@@ -178,6 +188,11 @@ pub fn is_rotation(matrix: &Matrix) -> Result<RotationCheck, MechanicsError> {
                     return Ok(RotationCheck::NotOrthogonal {
                         row: row + 1,
                         col: col + 1,
+                        residual: normal_form,
+                    });
+                }
+                ZeroCheck::Undecided { normal_form } => {
+                    return Ok(RotationCheck::Undecided {
                         residual: normal_form,
                     });
                 }
@@ -192,6 +207,9 @@ pub fn is_rotation(matrix: &Matrix) -> Result<RotationCheck, MechanicsError> {
         }),
         ZeroCheck::NumericallyZero { normal_form, .. } => Ok(RotationCheck::NumericallyRotation {
             residual: unproved.unwrap_or(normal_form),
+        }),
+        ZeroCheck::Undecided { normal_form } => Ok(RotationCheck::Undecided {
+            residual: normal_form,
         }),
         ZeroCheck::Nonzero { .. } => Ok(RotationCheck::Improper {
             determinant: crate::normal_form::trig_normal_form(determinant)?,
@@ -217,7 +235,11 @@ mod tests {
             (Z, matrix![[c, s, 0], [-s, c, 0], [0, 0, 1]]),
         ];
         for (axis, printed) in cases {
-            assert_eq!(elementary_rotation(axis, phi, SheetConvention), printed, "{axis:?}");
+            assert_eq!(
+                elementary_rotation(axis, phi, SheetConvention),
+                printed,
+                "{axis:?}"
+            );
         }
     }
 
@@ -252,7 +274,10 @@ mod tests {
         for convention in [SheetConvention, RightHanded] {
             for sequence in sequences {
                 let rotation = compose(sequence, convention).unwrap();
-                assert!(is_rotation(&rotation).unwrap().is_proved(), "{convention:?} {sequence:?}");
+                assert!(
+                    is_rotation(&rotation).unwrap().is_proved(),
+                    "{convention:?} {sequence:?}"
+                );
                 let inverse = inverse_rotation(&rotation);
                 let product = (&inverse * &rotation).expand().unwrap();
                 let reduced = product.map(crate::normal_form::trig_normal_form).unwrap();
@@ -280,7 +305,10 @@ mod tests {
             RotationCheck::NotOrthogonal { row: 1, col: 1, .. }
         ));
         let shear = matrix![[1, a, 0], [0, 1, 0], [0, 0, 1]];
-        assert!(matches!(is_rotation(&shear).unwrap(), RotationCheck::NotOrthogonal { .. }));
+        assert!(matches!(
+            is_rotation(&shear).unwrap(),
+            RotationCheck::NotOrthogonal { .. }
+        ));
         assert_eq!(
             is_rotation(&Matrix::identity(2)).unwrap(),
             RotationCheck::NotThreeByThree { shape: (2, 2) }
