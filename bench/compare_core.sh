@@ -25,14 +25,17 @@ if ! "$venv/bin/python" -c "import sympy" 2>/dev/null; then
     "$venv/bin/pip" install --quiet "$sympy_spec"
 fi
 
-echo "machine: $(nproc) cores, load average at start: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+# Other work on the machine skews both engines; the load averages say how busy it was.
+load_start="$(cut -d' ' -f1-3 /proc/loadavg)"
 echo "== cargo bench -p symlab-cas --bench core" >&2
 cargo bench -p symlab-cas --bench core -- --color never | tee "$out/divan.txt" >&2
 echo "== bench/sympy_core.py" >&2
 "$venv/bin/python" bench/sympy_core.py | tee "$out/sympy.jsonl" >&2
-echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+load_end="$(cut -d' ' -f1-3 /proc/loadavg)"
+cpu="$(lscpu | sed -n 's/^Model name: *//p' | head -n 1)"
+machine="$(nproc) cores ($cpu); load average $load_start at the start, $load_end at the end"
 
-"$venv/bin/python" - "$out/divan.txt" "$out/sympy.jsonl" <<'PY'
+"$venv/bin/python" - "$out/divan.txt" "$out/sympy.jsonl" "$machine" <<'PY'
 """Joins divan's medians with SymPy's best times into a Markdown table."""
 import json
 import re
@@ -77,6 +80,7 @@ def ratio(sympy_time, symlab_time):
 
 medians = divan_medians(sys.argv[1])
 records = [json.loads(line) for line in open(sys.argv[2], encoding="utf-8")]
+print(f"Machine: {sys.argv[3]}.")
 print(f"SymPy {records[0]['sympy']}; symlab: divan median; SymPy: timeit best of N;")
 print("ratio = SymPy / symlab; the goal (>= 50×) is judged on the cold columns.")
 print()

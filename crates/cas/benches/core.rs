@@ -14,7 +14,8 @@
 //!   each time). Compared with SymPy repeating the call on a warm cache.
 //!
 //! Inputs that are not part of the measured operation (the expression to
-//! differentiate, the polynomials of the gcd) are built outside the timing.
+//! differentiate, the polynomials of the gcd, the entries of RᵀR) are built
+//! outside the timing.
 //! The gcd works on `Poly` values, which the arena never sees, so it has one
 //! variant.
 //!
@@ -23,7 +24,7 @@
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use divan::{Bencher, black_box};
-use symlab_cas::{Expr, View, cos, diff, sin, sym};
+use symlab_cas::{Expr, View, cos, diff, simplify, sin, sym};
 use symlab_poly::{Poly, Rational, gcd};
 
 fn main() {
@@ -139,4 +140,67 @@ fn gcd_multivariate(bencher: Bencher) {
     let (a, b) = gcd_inputs();
     assert_eq!(gcd(&a, &b).n_terms(), 56, "the gcd is (x+y+z+1)^5");
     bencher.bench(|| gcd(black_box(&a), black_box(&b)));
+}
+
+// (e) Simplify.
+
+/// A 3×3 matrix of expressions, row by row.
+type Matrix3 = [[Expr; 3]; 3];
+
+fn matrix_product(left: &Matrix3, right: &Matrix3) -> Matrix3 {
+    std::array::from_fn(|row| {
+        std::array::from_fn(|column| (0..3).map(|k| left[row][k] * right[k][column]).sum())
+    })
+}
+
+fn transpose(matrix: &Matrix3) -> Matrix3 {
+    std::array::from_fn(|row| std::array::from_fn(|column| matrix[column][row]))
+}
+
+/// The nine entries of RᵀR for R = Rz(a)·Ry(b)·Rx(c), multiplied out by hand
+/// (sums of products of sines and cosines, not expanded).
+fn rotation_gram([a, b, c]: [Expr; 3]) -> [Expr; 9] {
+    let (zero, one) = (Expr::zero(), Expr::one());
+    let rz = [
+        [cos(a), -sin(a), zero],
+        [sin(a), cos(a), zero],
+        [zero, zero, one],
+    ];
+    let ry = [
+        [cos(b), zero, sin(b)],
+        [zero, one, zero],
+        [-sin(b), zero, cos(b)],
+    ];
+    let rx = [
+        [one, zero, zero],
+        [zero, cos(c), -sin(c)],
+        [zero, sin(c), cos(c)],
+    ];
+    let r = matrix_product(&matrix_product(&rz, &ry), &rx);
+    let gram = matrix_product(&transpose(&r), &r);
+    std::array::from_fn(|index| gram[index / 3][index % 3])
+}
+
+/// Simplifies every entry; the result is the identity matrix.
+fn simplify_entries(entries: [Expr; 9]) -> [Expr; 9] {
+    entries.map(|entry| simplify(entry).expect("the entry simplifies"))
+}
+
+#[divan::bench(sample_count = 20, sample_size = 1)]
+fn simplify_rotation_cold(bencher: Bencher) {
+    bencher
+        .with_inputs(|| rotation_gram(fresh_symbols(["a", "b", "c"])))
+        .bench_values(simplify_entries);
+}
+
+#[divan::bench(max_time = 5)]
+fn simplify_rotation_warm(bencher: Bencher) {
+    let entries = rotation_gram([sym("a"), sym("b"), sym("c")]);
+    let identity: [Expr; 9] = std::array::from_fn(|index| Expr::from(i32::from(index % 4 == 0)));
+    assert_eq!(
+        simplify_entries(entries),
+        identity,
+        "RᵀR simplifies to the identity"
+    );
+    bencher.bench(|| simplify_entries(black_box(entries)));
 }

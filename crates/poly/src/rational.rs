@@ -855,6 +855,11 @@ mod tests {
         assert_eq!(rational("1/3").checked_div(&Rational::zero()), None);
         assert_eq!(rational("4/9").gcd(&rational("2/3")), rational("2/9"));
         assert_eq!(rational("-6").gcd(&Rational::zero()), rational("6"));
+        assert_eq!(rational("-6/5").gcd(&rational("4/15")), rational("2/15"));
+        assert_eq!(
+            Rational::from(i64::MIN).gcd(&Rational::from(i64::MIN)),
+            rational("9223372036854775808")
+        );
         assert_eq!(Rational::from(3u32), Rational::from(3i32));
     }
 
@@ -977,6 +982,18 @@ mod tests {
             if a.cmp(&b) != Ordering::Equal && (a.to_f64() - b.to_f64()).abs() > 1e-9 * a.to_f64().abs().max(1.0) {
                 prop_assert_eq!(a.to_f64() < b.to_f64(), a < b);
             }
+        }
+
+        #[test]
+        fn gcd_matches_its_bigint_definition(a in any_rational(), b in any_rational()) {
+            let expected = if a.is_zero() || b.is_zero() {
+                (&a + &b).abs()
+            } else {
+                Rational::from_bigints(a.numer().gcd(&b.numer()), a.denom().lcm(&b.denom())).unwrap()
+            };
+            let actual = a.gcd(&b);
+            prop_assert!(is_canonical(&actual), "{:?} not canonical", actual);
+            prop_assert_eq!(actual, expected);
         }
 
         #[test]
