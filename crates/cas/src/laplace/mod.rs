@@ -28,7 +28,7 @@ use crate::ops::{cos, dirac, exp, heaviside, sin};
 use crate::sign::{SignOutcome, sign_of};
 use crate::solve::{RootValue, RootsError, roots};
 
-use terms::{Oscillation, classify, terms_of};
+use terms::{Oscillation, classify, factors_of, terms_of};
 
 /// Why a transform could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -511,21 +511,7 @@ fn denominator_roots(
     denominator: Expr,
     s: Expr,
 ) -> Result<(Expr, Vec<crate::solve::Root>), LaplaceError> {
-    let factors: Vec<(Expr, Expr)> = match denominator.view() {
-        View::Mul {
-            coefficient,
-            factors,
-        } => {
-            let mut all: Vec<(Expr, Expr)> = factors
-                .iter()
-                .map(|pair| (pair.rest, pair.coefficient))
-                .collect();
-            all.push((Expr::number(coefficient.clone()), Expr::from(1)));
-            all
-        }
-        View::Pow { base, exponent } => vec![(base, exponent)],
-        _ => vec![(denominator, Expr::from(1))],
-    };
+    let factors = factors_of(denominator);
     let mut leading = Expr::from(1);
     let mut found: Vec<crate::solve::Root> = Vec::new();
     for (base, exponent) in factors {

@@ -49,10 +49,10 @@ pub(crate) fn terms_of(expression: Expr) -> Vec<Expr> {
     }
 }
 
-/// Reads `term` as c·tᵏ·e^{at}·osc(bt); `None` if it has another shape in t. A cos or sin
-/// argument must be b·t with no phase.
-pub(crate) fn classify(term: Expr, t: Expr) -> Option<ExponentialPolynomialTerm> {
-    let factors: Vec<(Expr, Expr)> = match term.view() {
+/// The (base, exponent) factors of a product, with its numeric coefficient as a factor of
+/// exponent 1; a power or any other expression is one factor.
+pub(crate) fn factors_of(expression: Expr) -> Vec<(Expr, Expr)> {
+    match expression.view() {
         View::Mul {
             coefficient,
             factors,
@@ -65,8 +65,14 @@ pub(crate) fn classify(term: Expr, t: Expr) -> Option<ExponentialPolynomialTerm>
             all
         }
         View::Pow { base, exponent } => vec![(base, exponent)],
-        _ => vec![(term, Expr::from(1))],
-    };
+        _ => vec![(expression, Expr::from(1))],
+    }
+}
+
+/// Reads `term` as c·tᵏ·e^{at}·osc(bt); `None` if it has another shape in t. A cos or sin
+/// argument must be b·t with no phase.
+pub(crate) fn classify(term: Expr, t: Expr) -> Option<ExponentialPolynomialTerm> {
+    let factors = factors_of(term);
     let mut coefficient = Expr::from(1);
     let mut power = 0u32;
     let mut rate = Expr::from(0);
