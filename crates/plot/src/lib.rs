@@ -89,6 +89,54 @@ pub(crate) const PALETTE: [(u8, u8, u8); 7] = [
     (0, 0, 0),
 ];
 
+/// Draws on a white SVG canvas of nominal `size` (oversampled) and returns the document; the
+/// one place where a plot's canvas is created and finished.
+pub(crate) fn render_svg(
+    size: (u32, u32),
+    draw: impl FnOnce(
+        &plotters::drawing::DrawingArea<plotters::prelude::SVGBackend<'_>, plotters::coord::Shift>,
+    ) -> Result<(), PlotError>,
+) -> Result<String, PlotError> {
+    use plotters::prelude::*;
+    let mut svg = String::new();
+    {
+        let area =
+            SVGBackend::with_string(&mut svg, (size.0 * OVERSAMPLING, size.1 * OVERSAMPLING))
+                .into_drawing_area();
+        area.fill(&WHITE).map_err(drawing_error)?;
+        draw(&area)?;
+        area.present().map_err(drawing_error)?;
+    }
+    Ok(svg)
+}
+
+/// Turns an error of plotters into ours.
+pub(crate) fn drawing_error(error: impl std::fmt::Display) -> PlotError {
+    PlotError::Drawing(error.to_string())
+}
+
+/// The line style of the series numbered `index`: its palette colour, two nominal pixels wide.
+pub(crate) fn series_style(index: usize) -> plotters::style::ShapeStyle {
+    use plotters::style::{Color, RGBColor};
+    let (red, green, blue) = PALETTE[index % PALETTE.len()];
+    RGBColor(red, green, blue).stroke_width(2 * OVERSAMPLING)
+}
+
+/// The legend entry of a series drawn in `style`: a short line of the same style.
+pub(crate) fn legend_swatch(
+    style: plotters::style::ShapeStyle,
+) -> impl Fn((i32, i32)) -> plotters::element::PathElement<(i32, i32)> {
+    move |(legend_x, legend_y)| {
+        plotters::element::PathElement::new(
+            vec![
+                (legend_x, legend_y),
+                (legend_x + 20 * OVERSAMPLING as i32, legend_y),
+            ],
+            style,
+        )
+    }
+}
+
 /// Plots are drawn at this multiple of their nominal size. plotters places everything on
 /// whole pixels; drawing large and letting the SVG scale down keeps curves smooth.
 pub(crate) const OVERSAMPLING: u32 = 2;

@@ -7,7 +7,8 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PALETTE, PlotError, check_series, draw_legend, font, padded_range, tick_label,
+    OVERSAMPLING, PlotError, check_series, draw_legend, drawing_error, font, legend_swatch,
+    padded_range, render_svg, series_style, tick_label,
 };
 
 /// A 2-D plot of one or more line series.
@@ -69,16 +70,8 @@ impl LinePlot {
         }
         let x_range = padded_range(self.series.iter().flat_map(|(_, x, _)| x.iter()));
         let y_range = padded_range(self.series.iter().flat_map(|(_, _, y)| y.iter()));
-        let mut svg = String::new();
-        {
-            let area = SVGBackend::with_string(
-                &mut svg,
-                (self.size.0 * OVERSAMPLING, self.size.1 * OVERSAMPLING),
-            )
-            .into_drawing_area();
-            let drawing = |error: &dyn std::fmt::Display| PlotError::Drawing(error.to_string());
-            area.fill(&WHITE).map_err(|error| drawing(&error))?;
-            let mut builder = ChartBuilder::on(&area);
+        render_svg(self.size, |area| {
+            let mut builder = ChartBuilder::on(area);
             builder
                 .margin(12 * OVERSAMPLING)
                 .x_label_area_size(48 * OVERSAMPLING)
@@ -88,7 +81,7 @@ impl LinePlot {
             }
             let mut chart = builder
                 .build_cartesian_2d(x_range, y_range)
-                .map_err(|error| drawing(&error))?;
+                .map_err(drawing_error)?;
             let mut mesh = chart.configure_mesh();
             mesh.light_line_style(BLACK.mix(0.06))
                 .bold_line_style(BLACK.mix(0.18))
@@ -100,35 +93,23 @@ impl LinePlot {
             if let Some(label) = &self.y_label {
                 mesh.y_desc(label);
             }
-            mesh.label_style(font(14))
-                .draw()
-                .map_err(|error| drawing(&error))?;
+            mesh.label_style(font(14)).draw().map_err(drawing_error)?;
             for (index, (name, x, y)) in self.series.iter().enumerate() {
-                let (red, green, blue) = PALETTE[index % PALETTE.len()];
-                let colour = RGBColor(red, green, blue);
+                let style = series_style(index);
                 chart
                     .draw_series(LineSeries::new(
                         x.iter().copied().zip(y.iter().copied()),
-                        colour.stroke_width(2 * OVERSAMPLING),
+                        style,
                     ))
-                    .map_err(|error| drawing(&error))?
+                    .map_err(drawing_error)?
                     .label(name)
-                    .legend(move |(legend_x, legend_y)| {
-                        PathElement::new(
-                            vec![
-                                (legend_x, legend_y),
-                                (legend_x + 20 * OVERSAMPLING as i32, legend_y),
-                            ],
-                            colour.stroke_width(2 * OVERSAMPLING),
-                        )
-                    });
+                    .legend(legend_swatch(style));
             }
             if self.series.len() > 1 || !self.series[0].0.is_empty() {
                 draw_legend(&mut chart)?;
             }
-            area.present().map_err(|error| drawing(&error))?;
-        }
-        Ok(svg)
+            Ok(())
+        })
     }
 }
 

@@ -7,7 +7,8 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PALETTE, PlotError, check_series, draw_legend, font, padded_range, tick_label,
+    OVERSAMPLING, PlotError, check_series, draw_legend, drawing_error, font, legend_swatch,
+    padded_range, render_svg, series_style, tick_label,
 };
 
 /// A 3-D plot of one or more curves.
@@ -101,16 +102,8 @@ impl TrajectoryPlot3 {
         let x_range = padded_range(self.curves.iter().flat_map(|curve| curve.x.iter()));
         let y_range = padded_range(self.curves.iter().flat_map(|curve| curve.y.iter()));
         let z_range = padded_range(self.curves.iter().flat_map(|curve| curve.z.iter()));
-        let mut svg = String::new();
-        {
-            let area = SVGBackend::with_string(
-                &mut svg,
-                (self.size.0 * OVERSAMPLING, self.size.1 * OVERSAMPLING),
-            )
-            .into_drawing_area();
-            let drawing = |error: &dyn std::fmt::Display| PlotError::Drawing(error.to_string());
-            area.fill(&WHITE).map_err(|error| drawing(&error))?;
-            let mut builder = ChartBuilder::on(&area);
+        render_svg(self.size, |area| {
+            let mut builder = ChartBuilder::on(area);
             builder.margin(16 * OVERSAMPLING);
             if let Some(title) = &self.title {
                 builder.caption(title, font(20));
@@ -119,7 +112,7 @@ impl TrajectoryPlot3 {
             // coordinate) is drawn upwards, so the ranges are passed as (x, z, y).
             let mut chart = builder
                 .build_cartesian_3d(x_range, z_range, y_range)
-                .map_err(|error| drawing(&error))?;
+                .map_err(drawing_error)?;
             let (yaw, pitch) = (self.yaw, self.pitch);
             chart.with_projection(move |mut projection| {
                 projection.yaw = yaw;
@@ -136,29 +129,17 @@ impl TrajectoryPlot3 {
                 .y_formatter(&tick_label)
                 .z_formatter(&tick_label)
                 .draw()
-                .map_err(|error| drawing(&error))?;
+                .map_err(drawing_error)?;
             for (index, Curve { name, x, y, z }) in self.curves.iter().enumerate() {
-                let (red, green, blue) = PALETTE[index % PALETTE.len()];
-                let colour = RGBColor(red, green, blue);
+                let style = series_style(index);
                 let points: Vec<(f64, f64, f64)> = (0..x.len())
                     .map(|point| (x[point], z[point], y[point]))
                     .collect();
                 chart
-                    .draw_series(LineSeries::new(
-                        points,
-                        colour.stroke_width(2 * OVERSAMPLING),
-                    ))
-                    .map_err(|error| drawing(&error))?
+                    .draw_series(LineSeries::new(points, style))
+                    .map_err(drawing_error)?
                     .label(name)
-                    .legend(move |(legend_x, legend_y)| {
-                        PathElement::new(
-                            vec![
-                                (legend_x, legend_y),
-                                (legend_x + 20 * OVERSAMPLING as i32, legend_y),
-                            ],
-                            colour.stroke_width(2 * OVERSAMPLING),
-                        )
-                    });
+                    .legend(legend_swatch(style));
             }
             let named = self.curves.iter().any(|curve| !curve.name.is_empty());
             if named {
@@ -173,10 +154,9 @@ impl TrajectoryPlot3 {
             let height = (self.size.1 * OVERSAMPLING) as i32;
             let margin = (16 * OVERSAMPLING) as i32;
             area.draw(&Text::new(caption, (margin, height - 2 * margin), font(14)))
-                .map_err(|error| drawing(&error))?;
-            area.present().map_err(|error| drawing(&error))?;
-        }
-        Ok(svg)
+                .map_err(drawing_error)?;
+            Ok(())
+        })
     }
 }
 
