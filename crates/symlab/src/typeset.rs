@@ -149,6 +149,9 @@ pub fn escape_latex_text(text: &str) -> String {
 /// with the book's naming conventions (m with subscript total, φ₁, y(10)); any other label is
 /// set as text.
 pub fn label_formula(label: &str) -> Formula {
+    if let Some(formula) = function_label_formula(label) {
+        return formula;
+    }
     match symlab_cas::parse_expr(label) {
         Ok(expression) if !label.trim().is_empty() => expression.typeset(),
         _ => Formula {
@@ -157,6 +160,39 @@ pub fn label_formula(label: &str) -> Formula {
             text: label.to_string(),
         },
     }
+}
+
+/// Typesets a label of the form `name(arguments)` (`f(t)`, `F(s)`, `x(t_0)`) with its
+/// arguments shown. The engine prints a function of the time variable without its argument
+/// (`y(t)` as y, like MATLAB's output), which is right in results but not in a label that
+/// names the function being shown.
+fn function_label_formula(label: &str) -> Option<Formula> {
+    let label = label.trim();
+    let (name, rest) = label.split_once('(')?;
+    let arguments = rest.strip_suffix(')')?;
+    let is_identifier = name
+        .chars()
+        .next()
+        .is_some_and(|first| first.is_alphabetic())
+        && name
+            .chars()
+            .all(|character| character.is_alphanumeric() || character == '_');
+    if !is_identifier || arguments.contains(['(', ')']) {
+        return None;
+    }
+    let name = symlab_cas::parse_expr(name).ok()?.typeset();
+    let arguments: Vec<Formula> = arguments
+        .split(',')
+        .map(|argument| symlab_cas::parse_expr(argument).map(|value| value.typeset()))
+        .collect::<Result<_, _>>()
+        .ok()?;
+    let join =
+        |part: fn(&Formula) -> &str| arguments.iter().map(part).collect::<Vec<_>>().join(", ");
+    Some(Formula {
+        latex: format!("{}({})", name.latex, join(|formula| &formula.latex)),
+        typst: format!("{}({})", name.typst, join(|formula| &formula.typst)),
+        text: format!("{}({})", name.text, join(|formula| &formula.text)),
+    })
 }
 
 /// Escapes text for use inside a Typst string literal (`"..."`).
@@ -218,6 +254,10 @@ mod tests {
         check_label("alpha", "\\alpha", "alpha");
         check_label("phi_1", "\\varphi_{1}", "phi_1");
         check_label("total mass", "\\text{total mass}", "\"total mass\"");
+        check_label("f(t)", "f(t)", "f(t)");
+        check_label("F(s)", "F(s)", "F(s)");
+        check_label("x_1(t_0, s)", "x_{1}(t_{0}, s)", "x_1(t_0, s)");
+        check_label("y(10)", "y(10)", "y(10)");
     }
 
     #[test]
