@@ -54,7 +54,7 @@ impl Assumptions {
 
     /// These assumptions together with `assumption`, or `None` if that leaves
     /// no possible value.
-    fn with(&self, assumption: &Assumption) -> Option<Assumptions> {
+    pub(crate) fn with(&self, assumption: &Assumption) -> Option<Assumptions> {
         let mut result = self.clone();
         let (lower, upper) = match assumption {
             Assumption::Real => (None, None),

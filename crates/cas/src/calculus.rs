@@ -249,6 +249,11 @@ impl Differentiator {
             ])?,
             F::Exp => canonical::function(F::Exp, &[argument])?,
             F::Log => canonical::pow(argument, Expr::integer(-1))?,
+            // d atan(u) = u' / (1 + u²).
+            F::Atan => canonical::pow(
+                canonical::add(&[Expr::one(), canonical::pow(argument, Expr::integer(2))?])?,
+                Expr::integer(-1),
+            )?,
             F::Abs => canonical::function(F::Sign, &[argument])?,
             F::Sign => canonical::mul(&[
                 Expr::integer(2),

@@ -65,14 +65,32 @@
 //! # Functions (`function`)
 //!
 //! 1. Exact special values: `sin(0) = 0`, `cos(0) = 1`, `tan(0) = 0`,
-//!    `exp(0) = 1`, `log(1) = 0`, `exp(log(x)) = x`, `atan2(0, c) = 0` for
-//!    `c > 0`.
+//!    `atan(0) = 0`, `exp(0) = 1`, `log(1) = 0`, `exp(log(x)) = x`,
+//!    `atan2(0, c) = 0` for `c > 0`, and, in `constant.rs`, the values at
+//!    multiples of π (π is a symbol flagged as a constant, see [`pi`]):
+//!    - 1b. `sin`, `cos`, `tan` of `q·π` with `q` rational of denominator
+//!      1, 2, 3, 4 or 6 are their exact values (`sin(π) = 0`,
+//!      `cos(π/3) = 1/2`, `sin(π/4) = √2/2`, `tan(π/6) = √3/3`); the angle is
+//!      first reduced modulo 2π. `tan` at an odd multiple of π/2 is a pole:
+//!      [`MathError::DivisionByZero`].
+//!    - 1c. A sum argument `u + q·π` with `2q` an integer loses its π term:
+//!      `sin(u + π) = −sin(u)`, `sin(u + π/2) = cos(u)`,
+//!      `cos(u + π) = −cos(u)`, `cos(u + π/2) = −sin(u)`, `tan(u + π) =
+//!      tan(u)` (and the other quarter turns likewise); a tangent shifted by
+//!      an odd multiple of π/2 stays. The rest `u` then goes through all the
+//!      rules again (it contains no π term, so this terminates).
+//!    - 1d. `atan(1) = π/4`, `atan(√3) = π/3`, `atan(√3/3) = π/6`.
+//!
+//!    These rules come before the sign normalisation of rule 3, which is
+//!    consistent with them: `sin(−π/6)` is `−1/2` by either.
+//!
+//! [`pi`]: crate::pi
 //! 2. A float argument is evaluated (when the result is a number).
 //! 3. Sign normalisation of odd and even functions: if the argument is
 //!    "negative-looking" — a negative number, a product with a negative
 //!    coefficient, or a sum whose first term in canonical order has a negative
 //!    coefficient — then, with `u` the negation distributed over a sum,
-//!    `sin(−u) = −sin(u)`, `tan(−u) = −tan(u)`,
+//!    `sin(−u) = −sin(u)`, `tan(−u) = −tan(u)`, `atan(−u) = −atan(u)`,
 //!    `sign(−u) = −sign(u)`, `cos(−u) = cos(u)`, `|−u| = |u|`,
 //!    `dirac(−u) = dirac(u)`. This makes `sin(b − a) = −sin(a − b)`.
 //! 4. `abs`, `sign`, `heaviside`, `dirac` of arguments whose sign is known
@@ -674,16 +692,19 @@ pub(crate) fn function(kind: FunctionKind, args: &[Expr]) -> Result<Expr, MathEr
     if let Some(value) = evaluate_float(kind, args) {
         return Ok(value);
     }
+    if let Some(value) = crate::constant::special_value(kind, argument)? {
+        return Ok(value);
+    }
     let sign = || sign_of(argument);
     let simplified = match kind {
-        F::Sin | F::Tan if argument.is_zero() => Some(Expr::zero()),
+        F::Sin | F::Tan | F::Atan if argument.is_zero() => Some(Expr::zero()),
         F::Cos | F::Exp if argument.is_zero() => Some(Expr::one()),
         F::Log if argument.is_one() => Some(Expr::zero()),
         F::Exp => match argument.node() {
             Node::Function(F::Log, inner) => Some(inner[0]),
             _ => None,
         },
-        F::Sin | F::Tan | F::Sign if looks_negative(argument) => {
+        F::Sin | F::Tan | F::Atan | F::Sign if looks_negative(argument) => {
             Some(neg(function(kind, &[negate_distributing(argument)?])?)?)
         }
         F::Cos | F::Abs | F::Dirac if looks_negative(argument) => {
@@ -750,6 +771,7 @@ fn evaluate_float(kind: FunctionKind, args: &[Expr]) -> Option<Expr> {
                 x.signum()
             }
         }
+        FunctionKind::Atan => x.atan(),
         FunctionKind::Atan2 => x.atan2(numbers[1].to_f64()),
         FunctionKind::Heaviside => {
             if x == 0.0 {

@@ -50,11 +50,15 @@ fn evaluate(
     }
     let result = match value.node() {
         Node::Number(number) => number.to_f64(),
-        Node::Symbol(symbol) => {
-            return Err(EvalError::MissingSymbol {
-                name: symbol.name().to_string(),
-            });
-        }
+        Node::Symbol(symbol) => match symbol.constant() {
+            // A constant (π) has its value; it needs no entry in the map.
+            Some(constant) => constant.value(),
+            None => {
+                return Err(EvalError::MissingSymbol {
+                    name: symbol.name().to_string(),
+                });
+            }
+        },
         Node::Applied(applied) => {
             return Err(EvalError::UndefinedFunction {
                 name: applied.name.to_string(),
@@ -88,6 +92,7 @@ fn evaluate(
                 FunctionKind::Abs => x.abs(),
                 FunctionKind::Sign if x == 0.0 => 0.0,
                 FunctionKind::Sign => x.signum(),
+                FunctionKind::Atan => x.atan(),
                 FunctionKind::Atan2 => x.atan2(evaluate(args[1], values, memo)?),
                 FunctionKind::Heaviside if x == 0.0 => 0.5,
                 FunctionKind::Heaviside => f64::from(u8::from(x > 0.0)),

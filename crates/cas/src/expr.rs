@@ -46,10 +46,41 @@ pub(crate) struct PairSeq {
 }
 
 /// A named symbol with the assumptions it was created with.
+///
+/// A symbol can also stand for a mathematical constant ([`Constant`]): π is
+/// the symbol `pi` flagged as the constant, with the assumption that it lies
+/// in a narrow rational interval around its value. Because π is
+/// transcendental, treating it as an indeterminate in polynomial and rational
+/// arithmetic is exact; only numeric evaluation and the exact trigonometric
+/// values of `canonical.rs` look at the flag.
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
 pub struct Symbol {
     name: Box<str>,
     assumptions: Assumptions,
+    constant: Option<Constant>,
+}
+
+/// A mathematical constant that is stored as a flagged symbol (see [`Symbol`]).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+pub enum Constant {
+    /// π, the ratio of a circle's circumference to its diameter.
+    Pi,
+}
+
+impl Constant {
+    /// The constant's value as the nearest `f64`.
+    pub fn value(self) -> f64 {
+        match self {
+            Constant::Pi => std::f64::consts::PI,
+        }
+    }
+
+    /// The constant's name in input form, e.g. `pi`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Constant::Pi => "pi",
+        }
+    }
 }
 
 impl Symbol {
@@ -61,6 +92,12 @@ impl Symbol {
     /// The assumptions attached to the symbol.
     pub fn assumptions(&self) -> &Assumptions {
         &self.assumptions
+    }
+
+    /// The constant this symbol stands for, if it is one (π), or `None` for
+    /// an ordinary symbol.
+    pub fn constant(&self) -> Option<Constant> {
+        self.constant
     }
 }
 
@@ -81,6 +118,8 @@ pub enum FunctionKind {
     Abs,
     /// Sign: −1, 0 or 1.
     Sign,
+    /// Arctangent, with values in (−π/2, π/2).
+    Atan,
     /// Two-argument arctangent `atan2(y, x)`.
     Atan2,
     /// Heaviside step with `heaviside(0) = 1/2` (MATLAB's convention).
@@ -91,7 +130,7 @@ pub enum FunctionKind {
 
 impl FunctionKind {
     /// All kinds, in their canonical order.
-    pub const ALL: [FunctionKind; 10] = [
+    pub const ALL: [FunctionKind; 11] = [
         FunctionKind::Sin,
         FunctionKind::Cos,
         FunctionKind::Tan,
@@ -99,6 +138,7 @@ impl FunctionKind {
         FunctionKind::Log,
         FunctionKind::Abs,
         FunctionKind::Sign,
+        FunctionKind::Atan,
         FunctionKind::Atan2,
         FunctionKind::Heaviside,
         FunctionKind::Dirac,
@@ -114,6 +154,7 @@ impl FunctionKind {
             FunctionKind::Log => "log",
             FunctionKind::Abs => "abs",
             FunctionKind::Sign => "sign",
+            FunctionKind::Atan => "atan",
             FunctionKind::Atan2 => "atan2",
             FunctionKind::Heaviside => "heaviside",
             FunctionKind::Dirac => "dirac",
@@ -285,7 +326,21 @@ impl Expr {
         Expr::intern(Node::Symbol(Box::new(Symbol {
             name: name.into(),
             assumptions,
+            constant: None,
         })))
+    }
+
+    pub(crate) fn raw_constant(constant: Constant, assumptions: Assumptions) -> Expr {
+        Expr::intern(Node::Symbol(Box::new(Symbol {
+            name: constant.name().into(),
+            assumptions,
+            constant: Some(constant),
+        })))
+    }
+
+    /// The constant this expression is, if it is one (π).
+    pub fn as_constant(self) -> Option<Constant> {
+        self.as_symbol().and_then(Symbol::constant)
     }
 
     pub(crate) fn raw_applied(name: &str, derivative_order: u32, argument: Expr) -> Expr {

@@ -29,7 +29,7 @@
 //!    added into one fraction `P/Q`. Every factor of `Q` over Q that depends
 //!    on `x` must have degree 1 or 2 in `x`. Then polynomial division,
 //!    partial fractions and the classical integrals (`log` for linear
-//!    factors, `log` and `atan` — written `atan2(u, 1)` — for quadratics,
+//!    factors, `log` and `atan` for quadratics,
 //!    two `log`s for a quadratic whose `4ac − b²` is known to be negative,
 //!    the reduction formula for powers of quadratics), all computed exactly
 //!    over Q(parameters): see `partial_fractions.rs`.

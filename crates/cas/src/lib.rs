@@ -44,6 +44,7 @@ mod arena;
 mod assume;
 mod calculus;
 mod canonical;
+mod constant;
 mod equation;
 mod error;
 mod eval;
@@ -63,12 +64,13 @@ pub use crate::assume::{
     real, sym,
 };
 pub use crate::calculus::{CalculusError, coord, diff, diff_n, dt, func, func_derivative, time};
+pub use crate::constant::pi;
 pub use crate::equation::{Equation, eq};
 pub use crate::error::{AssumptionError, EvalError, MathError, ParseError};
-pub use crate::expr::{Expr, FunctionKind, Pair, Symbol, View};
+pub use crate::expr::{Constant, Expr, FunctionKind, Pair, Symbol, View};
 pub use crate::number::{Float, Number};
 pub use crate::ops::{
-    abs, atan2, cos, cosh, dirac, exp, heaviside, log, rat, sign, sin, sinh, sqrt, tan,
+    abs, atan, atan2, cos, cosh, dirac, exp, heaviside, log, rat, sign, sin, sinh, sqrt, tan,
     try_function, try_product, try_rat, try_sum,
 };
 pub use crate::parse::{MAX_DEPTH, Parsed, parse, parse_expr, parse_with};

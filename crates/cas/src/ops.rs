@@ -115,6 +115,9 @@ unary_functions! {
     cos => Cos;
     /// The tangent.
     tan => Tan;
+    /// The arctangent, with `atan(-x) = -atan(x)`, `atan(0) = 0` and
+    /// `atan(1) = π/4` applied on construction.
+    atan => Atan;
     /// The exponential function `e^x`.
     exp => Exp;
     /// The natural logarithm.

@@ -14,8 +14,10 @@
 //! ```
 //!
 //! Integers are exact; a number with a decimal point or exponent is a float.
-//! `sin`, `cos`, `tan`, `exp`, `log`, `abs`, `sign`, `atan2`, `heaviside`,
-//! `dirac` and `sqrt` are known functions; any other name followed by
+//! `sin`, `cos`, `tan`, `atan`, `exp`, `log`, `abs`, `sign`, `atan2`,
+//! `heaviside`, `dirac` and `sqrt` are known functions, and the name `pi` is
+//! the constant π (unless a symbol of that name is declared with
+//! [`parse_with`]); any other name followed by
 //! parentheses is an undefined function of one argument, and primes before
 //! the parenthesis differentiate it: `y''(t)` is ÿ(t), `y'(0)` is ẏ(0).
 //!
@@ -310,7 +312,14 @@ impl Parser<'_> {
             if primes > 0 {
                 return Err(self.expected("`(` after the primes of a derivative"));
             }
-            return Ok(self.known.get(&name).copied().unwrap_or_else(|| sym(&name)));
+            // `pi` is the constant π unless the caller declared a symbol of that name.
+            return Ok(self.known.get(&name).copied().unwrap_or_else(|| {
+                if name == crate::expr::Constant::Pi.name() {
+                    crate::constant::pi()
+                } else {
+                    sym(&name)
+                }
+            }));
         }
         self.enter()?;
         self.position += 1;

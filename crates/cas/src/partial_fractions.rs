@@ -399,10 +399,10 @@ impl RationalIntegral<'_> {
             let upper = self.log_of(canonical::add(&[x, shift, half_width])?)?;
             canonical::div(canonical::sub(lower, upper)?, root)?
         } else {
-            // 2/√Δ · atan((2ax + b)/√Δ), written atan2(·, 1).
+            // 2/√Δ · atan((2ax + b)/√Δ).
             let root = canonical::pow(delta, half)?;
             let argument = together(canonical::div(linear, root)?)?;
-            let arctangent = canonical::function(FunctionKind::Atan2, &[argument, Expr::one()])?;
+            let arctangent = canonical::function(FunctionKind::Atan, &[argument])?;
             canonical::mul(&[
                 Expr::integer(2),
                 canonical::pow(root, Expr::integer(-1))?,

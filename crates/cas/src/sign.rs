@@ -442,6 +442,10 @@ fn function_interval(kind: FunctionKind, args: &[Expr]) -> Option<Interval> {
         }),
         FunctionKind::Sin | FunctionKind::Cos => interval_of(args[0]).map(|_| unit),
         FunctionKind::Tan => interval_of(args[0]).map(|_| Interval::everything()),
+        FunctionKind::Atan => {
+            let floor = -std::f64::consts::FRAC_PI_2.next_up();
+            interval_of(args[0]).map(|range| range.monotone(f64::atan, floor, (0.0, 0.0)))
+        }
         FunctionKind::Exp => {
             interval_of(args[0]).map(|range| range.monotone(f64::exp, 0.0, (0.0, 1.0)))
         }

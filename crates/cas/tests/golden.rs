@@ -4,9 +4,9 @@
 //! also checks that the input form parses back to the same expression.
 
 use symlab_cas::{
-    Equation, Expr, Parsed, abs, atan2, coord, cos, diff, dirac, dt, eq, exp, func, heaviside,
-    in_open, log, nonnegative, parse, parse_with, positive, rat, real, sign, sin, sqrt, sym, syms,
-    tan, time,
+    Equation, Expr, Parsed, abs, atan, atan2, coord, cos, diff, dirac, dt, eq, exp, func,
+    heaviside, in_open, log, nonnegative, parse, parse_with, pi, positive, rat, real, sign, sin,
+    sqrt, sym, syms, tan, time,
 };
 
 /// Something printable: an expression or an equation.
@@ -139,6 +139,12 @@ fn cases() -> Vec<(&'static str, Shown)> {
         case("sign_of_positive", sign(omega) + sign(x)),
         case("heaviside_and_dirac", heaviside(t - 1) + dirac(t)),
         case("atan2_call", atan2(y, x)),
+        case("atan_call", atan(x / 2) + atan(-y)),
+        case("pi_alone", pi()),
+        case("pi_multiples", pi() / 2 + 2 * pi() * x),
+        case("pi_over_denominator", omega * t / (2 * pi())),
+        case("sine_shifted_by_pi", sin(x + pi()) + cos(y - pi() / 2)),
+        case("sine_of_pi_fifth", sin(pi() / 5)),
         case("function_power", sin(x).pow(2) + cos(x).pow(2)),
         case(
             "coordinate_and_derivatives",

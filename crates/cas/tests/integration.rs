@@ -6,7 +6,7 @@
 use std::collections::HashMap;
 
 use symlab_cas::{
-    Expr, IntegrationError, abs, atan2, cos, diff, exp, integrate, integrate_definite, log, rat,
+    Expr, IntegrationError, abs, atan, cos, diff, exp, integrate, integrate_definite, log, rat,
     simplify, sin, sqrt, sym, tan,
 };
 
@@ -86,7 +86,7 @@ fn closed_forms() {
     assert_eq!(integrate(exp(2 * x), x).unwrap(), exp(2 * x) / 2);
     assert_eq!(integrate(x * exp(x), x).unwrap(), exp(x) * (x - 1));
     assert_eq!(integrate(1 / x, x).unwrap(), log(x));
-    assert_eq!(integrate(1 / (x.pow(2) + 1), x).unwrap(), atan2(x, 1));
+    assert_eq!(integrate(1 / (x.pow(2) + 1), x).unwrap(), atan(x));
 }
 
 fn numeric(value: Expr) -> f64 {

@@ -103,6 +103,7 @@ enum UnaryFunction {
     Abs,
     Sign,
     Heaviside,
+    Atan,
 }
 
 /// A vector of expressions compiled for fast numeric evaluation at many points.
@@ -311,6 +312,7 @@ impl Evaluator<'_> {
                                 0.5
                             }
                         }
+                        UnaryFunction::Atan => value.atan(),
                     };
                 }
                 Instruction::Atan2 { target, y, x } => {
@@ -417,6 +419,10 @@ impl Compiler {
         let register = |compiler: &Compiler, child: Expr| compiler.registers[&child];
         Ok(match expression.view() {
             View::Number(number) => self.constant(number_value(number)),
+            // A constant (π) is a number to the compiled code.
+            View::Symbol(symbol) if symbol.constant().is_some() => {
+                self.constant(symbol.constant().map_or(0.0, |constant| constant.value()))
+            }
             View::Symbol(_) | View::Applied { .. } => {
                 return Err(NumericError::MissingInput {
                     leaf: expression.to_plain(),
@@ -523,6 +529,7 @@ impl Compiler {
                     FunctionKind::Abs => unary(UnaryFunction::Abs),
                     FunctionKind::Sign => unary(UnaryFunction::Sign),
                     FunctionKind::Heaviside => unary(UnaryFunction::Heaviside),
+                    FunctionKind::Atan => unary(UnaryFunction::Atan),
                     FunctionKind::Atan2 => Instruction::Atan2 {
                         target,
                         y: register(self, args[0]),
@@ -626,7 +633,7 @@ fn number_of(expression: Expr) -> f64 {
 mod tests {
     use super::*;
     use std::collections::HashMap as Map;
-    use symlab_cas::{atan2, coord, cos, exp, rat, sin, sqrt, sym};
+    use symlab_cas::{atan, atan2, coord, cos, exp, pi, rat, sin, sqrt, sym};
 
     fn check(expression: Expr, inputs: &[Expr], points: &[&[f64]]) {
         let compiled = CompiledFunction::compile(&[expression], inputs).unwrap();
@@ -653,6 +660,7 @@ mod tests {
             sqrt(x * x + y * y) + atan2(y, x),
             (x + 1).pow(y) + x.pow(rat(3, 2)).pow(2),
             x.pow(-3) + 2.5 * y,
+            atan(x * y) + pi() * x,
         ] {
             check(expression, &[x, y], points);
         }

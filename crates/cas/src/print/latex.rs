@@ -164,6 +164,7 @@ fn function_name(kind: FunctionKind) -> &'static str {
         FunctionKind::Log => "\\log",
         FunctionKind::Abs => "\\operatorname{abs}",
         FunctionKind::Sign => "\\operatorname{sign}",
+        FunctionKind::Atan => "\\arctan",
         FunctionKind::Atan2 => "\\operatorname{atan2}",
         FunctionKind::Heaviside => "\\operatorname{H}",
         FunctionKind::Dirac => "\\delta",

@@ -144,6 +144,7 @@ fn function_name(kind: FunctionKind) -> &'static str {
         FunctionKind::Log => "log",
         FunctionKind::Abs => "op(\"abs\")",
         FunctionKind::Sign => "op(\"sign\")",
+        FunctionKind::Atan => "arctan",
         FunctionKind::Atan2 => "op(\"atan2\")",
         FunctionKind::Heaviside => "op(\"H\")",
         FunctionKind::Dirac => "delta",
