@@ -5,9 +5,16 @@
 //! expressions, equal subexpressions are the same handle, so each is computed once and kept in
 //! its own register: common subexpressions are shared across all outputs for free.
 //!
+//! A sum is one `LinearCombination` instruction over a side table of (register, factor) terms,
+//! and sin and cos of one argument are one `sin_cos` call, so the double pendulum's right-hand
+//! side is 18 instructions (BENCHMARKS.md has the timings).
+//!
 //! **Invariant:** an instruction only reads registers written by earlier instructions (or the
 //! inputs, registers `0..n_inputs`), so one forward pass evaluates everything; evaluation
-//! allocates nothing.
+//! allocates nothing. Every register index in an instruction, a term or an output is below
+//! `n_registers`, and every term range lies inside `terms`: `compile` checks this once
+//! ([`CompiledFunction::check_indices`]), which is what lets the evaluation loop read and write
+//! registers without bounds checks.
 
 use std::collections::HashMap;
 
@@ -38,19 +45,15 @@ enum Instruction {
         cosine: usize,
         operand: usize,
     },
-    /// `target = accumulator + factor · operand` (sums are chains of these).
-    MultiplyAdd {
+    /// `target = constant + Σ factorᵢ · registers[operandᵢ]`, the terms being
+    /// `terms[first_term..first_term + n_terms]` of the function, added in order (the order
+    /// `eval_f64` adds them in, so a sum is bit-for-bit the engine's). A whole sum is one
+    /// instruction: one dispatch instead of one per term.
+    LinearCombination {
         target: usize,
-        accumulator: usize,
-        operand: usize,
-        factor: f64,
-    },
-    /// `target = constant + factor · operand` (the first term of a sum).
-    ScaleShift {
-        target: usize,
-        operand: usize,
-        factor: f64,
         constant: f64,
+        first_term: usize,
+        n_terms: usize,
     },
     Multiply {
         target: usize,
@@ -113,6 +116,8 @@ pub struct CompiledFunction {
     /// Registers holding numbers, set once when an evaluator is made.
     constants: Vec<(usize, f64)>,
     instructions: Vec<Instruction>,
+    /// The `(operand register, factor)` terms of all `LinearCombination` instructions.
+    terms: Vec<(usize, f64)>,
     outputs: Vec<usize>,
 }
 
@@ -127,6 +132,7 @@ impl CompiledFunction {
             registers: HashMap::new(),
             instructions: Vec::new(),
             constants: Vec::new(),
+            terms: Vec::new(),
             n_registers: inputs.len(),
         };
         for (index, input) in inputs.iter().enumerate() {
@@ -136,13 +142,81 @@ impl CompiledFunction {
         for output in outputs {
             output_registers.push(compiler.register_of(*output)?);
         }
-        Ok(CompiledFunction {
+        let function = CompiledFunction {
             n_inputs: inputs.len(),
             n_registers: compiler.n_registers,
             constants: compiler.constants,
             instructions: fuse_sines_and_cosines(compiler.instructions),
+            terms: compiler.terms,
             outputs: output_registers,
-        })
+        };
+        function.check_indices();
+        Ok(function)
+    }
+
+    /// Panics unless every register index is below `n_registers` and every term range lies
+    /// inside `terms` (the module invariant the unchecked evaluation loop relies on). The
+    /// compiler only makes such indices, so a panic here is a bug in the compiler; the check
+    /// costs one pass over the instructions per compilation, nothing per evaluation.
+    fn check_indices(&self) {
+        let n_registers = self.n_registers;
+        let in_range = |register: usize| register < n_registers;
+        let terms_in_range = |first_term: usize, n_terms: usize| {
+            first_term
+                .checked_add(n_terms)
+                .is_some_and(|end| end <= self.terms.len())
+        };
+        let valid = |instruction: &Instruction| match *instruction {
+            Instruction::Divide {
+                target,
+                left,
+                right,
+            }
+            | Instruction::Multiply {
+                target,
+                left,
+                right,
+            } => in_range(target) && in_range(left) && in_range(right),
+            Instruction::Square { target, operand }
+            | Instruction::Reciprocal { target, operand }
+            | Instruction::Sqrt { target, operand }
+            | Instruction::Scale {
+                target, operand, ..
+            }
+            | Instruction::Unary {
+                target, operand, ..
+            } => in_range(target) && in_range(operand),
+            Instruction::SinCos {
+                sine,
+                cosine,
+                operand,
+            } => in_range(sine) && in_range(cosine) && in_range(operand),
+            Instruction::LinearCombination {
+                target,
+                first_term,
+                n_terms,
+                ..
+            } => in_range(target) && terms_in_range(first_term, n_terms),
+            Instruction::PowerInteger { target, base, .. }
+            | Instruction::PowerReal { target, base, .. } => in_range(target) && in_range(base),
+            Instruction::PowerGeneral {
+                target,
+                base,
+                exponent,
+            } => in_range(target) && in_range(base) && in_range(exponent),
+            Instruction::Atan2 { target, y, x } => in_range(target) && in_range(y) && in_range(x),
+        };
+        assert!(
+            self.n_inputs <= n_registers
+                && self.instructions.iter().all(valid)
+                && self.terms.iter().all(|(operand, _)| in_range(*operand))
+                && self.outputs.iter().all(|output| in_range(*output))
+                && self
+                    .constants
+                    .iter()
+                    .all(|(register, _)| in_range(*register)),
+            "compiled code with a register index out of range (a compiler bug)"
+        );
     }
 
     /// Number of inputs.
@@ -207,114 +281,156 @@ impl Evaluator<'_> {
         Ok(())
     }
 
+    /// One forward pass over the instructions, `inputs.len()` being `n_inputs`.
+    ///
+    /// The loop reads and writes registers with `get_unchecked`: bounds checks on every operand
+    /// were about a tenth of an evaluation of the pendulum's right-hand side (BENCHMARKS.md).
     fn run(&mut self, inputs: &[f64]) {
-        let registers = &mut self.registers;
+        let registers = &mut self.registers[..];
+        let terms = &self.function.terms[..];
+        assert_eq!(
+            registers.len(),
+            self.function.n_registers,
+            "an evaluator's registers match its function"
+        );
         registers[..inputs.len()].copy_from_slice(inputs);
-        for instruction in &self.function.instructions {
-            match *instruction {
-                Instruction::Divide {
-                    target,
-                    left,
-                    right,
-                } => {
-                    registers[target] = registers[left] / registers[right];
-                }
-                Instruction::Square { target, operand } => {
-                    registers[target] = registers[operand] * registers[operand];
-                }
-                Instruction::Reciprocal { target, operand } => {
-                    registers[target] = 1.0 / registers[operand];
-                }
-                Instruction::SinCos {
-                    sine,
-                    cosine,
-                    operand,
-                } => {
-                    let (sin, cos) = registers[operand].sin_cos();
-                    registers[sine] = sin;
-                    registers[cosine] = cos;
-                }
-                Instruction::MultiplyAdd {
-                    target,
-                    accumulator,
-                    operand,
-                    factor,
-                } => {
-                    registers[target] = registers[accumulator] + factor * registers[operand];
-                }
-                Instruction::ScaleShift {
-                    target,
-                    operand,
-                    factor,
-                    constant,
-                } => {
-                    registers[target] = constant + factor * registers[operand];
-                }
-                Instruction::Multiply {
-                    target,
-                    left,
-                    right,
-                } => registers[target] = registers[left] * registers[right],
-                Instruction::Scale {
-                    target,
-                    operand,
-                    factor,
-                } => registers[target] = factor * registers[operand],
-                Instruction::PowerInteger {
-                    target,
-                    base,
-                    exponent,
-                } => registers[target] = registers[base].powi(exponent),
-                Instruction::Sqrt { target, operand } => {
-                    registers[target] = registers[operand].sqrt()
-                }
-                Instruction::PowerReal {
-                    target,
-                    base,
-                    exponent,
-                } => registers[target] = registers[base].powf(exponent),
-                Instruction::PowerGeneral {
-                    target,
-                    base,
-                    exponent,
-                } => {
-                    registers[target] = registers[base].powf(registers[exponent]);
-                }
-                Instruction::Unary {
-                    target,
-                    operand,
-                    function,
-                } => {
-                    let value = registers[operand];
-                    registers[target] = match function {
-                        UnaryFunction::Sin => value.sin(),
-                        UnaryFunction::Cos => value.cos(),
-                        UnaryFunction::Tan => value.tan(),
-                        UnaryFunction::Exp => value.exp(),
-                        UnaryFunction::Log => value.ln(),
-                        UnaryFunction::Abs => value.abs(),
-                        UnaryFunction::Sign => {
-                            if value > 0.0 {
-                                1.0
-                            } else if value < 0.0 {
-                                -1.0
-                            } else {
-                                0.0
-                            }
+        // SAFETY: `registers` has exactly `n_registers` entries (asserted above; an evaluator
+        // allocates that many and never resizes), and `compile` checked that every register
+        // index of every instruction is below `n_registers` and every term range lies inside
+        // `terms` (`check_indices`). Fields of `CompiledFunction` are private, so nothing
+        // changes the instructions after that check.
+        unsafe {
+            for instruction in &self.function.instructions {
+                let value = match *instruction {
+                    Instruction::Divide {
+                        target,
+                        left,
+                        right,
+                    } => (target, read(registers, left) / read(registers, right)),
+                    Instruction::Square { target, operand } => {
+                        let value = read(registers, operand);
+                        (target, value * value)
+                    }
+                    Instruction::Reciprocal { target, operand } => {
+                        (target, 1.0 / read(registers, operand))
+                    }
+                    Instruction::SinCos {
+                        sine,
+                        cosine,
+                        operand,
+                    } => {
+                        let (sin, cos) = read(registers, operand).sin_cos();
+                        write(registers, sine, sin);
+                        (cosine, cos)
+                    }
+                    Instruction::LinearCombination {
+                        target,
+                        constant,
+                        first_term,
+                        n_terms,
+                    } => {
+                        let mut total = constant;
+                        for &(operand, factor) in
+                            terms.get_unchecked(first_term..first_term + n_terms)
+                        {
+                            total += factor * read(registers, operand);
                         }
-                        UnaryFunction::Heaviside => {
-                            if value > 0.0 {
-                                1.0
-                            } else if value < 0.0 {
-                                0.0
-                            } else {
-                                0.5
-                            }
-                        }
-                    };
+                        (target, total)
+                    }
+                    Instruction::Multiply {
+                        target,
+                        left,
+                        right,
+                    } => (target, read(registers, left) * read(registers, right)),
+                    Instruction::Scale {
+                        target,
+                        operand,
+                        factor,
+                    } => (target, factor * read(registers, operand)),
+                    Instruction::PowerInteger {
+                        target,
+                        base,
+                        exponent,
+                    } => (target, read(registers, base).powi(exponent)),
+                    Instruction::Sqrt { target, operand } => {
+                        (target, read(registers, operand).sqrt())
+                    }
+                    Instruction::PowerReal {
+                        target,
+                        base,
+                        exponent,
+                    } => (target, read(registers, base).powf(exponent)),
+                    Instruction::PowerGeneral {
+                        target,
+                        base,
+                        exponent,
+                    } => (
+                        target,
+                        read(registers, base).powf(read(registers, exponent)),
+                    ),
+                    Instruction::Unary {
+                        target,
+                        operand,
+                        function,
+                    } => (target, function.apply(read(registers, operand))),
+                    Instruction::Atan2 { target, y, x } => {
+                        (target, read(registers, y).atan2(read(registers, x)))
+                    }
+                };
+                write(registers, value.0, value.1);
+            }
+        }
+    }
+}
+
+/// `registers[index]` without a bounds check.
+///
+/// # Safety
+///
+/// `index < registers.len()`.
+#[inline(always)]
+unsafe fn read(registers: &[f64], index: usize) -> f64 {
+    // SAFETY: the caller guarantees the index is in bounds.
+    unsafe { *registers.get_unchecked(index) }
+}
+
+/// `registers[index] = value` without a bounds check.
+///
+/// # Safety
+///
+/// `index < registers.len()`.
+#[inline(always)]
+unsafe fn write(registers: &mut [f64], index: usize, value: f64) {
+    // SAFETY: the caller guarantees the index is in bounds.
+    unsafe { *registers.get_unchecked_mut(index) = value }
+}
+
+impl UnaryFunction {
+    /// The function's value at `value`, as `eval_f64` computes it.
+    fn apply(self, value: f64) -> f64 {
+        match self {
+            UnaryFunction::Sin => value.sin(),
+            UnaryFunction::Cos => value.cos(),
+            UnaryFunction::Tan => value.tan(),
+            UnaryFunction::Exp => value.exp(),
+            UnaryFunction::Log => value.ln(),
+            UnaryFunction::Abs => value.abs(),
+            UnaryFunction::Sign => {
+                if value > 0.0 {
+                    1.0
+                } else if value < 0.0 {
+                    -1.0
+                } else {
+                    0.0
                 }
-                Instruction::Atan2 { target, y, x } => {
-                    registers[target] = registers[y].atan2(registers[x])
+            }
+            UnaryFunction::Heaviside => {
+                if value > 0.0 {
+                    1.0
+                } else if value < 0.0 {
+                    0.0
+                } else {
+                    0.5
                 }
             }
         }
@@ -325,6 +441,7 @@ struct Compiler {
     registers: HashMap<Expr, usize>,
     instructions: Vec<Instruction>,
     constants: Vec<(usize, f64)>,
+    terms: Vec<(usize, f64)>,
     n_registers: usize,
 }
 
@@ -424,31 +541,22 @@ impl Compiler {
             }
             View::Add { constant, terms } => {
                 let constant = number_value(constant);
-                let mut accumulator: Option<usize> = None;
+                if terms.is_empty() {
+                    return Ok(self.constant(constant));
+                }
+                let first_term = self.terms.len();
                 for term in terms {
-                    let factor = number_of(term.coefficient);
                     let operand = register(self, term.rest);
-                    let target = self.new_register();
-                    self.instructions.push(match accumulator {
-                        None => Instruction::ScaleShift {
-                            target,
-                            operand,
-                            factor,
-                            constant,
-                        },
-                        Some(accumulator) => Instruction::MultiplyAdd {
-                            target,
-                            accumulator,
-                            operand,
-                            factor,
-                        },
-                    });
-                    accumulator = Some(target);
+                    self.terms.push((operand, number_of(term.coefficient)));
                 }
-                match accumulator {
-                    Some(register) => register,
-                    None => self.constant(constant),
-                }
+                let target = self.new_register();
+                self.instructions.push(Instruction::LinearCombination {
+                    target,
+                    constant,
+                    first_term,
+                    n_terms: terms.len(),
+                });
+                target
             }
             View::Mul {
                 coefficient,
@@ -721,6 +829,107 @@ mod tests {
             count(|instruction| matches!(instruction, Instruction::PowerInteger { .. })),
             0
         );
+    }
+
+    /// The double pendulum's accelerations by Cramer's rule, with the lab sheet's parameters
+    /// (the right-hand side of the benchmark `pendulum_rhs`).
+    fn pendulum_right_hand_side() -> (Vec<Expr>, Vec<Expr>) {
+        let [phi_1, phi_2] = [coord("phi_1"), coord("phi_2")];
+        let [rate_1, rate_2] = [phi_1.dot(), phi_2.dot()];
+        let number = |value: f64| Expr::float(value).unwrap();
+        let coupling = number(0.551 * 0.323 * 0.194);
+        let m11 = number(0.0134 + 0.881 * 0.187 * 0.187 + 0.551 * 0.323 * 0.323);
+        let m22 = number(0.0208 + 0.551 * 0.194 * 0.194);
+        let m12 = coupling * cos(phi_2 - phi_1);
+        let f1 = coupling * rate_2.pow(2) * sin(phi_2 - phi_1)
+            + number(9.81 * (0.551 * 0.323 + 0.881 * 0.187)) * sin(phi_1)
+            - number(0.0032) * rate_1
+            + number(0.0012) * (rate_2 - rate_1);
+        let f2 = -coupling * rate_1.pow(2) * sin(phi_2 - phi_1)
+            + number(9.81 * 0.551 * 0.194) * sin(phi_2)
+            - number(0.0012) * (rate_2 - rate_1);
+        let determinant = m11 * m22 - m12 * m12;
+        let outputs = vec![
+            rate_1,
+            rate_2,
+            (f1 * m22 - m12 * f2) / determinant,
+            (m11 * f2 - m12 * f1) / determinant,
+        ];
+        (outputs, vec![phi_1, phi_2, rate_1, rate_2])
+    }
+
+    fn random_point_config() -> proptest::test_runner::Config {
+        proptest::test_runner::Config {
+            cases: 256,
+            rng_seed: proptest::test_runner::RngSeed::Fixed(0x5EED_0005),
+            failure_persistence: None,
+            ..proptest::test_runner::Config::default()
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(random_point_config())]
+
+        /// At random states, every compiled output is within 1e-14 relative of `eval_f64` of
+        /// the same expression (sums add in the engine's order, so most agree bit for bit; only
+        /// products may round differently).
+        #[test]
+        fn compiled_pendulum_agrees_with_eval_f64_at_random_points(
+            state in proptest::array::uniform4(-6.0f64..6.0)
+        ) {
+            let (outputs, inputs) = pendulum_right_hand_side();
+            let compiled = CompiledFunction::compile(&outputs, &inputs).unwrap();
+            let values: Map<Expr, f64> = inputs.iter().copied().zip(state).collect();
+            let got = compiled.eval(&state).unwrap();
+            for (output, value) in outputs.iter().zip(&got) {
+                let expected = output.eval_f64(&values).unwrap();
+                proptest::prop_assert!(
+                    (value - expected).abs() <= 1e-14 * expected.abs(),
+                    "{} at {state:?}: {value} vs {expected}", output.to_plain()
+                );
+            }
+        }
+
+        /// The same for a mix of every instruction kind, at random points where each is defined.
+        #[test]
+        fn compiled_mixed_expressions_agree_with_eval_f64_at_random_points(
+            x in 0.1f64..4.0,
+            y in -3.0f64..3.0,
+        ) {
+            let [a, b] = [sym("x"), sym("y")];
+            let outputs = [
+                3 * a.pow(2) * b - a / b.pow(2) + rat(1, 3) + 2 * sin(a) * cos(a),
+                sqrt(a * a + b * b) + atan2(b, a) + exp(-a) * b.pow(3),
+                (a + 1).pow(b) + a.pow(rat(3, 2)) - a.pow(-3) * b,
+                symlab_cas::tan(b / 4) * symlab_cas::log(a) + symlab_cas::abs(b),
+            ];
+            let compiled = CompiledFunction::compile(&outputs, &[a, b]).unwrap();
+            let values: Map<Expr, f64> = [(a, x), (b, y)].into_iter().collect();
+            let got = compiled.eval(&[x, y]).unwrap();
+            for (output, value) in outputs.iter().zip(&got) {
+                let expected = output.eval_f64(&values).unwrap();
+                proptest::prop_assert!(
+                    (value - expected).abs() <= 1e-14 * expected.abs(),
+                    "{} at ({x}, {y}): {value} vs {expected}", output.to_plain()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_pendulum_right_hand_side_is_short_straight_line_code() {
+        let (outputs, inputs) = pendulum_right_hand_side();
+        let compiled = CompiledFunction::compile(&outputs, &inputs).unwrap();
+        let sums = compiled
+            .instructions
+            .iter()
+            .filter(|instruction| matches!(instruction, Instruction::LinearCombination { .. }))
+            .count();
+        // The six sums (φ₂ − φ₁, the determinant, f₁ and f₂ and the two numerators, with the
+        // forces expanded into them) are one instruction each, and the three sines and one
+        // cosine are two sin calls and one sin_cos.
+        assert_eq!(sums, 6, "{:?}", compiled.instructions);
+        assert_eq!(compiled.n_instructions(), 18, "{:?}", compiled.instructions);
     }
 
     #[test]
