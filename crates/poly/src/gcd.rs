@@ -10,19 +10,22 @@
 //!
 //! [`gcd`] tries, in order:
 //!
-//! 1. trivial cases: a zero, a constant, equal inputs, a single term;
-//! 2. degree bounds from univariate images modulo a prime (Brown 1971): a
+//! 1. Brown's modular algorithm over primes below 2³¹ (`modular.rs`), for
+//!    inputs with machine-integer coefficients and a modest dense size —
+//!    the usual case, and much the fastest; when it declines:
+//! 2. trivial cases: a zero, a constant, equal inputs, a single term;
+//! 3. degree bounds from univariate images modulo a prime (Brown 1971): a
 //!    bound of zero in every variable proves the inputs coprime, which is
 //!    the usual outcome when cancelling a fraction;
-//! 3. a variable that occurs in only one input, which reduces the problem
+//! 4. a variable that occurs in only one input, which reduces the problem
 //!    to the content of that input;
-//! 4. the heuristic gcd GCDHEU (Char, Geddes & Gonnet 1989, "GCDHEU:
+//! 5. the heuristic gcd GCDHEU (Char, Geddes & Gonnet 1989, "GCDHEU:
 //!    Heuristic polynomial GCD algorithm based on integer GCD
 //!    computation", J. Symbolic Computation 7), fast for few variables;
-//! 5. evaluation of the last variable and interpolation of the image gcds
+//! 6. evaluation of the last variable and interpolation of the image gcds
 //!    (Brown 1971, dense scheme over Q), fast for many variables of low
 //!    degree;
-//! 6. the recursive subresultant algorithm (Collins 1967, Brown & Traub
+//! 7. the recursive subresultant algorithm (Collins 1967, Brown & Traub
 //!    1971; Cohen, *A Course in Computational Algebraic Number Theory*,
 //!    Algorithm 3.3.1), exact and always applicable.
 
@@ -38,7 +41,9 @@ use crate::rational::Rational;
 /// `gcd(0, 0) = 0`. The result has `max(a.n_vars(), b.n_vars())` variables.
 ///
 /// Never a guess: candidates from the fast methods are accepted only after
-/// exact division of both inputs. In order: trivial cases; degree bounds
+/// exact division of both inputs. In order: Brown's modular algorithm over
+/// word-size primes, when the coefficients are machine integers and the
+/// dense size is modest (the usual case); trivial cases; degree bounds
 /// from images modulo a prime, which prove most coprime pairs coprime at
 /// once; reduction to a content when a variable occurs in one input only;
 /// the heuristic gcd GCDHEU (Char, Geddes & Gonnet 1989) for few
@@ -55,6 +60,20 @@ use crate::rational::Rational;
 /// assert_eq!(gcd(&a, &b), &x + &y);
 /// ```
 pub fn gcd(a: &Poly, b: &Poly) -> Poly {
+    let n_vars = a.n_vars().max(b.n_vars());
+    if a.n_terms() > 1
+        && b.n_terms() > 1
+        && let Some(result) = crate::modular::modular_gcd(&widened(a, n_vars), &widened(b, n_vars))
+    {
+        return result;
+    }
+    classical_gcd(a, b)
+}
+
+/// [`gcd`] without the modular method at the top level: steps 2–7 of the
+/// module documentation (recursive calls go through [`gcd`] again). Kept
+/// separate so that tests can compare the two.
+pub(crate) fn classical_gcd(a: &Poly, b: &Poly) -> Poly {
     let n_vars = a.n_vars().max(b.n_vars());
     let a = a.extend_vars(n_vars).primitive_part();
     let b = b.extend_vars(n_vars).primitive_part();
@@ -97,6 +116,15 @@ pub fn gcd(a: &Poly, b: &Poly) -> Poly {
         return candidate;
     }
     recursive_gcd(&a, &b, &degree_bounds)
+}
+
+/// `poly` with `n_vars` variables, borrowed when it has them already.
+fn widened(poly: &Poly, n_vars: usize) -> std::borrow::Cow<'_, Poly> {
+    if poly.n_vars() == n_vars {
+        std::borrow::Cow::Borrowed(poly)
+    } else {
+        std::borrow::Cow::Owned(poly.extend_vars(n_vars))
+    }
 }
 
 /// `(g, a / g, b / g)` with `g = gcd(a, b)`. For `a = b = 0` all three are

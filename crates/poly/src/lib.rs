@@ -60,6 +60,7 @@ mod error;
 mod factor;
 mod gcd;
 mod integer;
+mod modular;
 mod poly;
 mod rational;
 

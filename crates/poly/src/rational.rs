@@ -420,6 +420,15 @@ impl Rational {
         self.denom().lcm(&other.denom())
     }
 
+    /// `(numerator, denominator)` when both fit an `i64` (the machine-word
+    /// representation), for algorithms with a machine-integer fast path.
+    pub(crate) fn small_parts(&self) -> Option<(i64, i64)> {
+        match &self.0 {
+            Representation::Small { numer, denom } => Some((*numer, *denom)),
+            Representation::Big { .. } => None,
+        }
+    }
+
     /// True when `self` fits the machine-word representation (for tests and
     /// performance diagnostics).
     pub fn is_small(&self) -> bool {

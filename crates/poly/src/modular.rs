@@ -1,0 +1,895 @@
+//! Brown's dense modular gcd over word-size primes: the first method [`crate::gcd`]
+//! tries, for polynomials whose coefficients are machine integers (after clearing
+//! denominators) and whose dense size is modest.
+//!
+//! The algorithm is Brown's (W. S. Brown, "On Euclid's algorithm and the
+//! computation of polynomial greatest common divisors", J. ACM 18, 1971;
+//! Geddes, Czapor & Labahn, *Algorithms for Computer Algebra*, §7.4, MGCD and
+//! PGCD): the gcd is computed modulo primes p < 2³¹; modulo p the last
+//! variable is eliminated by evaluation at points and the image gcds are
+//! combined by Newton interpolation, recursively down to univariate Euclid;
+//! the leading-coefficient problem is solved by scaling every image with
+//! `γ = gcd(lc(a), lc(b))` and taking the primitive part after interpolation.
+//! The images of several primes are combined by the Chinese remainder
+//! theorem into symmetric residues (up to four primes, so coefficients up to
+//! about 2¹²³).
+//!
+//! Invariant: a result is never a guess. A nontrivial candidate is returned
+//! only after exact division of both inputs over Z (checked `i128`
+//! arithmetic, no rounding); the only answer given without a division is
+//! "coprime", and only when an image modulo a prime that divides neither
+//! leading coefficient has degree zero, which proves it (the image of the
+//! gcd divides the gcd of the images, so a lucky image never has a smaller
+//! degree). Anything that does not fit — coefficients beyond `i64`, a dense
+//! size above [`MAX_DENSE_SIZE`], exhausted primes, an overflow — returns
+//! `None`, and the caller uses its other algorithms.
+
+use std::cmp::Ordering;
+use std::sync::OnceLock;
+
+use crate::poly::Poly;
+use crate::rational::Rational;
+
+/// Inputs whose dense size (the product of `degree + 1` over the variables)
+/// is above this are left to the other algorithms.
+pub(crate) const MAX_DENSE_SIZE: usize = 1 << 16;
+
+/// Dense sizes above this many times the number of terms are left to the
+/// other algorithms too: the dense method would mostly compute zeros.
+const MAX_DENSITY_RATIO: usize = 64;
+
+/// How many primes are combined at most (the CRT modulus stays below 2¹²⁴).
+const MAX_PRIMES: usize = 4;
+
+/// The primes used, largest first: the four largest primes below 2³¹, so
+/// that a product of two residues fits a `u64`.
+fn primes() -> &'static [u64] {
+    static PRIMES: OnceLock<Vec<u64>> = OnceLock::new();
+    PRIMES.get_or_init(|| {
+        let mut found = Vec::with_capacity(MAX_PRIMES);
+        let mut candidate = (1u64 << 31) - 1;
+        while found.len() < MAX_PRIMES {
+            if is_prime_below_2_32(candidate) {
+                found.push(candidate);
+            }
+            candidate -= 2;
+        }
+        found
+    })
+}
+
+/// Deterministic Miller–Rabin for `n < 2³²`: the bases 2, 7 and 61 are
+/// enough below 4 759 123 141 (Jaeschke 1993).
+fn is_prime_below_2_32(n: u64) -> bool {
+    if n < 2 {
+        return false;
+    }
+    for small in [2u64, 3, 5, 7, 11, 13, 61] {
+        if n.is_multiple_of(small) {
+            return n == small;
+        }
+    }
+    let field = Field { prime: n };
+    let mut odd = n - 1;
+    let mut twos = 0;
+    while odd.is_multiple_of(2) {
+        odd /= 2;
+        twos += 1;
+    }
+    'bases: for base in [2u64, 7, 61] {
+        let mut x = field.power(base % n, odd);
+        if x == 1 || x == n - 1 {
+            continue;
+        }
+        for _ in 1..twos {
+            x = field.mul(x, x);
+            if x == n - 1 {
+                continue 'bases;
+            }
+        }
+        return false;
+    }
+    true
+}
+
+/// Arithmetic modulo a prime below 2³² (all values reduced, below `prime`).
+#[derive(Clone, Copy, Debug)]
+struct Field {
+    prime: u64,
+}
+
+impl Field {
+    fn add(self, left: u64, right: u64) -> u64 {
+        let sum = left + right;
+        if sum >= self.prime {
+            sum - self.prime
+        } else {
+            sum
+        }
+    }
+
+    fn sub(self, left: u64, right: u64) -> u64 {
+        if left >= right {
+            left - right
+        } else {
+            left + self.prime - right
+        }
+    }
+
+    fn mul(self, left: u64, right: u64) -> u64 {
+        left * right % self.prime
+    }
+
+    fn power(self, mut base: u64, mut exponent: u64) -> u64 {
+        let mut result = 1;
+        while exponent > 0 {
+            if exponent & 1 == 1 {
+                result = self.mul(result, base);
+            }
+            base = self.mul(base, base);
+            exponent >>= 1;
+        }
+        result
+    }
+
+    /// The inverse of a nonzero value (extended Euclid).
+    fn inverse(self, value: u64) -> u64 {
+        let (mut old_r, mut r) = (value as i64, self.prime as i64);
+        let (mut old_s, mut s) = (1i64, 0i64);
+        while r != 0 {
+            let quotient = old_r / r;
+            (old_r, r) = (r, old_r - quotient * r);
+            (old_s, s) = (s, old_s - quotient * s);
+        }
+        old_s.rem_euclid(self.prime as i64) as u64
+    }
+
+    fn reduce(self, value: i64) -> u64 {
+        value.rem_euclid(self.prime as i64) as u64
+    }
+
+    // Univariate polynomials modulo p: dense, lowest power first, no
+    // trailing zeros (the zero polynomial is empty).
+
+    fn trim(poly: &mut Vec<u64>) {
+        while poly.last() == Some(&0) {
+            poly.pop();
+        }
+    }
+
+    fn evaluate(self, poly: &[u64], point: u64) -> u64 {
+        poly.iter().rev().fold(0, |value, &coefficient| {
+            self.add(self.mul(value, point), coefficient)
+        })
+    }
+
+    fn scale(self, poly: &mut [u64], factor: u64) {
+        for coefficient in poly {
+            *coefficient = self.mul(*coefficient, factor);
+        }
+    }
+
+    fn monic(self, poly: &mut [u64]) {
+        if let Some(&leading) = poly.last()
+            && leading != 1
+        {
+            self.scale(poly, self.inverse(leading));
+        }
+    }
+
+    /// `first mod second` in place (`second` nonzero).
+    fn remainder(self, first: &mut Vec<u64>, second: &[u64]) {
+        let degree = second.len() - 1;
+        let leading_inverse = self.inverse(second[degree]);
+        while first.len() > degree {
+            let shift = first.len() - 1 - degree;
+            let factor = self.mul(first[first.len() - 1], leading_inverse);
+            if factor != 0 {
+                for (index, &coefficient) in second.iter().enumerate() {
+                    let slot = &mut first[index + shift];
+                    *slot = self.sub(*slot, self.mul(factor, coefficient));
+                }
+            }
+            first.pop();
+            Field::trim(first);
+        }
+    }
+
+    /// The monic gcd (Euclid over the field); gcd(0, 0) = 0.
+    fn gcd(self, first: &[u64], second: &[u64]) -> Vec<u64> {
+        self.gcd_of_owned(first.to_vec(), second.to_vec())
+    }
+
+    /// [`Field::gcd`] reusing the two buffers.
+    fn gcd_of_owned(self, mut first: Vec<u64>, mut second: Vec<u64>) -> Vec<u64> {
+        Field::trim(&mut first);
+        Field::trim(&mut second);
+        while !second.is_empty() {
+            self.remainder(&mut first, &second);
+            std::mem::swap(&mut first, &mut second);
+        }
+        self.monic(&mut first);
+        first
+    }
+
+    /// `dividend / divisor` when the division is exact (it is, where used:
+    /// dividing by a content or by a gcd of contents).
+    fn quotient(self, dividend: &[u64], divisor: &[u64]) -> Vec<u64> {
+        let mut remainder = dividend.to_vec();
+        Field::trim(&mut remainder);
+        let degree = divisor.len() - 1;
+        if remainder.len() <= degree {
+            return Vec::new();
+        }
+        let leading_inverse = self.inverse(divisor[degree]);
+        let mut quotient = vec![0; remainder.len() - degree];
+        for shift in (0..quotient.len()).rev() {
+            let factor = self.mul(remainder[shift + degree], leading_inverse);
+            quotient[shift] = factor;
+            if factor != 0 {
+                for (index, &coefficient) in divisor.iter().enumerate() {
+                    let slot = &mut remainder[index + shift];
+                    *slot = self.sub(*slot, self.mul(factor, coefficient));
+                }
+            }
+        }
+        quotient
+    }
+
+    fn product(self, left: &[u64], right: &[u64]) -> Vec<u64> {
+        if left.is_empty() || right.is_empty() {
+            return Vec::new();
+        }
+        let mut result = vec![0; left.len() + right.len() - 1];
+        for (i, &l) in left.iter().enumerate() {
+            if l == 0 {
+                continue;
+            }
+            for (j, &r) in right.iter().enumerate() {
+                result[i + j] = self.add(result[i + j], self.mul(l, r));
+            }
+        }
+        result
+    }
+}
+
+/// A polynomial modulo p in the variables `0..k` of a shape: its nonzero
+/// terms `(flat index, coefficient)` in increasing flat index, where the
+/// flat index is the mixed-radix number of the exponents with variable 0
+/// most significant (so flat order is lex order).
+type ModPoly = Vec<(usize, u64)>;
+
+/// The chunks of a polynomial in variables `0..k` seen as a polynomial in
+/// `0..k-1` with coefficients in `Z_p[x_{k-1}]`: `(index in 0..k-1, dense
+/// coefficient)`, increasing.
+type Chunks = Vec<(usize, Vec<u64>)>;
+
+fn chunks_of(poly: &ModPoly, last_dim: usize) -> Chunks {
+    let mut chunks: Chunks = Vec::new();
+    for &(index, coefficient) in poly {
+        let (outer, power) = (index / last_dim, index % last_dim);
+        if chunks.last().is_none_or(|(last, _)| *last != outer) {
+            chunks.push((outer, vec![0; last_dim]));
+        }
+        if let Some((_, dense)) = chunks.last_mut() {
+            dense[power] = coefficient;
+        }
+    }
+    for (_, dense) in &mut chunks {
+        Field::trim(dense);
+    }
+    chunks
+}
+
+/// The gcd modulo p of two nonzero polynomials in the variables `0..k`
+/// (`dims[i]` bounds the exponents of variable `i`), normalised so that
+/// the coefficient of the lex-leading term is 1 (Brown's PGCD). `None`
+/// when no good evaluation points were found.
+fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> Option<ModPoly> {
+    let k = dims.len();
+    if k == 0 {
+        return Some(vec![(0, 1)]);
+    }
+    let last_dim = dims[k - 1];
+    if k == 1 {
+        let dense = |poly: &ModPoly| {
+            let mut result = vec![0; last_dim];
+            for &(index, coefficient) in poly {
+                result[index] = coefficient;
+            }
+            result
+        };
+        let gcd = field.gcd_of_owned(dense(a), dense(b));
+        return Some(
+            gcd.into_iter()
+                .enumerate()
+                .filter(|&(_, coefficient)| coefficient != 0)
+                .collect(),
+        );
+    }
+    let (a_chunks, b_chunks) = (chunks_of(a, last_dim), chunks_of(b, last_dim));
+    // The gcd of all chunks, stopping as soon as it is 1 (the usual case).
+    let content = |chunks: &Chunks| {
+        let mut gcd: Vec<u64> = Vec::new();
+        for (_, dense) in chunks {
+            gcd = field.gcd(&gcd, dense);
+            if gcd.len() == 1 {
+                break;
+            }
+        }
+        gcd
+    };
+    let (a_content, b_content) = (content(&a_chunks), content(&b_chunks));
+    let content_gcd = field.gcd(&a_content, &b_content);
+    let primitive = |chunks: Chunks, content: &[u64]| -> Chunks {
+        if content.len() == 1 {
+            return chunks;
+        }
+        chunks
+            .into_iter()
+            .map(|(index, dense)| (index, field.quotient(&dense, content)))
+            .collect()
+    };
+    let a_chunks = primitive(a_chunks, &a_content);
+    let b_chunks = primitive(b_chunks, &b_content);
+    let (a_leading, b_leading) = (&a_chunks.last()?.1, &b_chunks.last()?.1);
+    let gamma = field.gcd(a_leading, b_leading);
+    let degree_in_last = |chunks: &Chunks| {
+        chunks
+            .iter()
+            .map(|(_, dense)| dense.len().saturating_sub(1))
+            .max()
+            .unwrap_or(0)
+    };
+    // The interpolated H = gcd · γ / lc(gcd) has at most this degree in
+    // the last variable, so this many points plus one determine it.
+    let bound =
+        degree_in_last(&a_chunks).min(degree_in_last(&b_chunks)) + gamma.len().saturating_sub(1);
+    let inner_dims = &dims[..k - 1];
+    let evaluate = |chunks: &Chunks, point: u64| -> ModPoly {
+        chunks
+            .iter()
+            .filter_map(|(index, dense)| {
+                let value = field.evaluate(dense, point);
+                (value != 0).then_some((*index, value))
+            })
+            .collect()
+    };
+    // Newton interpolation: per inner index, a dense polynomial in the
+    // last variable; `newton_basis` is Π (x − αᵢ) over the points used.
+    let mut interpolant: Chunks = Vec::new();
+    let mut newton_basis: Vec<u64> = vec![1];
+    let mut leading_index: Option<usize> = None;
+    let mut points_used = 0usize;
+    let mut point = 0u64;
+    let max_point = (bound as u64 + 1) * 4 + 64;
+    loop {
+        point += 1;
+        if point > max_point || point >= field.prime {
+            return None;
+        }
+        if field.evaluate(a_leading, point) == 0 || field.evaluate(b_leading, point) == 0 {
+            continue;
+        }
+        let image = if k == 2 {
+            // The images are univariate: evaluate straight into dense form.
+            let dense_image = |chunks: &Chunks| {
+                let mut dense = vec![0u64; inner_dims[0]];
+                for (index, coefficient) in chunks {
+                    dense[*index] = field.evaluate(coefficient, point);
+                }
+                dense
+            };
+            let gcd = field.gcd_of_owned(dense_image(&a_chunks), dense_image(&b_chunks));
+            gcd.into_iter()
+                .enumerate()
+                .filter(|&(_, coefficient)| coefficient != 0)
+                .collect()
+        } else {
+            gcd_modulo_prime(
+                field,
+                &evaluate(&a_chunks, point),
+                &evaluate(&b_chunks, point),
+                inner_dims,
+            )?
+        };
+        let image_leading = image.last()?.0;
+        match leading_index.map(|current| image_leading.cmp(&current)) {
+            // Unlucky point: its image gcd is too large.
+            Some(Ordering::Greater) => continue,
+            // Every earlier point was unlucky: start again from this one.
+            Some(Ordering::Less) => {
+                interpolant.clear();
+                newton_basis = vec![1];
+                points_used = 0;
+            }
+            _ => {}
+        }
+        leading_index = Some(image_leading);
+        let scale = field.evaluate(&gamma, point);
+        let basis_inverse = field.inverse(field.evaluate(&newton_basis, point).max(1));
+        let mut changed = false;
+        let mut merged: Chunks = Vec::with_capacity(interpolant.len().max(image.len()));
+        let (mut old, mut new) = (interpolant.into_iter().peekable(), image.iter().peekable());
+        loop {
+            let (index, mut dense, target) = match (old.peek(), new.peek()) {
+                (None, None) => break,
+                (Some((old_index, _)), Some(&&(new_index, value))) if *old_index == new_index => {
+                    let (index, dense) = old.next()?;
+                    new.next();
+                    (index, dense, field.mul(value, scale))
+                }
+                (Some((old_index, _)), Some(&&(new_index, _))) if *old_index < new_index => {
+                    let (index, dense) = old.next()?;
+                    (index, dense, 0)
+                }
+                (Some(_), None) => {
+                    let (index, dense) = old.next()?;
+                    (index, dense, 0)
+                }
+                (_, Some(&&(new_index, value))) => {
+                    new.next();
+                    (
+                        new_index,
+                        Vec::with_capacity(bound + 2),
+                        field.mul(value, scale),
+                    )
+                }
+            };
+            let difference = field.sub(target, field.evaluate(&dense, point));
+            if difference != 0 {
+                changed = true;
+                let factor = field.mul(difference, basis_inverse);
+                if dense.len() < newton_basis.len() {
+                    dense.resize(newton_basis.len(), 0);
+                }
+                for (slot, &basis) in dense.iter_mut().zip(&newton_basis) {
+                    *slot = field.add(*slot, field.mul(factor, basis));
+                }
+                Field::trim(&mut dense);
+            }
+            if !dense.is_empty() {
+                merged.push((index, dense));
+            }
+        }
+        interpolant = merged;
+        // newton_basis ← newton_basis · (x − point)
+        newton_basis = field.product(&newton_basis, &[field.sub(0, point), 1]);
+        points_used += 1;
+        if (!changed && points_used > 1) || points_used > bound {
+            break;
+        }
+    }
+    // Primitive part in the inner variables, times the gcd of the contents.
+    let interpolant_content = content(&interpolant);
+    if interpolant_content.is_empty() {
+        return None;
+    }
+    let mut result: ModPoly = Vec::new();
+    for (index, dense) in &interpolant {
+        let coefficient = if interpolant_content.len() == 1 && content_gcd.len() == 1 {
+            dense.clone()
+        } else {
+            field.product(&field.quotient(dense, &interpolant_content), &content_gcd)
+        };
+        if coefficient.len() > last_dim {
+            return None;
+        }
+        for (power, &value) in coefficient.iter().enumerate() {
+            if value != 0 {
+                result.push((index * last_dim + power, value));
+            }
+        }
+    }
+    let leading_inverse = field.inverse(result.last()?.1);
+    for (_, value) in &mut result {
+        *value = field.mul(*value, leading_inverse);
+    }
+    Some(result)
+}
+
+/// A polynomial with integer coefficients over the variables that occur,
+/// as terms `(flat index, coefficient)` in increasing flat index.
+struct IntegerImage {
+    terms: Vec<(usize, i64)>,
+}
+
+/// `poly` times the lcm of its denominators, as machine integers; `None`
+/// when a value does not fit an `i64`.
+fn integer_terms(poly: &Poly, used: &[usize], strides: &[usize]) -> Option<IntegerImage> {
+    let mut denominator_lcm: i64 = 1;
+    for coefficient in poly.coefficients() {
+        let (_, denominator) = coefficient.small_parts()?;
+        let gcd = integer_gcd(denominator_lcm as i128, denominator as i128) as i64;
+        denominator_lcm = denominator_lcm.checked_mul(denominator / gcd)?;
+    }
+    let mut terms = Vec::with_capacity(poly.n_terms());
+    for (exponents, coefficient) in poly.terms() {
+        let (numerator, denominator) = coefficient.small_parts()?;
+        let value = numerator.checked_mul(denominator_lcm / denominator)?;
+        let index = used
+            .iter()
+            .zip(strides)
+            .map(|(&variable, &stride)| exponents[variable] as usize * stride)
+            .sum();
+        terms.push((index, value));
+    }
+    // Lex-decreasing terms give decreasing flat indices.
+    terms.reverse();
+    Some(IntegerImage { terms })
+}
+
+fn integer_gcd(mut a: i128, mut b: i128) -> i128 {
+    (a, b) = (a.abs(), b.abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// True when `dividend` is divisible by `divisor` over Z (dense remainder
+/// with checked `i128` arithmetic; an overflow counts as "not shown").
+fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -> bool {
+    let size: usize = dims.iter().product();
+    let exponents_into = |mut index: usize, exponents: &mut [usize]| {
+        for (slot, &dim) in exponents.iter_mut().zip(dims).rev() {
+            *slot = index % dim;
+            index /= dim;
+        }
+    };
+    let exponents_of = |index: usize| {
+        let mut exponents = vec![0usize; dims.len()];
+        exponents_into(index, &mut exponents);
+        exponents
+    };
+    let mut exponents = vec![0usize; dims.len()];
+    let Some(&(leading_index, leading_value)) = divisor.last() else {
+        return false;
+    };
+    let leading_exponents = exponents_of(leading_index);
+    let mut divisor_degrees = vec![0usize; dims.len()];
+    for &(index, _) in divisor {
+        for (degree, exponent) in divisor_degrees.iter_mut().zip(exponents_of(index)) {
+            *degree = (*degree).max(exponent);
+        }
+    }
+    let mut remainder = vec![0i128; size];
+    for &(index, value) in &dividend.terms {
+        remainder[index] = i128::from(value);
+    }
+    for position in (0..size).rev() {
+        let value = remainder[position];
+        if value == 0 {
+            continue;
+        }
+        if value % leading_value != 0 {
+            return false;
+        }
+        exponents_into(position, &mut exponents);
+        for ((&exponent, &leading), (&degree, &dim)) in exponents
+            .iter()
+            .zip(&leading_exponents)
+            .zip(divisor_degrees.iter().zip(dims))
+        {
+            // The quotient term's exponent must be non-negative, and the
+            // product may not leave the dividend's degrees.
+            if exponent < leading || exponent - leading + degree >= dim {
+                return false;
+            }
+        }
+        let factor = value / leading_value;
+        let shift = position - leading_index;
+        for &(index, coefficient) in divisor {
+            let Some(product) = factor.checked_mul(coefficient) else {
+                return false;
+            };
+            let slot = &mut remainder[index + shift];
+            let Some(difference) = slot.checked_sub(product) else {
+                return false;
+            };
+            *slot = difference;
+        }
+    }
+    true
+}
+
+/// The gcd of `a` and `b` (same `n_vars`, both with at least two terms and
+/// depending on the same variables) by Brown's modular algorithm, or `None`
+/// when the inputs are outside what it handles (see the module doc). The
+/// result is primitive with a positive leading coefficient.
+pub(crate) fn modular_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
+    let n_vars = a.n_vars();
+    let used: Vec<usize> = (0..n_vars)
+        .filter(|&variable| a.depends_on(variable))
+        .collect();
+    // The same variables in both (the caller reduces a variable of one
+    // input to a content).
+    let same_variables =
+        (0..n_vars).all(|variable| a.depends_on(variable) == b.depends_on(variable));
+    if used.is_empty() || !same_variables {
+        return None;
+    }
+    let dims: Vec<usize> = used
+        .iter()
+        .map(|&variable| a.degree(variable).max(b.degree(variable)) as usize + 1)
+        .collect();
+    let mut size = 1usize;
+    for &dim in &dims {
+        size = size.checked_mul(dim)?;
+    }
+    if size > MAX_DENSE_SIZE || size > MAX_DENSITY_RATIO * a.n_terms().max(b.n_terms()) {
+        return None;
+    }
+    let mut strides = vec![1usize; dims.len()];
+    for index in (0..dims.len().saturating_sub(1)).rev() {
+        strides[index] = strides[index + 1] * dims[index + 1];
+    }
+    let a_integer = integer_terms(a, &used, &strides)?;
+    let b_integer = integer_terms(b, &used, &strides)?;
+    let a_leading = a_integer.terms.last()?.1;
+    let b_leading = b_integer.terms.last()?.1;
+    let gamma = integer_gcd(i128::from(a_leading), i128::from(b_leading));
+    // Chinese remaindering state: residues modulo `modulus` per flat index.
+    let mut modulus: u128 = 1;
+    let mut residues: Vec<(usize, u128)> = Vec::new();
+    let mut leading_index: Option<usize> = None;
+    for &prime in primes() {
+        let field = Field { prime };
+        if a_leading % prime as i64 == 0 || b_leading % prime as i64 == 0 {
+            continue;
+        }
+        let reduce = |image: &IntegerImage| -> ModPoly {
+            image
+                .terms
+                .iter()
+                .filter_map(|&(index, value)| {
+                    let residue = field.reduce(value);
+                    (residue != 0).then_some((index, residue))
+                })
+                .collect()
+        };
+        let Some(mut image) =
+            gcd_modulo_prime(field, &reduce(&a_integer), &reduce(&b_integer), &dims)
+        else {
+            continue;
+        };
+        let image_leading = image.last()?.0;
+        if image_leading == 0 {
+            // A lucky image of degree zero proves the inputs coprime.
+            return Some(Poly::one(n_vars));
+        }
+        match leading_index.map(|current| image_leading.cmp(&current)) {
+            Some(Ordering::Greater) => continue,
+            Some(Ordering::Less) => {
+                modulus = 1;
+                residues.clear();
+            }
+            _ => {}
+        }
+        leading_index = Some(image_leading);
+        let gamma_residue = (gamma % i128::from(prime)) as u64;
+        for (_, value) in &mut image {
+            *value = field.mul(*value, gamma_residue);
+        }
+        residues = combine(&residues, modulus, &image, field);
+        modulus *= u128::from(prime);
+        let candidate = symmetric_primitive(&residues, modulus);
+        if divides(&candidate, &a_integer, &dims) && divides(&candidate, &b_integer, &dims) {
+            return Some(to_poly(&candidate, &used, &dims, n_vars));
+        }
+    }
+    None
+}
+
+/// The Chinese remainder combination of `residues` (modulo `modulus`) with
+/// `image` (modulo `field.prime`), per flat index.
+fn combine(
+    residues: &[(usize, u128)],
+    modulus: u128,
+    image: &ModPoly,
+    field: Field,
+) -> Vec<(usize, u128)> {
+    let prime = u128::from(field.prime);
+    let modulus_inverse = field.inverse((modulus % prime) as u64);
+    let mut result = Vec::with_capacity(residues.len().max(image.len()));
+    let (mut old, mut new) = (residues.iter().peekable(), image.iter().peekable());
+    loop {
+        let (index, old_value, new_value) = match (old.peek(), new.peek()) {
+            (None, None) => break,
+            (Some(&&(i, r)), Some(&&(j, v))) if i == j => {
+                old.next();
+                new.next();
+                (i, r, v)
+            }
+            (Some(&&(i, r)), Some(&&(j, _))) if i < j => {
+                old.next();
+                (i, r, 0)
+            }
+            (Some(&&(i, r)), None) => {
+                old.next();
+                (i, r, 0)
+            }
+            (_, Some(&&(j, v))) => {
+                new.next();
+                (j, 0, v)
+            }
+        };
+        // x = r + M·((v − r)·M⁻¹ mod p)
+        let old_modulo_prime = (old_value % prime) as u64;
+        let step = field.mul(field.sub(new_value, old_modulo_prime), modulus_inverse);
+        let value = old_value + modulus * u128::from(step);
+        if value != 0 {
+            result.push((index, value));
+        }
+    }
+    result
+}
+
+/// Residues to symmetric integers, divided by their content, with a
+/// positive leading coefficient.
+fn symmetric_primitive(residues: &[(usize, u128)], modulus: u128) -> Vec<(usize, i128)> {
+    let half = modulus / 2;
+    let mut values: Vec<(usize, i128)> = residues
+        .iter()
+        .map(|&(index, value)| {
+            let signed = if value > half {
+                -((modulus - value) as i128)
+            } else {
+                value as i128
+            };
+            (index, signed)
+        })
+        .collect();
+    let content = values
+        .iter()
+        .fold(0i128, |gcd, &(_, value)| integer_gcd(gcd, value));
+    let negative = values.last().is_some_and(|&(_, value)| value < 0);
+    if content > 1 || negative {
+        let divisor = if negative { -content } else { content };
+        for (_, value) in &mut values {
+            *value /= divisor;
+        }
+    }
+    values
+}
+
+/// The candidate as a `Poly` in the original variables.
+fn to_poly(candidate: &[(usize, i128)], used: &[usize], dims: &[usize], n_vars: usize) -> Poly {
+    let terms = candidate
+        .iter()
+        .map(|&(mut index, value)| {
+            let mut exponents = vec![0u32; n_vars];
+            for (&variable, &dim) in used.iter().zip(dims).rev() {
+                exponents[variable] = (index % dim) as u32;
+                index /= dim;
+            }
+            let coefficient = i64::try_from(value)
+                .map(Rational::from_i64)
+                .unwrap_or_else(|_| Rational::from(num_bigint::BigInt::from(value)));
+            (exponents, coefficient)
+        })
+        .collect();
+    Poly::from_terms(n_vars, terms)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gcd::classical_gcd;
+    use crate::poly::tests::{constant, small_poly, xyz};
+    use proptest::prelude::*;
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+
+    fn seeded_runner(cases: u32) -> TestRunner {
+        TestRunner::new_with_rng(
+            Config {
+                cases,
+                ..Config::default()
+            },
+            TestRng::from_seed(RngAlgorithm::ChaCha, &[11; 32]),
+        )
+    }
+
+    #[test]
+    fn the_primes_are_the_largest_below_2_31() {
+        // 2^31 - 1 is a Mersenne prime; the next primes below it are
+        // 2^31 - 19 and 2^31 - 61 (tables of primes just below powers of two).
+        assert_eq!(
+            &primes()[..3],
+            &[2_147_483_647, 2_147_483_629, 2_147_483_587]
+        );
+        assert!(!is_prime_below_2_32(2_147_483_649)); // 3 · 715827883
+        assert!(!is_prime_below_2_32(25_326_001)); // a strong pseudoprime to 2, 3, 5
+    }
+
+    #[test]
+    fn field_arithmetic_matches_integers() {
+        let field = Field { prime: 101 };
+        assert_eq!(field.inverse(7), 29); // 7 · 29 = 203 = 2 · 101 + 1
+        assert_eq!(field.reduce(-3), 98);
+        // (x + 1)(x + 2) and (x + 1)(x + 3) modulo 101: gcd x + 1.
+        assert_eq!(field.gcd(&[2, 3, 1], &[3, 4, 1]), vec![1, 1]);
+        assert_eq!(field.quotient(&[2, 3, 1], &[1, 1]), vec![2, 1]);
+    }
+
+    #[test]
+    fn recovers_the_bench_gcd_and_proves_coprime_pairs() {
+        let (x, y, z) = xyz();
+        let common = (&(&(&x + &y) + &z) + &constant(1)).pow(5);
+        let left = (&(&x - &y) + &constant(2)).pow(3);
+        let right = (&(&x + &y.scale(&Rational::from(3))) - &z).pow(3);
+        let result = modular_gcd(&(&common * &left), &(&common * &right));
+        assert_eq!(result, Some(common.clone()));
+        // s³ and (s + 1)²·(x − z) with s = x + y + z are coprime (s + 1 − s = 1).
+        let sum = &(&x + &y) + &z;
+        let coprime = modular_gcd(&sum.pow(3), &(&(&sum + &constant(1)).pow(2) * &(&x - &z)));
+        assert_eq!(coprime, Some(constant(1)));
+        // Rational coefficients are cleared first; the gcd is primitive.
+        let half = Rational::new(1, 2).unwrap_or_default();
+        let scaled = (&x + &y).scale(&half);
+        let g = modular_gcd(&(&scaled * &(&x - &z)), &(&(&x + &y) * &(&y + &z)));
+        assert_eq!(g, Some(&x + &y));
+        // A leading coefficient that is not 1: gcd (2x y + 3)·… .
+        let skewed = &(&x * &y).scale(&Rational::from(2)) + &constant(3);
+        let g = modular_gcd(&(&skewed * &(&x + &z)), &(&skewed * &(&y - &z).pow(2)));
+        assert_eq!(g, Some(skewed));
+    }
+
+    #[test]
+    fn declines_inputs_with_different_variables() {
+        let (x, y, _) = xyz();
+        // x − 1 and (x − 1)(x·y + 1): the second has y, the first does not.
+        let a = &x - &constant(1);
+        let b = &a * &(&(&x * &y) + &constant(1));
+        assert_eq!(modular_gcd(&a, &b), None);
+        assert_eq!(modular_gcd(&b, &a), None);
+    }
+
+    #[test]
+    fn declines_coefficients_beyond_machine_words() {
+        let (x, y, _) = xyz();
+        let huge = Rational::from(crate::BigInt::from(1u8) << 80);
+        let a = &x.scale(&huge) + &y;
+        assert_eq!(modular_gcd(&a, &(&x + &y)), None);
+    }
+
+    #[test]
+    fn gcd_of_multiples_is_a_multiple_of_the_common_factor() {
+        let mut runner = seeded_runner(200);
+        let strategy = (small_poly(4, 2), small_poly(4, 2), small_poly(3, 2));
+        runner
+            .run(&strategy, |(a, b, common)| {
+                let (left, right) = (&a * &common, &b * &common);
+                if let Some(g) = modular_gcd(&left, &right) {
+                    prop_assert!(left.is_divisible_by(&g) && right.is_divisible_by(&g));
+                    if !common.is_zero() {
+                        prop_assert!(g.is_divisible_by(&common), "{g:?} lost {common:?}");
+                    }
+                }
+                Ok(())
+            })
+            .unwrap();
+    }
+
+    #[test]
+    fn agrees_with_the_classical_algorithms() {
+        let mut runner = seeded_runner(200);
+        let strategy = (small_poly(5, 3), small_poly(5, 3), small_poly(3, 2));
+        let used = std::cell::Cell::new(0);
+        runner
+            .run(&strategy, |(a, b, common)| {
+                let (left, right) = (&a * &common, &b * &common);
+                if let Some(g) = modular_gcd(&left, &right) {
+                    prop_assert_eq!(g, classical_gcd(&left, &right));
+                    used.set(used.get() + 1);
+                }
+                Ok(())
+            })
+            .unwrap();
+        // The comparison must not be vacuous (89 of the 200 seeded pairs
+        // qualify; the others have a zero, a constant or a variable in one
+        // input only).
+        let used = used.get();
+        assert!(used > 50, "modular gcd used for only {used} of 200 pairs");
+    }
+}
