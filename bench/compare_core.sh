@@ -6,14 +6,17 @@
 # time and the ratio SymPy / symlab for each operation (goal: >= 50x).
 #
 # Usage: bench/compare_core.sh        (from anywhere; honours CARGO_TARGET_DIR)
-# SymPy is installed from PyPI into target/bench-venv on the first run.
-# Raw outputs are kept in target/bench-core/ (divan.txt, sympy.jsonl).
+# SymPy is installed from PyPI into <target>/bench-venv on the first run,
+# where <target> is $CARGO_TARGET_DIR or target/; raw outputs are kept in
+# <target>/bench-core/ (divan.txt, sympy.jsonl).
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo"
-venv="$repo/target/bench-venv"
-out="$repo/target/bench-core"
+# Outputs go to the cargo target directory (CARGO_TARGET_DIR when set).
+target="${CARGO_TARGET_DIR:-$repo/target}"
+venv="$target/bench-venv"
+out="$target/bench-core"
 # Pinned so that reruns compare against the same SymPy; override to try another.
 sympy_spec="${SYMPY_SPEC:-sympy==1.14.0}"
 mkdir -p "$out"

@@ -69,7 +69,7 @@ fn is_prime_below_2_32(n: u64) -> bool {
             return n == small;
         }
     }
-    let field = Field { prime: n };
+    let field = Field::new(n);
     let mut odd = n - 1;
     let mut twos = 0;
     while odd.is_multiple_of(2) {
@@ -93,12 +93,25 @@ fn is_prime_below_2_32(n: u64) -> bool {
 }
 
 /// Arithmetic modulo a prime below 2³² (all values reduced, below `prime`).
+///
+/// Products are reduced by Barrett's method (P. Barrett, CRYPTO '86) with
+/// `barrett = ⌊(2⁶⁴ − 1) / prime⌋`: the estimated quotient is at most two
+/// below the true one, so two conditional subtractions finish the
+/// reduction, and no hardware division runs in the inner loops.
 #[derive(Clone, Copy, Debug)]
 struct Field {
     prime: u64,
+    barrett: u64,
 }
 
 impl Field {
+    fn new(prime: u64) -> Field {
+        Field {
+            prime,
+            barrett: u64::MAX / prime,
+        }
+    }
+
     fn add(self, left: u64, right: u64) -> u64 {
         let sum = left + right;
         if sum >= self.prime {
@@ -117,7 +130,16 @@ impl Field {
     }
 
     fn mul(self, left: u64, right: u64) -> u64 {
-        left * right % self.prime
+        let product = left * right;
+        let quotient = ((u128::from(product) * u128::from(self.barrett)) >> 64) as u64;
+        let mut remainder = product - quotient * self.prime;
+        if remainder >= self.prime {
+            remainder -= self.prime;
+        }
+        if remainder >= self.prime {
+            remainder -= self.prime;
+        }
+        remainder
     }
 
     fn power(self, mut base: u64, mut exponent: u64) -> u64 {
@@ -202,14 +224,29 @@ impl Field {
 
     /// [`Field::gcd`] reusing the two buffers.
     fn gcd_of_owned(self, mut first: Vec<u64>, mut second: Vec<u64>) -> Vec<u64> {
-        Field::trim(&mut first);
-        Field::trim(&mut second);
-        while !second.is_empty() {
-            self.remainder(&mut first, &second);
-            std::mem::swap(&mut first, &mut second);
-        }
-        self.monic(&mut first);
+        self.gcd_in_place(&mut first, &mut second);
         first
+    }
+
+    /// The monic gcd of the two buffers, left in `first` (`second` is
+    /// scratch afterwards).
+    fn gcd_in_place(self, first: &mut Vec<u64>, second: &mut Vec<u64>) {
+        Field::trim(first);
+        Field::trim(second);
+        while !second.is_empty() {
+            self.remainder(first, second);
+            std::mem::swap(first, second);
+        }
+        self.monic(first);
+    }
+
+    /// `poly ← poly · (x − point)`.
+    fn multiply_by_linear(self, poly: &mut Vec<u64>, point: u64) {
+        poly.push(0);
+        for index in (0..poly.len()).rev() {
+            let shifted = if index > 0 { poly[index - 1] } else { 0 };
+            poly[index] = self.sub(shifted, self.mul(point, poly[index]));
+        }
     }
 
     /// `dividend / divisor` when the division is exact (it is, where used:
@@ -260,25 +297,192 @@ impl Field {
 type ModPoly = Vec<(usize, u64)>;
 
 /// The chunks of a polynomial in variables `0..k` seen as a polynomial in
-/// `0..k-1` with coefficients in `Z_p[x_{k-1}]`: `(index in 0..k-1, dense
-/// coefficient)`, increasing.
-type Chunks = Vec<(usize, Vec<u64>)>;
+/// `0..k-1` with coefficients in `Z_p[x_{k-1}]`, stored flat so that
+/// splitting a polynomial allocates three vectors, not one per chunk:
+/// chunk `i` has inner index `indices[i]` (increasing) and the dense
+/// coefficient `data[i·stride..i·stride + lengths[i]]` (no trailing zeros).
+struct Chunks {
+    indices: Vec<usize>,
+    lengths: Vec<usize>,
+    data: Vec<u64>,
+    stride: usize,
+}
 
-fn chunks_of(poly: &ModPoly, last_dim: usize) -> Chunks {
-    let mut chunks: Chunks = Vec::new();
-    for &(index, coefficient) in poly {
-        let (outer, power) = (index / last_dim, index % last_dim);
-        if chunks.last().is_none_or(|(last, _)| *last != outer) {
-            chunks.push((outer, vec![0; last_dim]));
+impl Chunks {
+    fn of(poly: &ModPoly, last_dim: usize) -> Chunks {
+        let mut chunks = Chunks {
+            indices: Vec::new(),
+            lengths: Vec::new(),
+            data: Vec::new(),
+            stride: last_dim,
+        };
+        for &(index, coefficient) in poly {
+            let (outer, power) = (index / last_dim, index % last_dim);
+            if chunks.indices.last() != Some(&outer) {
+                chunks.indices.push(outer);
+                chunks.lengths.push(0);
+                chunks.data.resize(chunks.data.len() + last_dim, 0);
+            }
+            let chunk = chunks.indices.len() - 1;
+            chunks.data[chunk * last_dim + power] = coefficient;
+            chunks.lengths[chunk] = power + 1;
         }
-        if let Some((_, dense)) = chunks.last_mut() {
-            dense[power] = coefficient;
+        chunks
+    }
+
+    fn len(&self) -> usize {
+        self.indices.len()
+    }
+
+    fn chunk(&self, chunk: usize) -> &[u64] {
+        let start = chunk * self.stride;
+        &self.data[start..start + self.lengths[chunk]]
+    }
+
+    fn iter(&self) -> impl Iterator<Item = (usize, &[u64])> + '_ {
+        (0..self.len()).map(|chunk| (self.indices[chunk], self.chunk(chunk)))
+    }
+
+    fn leading(&self) -> Option<&[u64]> {
+        self.len().checked_sub(1).map(|last| self.chunk(last))
+    }
+
+    /// Divides every chunk by `divisor` (an exact division).
+    fn divide_each(&mut self, field: Field, divisor: &[u64]) {
+        if divisor.len() == 1 {
+            return;
+        }
+        for chunk in 0..self.len() {
+            let quotient = field.quotient(self.chunk(chunk), divisor);
+            let start = chunk * self.stride;
+            self.data[start..start + self.stride].fill(0);
+            self.data[start..start + quotient.len()].copy_from_slice(&quotient);
+            self.lengths[chunk] = quotient.len();
         }
     }
-    for (_, dense) in &mut chunks {
-        Field::trim(dense);
+}
+
+/// The gcd of all `chunks`: 1 at once when one is a constant (the usual
+/// case: a leading coefficient is often a number), else Euclid from the
+/// shortest up, stopping as soon as it reaches 1.
+fn content_of<'a>(field: Field, chunks: impl Iterator<Item = &'a [u64]>) -> Vec<u64> {
+    let mut by_length: Vec<&[u64]> = Vec::new();
+    for chunk in chunks {
+        if chunk.len() == 1 {
+            return vec![1];
+        }
+        by_length.push(chunk);
     }
+    by_length.sort_by_key(|chunk| chunk.len());
+    let mut gcd: Vec<u64> = Vec::new();
+    for chunk in by_length {
+        gcd = field.gcd(&gcd, chunk);
+        if gcd.len() == 1 {
+            break;
+        }
+    }
+    gcd
+}
+
+/// `gcd(first, second)`, without Euclid when one is a constant.
+fn gcd_unless_constant(field: Field, first: &[u64], second: &[u64]) -> Vec<u64> {
+    if first.len() == 1 || second.len() == 1 {
+        vec![1]
+    } else {
+        field.gcd(first, second)
+    }
+}
+
+/// The dense univariate image of `chunks` at `point`, into `buffer`.
+fn evaluate_dense(field: Field, chunks: &Chunks, point: u64, length: usize, buffer: &mut Vec<u64>) {
+    buffer.clear();
+    buffer.resize(length, 0);
+    for (index, coefficient) in chunks.iter() {
+        buffer[index] = field.evaluate(coefficient, point);
+    }
+}
+
+/// The image of `chunks` at `point` as a polynomial in one variable fewer.
+fn evaluate_sparse(field: Field, chunks: &Chunks, point: u64) -> ModPoly {
     chunks
+        .iter()
+        .filter_map(|(index, coefficient)| {
+            let value = field.evaluate(coefficient, point);
+            (value != 0).then_some((index, value))
+        })
+        .collect()
+}
+
+/// Newton interpolation in the last variable of the images of a gcd: per
+/// inner index a dense polynomial, increasing in the index.
+type Interpolant = Vec<(usize, Vec<u64>)>;
+
+/// Adds the image `image` at `point` (scaled by `scale`) to `interpolant`
+/// by Newton's formula H ← H + (v − H(α))·q(x)/q(α), where `basis` is
+/// q = Π (x − αᵢ) over the earlier points. Returns whether H changed.
+fn newton_step(
+    field: Field,
+    interpolant: &mut Interpolant,
+    spare: &mut Interpolant,
+    image: &ModPoly,
+    scale: u64,
+    basis: &[u64],
+    point: u64,
+) -> bool {
+    let basis_inverse = field.inverse(field.evaluate(basis, point));
+    let mut changed = false;
+    spare.clear();
+    let mut old = std::mem::take(interpolant).into_iter().peekable();
+    let mut new = image.iter().peekable();
+    loop {
+        let (index, mut dense, target) = match (old.peek(), new.peek()) {
+            (None, None) => break,
+            (Some((old_index, _)), Some(&&(new_index, value))) if *old_index == new_index => {
+                let Some((index, dense)) = old.next() else {
+                    break;
+                };
+                new.next();
+                (index, dense, field.mul(value, scale))
+            }
+            (Some((old_index, _)), Some(&&(new_index, _))) if *old_index < new_index => {
+                let Some((index, dense)) = old.next() else {
+                    break;
+                };
+                (index, dense, 0)
+            }
+            (Some(_), None) => {
+                let Some((index, dense)) = old.next() else {
+                    break;
+                };
+                (index, dense, 0)
+            }
+            (_, Some(&&(new_index, value))) => {
+                new.next();
+                (
+                    new_index,
+                    Vec::with_capacity(basis.len() + 4),
+                    field.mul(value, scale),
+                )
+            }
+        };
+        let difference = field.sub(target, field.evaluate(&dense, point));
+        if difference != 0 {
+            changed = true;
+            let factor = field.mul(difference, basis_inverse);
+            if dense.len() < basis.len() {
+                dense.resize(basis.len(), 0);
+            }
+            for (slot, &term) in dense.iter_mut().zip(basis) {
+                *slot = field.add(*slot, field.mul(factor, term));
+            }
+            Field::trim(&mut dense);
+        }
+        if !dense.is_empty() {
+            spare.push((index, dense));
+        }
+    }
+    std::mem::swap(interpolant, spare);
+    changed
 }
 
 /// The gcd modulo p of two nonzero polynomials in the variables `0..k`
@@ -300,44 +504,21 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
             result
         };
         let gcd = field.gcd_of_owned(dense(a), dense(b));
-        return Some(
-            gcd.into_iter()
-                .enumerate()
-                .filter(|&(_, coefficient)| coefficient != 0)
-                .collect(),
-        );
+        return Some(sparse_of(&gcd));
     }
-    let (a_chunks, b_chunks) = (chunks_of(a, last_dim), chunks_of(b, last_dim));
-    // The gcd of all chunks, stopping as soon as it is 1 (the usual case).
-    let content = |chunks: &Chunks| {
-        let mut gcd: Vec<u64> = Vec::new();
-        for (_, dense) in chunks {
-            gcd = field.gcd(&gcd, dense);
-            if gcd.len() == 1 {
-                break;
-            }
-        }
-        gcd
-    };
-    let (a_content, b_content) = (content(&a_chunks), content(&b_chunks));
-    let content_gcd = field.gcd(&a_content, &b_content);
-    let primitive = |chunks: Chunks, content: &[u64]| -> Chunks {
-        if content.len() == 1 {
-            return chunks;
-        }
-        chunks
-            .into_iter()
-            .map(|(index, dense)| (index, field.quotient(&dense, content)))
-            .collect()
-    };
-    let a_chunks = primitive(a_chunks, &a_content);
-    let b_chunks = primitive(b_chunks, &b_content);
-    let (a_leading, b_leading) = (&a_chunks.last()?.1, &b_chunks.last()?.1);
-    let gamma = field.gcd(a_leading, b_leading);
+    let (mut a_chunks, mut b_chunks) = (Chunks::of(a, last_dim), Chunks::of(b, last_dim));
+    let a_content = content_of(field, a_chunks.iter().map(|(_, chunk)| chunk));
+    let b_content = content_of(field, b_chunks.iter().map(|(_, chunk)| chunk));
+    let content_gcd = gcd_unless_constant(field, &a_content, &b_content);
+    a_chunks.divide_each(field, &a_content);
+    b_chunks.divide_each(field, &b_content);
+    let (a_leading, b_leading) = (a_chunks.leading()?, b_chunks.leading()?);
+    let gamma = gcd_unless_constant(field, a_leading, b_leading);
     let degree_in_last = |chunks: &Chunks| {
         chunks
+            .lengths
             .iter()
-            .map(|(_, dense)| dense.len().saturating_sub(1))
+            .map(|length| length.saturating_sub(1))
             .max()
             .unwrap_or(0)
     };
@@ -346,19 +527,11 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
     let bound =
         degree_in_last(&a_chunks).min(degree_in_last(&b_chunks)) + gamma.len().saturating_sub(1);
     let inner_dims = &dims[..k - 1];
-    let evaluate = |chunks: &Chunks, point: u64| -> ModPoly {
-        chunks
-            .iter()
-            .filter_map(|(index, dense)| {
-                let value = field.evaluate(dense, point);
-                (value != 0).then_some((*index, value))
-            })
-            .collect()
-    };
-    // Newton interpolation: per inner index, a dense polynomial in the
-    // last variable; `newton_basis` is Π (x − αᵢ) over the points used.
-    let mut interpolant: Chunks = Vec::new();
-    let mut newton_basis: Vec<u64> = vec![1];
+    let mut interpolant: Interpolant = Vec::new();
+    let mut spare: Interpolant = Vec::new();
+    let mut newton_basis: Vec<u64> = Vec::with_capacity(bound + 3);
+    newton_basis.push(1);
+    let (mut a_buffer, mut b_buffer) = (Vec::new(), Vec::new());
     let mut leading_index: Option<usize> = None;
     let mut points_used = 0usize;
     let mut point = 0u64;
@@ -373,23 +546,15 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
         }
         let image = if k == 2 {
             // The images are univariate: evaluate straight into dense form.
-            let dense_image = |chunks: &Chunks| {
-                let mut dense = vec![0u64; inner_dims[0]];
-                for (index, coefficient) in chunks {
-                    dense[*index] = field.evaluate(coefficient, point);
-                }
-                dense
-            };
-            let gcd = field.gcd_of_owned(dense_image(&a_chunks), dense_image(&b_chunks));
-            gcd.into_iter()
-                .enumerate()
-                .filter(|&(_, coefficient)| coefficient != 0)
-                .collect()
+            evaluate_dense(field, &a_chunks, point, inner_dims[0], &mut a_buffer);
+            evaluate_dense(field, &b_chunks, point, inner_dims[0], &mut b_buffer);
+            field.gcd_in_place(&mut a_buffer, &mut b_buffer);
+            sparse_of(&a_buffer)
         } else {
             gcd_modulo_prime(
                 field,
-                &evaluate(&a_chunks, point),
-                &evaluate(&b_chunks, point),
+                &evaluate_sparse(field, &a_chunks, point),
+                &evaluate_sparse(field, &b_chunks, point),
                 inner_dims,
             )?
         };
@@ -400,77 +565,42 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
             // Every earlier point was unlucky: start again from this one.
             Some(Ordering::Less) => {
                 interpolant.clear();
-                newton_basis = vec![1];
+                newton_basis.clear();
+                newton_basis.push(1);
                 points_used = 0;
             }
             _ => {}
         }
         leading_index = Some(image_leading);
         let scale = field.evaluate(&gamma, point);
-        let basis_inverse = field.inverse(field.evaluate(&newton_basis, point).max(1));
-        let mut changed = false;
-        let mut merged: Chunks = Vec::with_capacity(interpolant.len().max(image.len()));
-        let (mut old, mut new) = (interpolant.into_iter().peekable(), image.iter().peekable());
-        loop {
-            let (index, mut dense, target) = match (old.peek(), new.peek()) {
-                (None, None) => break,
-                (Some((old_index, _)), Some(&&(new_index, value))) if *old_index == new_index => {
-                    let (index, dense) = old.next()?;
-                    new.next();
-                    (index, dense, field.mul(value, scale))
-                }
-                (Some((old_index, _)), Some(&&(new_index, _))) if *old_index < new_index => {
-                    let (index, dense) = old.next()?;
-                    (index, dense, 0)
-                }
-                (Some(_), None) => {
-                    let (index, dense) = old.next()?;
-                    (index, dense, 0)
-                }
-                (_, Some(&&(new_index, value))) => {
-                    new.next();
-                    (
-                        new_index,
-                        Vec::with_capacity(bound + 2),
-                        field.mul(value, scale),
-                    )
-                }
-            };
-            let difference = field.sub(target, field.evaluate(&dense, point));
-            if difference != 0 {
-                changed = true;
-                let factor = field.mul(difference, basis_inverse);
-                if dense.len() < newton_basis.len() {
-                    dense.resize(newton_basis.len(), 0);
-                }
-                for (slot, &basis) in dense.iter_mut().zip(&newton_basis) {
-                    *slot = field.add(*slot, field.mul(factor, basis));
-                }
-                Field::trim(&mut dense);
-            }
-            if !dense.is_empty() {
-                merged.push((index, dense));
-            }
-        }
-        interpolant = merged;
-        // newton_basis ← newton_basis · (x − point)
-        newton_basis = field.product(&newton_basis, &[field.sub(0, point), 1]);
+        let changed = newton_step(
+            field,
+            &mut interpolant,
+            &mut spare,
+            &image,
+            scale,
+            &newton_basis,
+            point,
+        );
+        field.multiply_by_linear(&mut newton_basis, point);
         points_used += 1;
         if (!changed && points_used > 1) || points_used > bound {
             break;
         }
     }
     // Primitive part in the inner variables, times the gcd of the contents.
-    let interpolant_content = content(&interpolant);
+    let interpolant_content = content_of(field, interpolant.iter().map(|(_, dense)| &dense[..]));
     if interpolant_content.is_empty() {
         return None;
     }
     let mut result: ModPoly = Vec::new();
     for (index, dense) in &interpolant {
-        let coefficient = if interpolant_content.len() == 1 && content_gcd.len() == 1 {
-            dense.clone()
+        let scaled;
+        let coefficient: &[u64] = if interpolant_content.len() == 1 && content_gcd.len() == 1 {
+            dense
         } else {
-            field.product(&field.quotient(dense, &interpolant_content), &content_gcd)
+            scaled = field.product(&field.quotient(dense, &interpolant_content), &content_gcd);
+            &scaled
         };
         if coefficient.len() > last_dim {
             return None;
@@ -486,6 +616,16 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
         *value = field.mul(*value, leading_inverse);
     }
     Some(result)
+}
+
+/// The nonzero coefficients of a dense univariate polynomial as terms.
+fn sparse_of(dense: &[u64]) -> ModPoly {
+    dense
+        .iter()
+        .enumerate()
+        .filter(|&(_, &coefficient)| coefficient != 0)
+        .map(|(power, &coefficient)| (power, coefficient))
+        .collect()
 }
 
 /// A polynomial with integer coefficients over the variables that occur,
@@ -634,7 +774,7 @@ pub(crate) fn modular_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
     let mut residues: Vec<(usize, u128)> = Vec::new();
     let mut leading_index: Option<usize> = None;
     for &prime in primes() {
-        let field = Field { prime };
+        let field = Field::new(prime);
         if a_leading % prime as i64 == 0 || b_leading % prime as i64 == 0 {
             continue;
         }
@@ -753,23 +893,23 @@ fn symmetric_primitive(residues: &[(usize, u128)], modulus: u128) -> Vec<(usize,
     values
 }
 
-/// The candidate as a `Poly` in the original variables.
+/// The candidate as a `Poly` in the original variables. Decreasing flat
+/// index is decreasing lex order (the unused variables have exponent 0),
+/// so the terms are pushed in order without sorting.
 fn to_poly(candidate: &[(usize, i128)], used: &[usize], dims: &[usize], n_vars: usize) -> Poly {
-    let terms = candidate
-        .iter()
-        .map(|&(mut index, value)| {
-            let mut exponents = vec![0u32; n_vars];
-            for (&variable, &dim) in used.iter().zip(dims).rev() {
-                exponents[variable] = (index % dim) as u32;
-                index /= dim;
-            }
-            let coefficient = i64::try_from(value)
-                .map(Rational::from_i64)
-                .unwrap_or_else(|_| Rational::from(num_bigint::BigInt::from(value)));
-            (exponents, coefficient)
-        })
-        .collect();
-    Poly::from_terms(n_vars, terms)
+    let mut result = Poly::zero(n_vars);
+    let mut exponents = vec![0u32; n_vars];
+    for &(mut index, value) in candidate.iter().rev() {
+        for (&variable, &dim) in used.iter().zip(dims).rev() {
+            exponents[variable] = (index % dim) as u32;
+            index /= dim;
+        }
+        let coefficient = i64::try_from(value)
+            .map(Rational::from_i64)
+            .unwrap_or_else(|_| Rational::from(num_bigint::BigInt::from(value)));
+        result.push_term_unchecked(&exponents, coefficient);
+    }
+    result
 }
 
 #[cfg(test)]
@@ -804,7 +944,7 @@ mod tests {
 
     #[test]
     fn field_arithmetic_matches_integers() {
-        let field = Field { prime: 101 };
+        let field = Field::new(101);
         assert_eq!(field.inverse(7), 29); // 7 · 29 = 203 = 2 · 101 + 1
         assert_eq!(field.reduce(-3), 98);
         // (x + 1)(x + 2) and (x + 1)(x + 3) modulo 101: gcd x + 1.
