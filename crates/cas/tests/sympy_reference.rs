@@ -43,7 +43,7 @@ const ODES: (&str, &str) = ("odes.json", include_str!("reference/odes.json"));
 
 #[test]
 fn laplace_pairs_agree_with_sympy() {
-    run(LAPLACE_PAIRS, 32);
+    run(LAPLACE_PAIRS, 39);
 }
 
 #[test]

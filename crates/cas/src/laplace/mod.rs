@@ -16,6 +16,7 @@
 //! **Invariant:** linearity is term by term: a term outside the table is an error naming it,
 //! never an unevaluated transform that swallows the rest of the sum.
 
+mod denominator;
 mod terms;
 #[cfg(test)]
 mod tests;
@@ -84,6 +85,9 @@ pub enum LaplaceError {
     /// Differentiation failed.
     #[error("laplace: {0}")]
     Calculus(#[from] crate::calculus::CalculusError),
+    /// Factoring a denominator failed.
+    #[error("ilaplace: {0}")]
+    Simplify(#[from] crate::kernels::SimplifyError),
 }
 
 /// The Laplace transform of `f(t)` as a function of `s`.
@@ -506,15 +510,16 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
 
 /// The roots of a denominator and its leading coefficient, found factor by factor: a
 /// denominator such as (s + a)⁴ has symbolic coefficients once expanded, but each of its
-/// factors has degree ≤ 2, which `roots` solves in closed form.
+/// factors has degree ≤ 2, which `roots` solves in closed form. A factor of degree ≥ 3 with
+/// symbolic coefficients (an expanded s³ + (a + b)s² + ab·s) is first split over
+/// Q(parameters) by `denominator::split_denominator`.
 fn denominator_roots(
     denominator: Expr,
     s: Expr,
 ) -> Result<(Expr, Vec<crate::solve::Root>), LaplaceError> {
-    let factors = factors_of(denominator);
     let mut leading = Expr::from(1);
     let mut found: Vec<crate::solve::Root> = Vec::new();
-    for (base, exponent) in factors {
+    for (base, exponent) in factors_of(denominator) {
         if !base.has(s) {
             leading = leading * base.pow(exponent);
             continue;
@@ -526,14 +531,20 @@ fn denominator_roots(
                 term: denominator.to_input(),
                 variable: s.to_input(),
             })?;
-        let expanded = base.expand()?;
-        let degree = expanded.degree(s)?.unwrap_or(0);
-        leading = leading * expanded.coeff(s, degree)?.pow(power as i32);
-        for mut root in roots(expanded, s)?.roots {
-            root.multiplicity *= power;
-            match found.iter_mut().find(|earlier| earlier.value == root.value) {
-                Some(earlier) => earlier.multiplicity += root.multiplicity,
-                None => found.push(root),
+        for (piece, multiplicity) in denominator::split_denominator(base, s)? {
+            let power = power * multiplicity;
+            if !piece.has(s) {
+                leading = leading * piece.pow(power as i32);
+                continue;
+            }
+            let degree = piece.degree(s)?.unwrap_or(0);
+            leading = leading * piece.coeff(s, degree)?.pow(power as i32);
+            for mut root in roots(piece, s)?.roots {
+                root.multiplicity *= power;
+                match found.iter_mut().find(|earlier| earlier.value == root.value) {
+                    Some(earlier) => earlier.multiplicity += root.multiplicity,
+                    None => found.push(root),
+                }
             }
         }
     }

@@ -243,6 +243,15 @@ LAPLACE_CASES = [
     inverse("real_pole_and_pair", (s**2 + 2) / ((s + 1) * (s**2 + 4))),
     inverse("real_pole_and_pair_symbolic", 1 / ((s + a) * (s**2 + omega**2))),
     inverse("quartic_real_and_imaginary", 1 / (s**4 - 1)),
+    # Inverse: denominators of degree >= 3 with symbolic coefficients, given multiplied out, so
+    # that they must be factored over Q(parameters) first.
+    inverse("expanded_cubic_two_symbolic_poles", 1 / sp.expand(s * (s + a) * (s + b))),
+    inverse("expanded_real_pole_and_symbolic_pair", (s + 1) / sp.expand((s + a) * (s**2 + omega**2))),
+    inverse("expanded_three_symbolic_poles", (s + 2) / sp.expand((s + a) * (s + b) * (s + 2 * a))),
+    inverse("expanded_double_symbolic_pole", 1 / sp.expand((s + a) ** 2 * (s + b))),
+    inverse("expanded_real_pole_and_damped_pair", s / sp.expand((s + b) * (s**2 + 2 * a * s + a**2 + omega**2))),
+    inverse("expanded_parameter_root_needs_search", 1 / sp.expand((s + 2 * a) * (s**2 + s + a**2 + 1))),
+    inverse("expanded_quintic_symbolic", (2 * s + 3) / sp.expand(s**2 * (s + a) * (s**2 + omega**2))),
     # Inverse: delays.
     inverse("delayed_step", sp.exp(-T * s) / s),
     inverse("delayed_double_pole", sp.exp(-2 * s) / (s + 1) ** 2),
