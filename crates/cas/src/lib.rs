@@ -108,7 +108,8 @@ pub use crate::solve::{
 // ordinary differential equations
 mod dsolve;
 pub use crate::dsolve::{
-    DsolveError, OdeCheck, OdeSolution, Stability, dsolve, dsolve_with_initial_values,
+    DiscriminantSign, DsolveError, DsolveOutcome, OdeCase, OdeCases, OdeCheck, OdeSolution,
+    Stability, dsolve, dsolve_cases, dsolve_with_initial_values,
 };
 
 // Laplace transforms

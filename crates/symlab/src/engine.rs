@@ -189,6 +189,59 @@ impl Typeset for symlab_cas::OdeSolution {
     }
 }
 
+impl Typeset for symlab_cas::OdeCases {
+    /// y(t) = { solution if condition, … }: one line per sign of the discriminant, each
+    /// solution and condition from the engine's printers.
+    fn typeset(&self) -> Formula {
+        let function = self.function.typeset();
+        let discriminant = self.discriminant.typeset();
+        let mut latex_rows = Vec::new();
+        let mut typst_rows = Vec::new();
+        let mut text_rows = Vec::new();
+        for case in &self.cases {
+            let solution = case.solution.solution.typeset();
+            let relation = case.condition.relation();
+            latex_rows.push(format!(
+                "{}, & \\text{{if }} {} {relation} 0",
+                solution.latex, discriminant.latex
+            ));
+            typst_rows.push(format!(
+                "{} & \"if \" {} {relation} 0",
+                solution.typst, discriminant.typst
+            ));
+            text_rows.push(format!(
+                "{} if {} {relation} 0",
+                solution.text, discriminant.text
+            ));
+        }
+        Formula {
+            latex: format!(
+                "{} = \\begin{{cases}} {} \\end{{cases}}",
+                function.latex,
+                latex_rows.join(" \\\\ ")
+            ),
+            typst: format!("{} = cases({})", function.typst, typst_rows.join(", ")),
+            text: format!("{} = {}", function.text, text_rows.join("; ")),
+        }
+    }
+}
+
+impl Typeset for symlab_cas::DsolveOutcome {
+    fn typeset(&self) -> Formula {
+        match self {
+            symlab_cas::DsolveOutcome::Solved(solution) => solution.typeset(),
+            symlab_cas::DsolveOutcome::Cases(cases) => cases.typeset(),
+        }
+    }
+
+    fn typeset_display(&self) -> Formula {
+        match self {
+            symlab_cas::DsolveOutcome::Solved(solution) => solution.typeset_display(),
+            symlab_cas::DsolveOutcome::Cases(cases) => cases.typeset_display(),
+        }
+    }
+}
+
 impl Typeset for symlab_cas::StateSpace {
     /// ẋ = A x + B u, y = C x + D u with the matrices written out.
     fn typeset(&self) -> Formula {
@@ -207,6 +260,60 @@ impl Typeset for symlab_cas::StateSpace {
                 a.text, b.text, c.text, d.text
             ),
         }
+    }
+}
+
+#[cfg(test)]
+mod ode_case_tests {
+    use super::*;
+    use symlab_cas::{DsolveOutcome, dsolve_cases, eq, func, func_derivative, real, sym, time};
+
+    #[test]
+    fn undecided_roots_typeset_as_cases_with_their_conditions() {
+        // ÿ + 2αẏ + y = 0 with α real: the sign of α² − 1 decides.
+        let t = time();
+        let alpha = sym("alpha").assume(real());
+        let ode = eq(
+            func_derivative("y", 2, t) + 2 * alpha * func_derivative("y", 1, t) + func("y", t),
+            0,
+        );
+        let outcome = dsolve_cases(&ode, "y", t, &[]).unwrap();
+        let DsolveOutcome::Cases(cases) = &outcome else {
+            panic!("undecided for real α");
+        };
+        let formula = outcome.typeset();
+        assert!(
+            formula.latex.starts_with(&format!(
+                "{} = \\begin{{cases}} ",
+                cases.function.to_latex()
+            )) && formula.latex.ends_with(" \\end{cases}"),
+            "{}",
+            formula.latex
+        );
+        let discriminant = cases.discriminant.to_latex();
+        for relation in [">", "=", "<"] {
+            assert!(
+                formula
+                    .latex
+                    .contains(&format!("\\text{{if }} {discriminant} {relation} 0")),
+                "{}",
+                formula.latex
+            );
+        }
+        assert_eq!(formula.latex.matches(" \\\\ ").count(), 2);
+        assert!(
+            formula
+                .typst
+                .starts_with(&format!("{} = cases(", cases.function.to_typst())),
+            "{}",
+            formula.typst
+        );
+        let rows: Vec<&str> = formula.text[cases.function.to_plain().len() + " = ".len()..]
+            .split("; ")
+            .collect();
+        assert_eq!(rows.len(), 3, "{}", formula.text);
+        assert!(rows[1].starts_with(&cases.cases[1].solution.solution.to_plain()));
+        assert!(rows[2].ends_with("if α² − 1 < 0"), "{}", rows[2]);
     }
 }
 

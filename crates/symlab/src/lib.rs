@@ -42,14 +42,15 @@ pub mod prelude {
         BlockError, BlockResult, Figure, Formula, Show, Table, Typeset, cell, math, md, show,
     };
     pub use symlab_cas::{
-        DsolveError, Eigenpair, Eigenvalue, Equation, Expr, LaplaceError, LinSolution,
-        LinearSystemAnalysis, Matrix, MatrixError, OdeCheck, OdeSolution, Parsed, PolynomialRoots,
-        Rational, Root, RootValue, RowEchelon, SignOutcome, SolveError, SolveOutcome, Stability,
-        StateSpace, Verification, abs, atan2, coord, cos, cosh, diff, diff_n, dirac, dsolve,
-        dsolve_with_initial_values, dt, eq, exp, func, func_derivative, heaviside, ilaplace,
-        in_closed, in_open, integer, jacobian, laplace, linear_coefficients, linsolve, log, matrix,
-        negative, nonnegative, parse, parse_expr, positive, rat, real, roots, sign, sign_of, sin,
-        sinh, solve, sqrt, ss, sym, syms, tan, time,
+        DiscriminantSign, DsolveError, DsolveOutcome, Eigenpair, Eigenvalue, Equation, Expr,
+        LaplaceError, LinSolution, LinearSystemAnalysis, Matrix, MatrixError, OdeCase, OdeCases,
+        OdeCheck, OdeSolution, Parsed, PolynomialRoots, Rational, Root, RootValue, RowEchelon,
+        SignOutcome, SolveError, SolveOutcome, Stability, StateSpace, Verification, abs, atan2,
+        coord, cos, cosh, diff, diff_n, dirac, dsolve, dsolve_cases, dsolve_with_initial_values,
+        dt, eq, exp, func, func_derivative, heaviside, ilaplace, in_closed, in_open, integer,
+        jacobian, laplace, linear_coefficients, linsolve, log, matrix, negative, nonnegative,
+        parse, parse_expr, positive, rat, real, roots, sign, sign_of, sin, sinh, solve, sqrt, ss,
+        sym, syms, tan, time,
     };
     pub use symlab_cas::{
         IntegrationError, SimplifyError, ZeroTest, cancel, factor, integrate, integrate_definite,

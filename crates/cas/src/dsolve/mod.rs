@@ -19,6 +19,12 @@
 //!    R⁽ʲ⁾(0) = 0 for j < dim V — linear equations in the unknown coefficients. Initial
 //!    conditions are matched the same way.
 //!
+//! 5. When the assumptions do not decide the sign of the discriminant D of the characteristic
+//!    polynomial's quadratic factor, `dsolve` says so (an error naming D) and [`dsolve_cases`]
+//!    solves each case: D > 0 with the two real exponentials, D = 0 with the double root
+//!    (checked by showing that D divides the residual's numerator), D < 0 in real
+//!    oscillating form.
+//!
 //! **Invariant:** a returned solution has been substituted back into the equation; the
 //! [`OdeCheck`] says whether the residual was proved zero by normal form or only found zero
 //! numerically at sample points.
@@ -34,7 +40,7 @@ use crate::error::MathError;
 use crate::expr::Expr;
 use crate::ops::{cos, exp, sin};
 use crate::sign::{SignOutcome, sign_of};
-use crate::solve::{PolynomialRoots, RootValue, SolveError, roots, solve};
+use crate::solve::{PolynomialRoots, Root, RootValue, SolveError, roots, solve};
 use crate::spot_check::SpotCheck;
 
 use classify::{ForcingGroup, forcing_groups, linear_operator};
@@ -84,7 +90,7 @@ pub enum DsolveError {
     },
     /// The sign of a discriminant is not decided by the assumptions.
     #[error(
-        "dsolve: whether the characteristic roots of {polynomial} are real or complex depends on the sign of {discriminant}, which the assumptions do not decide; add an assumption (e.g. `.assume(in_open(0, 1))`) or substitute values"
+        "dsolve: whether the characteristic roots of {polynomial} are real or complex depends on the sign of {discriminant}, which the assumptions do not decide; `dsolve_cases` gives the solution in each case, or add an assumption (e.g. `.assume(in_open(0, 1))`) or substitute values"
     )]
     UndecidedRoots {
         /// The polynomial.
@@ -184,86 +190,388 @@ pub fn dsolve(equation: &Equation, name: &str, t: Expr) -> Result<OdeSolution, D
 }
 
 /// Solves with initial values: `initial[j] = (k, v)` means y⁽ᵏ⁾(0) = v.
+///
+/// When the assumptions do not decide whether the characteristic roots are real or complex,
+/// this is [`DsolveError::UndecidedRoots`]; [`dsolve_cases`] gives the solution in each case.
 pub fn dsolve_with_initial_values(
     equation: &Equation,
     name: &str,
     t: Expr,
     initial: &[(u32, Expr)],
 ) -> Result<OdeSolution, DsolveError> {
-    let function = func(name, t);
-    let operator = linear_operator(equation, name, t)?;
-    let order = operator.order();
-    if let Some(&(bad, _)) = initial
-        .iter()
-        .find(|(order_given, _)| *order_given >= order)
-    {
-        return Err(DsolveError::BadInitialCondition {
-            order: bad,
-            equation_order: order,
-        });
+    let prepared = Prepared::new(equation, name, t, initial)?;
+    if let Some(root) = prepared.undecided_roots().first() {
+        return Err(undecided(&prepared.characteristic_polynomial, *root));
     }
-    let lambda = sym("lambda");
-    let characteristic_polynomial = operator.characteristic_polynomial(lambda)?;
-    let characteristic_roots = roots(characteristic_polynomial, lambda)
-        .map_err(|error| DsolveError::Solve(SolveError::from(error)))?;
-    let basis = homogeneous_basis(&characteristic_roots, t, &characteristic_polynomial)?;
-    let n_constants: usize = basis.iter().map(|group| group.factors.len()).sum();
-    let constants: Vec<Expr> = (1..=n_constants)
-        .map(|index| sym(&format!("C_{index}")))
-        .collect();
-    let combine_all = |coefficients: &[Expr]| -> Result<Expr, DsolveError> {
-        let mut offset = 0;
-        let mut parts = Vec::with_capacity(basis.len());
-        for group in &basis {
-            parts.push(group.combine(&coefficients[offset..offset + group.factors.len()])?);
-            offset += group.factors.len();
-        }
-        Ok(crate::ops::try_sum(&parts)?)
-    };
-    let homogeneous = combine_all(&constants)?;
+    prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)
+}
 
-    let groups = forcing_groups(operator.forcing, t)?;
-    let particular = particular_solution(&operator, &groups, &characteristic_roots, t)?;
-    let mut solution = homogeneous + particular;
-    let mut remaining_constants = constants.clone();
-    if !initial.is_empty() {
-        let general = (homogeneous + particular).expand()?;
-        let mut conditions = Vec::with_capacity(initial.len());
-        for (derivative_order, value) in initial {
-            let derivative = derivative_n(general, t, *derivative_order)?;
-            conditions.push(eq(derivative.subs(t, 0)?.expand()?, *value));
-        }
-        let outcome = solve(&conditions, &constants)?;
-        let values = match outcome.unique_values() {
-            Some(values) => values,
-            None => outcome.parametric_values().unwrap_or_default(),
-        };
-        let constant_values: Vec<Expr> = constants
-            .iter()
-            .map(|constant| {
-                values
-                    .iter()
-                    .find(|(unknown, _)| unknown == constant)
-                    .map_or(Ok(*constant), |(_, value)| value.expand())
-            })
-            .collect::<Result<_, _>>()?;
-        solution = combine_all(&constant_values)? + particular;
-        remaining_constants.retain(|constant| solution.has(*constant));
+/// Like [`dsolve_with_initial_values`], but when the sign of the discriminant of the
+/// characteristic polynomial's quadratic factor is not decided by the assumptions, the answer
+/// is the list of cases instead of an error: discriminant > 0 (two real exponentials),
+/// = 0 (a repeated root) and < 0 (the oscillating real form), each with its own solution,
+/// verified by substitution (the repeated-root case under its condition: the residual is shown
+/// to be a multiple of the discriminant).
+///
+/// ```
+/// use symlab_cas::{DsolveOutcome, dsolve_cases, eq, func, func_derivative, real, sym, time};
+/// let t = time();
+/// let alpha = sym("alpha").assume(real());
+/// let ode = eq(func_derivative("y", 2, t) + 2 * alpha * func_derivative("y", 1, t) + func("y", t), 0);
+/// let DsolveOutcome::Cases(cases) = dsolve_cases(&ode, "y", t, &[]).unwrap() else { panic!() };
+/// assert_eq!(cases.discriminant, alpha.pow(2) - 1);
+/// assert_eq!(cases.cases.len(), 3);
+/// ```
+pub fn dsolve_cases(
+    equation: &Equation,
+    name: &str,
+    t: Expr,
+    initial: &[(u32, Expr)],
+) -> Result<DsolveOutcome, DsolveError> {
+    let prepared = Prepared::new(equation, name, t, initial)?;
+    let undecided_roots = prepared.undecided_roots();
+    if undecided_roots.is_empty() {
+        return Ok(DsolveOutcome::Solved(prepared.solve_with_roots(
+            prepared.characteristic_roots.clone(),
+            initial,
+        )?));
     }
-    let check = check_by_substitution(&operator, solution, t)?;
-    let stability = stability_of(&characteristic_roots.roots);
-    Ok(OdeSolution {
+    let Some(quadratic) = prepared.undecided_quadratic(&undecided_roots)? else {
+        return Err(undecided(
+            &prepared.characteristic_polynomial,
+            undecided_roots[0],
+        ));
+    };
+    let with_roots = |replacement: Vec<Root>| -> PolynomialRoots {
+        let mut case_roots: Vec<Root> = prepared
+            .characteristic_roots
+            .roots
+            .iter()
+            .filter(|root| {
+                !matches!(&root.value, RootValue::Exact(value) if undecided_roots.contains(value))
+            })
+            .cloned()
+            .collect();
+        case_roots.extend(replacement);
+        PolynomialRoots {
+            degree: prepared.characteristic_roots.degree,
+            roots: case_roots,
+        }
+    };
+    let mut cases = Vec::with_capacity(3);
+    // Discriminant > 0: the roots as `roots` gives them, vertex ± √D/(2a), are real.
+    let distinct = prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)?;
+    cases.push(OdeCase {
+        condition: DiscriminantSign::Positive,
+        solution: distinct,
+    });
+    // Discriminant = 0: the vertex twice. The residual vanishes only where D = 0.
+    let mut repeated = prepared.solve_with_roots(
+        with_roots(vec![Root {
+            value: RootValue::Exact(quadratic.vertex),
+            multiplicity: 2,
+        }]),
+        initial,
+    )?;
+    repeated.check = check_under_vanishing(
+        &prepared.operator,
+        repeated.solution,
+        t,
+        quadratic.discriminant,
+    )?;
+    cases.push(OdeCase {
+        condition: DiscriminantSign::Zero,
+        solution: repeated,
+    });
+    // Discriminant < 0: the pair vertex ± i·√(−D)/(2a).
+    let oscillating = prepared.solve_with_roots(
+        with_roots(vec![Root {
+            value: RootValue::ConjugatePair {
+                real_part: quadratic.vertex,
+                imaginary_part: quadratic.imaginary_part,
+            },
+            multiplicity: 1,
+        }]),
+        initial,
+    )?;
+    cases.push(OdeCase {
+        condition: DiscriminantSign::Negative,
+        solution: oscillating,
+    });
+    Ok(DsolveOutcome::Cases(OdeCases {
         equation: *equation,
-        solution,
-        homogeneous,
-        particular,
-        constants: remaining_constants,
-        characteristic_polynomial,
-        lambda,
-        roots: characteristic_roots,
-        stability,
-        check,
-        function,
+        function: prepared.function,
+        discriminant: quadratic.discriminant,
+        cases,
+    }))
+}
+
+/// What `dsolve_cases` returns: one solution, or one per sign of a discriminant.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DsolveOutcome {
+    /// The assumptions decide the roots: one solution.
+    Solved(OdeSolution),
+    /// The sign of a discriminant is not decided: the solution in each case.
+    Cases(OdeCases),
+}
+
+/// The solutions of one equation, case by case on the sign of a discriminant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OdeCases {
+    /// The equation as given.
+    pub equation: Equation,
+    /// The unknown function, e.g. y(t).
+    pub function: Expr,
+    /// The discriminant b² − 4ac of the characteristic polynomial's quadratic factor
+    /// aλ² + bλ + c, divided by its positive numeric content (so its sign is the
+    /// discriminant's): e.g. α² − 2 for ½λ² + 2αλ + 4.
+    pub discriminant: Expr,
+    /// The cases, in the order discriminant > 0, = 0, < 0.
+    pub cases: Vec<OdeCase>,
+}
+
+/// One case of [`OdeCases`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct OdeCase {
+    /// The sign of the discriminant in this case.
+    pub condition: DiscriminantSign,
+    /// The solution in this case (its `check` says how it was verified).
+    pub solution: OdeSolution,
+}
+
+impl OdeCase {
+    /// What the roots are in this case, in words.
+    pub fn description(&self) -> &'static str {
+        match self.condition {
+            DiscriminantSign::Positive => "two distinct real roots",
+            DiscriminantSign::Zero => "a repeated real root",
+            DiscriminantSign::Negative => "a complex-conjugate pair",
+        }
+    }
+}
+
+/// The sign a case assumes for the discriminant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DiscriminantSign {
+    /// Discriminant > 0.
+    Positive,
+    /// Discriminant = 0.
+    Zero,
+    /// Discriminant < 0.
+    Negative,
+}
+
+impl DiscriminantSign {
+    /// The relation to 0: `>`, `=` or `<`.
+    pub fn relation(self) -> &'static str {
+        match self {
+            DiscriminantSign::Positive => ">",
+            DiscriminantSign::Zero => "=",
+            DiscriminantSign::Negative => "<",
+        }
+    }
+}
+
+/// The quadratic factor aλ² + bλ + c whose discriminant's sign is undecided.
+struct UndecidedQuadratic {
+    /// b² − 4ac over its numeric content.
+    discriminant: Expr,
+    /// −b/(2a).
+    vertex: Expr,
+    /// √(4ac − b²)/(2a), the imaginary part when the discriminant is negative.
+    imaginary_part: Expr,
+}
+
+/// The equation read as L(y) = g, with its characteristic polynomial and roots.
+struct Prepared {
+    function: Expr,
+    operator: classify::LinearOperator,
+    t: Expr,
+    lambda: Expr,
+    characteristic_polynomial: Expr,
+    characteristic_roots: PolynomialRoots,
+    equation: Equation,
+}
+
+impl Prepared {
+    fn new(
+        equation: &Equation,
+        name: &str,
+        t: Expr,
+        initial: &[(u32, Expr)],
+    ) -> Result<Prepared, DsolveError> {
+        let function = func(name, t);
+        let operator = linear_operator(equation, name, t)?;
+        let order = operator.order();
+        if let Some(&(bad, _)) = initial
+            .iter()
+            .find(|(order_given, _)| *order_given >= order)
+        {
+            return Err(DsolveError::BadInitialCondition {
+                order: bad,
+                equation_order: order,
+            });
+        }
+        let lambda = sym("lambda");
+        let characteristic_polynomial = operator.characteristic_polynomial(lambda)?;
+        let characteristic_roots = roots(characteristic_polynomial, lambda)
+            .map_err(|error| DsolveError::Solve(SolveError::from(error)))?;
+        Ok(Prepared {
+            function,
+            operator,
+            t,
+            lambda,
+            characteristic_polynomial,
+            characteristic_roots,
+            equation: *equation,
+        })
+    }
+
+    /// The exact roots not known to be real (the square root of an undecided discriminant).
+    fn undecided_roots(&self) -> Vec<Expr> {
+        self.characteristic_roots
+            .roots
+            .iter()
+            .filter_map(|root| match &root.value {
+                RootValue::Exact(value) if !crate::sign::is_real(*value) => Some(*value),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// The quadratic factor behind two undecided roots: the characteristic polynomial is
+    /// λᵏ·(aλ² + bλ + c), the only shape `roots` leaves undecided. `None` otherwise.
+    fn undecided_quadratic(
+        &self,
+        undecided_roots: &[Expr],
+    ) -> Result<Option<UndecidedQuadratic>, DsolveError> {
+        if undecided_roots.len() != 2 {
+            return Ok(None);
+        }
+        let coefficients = &self.operator.coefficients;
+        let lowest = coefficients
+            .iter()
+            .position(|coefficient| !coefficient.is_zero())
+            .unwrap_or(0);
+        let [c, b, a] = coefficients[lowest..] else {
+            return Ok(None);
+        };
+        let full = (b * b - 4 * a * c).expand()?;
+        let content = crate::matrix::elimination::numeric_content(full);
+        let (discriminant, content) = if content.is_zero() {
+            (full, Expr::from(1))
+        } else {
+            let content = Expr::rational(content);
+            ((full / content).expand()?, content)
+        };
+        let vertex = (-b / (2 * a)).expand()?;
+        let imaginary_part =
+            crate::ops::sqrt(content) * crate::ops::sqrt((-discriminant).expand()?) / (2 * a);
+        Ok(Some(UndecidedQuadratic {
+            discriminant,
+            vertex,
+            imaginary_part,
+        }))
+    }
+
+    /// The general (or, with `initial`, the particular) solution built on `characteristic_roots`.
+    fn solve_with_roots(
+        &self,
+        characteristic_roots: PolynomialRoots,
+        initial: &[(u32, Expr)],
+    ) -> Result<OdeSolution, DsolveError> {
+        let t = self.t;
+        let operator = &self.operator;
+        let characteristic_polynomial = self.characteristic_polynomial;
+        let basis = homogeneous_basis(&characteristic_roots, t, &characteristic_polynomial)?;
+        let n_constants: usize = basis.iter().map(|group| group.factors.len()).sum();
+        let constants: Vec<Expr> = (1..=n_constants)
+            .map(|index| sym(&format!("C_{index}")))
+            .collect();
+        let combine_all = |coefficients: &[Expr]| -> Result<Expr, DsolveError> {
+            let mut offset = 0;
+            let mut parts = Vec::with_capacity(basis.len());
+            for group in &basis {
+                parts.push(group.combine(&coefficients[offset..offset + group.factors.len()])?);
+                offset += group.factors.len();
+            }
+            Ok(crate::ops::try_sum(&parts)?)
+        };
+        let homogeneous = combine_all(&constants)?;
+
+        let groups = forcing_groups(operator.forcing, t)?;
+        let particular = particular_solution(operator, &groups, &characteristic_roots, t)?;
+        let mut solution = homogeneous + particular;
+        let mut remaining_constants = constants.clone();
+        if !initial.is_empty() {
+            let general = (homogeneous + particular).expand()?;
+            let mut conditions = Vec::with_capacity(initial.len());
+            for (derivative_order, value) in initial {
+                let derivative = derivative_n(general, t, *derivative_order)?;
+                conditions.push(eq(derivative.subs(t, 0)?.expand()?, *value));
+            }
+            let outcome = solve(&conditions, &constants)?;
+            let values = match outcome.unique_values() {
+                Some(values) => values,
+                None => outcome.parametric_values().unwrap_or_default(),
+            };
+            let constant_values: Vec<Expr> = constants
+                .iter()
+                .map(|constant| {
+                    values
+                        .iter()
+                        .find(|(unknown, _)| unknown == constant)
+                        .map_or(Ok(*constant), |(_, value)| value.expand())
+                })
+                .collect::<Result<_, _>>()?;
+            solution = combine_all(&constant_values)? + particular;
+            remaining_constants.retain(|constant| solution.has(*constant));
+        }
+        let check = check_by_substitution(operator, solution, t)?;
+        let stability = stability_of(&characteristic_roots.roots);
+        Ok(OdeSolution {
+            equation: self.equation,
+            solution,
+            homogeneous,
+            particular,
+            constants: remaining_constants,
+            characteristic_polynomial,
+            lambda: self.lambda,
+            roots: characteristic_roots,
+            stability,
+            check,
+            function: self.function,
+        })
+    }
+}
+
+/// The check of a solution that holds only where `discriminant` = 0: the residual
+/// L(y) − g, over a common denominator, has a numerator that `discriminant` divides exactly
+/// (so it is zero wherever the discriminant is, and the denominator is not).
+fn check_under_vanishing(
+    operator: &classify::LinearOperator,
+    solution: Expr,
+    t: Expr,
+    discriminant: Expr,
+) -> Result<OdeCheck, DsolveError> {
+    let residual = (operator.apply(solution, t)? - operator.forcing).expand()?;
+    if residual.is_zero() {
+        return Ok(OdeCheck::Proved);
+    }
+    let failed = || OdeCheck::Failed {
+        residual: residual.to_input(),
+    };
+    let Ok(numerator) = crate::rational_function::numer(residual) else {
+        return Ok(failed());
+    };
+    let Ok(quotient) = crate::rational_function::cancel(numerator / discriminant) else {
+        return Ok(failed());
+    };
+    let (_, remaining_denominator) = quotient.numer_denom();
+    Ok(if remaining_denominator.is_number() {
+        OdeCheck::Proved
+    } else {
+        failed()
     })
 }
 
@@ -303,32 +611,31 @@ fn homogeneous_basis(
 ) -> Result<Vec<BasisGroup>, DsolveError> {
     let mut basis = Vec::new();
     for root in &characteristic_roots.roots {
-        for power in 0..root.multiplicity {
-            let t_power = t.pow(power as i32);
-            match &root.value {
-                RootValue::Exact(value) => {
-                    if !crate::sign::is_real(*value) {
-                        return Err(undecided(polynomial, *value));
-                    }
+        match &root.value {
+            // A root not known to be real (an undecided discriminant) is rejected or split
+            // into cases by the callers; here it is the case "discriminant > 0". A repeated
+            // real root is one group, e^{rt}(C₁ + C₂t + …).
+            RootValue::Exact(value) => basis.push(BasisGroup {
+                envelope: exp(*value * t),
+                factors: (0..root.multiplicity)
+                    .map(|power| t.pow(power as i32))
+                    .collect(),
+            }),
+            RootValue::ConjugatePair {
+                real_part,
+                imaginary_part,
+            } => {
+                for power in 0..root.multiplicity {
                     basis.push(BasisGroup {
-                        envelope: t_power * exp(*value * t),
-                        factors: vec![Expr::from(1)],
-                    });
-                }
-                RootValue::ConjugatePair {
-                    real_part,
-                    imaginary_part,
-                } => {
-                    basis.push(BasisGroup {
-                        envelope: t_power * exp(*real_part * t),
+                        envelope: t.pow(power as i32) * exp(*real_part * t),
                         factors: vec![cos(*imaginary_part * t), sin(*imaginary_part * t)],
                     });
                 }
-                RootValue::Numeric { .. } => {
-                    return Err(DsolveError::NoClosedForm {
-                        polynomial: polynomial.to_input(),
-                    });
-                }
+            }
+            RootValue::Numeric { .. } => {
+                return Err(DsolveError::NoClosedForm {
+                    polynomial: polynomial.to_input(),
+                });
             }
         }
     }

@@ -123,3 +123,171 @@ fn the_lab_initial_value_problem_gives_the_sheets_self_check_value() {
     eprintln!("{}", solution.solution.to_plain());
     eprintln!("{}", solution.homogeneous.to_plain());
 }
+
+/// y at t from a solution with every symbol given a value.
+fn value_at(solution: &OdeSolution, values: &[(Expr, f64)]) -> f64 {
+    let values: std::collections::HashMap<Expr, f64> = values.iter().copied().collect();
+    solution.solution.eval_f64(&values).unwrap()
+}
+
+#[test]
+fn an_undecided_discriminant_gives_three_cases_each_verified() {
+    // ÿ + 2αẏ + y = 0, y(0) = 1, ẏ(0) = 0, α real: λ² + 2αλ + 1 has discriminant
+    // 4α² − 4 = 4(α² − 1), whose sign the assumption "real" does not decide.
+    let t = time();
+    let alpha = sym("alpha").assume(crate::real());
+    let ode = eq(dy(t, 2) + 2 * alpha * dy(t, 1) + y(t), 0);
+    let initial = [(0, Expr::from(1)), (1, Expr::from(0))];
+    let error = dsolve_with_initial_values(&ode, "y", t, &initial).unwrap_err();
+    assert!(
+        matches!(error, DsolveError::UndecidedRoots { .. })
+            && error.to_string().contains("dsolve_cases"),
+        "{error}"
+    );
+    let DsolveOutcome::Cases(cases) = dsolve_cases(&ode, "y", t, &initial).unwrap() else {
+        panic!("the sign of α² − 1 is not decided");
+    };
+    assert_eq!(cases.discriminant, alpha.pow(2) - 1);
+    let conditions: Vec<DiscriminantSign> = cases.cases.iter().map(|case| case.condition).collect();
+    assert_eq!(
+        conditions,
+        [
+            DiscriminantSign::Positive,
+            DiscriminantSign::Zero,
+            DiscriminantSign::Negative
+        ]
+    );
+    for case in &cases.cases {
+        assert!(case.solution.constants.is_empty());
+        assert!(
+            !matches!(case.solution.check, OdeCheck::Failed { .. }),
+            "{:?}: {:?}",
+            case.condition,
+            case.solution.check
+        );
+    }
+    // D > 0, at α = 2: r = −2 ± √3, y = (r₂e^{r₁t} − r₁e^{r₂t})/(r₂ − r₁) (from y(0) = 1,
+    // ẏ(0) = 0).
+    let (r1, r2) = (-2.0 - 3f64.sqrt(), -2.0 + 3f64.sqrt());
+    let expected = (r2 * (r1 * 1.3).exp() - r1 * (r2 * 1.3).exp()) / (r2 - r1);
+    let got = value_at(&cases.cases[0].solution, &[(alpha, 2.0), (t, 1.3)]);
+    assert!((got - expected).abs() < 1e-12, "{got} vs {expected}");
+    // D = 0: the double root −α, y = e^{−αt}(1 + αt) exactly, proved on α² = 1.
+    let repeated = &cases.cases[1].solution;
+    assert_eq!(repeated.check, OdeCheck::Proved);
+    assert_eq!(
+        (repeated.solution - exp(-alpha * t) * (1 + alpha * t))
+            .expand()
+            .unwrap(),
+        Expr::from(0)
+    );
+    // D < 0, at α = 1/2: ω = √(1 − α²), y = e^{−αt}(cos ωt + (α/ω) sin ωt).
+    let omega = (1.0f64 - 0.25).sqrt();
+    let expected =
+        (-0.5f64 * 1.3).exp() * ((omega * 1.3).cos() + 0.5 / omega * (omega * 1.3).sin());
+    let oscillating = &cases.cases[2].solution;
+    let got = value_at(oscillating, &[(alpha, 0.5), (t, 1.3)]);
+    assert!((got - expected).abs() < 1e-12, "{got} vs {expected}");
+    assert!(
+        oscillating
+            .solution
+            .has(cos(crate::sqrt(1 - alpha.pow(2)) * t))
+    );
+}
+
+#[test]
+fn the_lab_ode_without_the_interval_assumption_splits_at_alpha_squared_equal_to_two() {
+    // ½ÿ + 2αẏ + 4y = γ with α only real: discriminant 4α² − 8 = 4(α² − 2); the
+    // particular solution is γ/4 in every case, and the repeated root is −2α.
+    let t = time();
+    let alpha = sym("alpha").assume(crate::real());
+    let gamma = sym("gamma");
+    let ode = eq(
+        rat(1, 2) * dy(t, 2) + 2 * alpha * dy(t, 1) + 4 * y(t),
+        gamma,
+    );
+    let DsolveOutcome::Cases(cases) = dsolve_cases(&ode, "y", t, &[]).unwrap() else {
+        panic!("undecided for real α");
+    };
+    assert_eq!(cases.discriminant, alpha.pow(2) - 2);
+    for case in &cases.cases {
+        assert_eq!(case.solution.particular, gamma / 4);
+        assert_eq!(case.solution.constants.len(), 2);
+    }
+    let repeated = &cases.cases[1].solution;
+    assert_eq!(
+        repeated.homogeneous.expand().unwrap(),
+        (exp(-2 * alpha * t) * (sym("C_1") + sym("C_2") * t))
+            .expand()
+            .unwrap()
+    );
+    let RootValue::ConjugatePair { imaginary_part, .. } =
+        &cases.cases[2].solution.roots.roots[0].value
+    else {
+        panic!("{:?}", cases.cases[2].solution.roots);
+    };
+    // λ = −2α ± i·2√(2 − α²).
+    assert_eq!(
+        (imaginary_part.pow(2) - (8 - 4 * alpha.pow(2)))
+            .expand()
+            .unwrap(),
+        Expr::from(0)
+    );
+    // With α ∈ (0, 1) the sign is decided and there is one solution.
+    let decided = sym("alpha").assume(in_open(0, 1));
+    let ode = eq(
+        rat(1, 2) * dy(t, 2) + 2 * decided * dy(t, 1) + 4 * y(t),
+        gamma,
+    );
+    assert!(matches!(
+        dsolve_cases(&ode, "y", t, &[]).unwrap(),
+        DsolveOutcome::Solved(_)
+    ));
+}
+
+#[test]
+fn a_zero_root_stays_in_every_case() {
+    // y''' + 2αÿ + ẏ = 0: λ(λ² + 2αλ + 1); the constant C·1 from λ = 0 is in all three cases.
+    let t = time();
+    let alpha = sym("alpha").assume(crate::real());
+    let ode = eq(dy(t, 3) + 2 * alpha * dy(t, 2) + dy(t, 1), 0);
+    let DsolveOutcome::Cases(cases) = dsolve_cases(&ode, "y", t, &[]).unwrap() else {
+        panic!("undecided for real α");
+    };
+    assert_eq!(cases.discriminant, alpha.pow(2) - 1);
+    for case in &cases.cases {
+        let roots = &case.solution.roots;
+        assert_eq!(
+            roots.roots.iter().map(Root::count).sum::<usize>(),
+            3,
+            "{roots:?}"
+        );
+        assert!(
+            roots
+                .roots
+                .iter()
+                .any(|root| root.value == RootValue::Exact(Expr::from(0)))
+        );
+        assert_eq!(case.solution.constants.len(), 3);
+        assert!(!matches!(case.solution.check, OdeCheck::Failed { .. }));
+    }
+}
+
+#[test]
+fn the_repeated_root_check_fails_for_the_wrong_condition() {
+    // y = e^{−αt}(1 + αt) solves ÿ + 2αẏ + y = 0 where α² − 1 = 0, not where α² − 4 = 0:
+    // its residual is (1 − α²)(1 + αt)e^{−αt} + … , a multiple of α² − 1 only.
+    let t = time();
+    let alpha = sym("alpha").assume(crate::real());
+    let ode = eq(dy(t, 2) + 2 * alpha * dy(t, 1) + y(t), 0);
+    let operator = linear_operator(&ode, "y", t).unwrap();
+    let candidate = exp(-alpha * t) * (1 + alpha * t);
+    assert_eq!(
+        check_under_vanishing(&operator, candidate, t, alpha.pow(2) - 1).unwrap(),
+        OdeCheck::Proved
+    );
+    assert!(matches!(
+        check_under_vanishing(&operator, candidate, t, alpha.pow(2) - 4).unwrap(),
+        OdeCheck::Failed { .. }
+    ));
+}
