@@ -14,7 +14,10 @@
 //!   subexpressions, for right-hand sides evaluated many times;
 //! * [`integrate_ode`], [`ode45`], [`ode23s`] — initial value problems with adaptive steps:
 //!   Dormand–Prince 5(4) (through the `ode_solvers` crate) and MATLAB's `ode23s` Rosenbrock
-//!   method for stiff systems.
+//!   method for stiff systems;
+//! * [`MassMatrixModel`], [`LinearSystem`] — simulation of mechanical models
+//!   `M(q)·q̈ = f(q, q̇, u)` (compiled, `M(q)` factorised by LU at every step) and of linear
+//!   models `ẋ = A·x + B·u`.
 //!
 //! ```
 //! use symlab_cas::matrix;
@@ -38,9 +41,11 @@
 //! `inv(A)*b` has residuals of order `κ(A)·ε` where the LU solve has order `ε`.
 
 mod compiled;
+mod mass_matrix;
 mod ode;
 
 pub use compiled::{CompiledFunction, Evaluator};
+pub use mass_matrix::{LinearSystem, MassMatrixModel};
 pub use nalgebra;
 pub use nalgebra::{Complex, DMatrix};
 pub use ode::{OdeMethod, OdeOptions, Trajectory, integrate_ode, ode23s, ode45};
