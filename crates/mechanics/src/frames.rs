@@ -175,7 +175,7 @@ impl SkewCheck {
     }
 }
 
-/// Checks `S + Sᵀ = 0` entry by entry by the trig normal form.
+/// Checks `S + Sᵀ = 0` entry by entry with the engine's zero test ([`zero_check`](crate::zero_check)).
 pub fn skew_symmetry(matrix: &Matrix) -> Result<SkewCheck, MechanicsError> {
     require_shape(matrix, (3, 3), "an angular-velocity matrix")?;
     let mut unproved = None;
@@ -203,7 +203,7 @@ pub fn skew_symmetry(matrix: &Matrix) -> Result<SkewCheck, MechanicsError> {
     }
     Ok(match unproved {
         None => SkewCheck::SkewSymmetric {
-            method: NormalFormMethod::LocalTrigReduction,
+            method: NormalFormMethod::EngineZeroTest,
         },
         Some(residual) => SkewCheck::NumericallySkewSymmetric { residual },
     })

@@ -44,7 +44,7 @@
 //! # Ok::<(), MechanicsError>(())
 //! ```
 //!
-//! Layout: `normal_form` (the trig normal form that proves the identities), `rotation`,
+//! Layout: `normal_form` (the canonical trig form results are kept in; zero tests by the engine), `rotation`,
 //! `frames` (frames, points, velocities), `energy`, `lagrange`, `linearise`, `pendulum` (the
 //! n-link pendulum on a cart), `error`.
 

@@ -1,6 +1,8 @@
-//! A normal form for polynomials in sines and cosines, the zero test that the checks of this
-//! crate (RᵀR = I, det R = 1, S + Sᵀ = 0, energies equal to the sheet's) are proved with, and
-//! a readable form in relative angles (cos(φ₂ − φ₁) instead of its expansion) for display.
+//! A canonical expanded form for polynomials in sines and cosines (the form in which this
+//! crate keeps positions, energies, mass matrices and forces), the zero test of the crate's
+//! checks (RᵀR = I, det R = 1, S + Sᵀ = 0, energies equal to the sheet's), which is the
+//! engine's `is_zero`, and a readable form in relative angles (cos(φ₂ − φ₁) instead of its
+//! expansion) for display.
 //!
 //! Invariant: [`trig_normal_form`] never changes the value of an expression, and for a
 //! polynomial in `sin(aⱼ)`, `cos(aⱼ)` and other kernels, where every angle is an integer
@@ -18,13 +20,17 @@
 //! 3. every power `sinᵏ(a)` with `k ≥ 2` becomes `sin^(k mod 2)(a)·(1 − cos²a)^⌊k/2⌋`, and the
 //!    result is expanded again, so that every monomial has degree ≤ 1 in each sine.
 //!
-//! This is a small local reduction: the engine's `simplify` (rational normal form plus trig
-//! rules) was not available when this crate was written. Quotients are not brought to a
-//! common denominator; the checks here only meet polynomials in sines and cosines.
+//! Why this stays beside the engine's `simplify`: `simplify` returns the *shortest* of several
+//! equal forms, which is good for reading but not canonical, while the Lagrange steps need a
+//! canonical expanded polynomial (coefficients of q̈ are read off by differentiation, the mass
+//! matrix is compared entry by entry, `det M` must be the same handle each time). Quotients are
+//! not brought to a common denominator here; the crate only builds polynomials in sines and
+//! cosines. Deciding whether something is zero is the engine's job: [`zero_check`] calls
+//! [`symlab_cas::is_zero`], which also handles quotients and roots.
 
 use std::collections::HashMap;
 
-use symlab_cas::{Expr, FunctionKind, MathError, SpotCheck, View, cos, sin, try_function, try_sum};
+use symlab_cas::{Expr, FunctionKind, MathError, View, ZeroTest, cos, sin, try_function, try_sum};
 
 /// The largest integer multiple `n` in `sin(n·a)` that step 1 expands; larger multiples stay
 /// kernels of their own (the normal form is then unique only among expressions that use them
@@ -34,37 +40,37 @@ pub const MAX_ANGLE_MULTIPLE: i64 = 12;
 /// Which normal form proved an identity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum NormalFormMethod {
-    /// [`trig_normal_form`]: addition theorems, expansion and `sin² = 1 − cos²` per angle.
-    LocalTrigReduction,
+    /// The engine's [`is_zero`](symlab_cas::is_zero): base angles, the rational normal form
+    /// over the kernels and the reduction modulo `sin² + cos² = 1`.
+    EngineZeroTest,
 }
 
 /// Whether an expression is zero, and how that is known.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ZeroCheck {
-    /// The normal form is exactly 0: a proof.
+    /// The engine's normal form is exactly 0: a proof.
     Zero {
         /// The normal form used.
         method: NormalFormMethod,
     },
-    /// The normal form is not 0, but the expression vanished at every sample point of the
-    /// engine's numeric spot check: evidence, not proof (the expression is outside the class
-    /// where the normal form is unique, e.g. it has quotients).
+    /// The engine could not prove it, but the expression vanished at every sample point of
+    /// its numeric spot check: evidence, not proof.
     NumericallyZero {
-        /// The normal form that was not recognised as zero.
+        /// The trig normal form of the expression (for the error message).
         normal_form: Expr,
         /// How many sample points were evaluated.
         points: usize,
     },
-    /// The expression is not zero: its normal form is not 0 and it is non-zero at a sample
-    /// point.
+    /// The expression is not zero: its normal form is a non-zero number, or it is non-zero
+    /// at a sample point.
     Nonzero {
-        /// Its normal form.
+        /// Its trig normal form.
         normal_form: Expr,
     },
-    /// The normal form is not 0 and the expression could not be evaluated at any sample point
-    /// (e.g. it divides by zero there): neither proved zero nor shown non-zero.
+    /// Neither proved zero nor shown non-zero (e.g. it could not be evaluated at any sample
+    /// point).
     Undecided {
-        /// Its normal form.
+        /// Its trig normal form.
         normal_form: Expr,
     },
 }
@@ -94,22 +100,26 @@ pub fn trig_normal_form(value: Expr) -> Result<Expr, MathError> {
     reduced.expand()
 }
 
-/// Whether `value` is zero: by [`trig_normal_form`], falling back to the engine's numeric spot
-/// check (labelled as evidence) when the normal form is not 0.
+/// Whether `value` is zero, decided by the engine's [`is_zero`](symlab_cas::is_zero) (a
+/// proof by its normal form, or its clearly labelled numeric spot check). The outcome carries
+/// the [`trig_normal_form`] of `value` where it is not a proof, so that error messages show
+/// the residual in the same form as the crate's other results.
 pub fn zero_check(value: Expr) -> Result<ZeroCheck, MathError> {
-    let normal_form = trig_normal_form(value)?;
-    if normal_form.is_zero() {
-        return Ok(ZeroCheck::Zero {
-            method: NormalFormMethod::LocalTrigReduction,
-        });
-    }
-    Ok(match normal_form.spot_check_zero() {
-        SpotCheck::NumericallyZero { points } => ZeroCheck::NumericallyZero {
-            normal_form,
+    let normal_form = || trig_normal_form(value);
+    Ok(match symlab_cas::is_zero(value) {
+        ZeroTest::Proved(true) => ZeroCheck::Zero {
+            method: NormalFormMethod::EngineZeroTest,
+        },
+        ZeroTest::NumericallyZero { points } => ZeroCheck::NumericallyZero {
+            normal_form: normal_form()?,
             points,
         },
-        SpotCheck::Nonzero { .. } => ZeroCheck::Nonzero { normal_form },
-        SpotCheck::Undecided => ZeroCheck::Undecided { normal_form },
+        ZeroTest::Proved(false) | ZeroTest::NumericallyNonzero { .. } => ZeroCheck::Nonzero {
+            normal_form: normal_form()?,
+        },
+        ZeroTest::Unknown => ZeroCheck::Undecided {
+            normal_form: normal_form()?,
+        },
     })
 }
 

@@ -152,8 +152,8 @@ impl RotationCheck {
     }
 }
 
-/// Checks RᵀR = I and det R = 1 by the normal form of
-/// [`trig_normal_form`](crate::trig_normal_form) (expansion and `sin² = 1 − cos²` per angle).
+/// Checks RᵀR = I and det R = 1 entry by entry with the engine's zero test
+/// ([`zero_check`](crate::zero_check)).
 ///
 /// ```
 /// use symlab_cas::{coord, matrix};
