@@ -27,7 +27,7 @@ mod table;
 mod typeset;
 
 pub use figure::Figure;
-pub use report::{BlockError, BlockResult, InlineMath, Show, math};
+pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_entries};
 pub use symlab_outputs::{Cell, Formula};
 pub use table::{IntoCell, Table, cell};
 pub use typeset::{Typeset, escape_latex_text, escape_typst_text};
@@ -35,11 +35,16 @@ pub use typeset::{Typeset, escape_latex_text, escape_typst_text};
 /// The whole engine, for what the prelude does not name.
 pub use symlab_cas as cas;
 
+/// The mechanics crate (rotations, frames, energies, Lagrange equations, linearisation), for
+/// what the prelude does not name.
+pub use symlab_mechanics as mechanics;
+
 /// Everything a book block sees without writing `use` lines: the report API and the engine's
 /// vocabulary (MATLAB names where symlab has them: `sym`, `syms!`, `diff`, `subs`, ...).
 pub mod prelude {
     pub use crate::{
         BlockError, BlockResult, Figure, Formula, Show, Table, Typeset, cell, math, md, show,
+        show_entries,
     };
     pub use symlab_cas::{
         DsolveError, Eigenpair, Eigenvalue, Equation, Expr, LaplaceError, LinSolution,
@@ -56,9 +61,22 @@ pub mod prelude {
         is_zero, prove_equal, simplify, together,
     };
     pub use symlab_numeric::{
-        CompiledFunction, NumericError, NumericMethod, NumericSolution, OdeMethod, OdeOptions,
-        Trajectory, condition_number, eigenvalues_numeric, from_nalgebra, integrate_ode, ode23s,
-        ode45, solve_by_inverse, solve_numeric, to_nalgebra,
+        CompiledFunction, DMatrix, LinearSystem, MassMatrixModel, NumericError, NumericMethod,
+        NumericSolution, OdeMethod, OdeOptions, Trajectory, condition_number, eigenvalues_numeric,
+        from_nalgebra, integrate_ode, ode23s, ode45, solve_by_inverse, solve_numeric, to_nalgebra,
+    };
+    // Rigid-body mechanics (Sections 1.5 and 1.6 of the lab sheet).
+    pub use symlab_mechanics::{
+        Accelerations, Axis, CartDrive, EquationsOfMotion, Frame, HoldingInput, JointFriction,
+        LagrangeModel, LinearModel, LinkModel, LinkParameters, MechanicsError, NormalFormMethod,
+        OperatingPoint, PendulumConfig, PendulumOnCart, RigidBody, RotationCheck,
+        RotationConvention, SkewCheck, StateSpaceModel, ZeroCheck, angular_velocity,
+        angular_velocity_matrix, compose, compose_angular_velocity, elementary_rotation,
+        generalized_forces_of_force, generalized_forces_of_torque, holding_inputs,
+        inertia_in_inertial_frame, inertia_tensor, inverse_rotation, is_rotation, linearise,
+        pendulum_on_cart, potential_energy, rayleigh_of_coordinates, rayleigh_term,
+        relative_angle_form, rotational_kinetic_energy, skew_symmetry, time_derivative,
+        translational_kinetic_energy, translational_velocity, trig_normal_form, zero_check,
     };
     pub use symlab_plot::{LinePlot, TrajectoryPlot3, plot, plot3};
 }

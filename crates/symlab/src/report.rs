@@ -247,6 +247,73 @@ pub fn show_value<T: Show + ?Sized>(label: Option<&dyn AsRef<str>>, value: &T) {
     emit(&value.to_record(label.map(|label| label.as_ref())));
 }
 
+/// Shows the entries of `matrix` one per line as `name_ij = entry` (`name_i` for a column or a
+/// row), for matrices too wide to read as one formula: each entry is then a display formula of
+/// its own, which the page breaks across lines where it is long. Zero entries are left out, and
+/// a last line says so when there were any.
+pub fn show_entries(name: &str, matrix: &symlab_cas::Matrix) {
+    let labelled = labelled_entries(name, matrix);
+    let n_zero = matrix.n_rows() * matrix.n_cols() - labelled.len();
+    for (label, entry) in &labelled {
+        show_value(Some(label), entry);
+    }
+    if n_zero > 0 {
+        let text = format!("The other {n_zero} entries of {name} are 0.");
+        show_value(None, text.as_str());
+    }
+}
+
+/// The non-zero entries of `matrix` with their labels for [`show_entries`], row by row.
+pub fn labelled_entries(
+    name: &str,
+    matrix: &symlab_cas::Matrix,
+) -> Vec<(String, symlab_cas::Expr)> {
+    let is_vector = matrix.n_rows() == 1 || matrix.n_cols() == 1;
+    let mut labelled = Vec::new();
+    for row in 0..matrix.n_rows() {
+        for col in 0..matrix.n_cols() {
+            let entry = matrix[(row, col)];
+            if entry.is_zero() {
+                continue;
+            }
+            let label = if is_vector {
+                format!("{name}_{}", row.max(col) + 1)
+            } else {
+                format!("{name}_{}{}", row + 1, col + 1)
+            };
+            labelled.push((label, entry));
+        }
+    }
+    labelled
+}
+
+#[cfg(test)]
+mod entry_tests {
+    use symlab_cas::{Expr, Matrix, sym};
+
+    use super::labelled_entries;
+
+    #[test]
+    fn entries_are_labelled_by_position_and_zeros_are_left_out() {
+        let [a, b] = [sym("a"), sym("b")];
+        let square = Matrix::from_rows(vec![vec![a, Expr::zero()], vec![Expr::zero(), b]]);
+        assert_eq!(
+            labelled_entries("M", &square),
+            vec![("M_11".to_string(), a), ("M_22".to_string(), b)]
+        );
+        let column = Matrix::column([Expr::zero(), a, b]);
+        assert_eq!(
+            labelled_entries("f", &column),
+            vec![("f_2".to_string(), a), ("f_3".to_string(), b)]
+        );
+        let row = Matrix::row([a, b]);
+        assert_eq!(
+            labelled_entries("c", &row),
+            vec![("c_1".to_string(), a), ("c_2".to_string(), b)]
+        );
+    }
+}
+
 /// What `md!` uses: collects the formulas of [`math`] values while the prose is formatted.
 ///
 /// `start` begins collecting; `finish` takes the formatted prose and the formulas and shows
