@@ -28,7 +28,7 @@
 mod line;
 mod trajectory;
 
-pub use line::LinePlot;
+pub use line::{LinePlot, Stroke};
 pub use trajectory::TrajectoryPlot3;
 
 /// A plot of y against x, like MATLAB's `plot(x, y)`; add titles, labels and more series with
@@ -132,6 +132,25 @@ pub(crate) fn legend_swatch(
                 (legend_x, legend_y),
                 (legend_x + 20 * OVERSAMPLING as i32, legend_y),
             ],
+            style,
+        )
+    }
+}
+
+/// The legend entry of a dashed series drawn in `style`: two short dashes.
+pub(crate) fn dashed_legend_swatch(
+    style: plotters::style::ShapeStyle,
+) -> impl Fn((i32, i32)) -> plotters::element::DashedPathElement<std::vec::IntoIter<(i32, i32)>, i32>
+{
+    move |(legend_x, legend_y)| {
+        let dash = 8 * OVERSAMPLING as i32;
+        plotters::element::DashedPathElement::new(
+            vec![
+                (legend_x, legend_y),
+                (legend_x + 20 * OVERSAMPLING as i32, legend_y),
+            ],
+            dash,
+            dash / 2,
             style,
         )
     }

@@ -7,8 +7,8 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, check_series, draw_legend, drawing_error, font, legend_swatch,
-    padded_range, render_svg, series_style, tick_label,
+    OVERSAMPLING, PlotError, check_series, dashed_legend_swatch, draw_legend, drawing_error, font,
+    legend_swatch, padded_range, render_svg, series_style, tick_label,
 };
 
 /// A 2-D plot of one or more line series.
@@ -17,8 +17,27 @@ pub struct LinePlot {
     title: Option<String>,
     x_label: Option<String>,
     y_label: Option<String>,
-    series: Vec<(String, Vec<f64>, Vec<f64>)>,
+    series: Vec<Series>,
     size: (u32, u32),
+}
+
+/// How a series' line is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    /// A continuous line.
+    Solid,
+    /// A dashed line, for a series that is expected to lie on top of another (an
+    /// approximation drawn over the exact curve) so that both stay visible.
+    Dashed,
+}
+
+/// One series of a [`LinePlot`].
+#[derive(Debug, Clone, PartialEq)]
+struct Series {
+    name: String,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    stroke: Stroke,
 }
 
 impl LinePlot {
@@ -55,8 +74,30 @@ impl LinePlot {
     }
 
     /// Adds a series `name` through the points `(x[i], y[i])`.
-    pub fn line(mut self, name: impl Into<String>, x: &[f64], y: &[f64]) -> LinePlot {
-        self.series.push((name.into(), x.to_vec(), y.to_vec()));
+    pub fn line(self, name: impl Into<String>, x: &[f64], y: &[f64]) -> LinePlot {
+        self.line_with_stroke(name, x, y, Stroke::Solid)
+    }
+
+    /// Adds a dashed series `name` through the points `(x[i], y[i])`: for a curve drawn over
+    /// another one it is close to, such as a linearised model's response over the nonlinear one.
+    pub fn dashed_line(self, name: impl Into<String>, x: &[f64], y: &[f64]) -> LinePlot {
+        self.line_with_stroke(name, x, y, Stroke::Dashed)
+    }
+
+    /// Adds a series `name` through the points `(x[i], y[i])`, drawn with `stroke`.
+    pub fn line_with_stroke(
+        mut self,
+        name: impl Into<String>,
+        x: &[f64],
+        y: &[f64],
+        stroke: Stroke,
+    ) -> LinePlot {
+        self.series.push(Series {
+            name: name.into(),
+            x: x.to_vec(),
+            y: y.to_vec(),
+            stroke,
+        });
         self
     }
 
@@ -65,11 +106,11 @@ impl LinePlot {
         if self.series.is_empty() {
             return Err(PlotError::NoSeries);
         }
-        for (name, x, y) in &self.series {
-            check_series(name, &[x, y])?;
+        for series in &self.series {
+            check_series(&series.name, &[&series.x, &series.y])?;
         }
-        let x_range = padded_range(self.series.iter().flat_map(|(_, x, _)| x.iter()));
-        let y_range = padded_range(self.series.iter().flat_map(|(_, _, y)| y.iter()));
+        let x_range = padded_range(self.series.iter().flat_map(|series| series.x.iter()));
+        let y_range = padded_range(self.series.iter().flat_map(|series| series.y.iter()));
         render_svg(self.size, |area| {
             let mut builder = ChartBuilder::on(area);
             builder
@@ -94,18 +135,24 @@ impl LinePlot {
                 mesh.y_desc(label);
             }
             mesh.label_style(font(14)).draw().map_err(drawing_error)?;
-            for (index, (name, x, y)) in self.series.iter().enumerate() {
+            for (index, series) in self.series.iter().enumerate() {
                 let style = series_style(index);
-                chart
-                    .draw_series(LineSeries::new(
-                        x.iter().copied().zip(y.iter().copied()),
-                        style,
-                    ))
-                    .map_err(drawing_error)?
-                    .label(name)
-                    .legend(legend_swatch(style));
+                let points = series.x.iter().copied().zip(series.y.iter().copied());
+                let dash = (8 * OVERSAMPLING) as i32;
+                match series.stroke {
+                    Stroke::Solid => chart
+                        .draw_series(LineSeries::new(points, style))
+                        .map_err(drawing_error)?
+                        .label(&series.name)
+                        .legend(legend_swatch(style)),
+                    Stroke::Dashed => chart
+                        .draw_series(DashedLineSeries::new(points, dash, dash / 2, style))
+                        .map_err(drawing_error)?
+                        .label(&series.name)
+                        .legend(dashed_legend_swatch(style)),
+                };
             }
-            if self.series.len() > 1 || !self.series[0].0.is_empty() {
+            if self.series.len() > 1 || !self.series[0].name.is_empty() {
                 draw_legend(&mut chart)?;
             }
             Ok(())
@@ -167,6 +214,22 @@ mod tests {
         assert_eq!(
             LinePlot::new().line("y", &[], &[]).to_svg().unwrap_err(),
             PlotError::EmptySeries { series: "y".into() }
+        );
+    }
+
+    #[test]
+    fn a_dashed_series_is_drawn_in_pieces() {
+        // A straight line from (0, 0) to (10, 10): solid, it is one polyline; dashed, the
+        // same path is cut into many short segments (plus the legend's two dashes).
+        let x = [0.0, 10.0];
+        let count = |svg: &str| svg.matches("<polyline").count();
+        let solid = LinePlot::new().line("", &x, &x).to_svg().unwrap();
+        let dashed = LinePlot::new().dashed_line("", &x, &x).to_svg().unwrap();
+        assert!(
+            count(&dashed) >= count(&solid) + 10,
+            "solid {} vs dashed {}",
+            count(&solid),
+            count(&dashed)
         );
     }
 }

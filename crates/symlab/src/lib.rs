@@ -79,7 +79,7 @@ pub mod prelude {
         relative_angle_form, rotational_kinetic_energy, skew_symmetry, time_derivative,
         translational_kinetic_energy, translational_velocity, trig_normal_form, zero_check,
     };
-    pub use symlab_plot::{LinePlot, TrajectoryPlot3, plot, plot3};
+    pub use symlab_plot::{LinePlot, Stroke, TrajectoryPlot3, plot, plot3};
 }
 
 /// Displays a value below the block: `show!(value)` or `show!("label", value)`.

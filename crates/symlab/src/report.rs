@@ -278,6 +278,10 @@ pub fn labelled_entries(
             }
             let label = if is_vector {
                 format!("{name}_{}", row.max(col) + 1)
+            } else if matrix.n_rows() > 9 || matrix.n_cols() > 9 {
+                // A_{5,10}, not A_{510}: with ten or more rows or columns the indices need a
+                // separator to be read unambiguously.
+                format!("{name}_{},{}", row + 1, col + 1)
             } else {
                 format!("{name}_{}{}", row + 1, col + 1)
             };
@@ -310,6 +314,12 @@ mod entry_tests {
         assert_eq!(
             labelled_entries("c", &row),
             vec![("c_1".to_string(), a), ("c_2".to_string(), b)]
+        );
+        let mut large = Matrix::zeros(10, 10);
+        large[(4, 9)] = a;
+        assert_eq!(
+            labelled_entries("A", &large),
+            vec![("A_5,10".to_string(), a)]
         );
     }
 }

@@ -149,7 +149,7 @@ pub fn escape_latex_text(text: &str) -> String {
 /// with the book's naming conventions (m with subscript total, φ₁, y(10)); any other label is
 /// set as text.
 pub fn label_formula(label: &str) -> Formula {
-    if let Some(formula) = function_label_formula(label) {
+    if let Some(formula) = function_label_formula(label).or_else(|| entry_label_formula(label)) {
         return formula;
     }
     match symlab_cas::parse_expr(label) {
@@ -192,6 +192,24 @@ fn function_label_formula(label: &str) -> Option<Formula> {
         latex: format!("{}({})", name.latex, join(|formula| &formula.latex)),
         typst: format!("{}({})", name.typst, join(|formula| &formula.typst)),
         text: format!("{}({})", name.text, join(|formula| &formula.text)),
+    })
+}
+
+/// Typesets a matrix-entry label with two indices, `A_5,10`, as A with subscript "5,10"
+/// (what `show_entries` writes for matrices with ten or more rows or columns).
+fn entry_label_formula(label: &str) -> Option<Formula> {
+    let (name, indices) = label.trim().rsplit_once('_')?;
+    let (row, col) = indices.split_once(',')?;
+    let is_index =
+        |text: &str| !text.is_empty() && text.chars().all(|digit| digit.is_ascii_digit());
+    if !is_index(row) || !is_index(col) {
+        return None;
+    }
+    let name = symlab_cas::parse_expr(name).ok()?.typeset();
+    Some(Formula {
+        latex: format!("{{{}}}_{{{row},{col}}}", name.latex),
+        typst: format!("{}_({row},{col})", name.typst),
+        text: format!("{}_{row},{col}", name.text),
     })
 }
 
@@ -258,6 +276,7 @@ mod tests {
         check_label("F(s)", "F(s)", "F(s)");
         check_label("x_1(t_0, s)", "x_{1}(t_{0}, s)", "x_1(t_0, s)");
         check_label("y(10)", "y(10)", "y(10)");
+        check_label("A_5,10", "{A}_{5,10}", "A_(5,10)");
     }
 
     #[test]
