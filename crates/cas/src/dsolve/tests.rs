@@ -211,7 +211,12 @@ fn the_lab_ode_without_the_interval_assumption_splits_at_alpha_squared_equal_to_
     };
     assert_eq!(cases.discriminant, alpha.pow(2) - 2);
     for case in &cases.cases {
-        assert_eq!(case.solution.check, OdeCheck::Proved, "{:?}", case.condition);
+        assert_eq!(
+            case.solution.check,
+            OdeCheck::Proved,
+            "{:?}",
+            case.condition
+        );
         assert_eq!(case.solution.particular, gamma / 4);
         assert_eq!(case.solution.constants.len(), 2);
     }
