@@ -200,8 +200,16 @@ pub fn dsolve_with_initial_values(
     initial: &[(u32, Expr)],
 ) -> Result<OdeSolution, DsolveError> {
     let prepared = Prepared::new(equation, name, t, initial)?;
-    if let Some(root) = prepared.undecided_roots().first() {
-        return Err(undecided(&prepared.characteristic_polynomial, *root));
+    let undecided_roots = prepared.undecided_roots();
+    if let Some(root) = undecided_roots.first() {
+        // Name the discriminant when there is one, else the root that may be non-real.
+        let undecided_value = prepared
+            .undecided_quadratic(&undecided_roots)?
+            .map_or(*root, |quadratic| quadratic.discriminant);
+        return Err(undecided(
+            &prepared.characteristic_polynomial,
+            undecided_value,
+        ));
     }
     prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)
 }
@@ -642,15 +650,12 @@ fn homogeneous_basis(
     Ok(basis)
 }
 
-fn undecided(polynomial: &Expr, root: Expr) -> DsolveError {
-    let discriminant = root
-        .free_symbols()
-        .first()
-        .map(|_| root.to_input())
-        .unwrap_or_else(|| root.to_input());
+/// The error for a sign the assumptions leave open: `value` is the discriminant (or a root
+/// that may be non-real).
+fn undecided(polynomial: &Expr, value: Expr) -> DsolveError {
     DsolveError::UndecidedRoots {
         polynomial: polynomial.to_input(),
-        discriminant,
+        discriminant: value.to_input(),
     }
 }
 

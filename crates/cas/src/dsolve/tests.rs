@@ -141,7 +141,8 @@ fn an_undecided_discriminant_gives_three_cases_each_verified() {
     let error = dsolve_with_initial_values(&ode, "y", t, &initial).unwrap_err();
     assert!(
         matches!(error, DsolveError::UndecidedRoots { .. })
-            && error.to_string().contains("dsolve_cases"),
+            && error.to_string().contains("dsolve_cases")
+            && error.to_string().contains("the sign of alpha^2 - 1,"),
         "{error}"
     );
     let DsolveOutcome::Cases(cases) = dsolve_cases(&ode, "y", t, &initial).unwrap() else {
