@@ -141,7 +141,8 @@ fn an_undecided_discriminant_gives_three_cases_each_verified() {
     let error = dsolve_with_initial_values(&ode, "y", t, &initial).unwrap_err();
     assert!(
         matches!(error, DsolveError::UndecidedRoots { .. })
-            && error.to_string().contains("dsolve_cases"),
+            && error.to_string().contains("dsolve_cases")
+            && error.to_string().contains("the sign of alpha^2 - 1,"),
         "{error}"
     );
     let DsolveOutcome::Cases(cases) = dsolve_cases(&ode, "y", t, &initial).unwrap() else {
@@ -211,6 +212,12 @@ fn the_lab_ode_without_the_interval_assumption_splits_at_alpha_squared_equal_to_
     };
     assert_eq!(cases.discriminant, alpha.pow(2) - 2);
     for case in &cases.cases {
+        assert_eq!(
+            case.solution.check,
+            OdeCheck::Proved,
+            "{:?}",
+            case.condition
+        );
         assert_eq!(case.solution.particular, gamma / 4);
         assert_eq!(case.solution.constants.len(), 2);
     }
