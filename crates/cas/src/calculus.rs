@@ -133,6 +133,11 @@ struct Differentiator {
 
 impl Differentiator {
     fn derivative(&mut self, value: Expr) -> Result<Expr, CalculusError> {
+        crate::stack::deep(|| self.derivative_level(value))
+    }
+
+    /// One level of [`Differentiator::derivative`].
+    fn derivative_level(&mut self, value: Expr) -> Result<Expr, CalculusError> {
         if value == self.variable {
             return Ok(Expr::one());
         }

@@ -20,6 +20,18 @@ pub enum MathError {
     /// A NaN or an infinity was given where a number was expected.
     #[error("NaN and infinities are not numbers that an expression can hold")]
     NotANumber,
+    /// The result would be too large to build (for example expanding `(x + y)^1000000`).
+    #[error(
+        "{operation}: the result would have about {estimated_terms} terms, more than the limit of {limit}"
+    )]
+    TooLarge {
+        /// The operation that was refused, e.g. `expand`.
+        operation: &'static str,
+        /// An estimate of the number of terms of the result, e.g. `1.000e6`.
+        estimated_terms: String,
+        /// The largest number of terms the operation builds.
+        limit: u64,
+    },
 }
 
 /// Why an expression could not be evaluated to an `f64`.

@@ -42,6 +42,15 @@ fn evaluate(
     values: &HashMap<Expr, f64>,
     memo: &mut HashMap<Expr, f64>,
 ) -> Result<f64, EvalError> {
+    crate::stack::deep(|| evaluate_level(value, values, memo))
+}
+
+/// One level of [`evaluate`].
+fn evaluate_level(
+    value: Expr,
+    values: &HashMap<Expr, f64>,
+    memo: &mut HashMap<Expr, f64>,
+) -> Result<f64, EvalError> {
     if let Some(&given) = values.get(&value) {
         return Ok(given);
     }

@@ -56,6 +56,7 @@ mod print;
 mod rebuild;
 mod sign;
 mod spot_check;
+mod stack;
 mod transform;
 
 pub use crate::assume::{

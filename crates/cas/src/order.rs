@@ -39,6 +39,14 @@ pub(crate) fn compare(left: Expr, right: Expr) -> Ordering {
     if left == right {
         return Ordering::Equal;
     }
+    crate::stack::deep(|| compare_nodes(left, right))
+}
+
+/// [`compare`] of two different expressions, one level of the recursion.
+fn compare_nodes(left: Expr, right: Expr) -> Ordering {
+    if left == right {
+        return Ordering::Equal;
+    }
     let (left_node, right_node) = (left.node(), right.node());
     kind_rank(left_node)
         .cmp(&kind_rank(right_node))

@@ -44,7 +44,8 @@ impl Expr {
 
     /// True if `part` occurs in `self` as a subexpression.
     pub fn has(self, part: Expr) -> bool {
-        self == part || self.children().into_iter().any(|child| child.has(part))
+        self == part
+            || crate::stack::deep(|| self.children().into_iter().any(|child| child.has(part)))
     }
 
     /// The symbols occurring in `self` (including the `t` inside `y(t)`), in
@@ -177,6 +178,15 @@ fn substitute(
     table: &HashMap<Expr, Expr>,
     memo: &mut HashMap<Expr, Expr>,
 ) -> Result<Expr, MathError> {
+    crate::stack::deep(|| substitute_level(value, table, memo))
+}
+
+/// One level of [`substitute`].
+fn substitute_level(
+    value: Expr,
+    table: &HashMap<Expr, Expr>,
+    memo: &mut HashMap<Expr, Expr>,
+) -> Result<Expr, MathError> {
     if let Some(&replacement) = table.get(&value) {
         return Ok(replacement);
     }
@@ -189,6 +199,11 @@ fn substitute(
 }
 
 fn collect_symbols(value: Expr, found: &mut BTreeSet<Expr>) {
+    crate::stack::deep(|| collect_symbols_level(value, found));
+}
+
+/// One level of [`collect_symbols`].
+fn collect_symbols_level(value: Expr, found: &mut BTreeSet<Expr>) {
     if let Node::Symbol(_) = value.node() {
         found.insert(value);
     }
@@ -243,6 +258,11 @@ fn split_kernel(term: Expr, kernel: Expr) -> Result<(i64, Expr), MathError> {
 }
 
 fn expand(value: Expr, memo: &mut HashMap<Expr, Expr>) -> Result<Expr, MathError> {
+    crate::stack::deep(|| expand_level(value, memo))
+}
+
+/// One level of [`expand`].
+fn expand_level(value: Expr, memo: &mut HashMap<Expr, Expr>) -> Result<Expr, MathError> {
     if let Some(&known) = memo.get(&value) {
         return Ok(known);
     }
@@ -265,6 +285,31 @@ fn expand(value: Expr, memo: &mut HashMap<Expr, Expr>) -> Result<Expr, MathError
     Ok(result)
 }
 
+/// The most terms [`Expr::expand`] builds when it multiplies out a power of a sum: like
+/// `kernels.rs`'s reduction limit, far above what a report needs ((x + y)^100 has 101 terms),
+/// far below what runs out of memory (the coefficients of (x + y)^p have up to p bits each).
+pub(crate) const MAX_EXPANDED_TERMS: u64 = 10_000;
+
+/// Refuses to expand a sum of `n_terms` terms to the power `power` when the result could
+/// have more than [`MAX_EXPANDED_TERMS`] terms: with distinct kernels it has
+/// C(n_terms + power − 1, power) of them, and that is the bound used (exact for two or more
+/// terms without common kernels, an upper bound otherwise).
+fn refuse_huge_expansion(n_terms: usize, power: i64) -> Result<(), MathError> {
+    // C(n + p − 1, p) = Π_{i=1..n−1} (p + i) / i, computed in f64 (an estimate is enough).
+    let mut estimate = 1.0f64;
+    for i in 1..n_terms {
+        estimate *= (power as f64 + i as f64) / i as f64;
+    }
+    if estimate > MAX_EXPANDED_TERMS as f64 {
+        return Err(MathError::TooLarge {
+            operation: "expand",
+            estimated_terms: format!("{estimate:.3e}"),
+            limit: MAX_EXPANDED_TERMS,
+        });
+    }
+    Ok(())
+}
+
 /// Expands `base^exponent`; a sum to a positive integer power is multiplied
 /// out by repeated squaring of term lists.
 fn expand_power(
@@ -278,6 +323,7 @@ fn expand_power(
         && power > 1
     {
         let base_terms = terms(expanded_base);
+        refuse_huge_expansion(base_terms.len(), power)?;
         if let Ok(power) = usize::try_from(power)
             && share_no_kernel(&base_terms)
         {

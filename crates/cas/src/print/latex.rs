@@ -8,6 +8,11 @@ use crate::print::layout::Layout;
 use crate::print::names;
 
 pub(crate) fn render(layout: &Layout, out: &mut String) {
+    crate::stack::deep(|| render_level(layout, out));
+}
+
+/// One level of [`render`].
+fn render_level(layout: &Layout, out: &mut String) {
     match layout {
         Layout::Integer(digits) => out.push_str(digits),
         Layout::Float(text) => out.push_str(&float_latex(text)),
@@ -128,6 +133,11 @@ fn parenthesised(parts: &[Layout], out: &mut String) {
 /// True if `layout` contains a built-up fraction or a root, outside exponents (which are set
 /// small and inline).
 fn is_tall(layout: &Layout) -> bool {
+    crate::stack::deep(|| is_tall_level(layout))
+}
+
+/// One level of [`is_tall`].
+fn is_tall_level(layout: &Layout) -> bool {
     match layout {
         Layout::Fraction(..) | Layout::Sqrt(_) => true,
         Layout::Integer(_) | Layout::Float(_) | Layout::Symbol(_) => false,

@@ -65,6 +65,49 @@ pub(crate) enum Layout {
     Negate(Box<Layout>),
 }
 
+impl Drop for Layout {
+    /// Drops the children iteratively, so that dropping the layout of an expression nested
+    /// 100 000 levels deep does not overflow the stack (the derived drop would recurse once
+    /// per level; see `crate::stack`).
+    fn drop(&mut self) {
+        let mut pending = Vec::new();
+        take_children(self, &mut pending);
+        while let Some(mut child) = pending.pop() {
+            take_children(&mut child, &mut pending);
+            // `child` is dropped here without children, so its own drop does not recurse.
+        }
+    }
+}
+
+/// Moves the children of `layout` to `pending`, leaving empty leaves in their place.
+fn take_children(layout: &mut Layout, pending: &mut Vec<Layout>) {
+    let mut take = |slot: &mut Box<Layout>| {
+        pending.push(std::mem::replace(
+            &mut **slot,
+            Layout::Integer(String::new()),
+        ));
+    };
+    match layout {
+        Layout::Integer(_) | Layout::Float(_) | Layout::Symbol(_) => {}
+        Layout::Applied {
+            argument: inner, ..
+        }
+        | Layout::Sqrt(inner)
+        | Layout::Exp(inner)
+        | Layout::Abs(inner)
+        | Layout::Group(inner)
+        | Layout::Negate(inner) => take(inner),
+        Layout::Fraction(first, second) | Layout::Power(first, second) => {
+            take(first);
+            take(second);
+        }
+        Layout::Sum(terms) => {
+            pending.extend(std::mem::take(terms).into_iter().map(|(_, term)| term))
+        }
+        Layout::Product(parts) | Layout::Call(_, parts) => pending.extend(std::mem::take(parts)),
+    }
+}
+
 /// The layout of `value`.
 pub(crate) fn layout(value: Expr) -> Layout {
     let (negative, magnitude) = signed_layout(value);
@@ -77,6 +120,11 @@ pub(crate) fn layout(value: Expr) -> Layout {
 
 /// A value split into a sign and the layout of its magnitude.
 fn signed_layout(value: Expr) -> (bool, Layout) {
+    crate::stack::deep(|| signed_layout_level(value))
+}
+
+/// One level of [`signed_layout`].
+fn signed_layout_level(value: Expr) -> (bool, Layout) {
     match value.node() {
         Node::Number(number) => (number.is_negative(), number_layout(&number.neg_abs())),
         Node::Mul(seq) => {
@@ -277,6 +325,11 @@ fn closeness_to_x(name: &str) -> (u32, u32) {
 }
 
 fn collect_generators(value: Expr, found: &mut Vec<Expr>) {
+    crate::stack::deep(|| collect_generators_level(value, found));
+}
+
+/// One level of [`collect_generators`].
+fn collect_generators_level(value: Expr, found: &mut Vec<Expr>) {
     match value.node() {
         Node::Symbol(_) | Node::Applied(_) if !found.contains(&value) => found.push(value),
         Node::Mul(seq) | Node::Add(seq) => {
@@ -292,6 +345,11 @@ fn collect_generators(value: Expr, found: &mut Vec<Expr>) {
 /// The degree of `value` in `generator`, counting only positive integer
 /// powers (numerator degree).
 fn numerator_degree(value: Expr, generator: Expr) -> i64 {
+    crate::stack::deep(|| numerator_degree_level(value, generator))
+}
+
+/// One level of [`numerator_degree`].
+fn numerator_degree_level(value: Expr, generator: Expr) -> i64 {
     if value == generator {
         return 1;
     }

@@ -50,9 +50,12 @@ pub const DISPLAY_LINE_WIDTH: usize = 72;
 /// (a single wider term gets a line of its own); `None` when `value` is not a sum that needs
 /// breaking.
 fn broken_sum_lines(value: Expr, max_width: usize) -> Option<Vec<layout::Layout>> {
-    let layout::Layout::Sum(terms) = layout::layout(value) else {
+    // Layouts drop iteratively (a `Drop` impl), so the terms are taken out, not moved out.
+    let mut whole = layout::layout(value);
+    let layout::Layout::Sum(terms) = &mut whole else {
         return None;
     };
+    let terms = std::mem::take(terms);
     let width_of = |term: &layout::Layout| {
         let mut text = String::new();
         plain::render(term, plain::Style::Unicode, &mut text);
@@ -85,10 +88,11 @@ fn render_lines(
     lines: Vec<layout::Layout>,
     render: impl Fn(&layout::Layout) -> String,
 ) -> (String, Vec<(bool, String)>) {
-    let mut rendered = lines.into_iter().map(|line| {
-        let layout::Layout::Sum(mut terms) = line else {
+    let mut rendered = lines.into_iter().map(|mut line| {
+        let layout::Layout::Sum(terms) = &mut line else {
             unreachable!("lines are sums")
         };
+        let mut terms = std::mem::take(terms);
         let negative = terms.first().is_some_and(|(negative, _)| *negative);
         if let Some(first) = terms.first_mut() {
             first.0 = false;

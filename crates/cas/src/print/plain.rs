@@ -43,6 +43,11 @@ fn render_wrapped(layout: &Layout, style: Style, out: &mut String, wrap: bool) {
 }
 
 pub(crate) fn render(layout: &Layout, style: Style, out: &mut String) {
+    crate::stack::deep(|| render_level(layout, style, out));
+}
+
+/// One level of [`render`].
+fn render_level(layout: &Layout, style: Style, out: &mut String) {
     let unicode = style == Style::Unicode;
     match layout {
         Layout::Integer(digits) => out.push_str(digits),

@@ -10,6 +10,11 @@ use crate::print::layout::Layout;
 use crate::print::names;
 
 pub(crate) fn render(layout: &Layout, out: &mut String) {
+    crate::stack::deep(|| render_level(layout, out));
+}
+
+/// One level of [`render`].
+fn render_level(layout: &Layout, out: &mut String) {
     match layout {
         Layout::Integer(digits) => out.push_str(digits),
         Layout::Float(text) => match text.split_once('e') {
