@@ -9,17 +9,18 @@
 //! Layout: node slots live in chunks whose sizes double (1024, 2048, …), each
 //! chunk allocated once and published through a `OnceLock`, so reading a node
 //! is two atomic acquire loads and an index computation — no `unsafe`. New
-//! nodes are interned through sixteen mutex-protected hash maps (shards chosen
-//! by a fixed hash of the node), so two threads building different nodes
-//! rarely wait for each other. Hashes only choose a shard and a bucket; they
-//! never influence any order the user can see.
+//! nodes are interned through sixteen mutex-protected hash tables (shards
+//! chosen by a fixed hash of the node), so two threads building different
+//! nodes rarely wait for each other; each table keeps 32 bits of every stored
+//! node's hash, so it grows without hashing nodes again ([`NodeTable`]).
+//! Hashes only choose a shard and a slot; they never influence any order the
+//! user can see.
 //!
 //! Every construction hashes its node here, so the hash is a cheap fixed
 //! multiply-rotate hash ([`NodeHasher`]) rather than the standard library's
 //! SipHash, which took about half of the time of building a sum of 1000
 //! products (measured with callgrind, `crates/cas/benches/core.rs`).
 
-use std::collections::HashMap;
 use std::hash::{BuildHasher, BuildHasherDefault, Hasher};
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::{Mutex, OnceLock};
@@ -85,13 +86,79 @@ impl Hasher for NodeHasher {
     }
 }
 
-/// A shard: stored node to its index. The key is the node in its arena slot,
-/// which lives as long as the process, so a node is stored only once.
-type NodeMap = HashMap<&'static Node, u32, BuildHasherDefault<NodeHasher>>;
+/// A shard's table: open addressing with linear probing over slots that
+/// hold a stored node's index and the top 32 bits of its hash.
+///
+/// Keeping the hash beside the index means that growing the table never
+/// hashes a node again (a `HashMap` keyed by the node rehashed every stored
+/// node at each doubling, 8 % of building new expressions), and a probe
+/// compares nodes only when the 32-bit tags agree.
+struct NodeTable {
+    slots: Vec<TableSlot>,
+    len: usize,
+}
+
+#[derive(Clone, Copy)]
+struct TableSlot {
+    tag: u32,
+    index: u32,
+}
+
+impl TableSlot {
+    const EMPTY: TableSlot = TableSlot {
+        tag: 0,
+        index: u32::MAX,
+    };
+}
+
+impl NodeTable {
+    const INITIAL_SLOTS: usize = 64;
+
+    fn new() -> NodeTable {
+        NodeTable {
+            slots: Vec::new(),
+            len: 0,
+        }
+    }
+
+    /// The index of the stored node equal to `node`, or the slot where it
+    /// would be inserted.
+    fn find(&self, tag: u32, node: &Node) -> Result<u32, usize> {
+        let mask = self.slots.len() - 1;
+        let mut position = tag as usize & mask;
+        loop {
+            let slot = self.slots[position];
+            if slot.index == u32::MAX {
+                return Err(position);
+            }
+            if slot.tag == tag && self::node(slot.index) == node {
+                return Ok(slot.index);
+            }
+            position = (position + 1) & mask;
+        }
+    }
+
+    /// Makes room for one more entry (load factor at most 1/2).
+    fn reserve_one(&mut self) {
+        if (self.len + 1) * 2 <= self.slots.len() {
+            return;
+        }
+        let new_size = (self.slots.len() * 2).max(Self::INITIAL_SLOTS);
+        let old = std::mem::replace(&mut self.slots, vec![TableSlot::EMPTY; new_size]);
+        let mask = new_size - 1;
+        for slot in old.into_iter().filter(|slot| slot.index != u32::MAX) {
+            let mut position = slot.tag as usize & mask;
+            while self.slots[position].index != u32::MAX {
+                position = (position + 1) & mask;
+            }
+            self.slots[position] = slot;
+        }
+    }
+}
 
 struct Arena {
     chunks: [OnceLock<Box<[OnceLock<Node>]>>; N_CHUNKS],
-    shards: [Mutex<NodeMap>; N_SHARDS],
+    shards: [Mutex<NodeTable>; N_SHARDS],
     next_index: AtomicU32,
 }
 
@@ -99,7 +166,7 @@ fn arena() -> &'static Arena {
     static ARENA: OnceLock<Arena> = OnceLock::new();
     ARENA.get_or_init(|| Arena {
         chunks: std::array::from_fn(|_| OnceLock::new()),
-        shards: std::array::from_fn(|_| Mutex::new(NodeMap::default())),
+        shards: std::array::from_fn(|_| Mutex::new(NodeTable::new())),
         next_index: AtomicU32::new(0),
     })
 }
@@ -125,20 +192,25 @@ pub(crate) fn intern(node: Node) -> u32 {
     // The top bits: the multiplication leaves the low bits of an FxHash weak.
     let hash = BuildHasherDefault::<NodeHasher>::default().hash_one(&node);
     let shard_number = (hash >> (64 - N_SHARDS.trailing_zeros())) as usize;
+    // The tag skips the shard bits, which are equal within a shard.
+    let tag = (hash >> (32 - N_SHARDS.trailing_zeros())) as u32;
     let mut shard = arena().shards[shard_number]
         .lock()
         .unwrap_or_else(|poisoned| poisoned.into_inner());
-    if let Some(&index) = shard.get(&node) {
-        return index;
-    }
+    shard.reserve_one();
+    let position = match shard.find(tag, &node) {
+        Ok(index) => return index,
+        Err(position) => position,
+    };
     let index = arena().next_index.fetch_add(1, Ordering::Relaxed);
     // The arena holds about four billion nodes; running out is a resource
     // exhaustion like running out of memory, not a user error.
     assert!(index < u32::MAX - 2048, "expression arena exhausted");
     let (chunk_number, offset) = location(index);
     // The slot is fresh (indices are handed out once), so this stores `node`.
-    let stored = chunk(chunk_number)[offset].get_or_init(|| node);
-    shard.insert(stored, index);
+    chunk(chunk_number)[offset].get_or_init(|| node);
+    shard.slots[position] = TableSlot { tag, index };
+    shard.len += 1;
     index
 }
 
@@ -166,6 +238,42 @@ mod tests {
         assert_eq!(location(1024), (1, 0));
         assert_eq!(location(1024 + 2047), (1, 2047));
         assert_eq!(location(1024 + 2048), (2, 0));
+    }
+
+    /// Interning survives many table doublings: re-interning returns the
+    /// first index, and distinct nodes get distinct indices.
+    #[test]
+    fn interning_is_stable_across_table_growth() {
+        use crate::expr::Node;
+        use crate::number::Number;
+        let value = |i: i64| Node::Number(Number::integer(3_000_000_007 + 7 * i));
+        let first: Vec<u32> = (0..20_000).map(|i| super::intern(value(i))).collect();
+        let again: Vec<u32> = (0..20_000).map(|i| super::intern(value(i))).collect();
+        assert_eq!(first, again);
+        let mut sorted = first.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), first.len());
+        assert!(
+            first
+                .iter()
+                .zip(0..)
+                .all(|(&index, i)| *super::node(index) == value(i))
+        );
+    }
+
+    /// Small integers come from the cache and equal the interned node.
+    #[test]
+    fn small_integer_cache_agrees_with_interning() {
+        use crate::expr::{Expr, Node};
+        use crate::number::Number;
+        for value in [-1025, -1024, -1, 0, 1, 7, 1024, 1025, i64::MAX, i64::MIN] {
+            let cached = Expr::integer(value);
+            let interned = Expr::intern(Node::Number(Number::integer(value)));
+            assert_eq!(cached, interned, "{value}");
+            assert_eq!(cached.as_i64(), Some(value));
+            assert_eq!(Expr::number(Number::integer(value)), interned);
+        }
     }
 
     /// Every stored node takes a slot of this size, and a process builds

@@ -7,12 +7,16 @@
 //! calls once it has established the invariants.
 
 use std::fmt;
+use std::sync::atomic::{AtomicU32, Ordering as AtomicOrdering};
 
 use symlab_poly::Rational;
 
 use crate::arena;
 use crate::assume::Assumptions;
 use crate::number::Number;
+
+/// Integers up to this magnitude have a cached handle (see [`Expr::integer`]).
+const SMALL_INTEGER_LIMIT: i64 = 1024;
 
 /// A symbolic expression: a `Copy` handle into the process-wide arena.
 ///
@@ -292,12 +296,39 @@ impl Expr {
 
     /// An exact or float number as an expression.
     pub fn number(number: Number) -> Expr {
-        Expr::intern(Node::Number(number))
+        match number.as_i64() {
+            Some(value) if value.unsigned_abs() <= SMALL_INTEGER_LIMIT as u64 => {
+                Expr::integer(value)
+            }
+            _ => Expr::intern(Node::Number(number)),
+        }
     }
 
     /// The exact integer `value`.
+    ///
+    /// Integers in `-SMALL_INTEGER_LIMIT..=SMALL_INTEGER_LIMIT` (exponents,
+    /// coefficients, the constants of the canonical rules) are remembered
+    /// after their first construction, so building them again neither hashes
+    /// nor locks.
     pub fn integer(value: i64) -> Expr {
-        Expr::number(Number::integer(value))
+        static SMALL: [AtomicU32; 2 * SMALL_INTEGER_LIMIT as usize + 1] =
+            [const { AtomicU32::new(u32::MAX) }; 2 * SMALL_INTEGER_LIMIT as usize + 1];
+        let Some(slot) = value
+            .checked_add(SMALL_INTEGER_LIMIT)
+            .and_then(|offset| usize::try_from(offset).ok())
+            .and_then(|offset| SMALL.get(offset))
+        else {
+            return Expr::intern(Node::Number(Number::integer(value)));
+        };
+        match slot.load(AtomicOrdering::Relaxed) {
+            u32::MAX => {
+                // Racing threads intern the same node, so they store the same index.
+                let expr = Expr::intern(Node::Number(Number::integer(value)));
+                slot.store(expr.0, AtomicOrdering::Relaxed);
+                expr
+            }
+            index => Expr(index),
+        }
     }
 
     /// The exact rational `value`.
