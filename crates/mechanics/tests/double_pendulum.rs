@@ -24,6 +24,7 @@ use symlab_mechanics::{
     CartDrive, JointFriction, LinkModel, PendulumConfig, PendulumOnCart, pendulum_on_cart,
     relative_angle_form, trig_normal_form, zero_check,
 };
+use symlab_numeric::{MassMatrixModel, OdeOptions, ode45};
 
 fn sheet_pendulum(joint_friction: JointFriction) -> PendulumOnCart {
     pendulum_with(CartDrive::Fixed, joint_friction)
@@ -254,6 +255,85 @@ fn accelerations_match_the_hand_formula_including_a_right_angle_between_the_arms
             }
         }
     }
+}
+
+#[test]
+fn the_compiled_mass_matrix_simulation_follows_the_hand_formula() {
+    // The carriage-driven pendulum with Table 1.2: M(q) and f compiled, M·q̈ = f solved by LU
+    // (symlab_numeric::MassMatrixModel), against the hand formula, state by state and over a
+    // simulated interval.
+    let joint_friction = JointFriction::RelativeRates;
+    let pendulum = pendulum_with(CartDrive::Acceleration, joint_friction);
+    let numbers: Vec<(Expr, Expr)> = PARAMETER_NAMES
+        .iter()
+        .zip(TABLE_1_2)
+        .map(|(name, value)| (sym(name), Expr::float(value).unwrap()))
+        .collect();
+    let state_space = pendulum
+        .model
+        .state_space()
+        .unwrap()
+        .subs_many(&numbers)
+        .unwrap();
+    let simulator = MassMatrixModel::compile(
+        state_space.mass_matrix(),
+        state_space.remaining_terms(),
+        state_space.state(),
+        state_space.inputs(),
+    )
+    .unwrap();
+    let hand_rhs = |state: &[f64], a_y: f64| -> [f64; 4] {
+        let mut point = sample_point(&TABLE_1_2, [state[0], state[1]], [state[2], state[3]]);
+        point.insert(sym("a_y"), a_y);
+        let [acceleration_1, acceleration_2] = hand_accelerations(&point, joint_friction);
+        [state[2], state[3], acceleration_1, acceleration_2]
+    };
+    let mut source = SampleSource(0x514D_0108);
+    for sample in 0..40 {
+        let phi_1 = source.between(-3.2, 3.2);
+        let phi_2 = match sample % 4 {
+            0 => phi_1 + FRAC_PI_2,
+            2 => phi_1 - FRAC_PI_2,
+            _ => source.between(-3.2, 3.2),
+        };
+        let state = [
+            phi_1,
+            phi_2,
+            source.between(-3.0, 3.0),
+            source.between(-3.0, 3.0),
+        ];
+        let a_y = source.between(-5.0, 5.0);
+        let ours = simulator.rhs(&state, &[a_y]).unwrap();
+        for (ours, hand) in ours.iter().zip(hand_rhs(&state, a_y)) {
+            assert!(
+                (ours - hand).abs() <= 1e-9 * hand.abs().max(1.0),
+                "{ours} vs hand {hand}"
+            );
+        }
+    }
+    let input = |time: f64| 2.0 * (3.0 * time).sin();
+    let initial = [0.3, -0.2, 0.0, 0.5];
+    let ours = simulator
+        .simulate(
+            (0.0, 3.0),
+            &initial,
+            |time, u| u[0] = input(time),
+            OdeOptions::default(),
+        )
+        .unwrap();
+    let by_hand = ode45(
+        |time, state, derivative| derivative.copy_from_slice(&hand_rhs(state, input(time))),
+        (0.0, 3.0),
+        &initial,
+    )
+    .unwrap();
+    let largest_difference = ours
+        .states
+        .iter()
+        .zip(&by_hand.states)
+        .flat_map(|(left, right)| left.iter().zip(right).map(|(a, b)| (a - b).abs()))
+        .fold(0.0_f64, f64::max);
+    assert!(largest_difference < 1e-6, "{largest_difference}");
 }
 
 /// True if `value` divides anywhere: a power with a negative exponent.
