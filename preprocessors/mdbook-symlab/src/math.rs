@@ -29,6 +29,10 @@ pub fn latex_to_mathml(latex: &str, display: bool) -> Result<String, String> {
     };
     let mut mathml = String::new();
     push_mathml(&mut mathml, events.into_iter(), config).map_err(|error| error.to_string())?;
+    // pulldown-latex writes the spaces `\ ` and `~` as the entity `&nbsp;` inside text it
+    // escapes again, which would show the letters "&nbsp;" on the page; a numeric reference to
+    // the no-break space is what was meant.
+    let mathml = mathml.replace("&amp;nbsp;", "&#160;");
     Ok(protect_from_markdown(&mathml))
 }
 
@@ -109,5 +113,13 @@ mod tests {
             escape_html("<script>&\"'"),
             "&lt;script&gt;&amp;&quot;&#39;"
         );
+    }
+
+    #[test]
+    fn latex_spaces_become_spaces_not_visible_entities() {
+        for latex in ["a,\\ b", "a~b", "a\\,b\\;c\\quad d"] {
+            let mathml = latex_to_mathml(latex, false).unwrap();
+            assert!(!mathml.contains("nbsp"), "{latex}: {mathml}");
+        }
     }
 }
