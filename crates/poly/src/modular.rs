@@ -199,20 +199,26 @@ impl Field {
         }
     }
 
-    /// `first mod second` in place (`second` nonzero).
+    /// A nonzero constant multiple of `first mod second`, in place
+    /// (`second` nonzero): each step replaces `first` by
+    /// `lc(second)·first − lc(first)·x^s·second`, which needs no inverse —
+    /// the gcd only cares about remainders up to a unit, and an inverse
+    /// (an extended Euclid of hardware divisions) per step was the slowest
+    /// part of the univariate gcds.
     fn remainder(self, first: &mut Vec<u64>, second: &[u64]) {
         let degree = second.len() - 1;
-        let leading_inverse = self.inverse(second[degree]);
+        let second_leading = second[degree];
         while first.len() > degree {
             let shift = first.len() - 1 - degree;
-            let factor = self.mul(first[first.len() - 1], leading_inverse);
-            if factor != 0 {
-                for (index, &coefficient) in second.iter().enumerate() {
-                    let slot = &mut first[index + shift];
-                    *slot = self.sub(*slot, self.mul(factor, coefficient));
-                }
-            }
+            let first_leading = first[first.len() - 1];
             first.pop();
+            for slot in first.iter_mut() {
+                *slot = self.mul(*slot, second_leading);
+            }
+            for (index, &coefficient) in second[..degree].iter().enumerate() {
+                let slot = &mut first[index + shift];
+                *slot = self.sub(*slot, self.mul(first_leading, coefficient));
+            }
             Field::trim(first);
         }
     }
@@ -393,23 +399,52 @@ fn gcd_unless_constant(field: Field, first: &[u64], second: &[u64]) -> Vec<u64> 
     }
 }
 
-/// The dense univariate image of `chunks` at `point`, into `buffer`.
-fn evaluate_dense(field: Field, chunks: &Chunks, point: u64, length: usize, buffer: &mut Vec<u64>) {
-    buffer.clear();
-    buffer.resize(length, 0);
-    for (index, coefficient) in chunks.iter() {
-        buffer[index] = field.evaluate(coefficient, point);
+/// The values of all chunks at `point`, in chunk order, into `values`.
+///
+/// Horner's rule runs power by power across all chunks rather than chunk by
+/// chunk: the chunks' multiply–reduce chains are independent, so the
+/// processor overlaps them instead of waiting for each product in turn.
+/// The zeros above a chunk's length do not change its value.
+fn evaluate_chunks(field: Field, chunks: &Chunks, point: u64, values: &mut Vec<u64>) {
+    values.clear();
+    values.resize(chunks.len(), 0);
+    let longest = chunks.lengths.iter().copied().max().unwrap_or(0);
+    for power in (0..longest).rev() {
+        for (chunk, value) in values.iter_mut().enumerate() {
+            let coefficient = chunks.data[chunk * chunks.stride + power];
+            *value = field.add(field.mul(*value, point), coefficient);
+        }
     }
 }
 
-/// The image of `chunks` at `point` as a polynomial in one variable fewer.
-fn evaluate_sparse(field: Field, chunks: &Chunks, point: u64) -> ModPoly {
+/// The dense univariate image of `chunks` at `point`, into `buffer`
+/// (`values` is scratch).
+fn evaluate_dense(
+    field: Field,
+    chunks: &Chunks,
+    point: u64,
+    length: usize,
+    buffer: &mut Vec<u64>,
+    values: &mut Vec<u64>,
+) {
+    evaluate_chunks(field, chunks, point, values);
+    buffer.clear();
+    buffer.resize(length, 0);
+    for (&index, &value) in chunks.indices.iter().zip(values.iter()) {
+        buffer[index] = value;
+    }
+}
+
+/// The image of `chunks` at `point` as a polynomial in one variable fewer
+/// (`values` is scratch).
+fn evaluate_sparse(field: Field, chunks: &Chunks, point: u64, values: &mut Vec<u64>) -> ModPoly {
+    evaluate_chunks(field, chunks, point, values);
     chunks
+        .indices
         .iter()
-        .filter_map(|(index, coefficient)| {
-            let value = field.evaluate(coefficient, point);
-            (value != 0).then_some((index, value))
-        })
+        .zip(values.iter())
+        .filter(|&(_, &value)| value != 0)
+        .map(|(&index, &value)| (index, value))
         .collect()
 }
 
@@ -531,7 +566,7 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
     let mut spare: Interpolant = Vec::new();
     let mut newton_basis: Vec<u64> = Vec::with_capacity(bound + 3);
     newton_basis.push(1);
-    let (mut a_buffer, mut b_buffer) = (Vec::new(), Vec::new());
+    let (mut a_buffer, mut b_buffer, mut values) = (Vec::new(), Vec::new(), Vec::new());
     let mut leading_index: Option<usize> = None;
     let mut points_used = 0usize;
     let mut point = 0u64;
@@ -546,15 +581,29 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
         }
         let image = if k == 2 {
             // The images are univariate: evaluate straight into dense form.
-            evaluate_dense(field, &a_chunks, point, inner_dims[0], &mut a_buffer);
-            evaluate_dense(field, &b_chunks, point, inner_dims[0], &mut b_buffer);
+            evaluate_dense(
+                field,
+                &a_chunks,
+                point,
+                inner_dims[0],
+                &mut a_buffer,
+                &mut values,
+            );
+            evaluate_dense(
+                field,
+                &b_chunks,
+                point,
+                inner_dims[0],
+                &mut b_buffer,
+                &mut values,
+            );
             field.gcd_in_place(&mut a_buffer, &mut b_buffer);
             sparse_of(&a_buffer)
         } else {
             gcd_modulo_prime(
                 field,
-                &evaluate_sparse(field, &a_chunks, point),
-                &evaluate_sparse(field, &b_chunks, point),
+                &evaluate_sparse(field, &a_chunks, point, &mut values),
+                &evaluate_sparse(field, &b_chunks, point, &mut values),
                 inner_dims,
             )?
         };
@@ -667,9 +716,62 @@ fn integer_gcd(mut a: i128, mut b: i128) -> i128 {
     a
 }
 
-/// True when `dividend` is divisible by `divisor` over Z (dense remainder
-/// with checked `i128` arithmetic; an overflow counts as "not shown").
+/// True when `dividend` is divisible by `divisor` over Z. The division
+/// runs in `i64` when the coefficients allow (native overflow checks) and
+/// is redone in `i128` if an `i64` step overflows; an `i128` overflow counts
+/// as "not shown".
 fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -> bool {
+    let narrow: Option<Vec<(usize, i64)>> = divisor
+        .iter()
+        .map(|&(index, value)| i64::try_from(value).ok().map(|value| (index, value)))
+        .collect();
+    if let Some(narrow) = narrow
+        && let Some(answer) = divides_in(&narrow, dividend, dims)
+    {
+        return answer;
+    }
+    divides_in(divisor, dividend, dims).unwrap_or(false)
+}
+
+/// The integer types [`divides_in`] runs in.
+trait CheckedInteger: Copy + PartialEq + From<i64> {
+    const ZERO: Self;
+    fn checked_rem(self, other: Self) -> Option<Self>;
+    fn checked_div(self, other: Self) -> Option<Self>;
+    fn checked_mul(self, other: Self) -> Option<Self>;
+    fn checked_sub(self, other: Self) -> Option<Self>;
+}
+
+macro_rules! checked_integer {
+    ($type:ty) => {
+        impl CheckedInteger for $type {
+            const ZERO: Self = 0;
+            fn checked_rem(self, other: Self) -> Option<Self> {
+                <$type>::checked_rem(self, other)
+            }
+            fn checked_div(self, other: Self) -> Option<Self> {
+                <$type>::checked_div(self, other)
+            }
+            fn checked_mul(self, other: Self) -> Option<Self> {
+                <$type>::checked_mul(self, other)
+            }
+            fn checked_sub(self, other: Self) -> Option<Self> {
+                <$type>::checked_sub(self, other)
+            }
+        }
+    };
+}
+
+checked_integer!(i64);
+checked_integer!(i128);
+
+/// Exact division by a dense remainder in the integer type `T`: `Some`
+/// answer, or `None` when an intermediate value overflows `T`.
+fn divides_in<T: CheckedInteger>(
+    divisor: &[(usize, T)],
+    dividend: &IntegerImage,
+    dims: &[usize],
+) -> Option<bool> {
     let size: usize = dims.iter().product();
     let exponents_into = |mut index: usize, exponents: &mut [usize]| {
         for (slot, &dim) in exponents.iter_mut().zip(dims).rev() {
@@ -684,7 +786,7 @@ fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -
     };
     let mut exponents = vec![0usize; dims.len()];
     let Some(&(leading_index, leading_value)) = divisor.last() else {
-        return false;
+        return Some(false);
     };
     let leading_exponents = exponents_of(leading_index);
     let mut divisor_degrees = vec![0usize; dims.len()];
@@ -693,17 +795,17 @@ fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -
             *degree = (*degree).max(exponent);
         }
     }
-    let mut remainder = vec![0i128; size];
+    let mut remainder = vec![T::ZERO; size];
     for &(index, value) in &dividend.terms {
-        remainder[index] = i128::from(value);
+        remainder[index] = T::from(value);
     }
     for position in (0..size).rev() {
         let value = remainder[position];
-        if value == 0 {
+        if value == T::ZERO {
             continue;
         }
-        if value % leading_value != 0 {
-            return false;
+        if value.checked_rem(leading_value)? != T::ZERO {
+            return Some(false);
         }
         exponents_into(position, &mut exponents);
         for ((&exponent, &leading), (&degree, &dim)) in exponents
@@ -714,23 +816,17 @@ fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -
             // The quotient term's exponent must be non-negative, and the
             // product may not leave the dividend's degrees.
             if exponent < leading || exponent - leading + degree >= dim {
-                return false;
+                return Some(false);
             }
         }
-        let factor = value / leading_value;
+        let factor = value.checked_div(leading_value)?;
         let shift = position - leading_index;
         for &(index, coefficient) in divisor {
-            let Some(product) = factor.checked_mul(coefficient) else {
-                return false;
-            };
             let slot = &mut remainder[index + shift];
-            let Some(difference) = slot.checked_sub(product) else {
-                return false;
-            };
-            *slot = difference;
+            *slot = slot.checked_sub(factor.checked_mul(coefficient)?)?;
         }
     }
-    true
+    Some(true)
 }
 
 /// The gcd of `a` and `b` (same `n_vars`, both with at least two terms and
@@ -950,6 +1046,28 @@ mod tests {
         // (x + 1)(x + 2) and (x + 1)(x + 3) modulo 101: gcd x + 1.
         assert_eq!(field.gcd(&[2, 3, 1], &[3, 4, 1]), vec![1, 1]);
         assert_eq!(field.quotient(&[2, 3, 1], &[1, 1]), vec![2, 1]);
+    }
+
+    #[test]
+    fn trial_division_falls_back_to_i128_on_overflow() {
+        // (x + 2^62) does not divide x^2 + 1: the second quotient term is
+        // −2^62, whose product with 2^62 overflows i64 but not i128.
+        let big = 1i64 << 62;
+        let dividend = IntegerImage {
+            terms: vec![(0, 1), (2, 1)],
+        };
+        assert_eq!(divides_in(&[(0, big), (1, 1)], &dividend, &[3]), None);
+        assert!(!divides(&[(0, i128::from(big)), (1, 1)], &dividend, &[3]));
+        // x^2 − 1 = (x − 1)(x + 1), in both widths.
+        let difference = IntegerImage {
+            terms: vec![(0, -1), (2, 1)],
+        };
+        assert_eq!(
+            divides_in(&[(0, -1i64), (1, 1)], &difference, &[3]),
+            Some(true)
+        );
+        assert!(divides(&[(0, 1i128), (1, 1)], &difference, &[3]));
+        assert!(!divides(&[(0, 2i128), (1, 1)], &difference, &[3]));
     }
 
     #[test]
