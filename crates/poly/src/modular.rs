@@ -130,9 +130,14 @@ impl Field {
     }
 
     fn mul(self, left: u64, right: u64) -> u64 {
-        let product = left * right;
-        let quotient = ((u128::from(product) * u128::from(self.barrett)) >> 64) as u64;
-        let mut remainder = product - quotient * self.prime;
+        self.reduce(left * right)
+    }
+
+    /// `value mod prime` for any `u64` (Barrett): the estimated quotient
+    /// `⌊value·barrett / 2⁶⁴⌋` is at most two below `⌊value / prime⌋`.
+    fn reduce(self, value: u64) -> u64 {
+        let quotient = ((u128::from(value) * u128::from(self.barrett)) >> 64) as u64;
+        let mut remainder = value - quotient * self.prime;
         if remainder >= self.prime {
             remainder -= self.prime;
         }
@@ -140,6 +145,14 @@ impl Field {
             remainder -= self.prime;
         }
         remainder
+    }
+
+    /// How many Horner steps `acc·point + c` can run on a reduced `acc`
+    /// before the value might leave a `u64`: each step adds the bits of
+    /// `point` (and at most one carry) to a value below 2³².
+    fn lazy_steps(point: u64) -> usize {
+        let bits = 64 - point.leading_zeros() as usize;
+        (31 / (bits + 1)).max(1)
     }
 
     fn power(self, mut base: u64, mut exponent: u64) -> u64 {
@@ -166,7 +179,7 @@ impl Field {
         old_s.rem_euclid(self.prime as i64) as u64
     }
 
-    fn reduce(self, value: i64) -> u64 {
+    fn from_signed(self, value: i64) -> u64 {
         value.rem_euclid(self.prime as i64) as u64
     }
 
@@ -179,10 +192,18 @@ impl Field {
         }
     }
 
+    /// `poly(point)` by Horner's rule, reducing only every
+    /// [`Field::lazy_steps`] steps (evaluation points are small integers).
     fn evaluate(self, poly: &[u64], point: u64) -> u64 {
-        poly.iter().rev().fold(0, |value, &coefficient| {
-            self.add(self.mul(value, point), coefficient)
-        })
+        let steps = Field::lazy_steps(point);
+        let mut value = 0u64;
+        for (count, &coefficient) in poly.iter().rev().enumerate() {
+            value = value * point + coefficient;
+            if count % steps == steps - 1 {
+                value = self.reduce(value);
+            }
+        }
+        self.reduce(value)
     }
 
     fn scale(self, poly: &mut [u64], factor: u64) {
@@ -212,12 +233,13 @@ impl Field {
             let shift = first.len() - 1 - degree;
             let first_leading = first[first.len() - 1];
             first.pop();
-            for slot in first.iter_mut() {
+            // Both products are below 2⁶², so their sum is one reduction.
+            let negated_leading = self.sub(0, first_leading);
+            for slot in &mut first[..shift] {
                 *slot = self.mul(*slot, second_leading);
             }
-            for (index, &coefficient) in second[..degree].iter().enumerate() {
-                let slot = &mut first[index + shift];
-                *slot = self.sub(*slot, self.mul(first_leading, coefficient));
+            for (slot, &coefficient) in first[shift..].iter_mut().zip(&second[..degree]) {
+                *slot = self.reduce(*slot * second_leading + negated_leading * coefficient);
             }
             Field::trim(first);
         }
@@ -409,11 +431,19 @@ fn evaluate_chunks(field: Field, chunks: &Chunks, point: u64, values: &mut Vec<u
     values.clear();
     values.resize(chunks.len(), 0);
     let longest = chunks.lengths.iter().copied().max().unwrap_or(0);
-    for power in (0..longest).rev() {
+    let steps = Field::lazy_steps(point);
+    for (count, power) in (0..longest).rev().enumerate() {
         for (chunk, value) in values.iter_mut().enumerate() {
-            let coefficient = chunks.data[chunk * chunks.stride + power];
-            *value = field.add(field.mul(*value, point), coefficient);
+            *value = *value * point + chunks.data[chunk * chunks.stride + power];
         }
+        if count % steps == steps - 1 {
+            for value in values.iter_mut() {
+                *value = field.reduce(*value);
+            }
+        }
+    }
+    for value in values.iter_mut() {
+        *value = field.reduce(*value);
     }
 }
 
@@ -879,7 +909,7 @@ pub(crate) fn modular_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
                 .terms
                 .iter()
                 .filter_map(|&(index, value)| {
-                    let residue = field.reduce(value);
+                    let residue = field.from_signed(value);
                     (residue != 0).then_some((index, residue))
                 })
                 .collect()
@@ -1042,7 +1072,7 @@ mod tests {
     fn field_arithmetic_matches_integers() {
         let field = Field::new(101);
         assert_eq!(field.inverse(7), 29); // 7 · 29 = 203 = 2 · 101 + 1
-        assert_eq!(field.reduce(-3), 98);
+        assert_eq!(field.from_signed(-3), 98);
         // (x + 1)(x + 2) and (x + 1)(x + 3) modulo 101: gcd x + 1.
         assert_eq!(field.gcd(&[2, 3, 1], &[3, 4, 1]), vec![1, 1]);
         assert_eq!(field.quotient(&[2, 3, 1], &[1, 1]), vec![2, 1]);
