@@ -179,7 +179,7 @@ impl Field {
         old_s.rem_euclid(self.prime as i64) as u64
     }
 
-    fn from_signed(self, value: i64) -> u64 {
+    fn residue_of(self, value: i64) -> u64 {
         value.rem_euclid(self.prime as i64) as u64
     }
 
@@ -338,10 +338,19 @@ struct Chunks {
 
 impl Chunks {
     fn of(poly: &ModPoly, last_dim: usize) -> Chunks {
+        // Count the chunks first so that every vector is allocated once.
+        let mut count = 0;
+        let mut previous = usize::MAX;
+        for &(index, _) in poly {
+            if index / last_dim != previous {
+                previous = index / last_dim;
+                count += 1;
+            }
+        }
         let mut chunks = Chunks {
-            indices: Vec::new(),
-            lengths: Vec::new(),
-            data: Vec::new(),
+            indices: Vec::with_capacity(count),
+            lengths: Vec::with_capacity(count),
+            data: vec![0; count * last_dim],
             stride: last_dim,
         };
         for &(index, coefficient) in poly {
@@ -349,7 +358,6 @@ impl Chunks {
             if chunks.indices.last() != Some(&outer) {
                 chunks.indices.push(outer);
                 chunks.lengths.push(0);
-                chunks.data.resize(chunks.data.len() + last_dim, 0);
             }
             let chunk = chunks.indices.len() - 1;
             chunks.data[chunk * last_dim + power] = coefficient;
@@ -497,7 +505,9 @@ fn newton_step(
     let basis_inverse = field.inverse(field.evaluate(basis, point));
     let mut changed = false;
     spare.clear();
-    let mut old = std::mem::take(interpolant).into_iter().peekable();
+    // Drained rather than consumed, so that its buffer becomes the next spare.
+    let mut previous = std::mem::take(interpolant);
+    let mut old = previous.drain(..).peekable();
     let mut new = image.iter().peekable();
     loop {
         let (index, mut dense, target) = match (old.peek(), new.peek()) {
@@ -546,18 +556,33 @@ fn newton_step(
             spare.push((index, dense));
         }
     }
+    drop(old);
     std::mem::swap(interpolant, spare);
+    *spare = previous;
     changed
 }
 
 /// The gcd modulo p of two nonzero polynomials in the variables `0..k`
 /// (`dims[i]` bounds the exponents of variable `i`), normalised so that
-/// the coefficient of the lex-leading term is 1 (Brown's PGCD). `None`
-/// when no good evaluation points were found.
-fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> Option<ModPoly> {
+/// the coefficient of the lex-leading term is 1 (Brown's PGCD), and the
+/// degree in the last variable of the interpolant it was built from.
+/// `None` when no good evaluation points were found.
+///
+/// `degree_hint`, the interpolant degree of the previous call at this level
+/// (for the previous value of the caller's variable), stops the
+/// interpolation after `hint + 1` points instead of waiting for one more
+/// point that confirms it. A wrong hint gives a wrong image, which the
+/// exact trial division at the top rejects.
+fn gcd_modulo_prime(
+    field: Field,
+    a: &ModPoly,
+    b: &ModPoly,
+    dims: &[usize],
+    degree_hint: Option<usize>,
+) -> Option<(ModPoly, usize)> {
     let k = dims.len();
     if k == 0 {
-        return Some(vec![(0, 1)]);
+        return Some((vec![(0, 1)], 0));
     }
     let last_dim = dims[k - 1];
     if k == 1 {
@@ -569,7 +594,7 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
             result
         };
         let gcd = field.gcd_of_owned(dense(a), dense(b));
-        return Some(sparse_of(&gcd));
+        return Some((sparse_of(&gcd), 0));
     }
     let (mut a_chunks, mut b_chunks) = (Chunks::of(a, last_dim), Chunks::of(b, last_dim));
     let a_content = content_of(field, a_chunks.iter().map(|(_, chunk)| chunk));
@@ -598,6 +623,8 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
     newton_basis.push(1);
     let (mut a_buffer, mut b_buffer, mut values) = (Vec::new(), Vec::new(), Vec::new());
     let mut leading_index: Option<usize> = None;
+    let mut inner_hint: Option<usize> = None;
+    let mut leaf_image: ModPoly = Vec::new();
     let mut points_used = 0usize;
     let mut point = 0u64;
     let max_point = (bound as u64 + 1) * 4 + 64;
@@ -628,14 +655,25 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
                 &mut values,
             );
             field.gcd_in_place(&mut a_buffer, &mut b_buffer);
-            sparse_of(&a_buffer)
+            leaf_image.clear();
+            leaf_image.extend(
+                a_buffer
+                    .iter()
+                    .enumerate()
+                    .filter(|&(_, &coefficient)| coefficient != 0)
+                    .map(|(power, &coefficient)| (power, coefficient)),
+            );
+            std::mem::take(&mut leaf_image)
         } else {
-            gcd_modulo_prime(
+            let (image, degree) = gcd_modulo_prime(
                 field,
                 &evaluate_sparse(field, &a_chunks, point, &mut values),
                 &evaluate_sparse(field, &b_chunks, point, &mut values),
                 inner_dims,
-            )?
+                inner_hint,
+            )?;
+            inner_hint = Some(degree);
+            image
         };
         let image_leading = image.last()?.0;
         match leading_index.map(|current| image_leading.cmp(&current)) {
@@ -661,12 +699,20 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
             &newton_basis,
             point,
         );
+        // Keep the image's buffer for the next univariate image.
+        leaf_image = image;
         field.multiply_by_linear(&mut newton_basis, point);
         points_used += 1;
-        if (!changed && points_used > 1) || points_used > bound {
+        let hinted = degree_hint.is_some_and(|hint| points_used > hint);
+        if (!changed && points_used > 1) || points_used > bound || hinted {
             break;
         }
     }
+    let interpolant_degree = interpolant
+        .iter()
+        .map(|(_, dense)| dense.len().saturating_sub(1))
+        .max()
+        .unwrap_or(0);
     // Primitive part in the inner variables, times the gcd of the contents.
     let interpolant_content = content_of(field, interpolant.iter().map(|(_, dense)| &dense[..]));
     if interpolant_content.is_empty() {
@@ -694,7 +740,7 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
     for (_, value) in &mut result {
         *value = field.mul(*value, leading_inverse);
     }
-    Some(result)
+    Some((result, interpolant_degree))
 }
 
 /// The nonzero coefficients of a dense univariate polynomial as terms.
@@ -909,13 +955,13 @@ pub(crate) fn modular_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
                 .terms
                 .iter()
                 .filter_map(|&(index, value)| {
-                    let residue = field.from_signed(value);
+                    let residue = field.residue_of(value);
                     (residue != 0).then_some((index, residue))
                 })
                 .collect()
         };
-        let Some(mut image) =
-            gcd_modulo_prime(field, &reduce(&a_integer), &reduce(&b_integer), &dims)
+        let Some((mut image, _)) =
+            gcd_modulo_prime(field, &reduce(&a_integer), &reduce(&b_integer), &dims, None)
         else {
             continue;
         };
@@ -1072,7 +1118,7 @@ mod tests {
     fn field_arithmetic_matches_integers() {
         let field = Field::new(101);
         assert_eq!(field.inverse(7), 29); // 7 · 29 = 203 = 2 · 101 + 1
-        assert_eq!(field.from_signed(-3), 98);
+        assert_eq!(field.residue_of(-3), 98);
         // (x + 1)(x + 2) and (x + 1)(x + 3) modulo 101: gcd x + 1.
         assert_eq!(field.gcd(&[2, 3, 1], &[3, 4, 1]), vec![1, 1]);
         assert_eq!(field.quotient(&[2, 3, 1], &[1, 1]), vec![2, 1]);
