@@ -197,10 +197,15 @@ impl Field {
     fn evaluate(self, poly: &[u64], point: u64) -> u64 {
         let steps = Field::lazy_steps(point);
         let mut value = 0u64;
-        for (count, &coefficient) in poly.iter().rev().enumerate() {
+        // A countdown, not `count % steps`: a division per step would cost
+        // more than the reductions it saves.
+        let mut until_reduction = steps;
+        for &coefficient in poly.iter().rev() {
             value = value * point + coefficient;
-            if count % steps == steps - 1 {
+            until_reduction -= 1;
+            if until_reduction == 0 {
                 value = self.reduce(value);
+                until_reduction = steps;
             }
         }
         self.reduce(value)
@@ -338,32 +343,33 @@ struct Chunks {
 
 impl Chunks {
     fn of(poly: &ModPoly, last_dim: usize) -> Chunks {
-        // Count the chunks first so that every vector is allocated once.
-        let mut count = 0;
-        let mut previous = usize::MAX;
+        // Terms come in increasing index, so a division is needed only when
+        // a term passes the end of the current chunk.
+        let mut indices = Vec::new();
+        let mut lengths = Vec::new();
+        let mut powers = Vec::with_capacity(poly.len());
+        let (mut base, mut end) = (0usize, 0usize);
         for &(index, _) in poly {
-            if index / last_dim != previous {
-                previous = index / last_dim;
-                count += 1;
+            if indices.is_empty() || index >= end {
+                let outer = index / last_dim;
+                base = outer * last_dim;
+                end = base + last_dim;
+                indices.push(outer);
+                lengths.push(0);
             }
+            powers.push((indices.len() - 1, index - base));
         }
-        let mut chunks = Chunks {
-            indices: Vec::with_capacity(count),
-            lengths: Vec::with_capacity(count),
-            data: vec![0; count * last_dim],
+        let mut data = vec![0; indices.len() * last_dim];
+        for (&(chunk, power), &(_, coefficient)) in powers.iter().zip(poly) {
+            data[chunk * last_dim + power] = coefficient;
+            lengths[chunk] = power + 1;
+        }
+        Chunks {
+            indices,
+            lengths,
+            data,
             stride: last_dim,
-        };
-        for &(index, coefficient) in poly {
-            let (outer, power) = (index / last_dim, index % last_dim);
-            if chunks.indices.last() != Some(&outer) {
-                chunks.indices.push(outer);
-                chunks.lengths.push(0);
-            }
-            let chunk = chunks.indices.len() - 1;
-            chunks.data[chunk * last_dim + power] = coefficient;
-            chunks.lengths[chunk] = power + 1;
         }
-        chunks
     }
 
     fn len(&self) -> usize {
@@ -440,14 +446,17 @@ fn evaluate_chunks(field: Field, chunks: &Chunks, point: u64, values: &mut Vec<u
     values.resize(chunks.len(), 0);
     let longest = chunks.lengths.iter().copied().max().unwrap_or(0);
     let steps = Field::lazy_steps(point);
-    for (count, power) in (0..longest).rev().enumerate() {
+    let mut until_reduction = steps;
+    for power in (0..longest).rev() {
         for (chunk, value) in values.iter_mut().enumerate() {
             *value = *value * point + chunks.data[chunk * chunks.stride + power];
         }
-        if count % steps == steps - 1 {
+        until_reduction -= 1;
+        if until_reduction == 0 {
             for value in values.iter_mut() {
                 *value = field.reduce(*value);
             }
+            until_reduction = steps;
         }
     }
     for value in values.iter_mut() {
