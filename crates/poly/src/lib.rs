@@ -14,8 +14,9 @@
 //!    references), structure queries (`degree`, `coefficients_in`, …),
 //!    calculus and evaluation, and division: [`Poly::exact_div`],
 //!    [`Poly::div_rem`], [`Poly::pseudo_rem`], [`Poly::resultant`].
-//! 3. **Algorithms.** [`gcd`], [`cofactors`] and [`lcm`] (heuristic gcd
-//!    with an exact subresultant fallback, always verified);
+//! 3. **Algorithms.** [`gcd`], [`cofactors`] and [`lcm`] (Brown's modular
+//!    gcd over word-size primes first, then the heuristic gcd and an exact
+//!    subresultant fallback; always verified);
 //!    [`square_free`], [`factor`] and [`rational_roots`].
 //!
 //! # Conventions
@@ -36,12 +37,15 @@
 //! * Costs grow with the degree, not only with the number of terms:
 //!   division, remainders and root finding walk through the powers of one
 //!   variable, so `x^1000000 - 1` is representable but slow to factor.
-//! * [`gcd`] is fast when the inputs are coprime (the common case when
-//!   cancelling) and for few variables. A nontrivial gcd in many variables
-//!   uses dense evaluation and interpolation, whose cost grows like the
-//!   product of `degree + 1` over the variables (about 40 ms for random
-//!   eight-variable inputs of degree 4 in a release build); there is no
-//!   sparse (Zippel) interpolation yet.
+//! * [`gcd`] first runs Brown's dense modular algorithm (`modular.rs`)
+//!   when the coefficients are machine integers after clearing
+//!   denominators, both inputs have the same variables, and the dense size
+//!   (the product of `degree + 1` over the variables) is at most 2¹⁶ and at
+//!   most 64 times the number of terms; the gcd's coefficients may reach
+//!   about 2¹²³. Outside that, the heuristic gcd and dense interpolation
+//!   over Q are used, whose cost also grows like the dense size (about
+//!   40 ms for random eight-variable inputs of degree 4 in a release
+//!   build); there is no sparse (Zippel) interpolation yet.
 //! * [`factor`] splits contents, multiplicities, linear and quadratic
 //!   univariate factors, polynomials quadratic in some variable with a
 //!   square discriminant, and homogeneous polynomials; it does not split

@@ -339,6 +339,9 @@ struct Chunks {
     lengths: Vec<usize>,
     data: Vec<u64>,
     stride: usize,
+    /// The same coefficients power-major (`columns[power · len + chunk]`),
+    /// made by [`Chunks::transpose`] for evaluation.
+    columns: Vec<u64>,
 }
 
 impl Chunks {
@@ -369,6 +372,7 @@ impl Chunks {
             lengths,
             data,
             stride: last_dim,
+            columns: Vec::new(),
         }
     }
 
@@ -387,6 +391,22 @@ impl Chunks {
 
     fn leading(&self) -> Option<&[u64]> {
         self.len().checked_sub(1).map(|last| self.chunk(last))
+    }
+
+    /// Fills `columns` from `data` (after the last change to `data`).
+    fn transpose(&mut self) {
+        let (count, longest) = (self.len(), self.longest());
+        self.columns.clear();
+        self.columns.resize(count * longest, 0);
+        for chunk in 0..count {
+            for power in 0..self.lengths[chunk] {
+                self.columns[power * count + chunk] = self.data[chunk * self.stride + power];
+            }
+        }
+    }
+
+    fn longest(&self) -> usize {
+        self.lengths.iter().copied().max().unwrap_or(0)
     }
 
     /// Divides every chunk by `divisor` (an exact division).
@@ -438,18 +458,26 @@ fn gcd_unless_constant(field: Field, first: &[u64], second: &[u64]) -> Vec<u64> 
 /// The values of all chunks at `point`, in chunk order, into `values`.
 ///
 /// Horner's rule runs power by power across all chunks rather than chunk by
-/// chunk: the chunks' multiply–reduce chains are independent, so the
-/// processor overlaps them instead of waiting for each product in turn.
-/// The zeros above a chunk's length do not change its value.
+/// chunk, on the power-major `columns` (see [`Chunks::transpose`]): the
+/// chunks' multiply–add chains are independent and contiguous, so the
+/// compiler vectorises them and the processor overlaps them. The zeros
+/// above a chunk's length do not change its value.
 fn evaluate_chunks(field: Field, chunks: &Chunks, point: u64, values: &mut Vec<u64>) {
+    let count = chunks.len();
     values.clear();
-    values.resize(chunks.len(), 0);
-    let longest = chunks.lengths.iter().copied().max().unwrap_or(0);
+    values.resize(count, 0);
+    let longest = chunks.longest();
+    debug_assert_eq!(
+        chunks.columns.len(),
+        count * longest,
+        "chunks not transposed"
+    );
     let steps = Field::lazy_steps(point);
     let mut until_reduction = steps;
     for power in (0..longest).rev() {
-        for (chunk, value) in values.iter_mut().enumerate() {
-            *value = *value * point + chunks.data[chunk * chunks.stride + power];
+        let column = &chunks.columns[power * count..(power + 1) * count];
+        for (value, &coefficient) in values.iter_mut().zip(column) {
+            *value = *value * point + coefficient;
         }
         until_reduction -= 1;
         if until_reduction == 0 {
@@ -611,6 +639,8 @@ fn gcd_modulo_prime(
     let content_gcd = gcd_unless_constant(field, &a_content, &b_content);
     a_chunks.divide_each(field, &a_content);
     b_chunks.divide_each(field, &b_content);
+    a_chunks.transpose();
+    b_chunks.transpose();
     let (a_leading, b_leading) = (a_chunks.leading()?, b_chunks.leading()?);
     let gamma = gcd_unless_constant(field, a_leading, b_leading);
     let degree_in_last = |chunks: &Chunks| {
