@@ -527,18 +527,25 @@ fn evaluate_sparse(field: Field, chunks: &Chunks, point: u64, values: &mut Vec<u
 /// inner index a dense polynomial, increasing in the index.
 type Interpolant = Vec<(usize, Vec<u64>)>;
 
-/// Adds the image `image` at `point` (scaled by `scale`) to `interpolant`
-/// by Newton's formula H ← H + (v − H(α))·q(x)/q(α), where `basis` is
-/// q = Π (x − αᵢ) over the earlier points. Returns whether H changed.
+/// Adds the image `image` at `point` (scaled by `scale`) to the workspace's
+/// interpolant by Newton's formula H ← H + (v − H(α))·q(x)/q(α), where the
+/// workspace's Newton basis is q = Π (x − αᵢ) over the earlier points.
+/// Returns whether H changed.
 fn newton_step(
     field: Field,
-    interpolant: &mut Interpolant,
-    spare: &mut Interpolant,
+    workspace: &mut Workspace,
     image: &ModPoly,
     scale: u64,
-    basis: &[u64],
     point: u64,
 ) -> bool {
+    let Workspace {
+        interpolant,
+        spare,
+        pool,
+        newton_basis,
+        ..
+    } = workspace;
+    let basis: &[u64] = newton_basis;
     let basis_inverse = field.inverse(field.evaluate(basis, point));
     let mut changed = false;
     spare.clear();
@@ -572,7 +579,8 @@ fn newton_step(
                 new.next();
                 (
                     new_index,
-                    Vec::with_capacity(basis.len() + 4),
+                    pool.pop()
+                        .unwrap_or_else(|| Vec::with_capacity(basis.len() + 4)),
                     field.mul(value, scale),
                 )
             }
@@ -589,7 +597,9 @@ fn newton_step(
             }
             Field::trim(&mut dense);
         }
-        if !dense.is_empty() {
+        if dense.is_empty() {
+            pool.push(dense);
+        } else {
             spare.push((index, dense));
         }
     }
@@ -597,6 +607,32 @@ fn newton_step(
     std::mem::swap(interpolant, spare);
     *spare = previous;
     changed
+}
+
+/// Buffers of one level of [`gcd_modulo_prime`], kept across its calls (one
+/// per value of the outer variables), so that the inner loops allocate
+/// almost nothing: the interpolant and its spare, the Newton basis, the
+/// univariate images and a pool of dense coefficient vectors.
+#[derive(Default)]
+struct Workspace {
+    interpolant: Interpolant,
+    spare: Interpolant,
+    newton_basis: Vec<u64>,
+    a_buffer: Vec<u64>,
+    b_buffer: Vec<u64>,
+    values: Vec<u64>,
+    leaf_image: ModPoly,
+    pool: Vec<Vec<u64>>,
+}
+
+impl Workspace {
+    /// Empties the interpolant, keeping its coefficient vectors in the pool.
+    fn recycle_interpolant(&mut self) {
+        for (_, mut dense) in self.interpolant.drain(..) {
+            dense.clear();
+            self.pool.push(dense);
+        }
+    }
 }
 
 /// The gcd modulo p of two nonzero polynomials in the variables `0..k`
@@ -616,6 +652,7 @@ fn gcd_modulo_prime(
     b: &ModPoly,
     dims: &[usize],
     degree_hint: Option<usize>,
+    workspaces: &mut [Workspace],
 ) -> Option<(ModPoly, usize)> {
     let k = dims.len();
     if k == 0 {
@@ -656,14 +693,13 @@ fn gcd_modulo_prime(
     let bound =
         degree_in_last(&a_chunks).min(degree_in_last(&b_chunks)) + gamma.len().saturating_sub(1);
     let inner_dims = &dims[..k - 1];
-    let mut interpolant: Interpolant = Vec::new();
-    let mut spare: Interpolant = Vec::new();
-    let mut newton_basis: Vec<u64> = Vec::with_capacity(bound + 3);
-    newton_basis.push(1);
-    let (mut a_buffer, mut b_buffer, mut values) = (Vec::new(), Vec::new(), Vec::new());
+    let (inner_workspaces, own) = workspaces.split_at_mut(k - 1);
+    let workspace = own.first_mut()?;
+    workspace.recycle_interpolant();
+    workspace.newton_basis.clear();
+    workspace.newton_basis.push(1);
     let mut leading_index: Option<usize> = None;
     let mut inner_hint: Option<usize> = None;
-    let mut leaf_image: ModPoly = Vec::new();
     let mut points_used = 0usize;
     let mut point = 0u64;
     let max_point = (bound as u64 + 1) * 4 + 64;
@@ -677,39 +713,42 @@ fn gcd_modulo_prime(
         }
         let image = if k == 2 {
             // The images are univariate: evaluate straight into dense form.
+            let ws = &mut *workspace;
             evaluate_dense(
                 field,
                 &a_chunks,
                 point,
                 inner_dims[0],
-                &mut a_buffer,
-                &mut values,
+                &mut ws.a_buffer,
+                &mut ws.values,
             );
             evaluate_dense(
                 field,
                 &b_chunks,
                 point,
                 inner_dims[0],
-                &mut b_buffer,
-                &mut values,
+                &mut ws.b_buffer,
+                &mut ws.values,
             );
-            field.gcd_in_place(&mut a_buffer, &mut b_buffer);
+            field.gcd_in_place(&mut ws.a_buffer, &mut ws.b_buffer);
+            let mut leaf_image = std::mem::take(&mut ws.leaf_image);
             leaf_image.clear();
             leaf_image.extend(
-                a_buffer
+                ws.a_buffer
                     .iter()
                     .enumerate()
                     .filter(|&(_, &coefficient)| coefficient != 0)
                     .map(|(power, &coefficient)| (power, coefficient)),
             );
-            std::mem::take(&mut leaf_image)
+            leaf_image
         } else {
             let (image, degree) = gcd_modulo_prime(
                 field,
-                &evaluate_sparse(field, &a_chunks, point, &mut values),
-                &evaluate_sparse(field, &b_chunks, point, &mut values),
+                &evaluate_sparse(field, &a_chunks, point, &mut workspace.values),
+                &evaluate_sparse(field, &b_chunks, point, &mut workspace.values),
                 inner_dims,
                 inner_hint,
+                inner_workspaces,
             )?;
             inner_hint = Some(degree);
             image
@@ -720,33 +759,26 @@ fn gcd_modulo_prime(
             Some(Ordering::Greater) => continue,
             // Every earlier point was unlucky: start again from this one.
             Some(Ordering::Less) => {
-                interpolant.clear();
-                newton_basis.clear();
-                newton_basis.push(1);
+                workspace.recycle_interpolant();
+                workspace.newton_basis.clear();
+                workspace.newton_basis.push(1);
                 points_used = 0;
             }
             _ => {}
         }
         leading_index = Some(image_leading);
         let scale = field.evaluate(&gamma, point);
-        let changed = newton_step(
-            field,
-            &mut interpolant,
-            &mut spare,
-            &image,
-            scale,
-            &newton_basis,
-            point,
-        );
+        let changed = newton_step(field, workspace, &image, scale, point);
         // Keep the image's buffer for the next univariate image.
-        leaf_image = image;
-        field.multiply_by_linear(&mut newton_basis, point);
+        workspace.leaf_image = image;
+        field.multiply_by_linear(&mut workspace.newton_basis, point);
         points_used += 1;
         let hinted = degree_hint.is_some_and(|hint| points_used > hint);
         if (!changed && points_used > 1) || points_used > bound || hinted {
             break;
         }
     }
+    let interpolant = &workspace.interpolant;
     let interpolant_degree = interpolant
         .iter()
         .map(|(_, dense)| dense.len().saturating_sub(1))
@@ -758,7 +790,7 @@ fn gcd_modulo_prime(
         return None;
     }
     let mut result: ModPoly = Vec::new();
-    for (index, dense) in &interpolant {
+    for (index, dense) in interpolant {
         let scaled;
         let coefficient: &[u64] = if interpolant_content.len() == 1 && content_gcd.len() == 1 {
             dense
@@ -984,6 +1016,7 @@ pub(crate) fn modular_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
     let mut modulus: u128 = 1;
     let mut residues: Vec<(usize, u128)> = Vec::new();
     let mut leading_index: Option<usize> = None;
+    let mut workspaces: Vec<Workspace> = (0..dims.len()).map(|_| Workspace::default()).collect();
     for &prime in primes() {
         let field = Field::new(prime);
         if a_leading % prime as i64 == 0 || b_leading % prime as i64 == 0 {
@@ -999,9 +1032,14 @@ pub(crate) fn modular_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
                 })
                 .collect()
         };
-        let Some((mut image, _)) =
-            gcd_modulo_prime(field, &reduce(&a_integer), &reduce(&b_integer), &dims, None)
-        else {
+        let Some((mut image, _)) = gcd_modulo_prime(
+            field,
+            &reduce(&a_integer),
+            &reduce(&b_integer),
+            &dims,
+            None,
+            &mut workspaces,
+        ) else {
             continue;
         };
         let image_leading = image.last()?.0;
