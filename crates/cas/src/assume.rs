@@ -190,7 +190,11 @@ impl Expr {
             Node::Symbol(symbol) => symbol
                 .assumptions()
                 .with(&assumption)
-                .map(|assumptions| Expr::raw_symbol(symbol.name(), assumptions))
+                .map(|assumptions| match symbol.constant() {
+                    // A constant stays the constant: `pi().assume(positive())` is π.
+                    Some(constant) => Expr::raw_constant(constant, assumptions),
+                    None => Expr::raw_symbol(symbol.name(), assumptions),
+                })
                 .ok_or_else(|| AssumptionError::Contradictory {
                     name: symbol.name().to_string(),
                 }),

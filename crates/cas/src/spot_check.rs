@@ -103,9 +103,11 @@ fn magnitude(value: Expr, values: &HashMap<Expr, f64>) -> f64 {
     }
 }
 
-/// Symbols and undefined-function values, the leaves that need values.
+/// Symbols and undefined-function values, the leaves that need values
+/// (a constant such as π has its own value and is not sampled).
 fn collect_leaves(value: Expr, found: &mut Vec<Expr>) {
     match value.node() {
+        Node::Symbol(symbol) if symbol.constant().is_some() => {}
         Node::Symbol(_) | Node::Applied(_) if !found.contains(&value) => found.push(value),
         Node::Symbol(_) | Node::Applied(_) => {}
         _ => {

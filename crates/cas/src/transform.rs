@@ -48,7 +48,8 @@ impl Expr {
     }
 
     /// The symbols occurring in `self` (including the `t` inside `y(t)`), in
-    /// canonical order and without repetition.
+    /// canonical order and without repetition. Constants such as π are not
+    /// free symbols.
     pub fn free_symbols(self) -> Vec<Expr> {
         let mut found = BTreeSet::new();
         collect_symbols(self, &mut found);
@@ -189,7 +190,9 @@ fn substitute(
 }
 
 fn collect_symbols(value: Expr, found: &mut BTreeSet<Expr>) {
-    if let Node::Symbol(_) = value.node() {
+    if let Node::Symbol(symbol) = value.node()
+        && symbol.constant().is_none()
+    {
         found.insert(value);
     }
     for child in value.children() {

@@ -32,6 +32,21 @@ fn pi_prints_parses_and_evaluates() {
     assert_eq!(value(p / 2 + 1), PI / 2.0 + 1.0);
     // π is not the user's symbol named `pi`.
     assert_ne!(sym("pi"), p);
+    // Assumptions that π satisfies leave it π; contradicting ones are errors.
+    assert_eq!(p.assume(symlab_cas::positive()), p);
+    assert_eq!(p.assume(symlab_cas::in_open(3, 4)), p);
+    assert!(p.try_assume(symlab_cas::negative()).is_err());
+}
+
+#[test]
+fn pi_is_not_a_free_symbol_and_spot_checks_use_its_value() {
+    let x = sym("x");
+    assert_eq!((pi() * x + 1).free_symbols(), vec![x]);
+    // 4·cos(π/5) = 1 + √5 holds only at π's value, so the numeric check
+    // must not sample π like a symbol.
+    let identity = 4 * cos(pi() / 5) - 1 - sqrt(5);
+    assert!(identity.is_zero_numerically());
+    assert!(!(4 * cos(pi() / 5) - 1).is_zero_numerically());
 }
 
 #[test]
