@@ -12,11 +12,21 @@
 //! `γ = gcd(lc(a), lc(b))` and taking the primitive part after interpolation.
 //! The images of several primes are combined by the Chinese remainder
 //! theorem into symmetric residues (up to four primes, so coefficients up to
-//! about 2¹²³).
+//! about 2¹²³). An interpolation stops when one more point leaves it
+//! unchanged, when it has `bound + 1` points, or — for the second and later
+//! values of an outer variable — after `hint + 1` points, the hint being the
+//! degree its previous sibling needed (see [`gcd_modulo_prime`]).
+//!
+//! Speed (the bench gcd of `crates/cas/benches/core.rs`, see BENCHMARKS.md):
+//! no hardware division in the inner loops (Barrett reduction, reductions
+//! postponed while Horner values fit a `u64`, division-free remainders),
+//! chunks stored flat and power-major so evaluation vectorises, and
+//! per-level [`Workspace`]s so the loops hardly allocate.
 //!
 //! Invariant: a result is never a guess. A nontrivial candidate is returned
-//! only after exact division of both inputs over Z (checked `i128`
-//! arithmetic, no rounding); the only answer given without a division is
+//! only after exact division of both inputs over Z (checked `i64`, redone in
+//! checked `i128` on overflow; no rounding); the only answer given without a
+//! division is
 //! "coprime", and only when an image modulo a prime that divides neither
 //! leading coefficient has degree zero, which proves it (the image of the
 //! gcd divides the gcd of the images, so a lucky image never has a smaller
