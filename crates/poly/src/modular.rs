@@ -1,4 +1,4 @@
-//! Brown's dense modular gcd over word-size primes: the first method [`crate::gcd`]
+//! Brown's dense modular gcd over word-size primes: the first method [`crate::gcd()`]
 //! tries, for polynomials whose coefficients are machine integers (after clearing
 //! denominators) and whose dense size is modest.
 //!
