@@ -1257,6 +1257,22 @@ mod tests {
     }
 
     #[test]
+    fn combines_primes_for_coefficients_beyond_one_prime() {
+        let (x, y, z) = xyz();
+        // Coefficients 2^40 and 3^25 (about 2^39.6) need two primes below 2^31,
+        // and 2^60 · … needs three: the Chinese remaindering must recover them.
+        let big = |value: i64| Rational::from(value);
+        let g = &(&x.scale(&big(1 << 40)) + &y.scale(&big(847_288_609_443))) + &constant(1);
+        let a = &g * &(&x + &z);
+        let b = &g * &(&(&y - &z) + &constant(2));
+        assert_eq!(modular_gcd(&a, &b), Some(g.clone()));
+        let huge = &(&x.scale(&big(1 << 60)) - &y) + &z;
+        let a = &huge * &(&x - &constant(1));
+        let b = &huge * &(&y + &z);
+        assert_eq!(modular_gcd(&a, &b), Some(huge));
+    }
+
+    #[test]
     fn declines_inputs_with_different_variables() {
         let (x, y, _) = xyz();
         // x − 1 and (x − 1)(x·y + 1): the second has y, the first does not.
@@ -1290,6 +1306,47 @@ mod tests {
                 Ok(())
             })
             .unwrap();
+    }
+
+    /// Random polynomials in three variables with coefficients up to 2²⁴,
+    /// so that gcds of their products need several primes.
+    fn wide_poly() -> impl Strategy<Value = Poly> {
+        prop::collection::vec(
+            (
+                prop::collection::vec(0..=2u32, 3),
+                -(1i64 << 24)..=(1i64 << 24),
+            ),
+            1..=4,
+        )
+        .prop_map(|terms| {
+            Poly::from_terms(
+                3,
+                terms
+                    .into_iter()
+                    .map(|(exponents, value)| (exponents, Rational::from(value)))
+                    .collect(),
+            )
+        })
+    }
+
+    #[test]
+    fn agrees_with_the_classical_algorithms_on_wide_coefficients() {
+        let mut runner = seeded_runner(60);
+        let strategy = (wide_poly(), wide_poly(), wide_poly());
+        let used = std::cell::Cell::new(0);
+        runner
+            .run(&strategy, |(a, b, common)| {
+                let (left, right) = (&a * &common, &b * &common);
+                if let Some(g) = modular_gcd(&left, &right) {
+                    prop_assert!(g.is_divisible_by(&common));
+                    prop_assert_eq!(g, classical_gcd(&left, &right));
+                    used.set(used.get() + 1);
+                }
+                Ok(())
+            })
+            .unwrap();
+        let used = used.get();
+        assert!(used > 10, "modular gcd used for only {used} of 60 pairs");
     }
 
     #[test]
