@@ -1,4 +1,4 @@
-//! Brown's dense modular gcd over word-size primes: the first method [`crate::gcd`]
+//! Brown's dense modular gcd over word-size primes: the first method [`crate::gcd()`]
 //! tries, for polynomials whose coefficients are machine integers (after clearing
 //! denominators) and whose dense size is modest.
 //!
@@ -12,11 +12,21 @@
 //! `γ = gcd(lc(a), lc(b))` and taking the primitive part after interpolation.
 //! The images of several primes are combined by the Chinese remainder
 //! theorem into symmetric residues (up to four primes, so coefficients up to
-//! about 2¹²³).
+//! about 2¹²³). An interpolation stops when one more point leaves it
+//! unchanged, when it has `bound + 1` points, or — for the second and later
+//! values of an outer variable — after `hint + 1` points, the hint being the
+//! degree its previous sibling needed (see [`gcd_modulo_prime`]).
+//!
+//! Speed (the bench gcd of `crates/cas/benches/core.rs`, see BENCHMARKS.md):
+//! no hardware division in the inner loops (Barrett reduction, reductions
+//! postponed while Horner values fit a `u64`, division-free remainders),
+//! chunks stored flat and power-major so evaluation vectorises, and
+//! per-level [`Workspace`]s so the loops hardly allocate.
 //!
 //! Invariant: a result is never a guess. A nontrivial candidate is returned
-//! only after exact division of both inputs over Z (checked `i128`
-//! arithmetic, no rounding); the only answer given without a division is
+//! only after exact division of both inputs over Z (checked `i64`, redone in
+//! checked `i128` on overflow; no rounding); the only answer given without a
+//! division is
 //! "coprime", and only when an image modulo a prime that divides neither
 //! leading coefficient has degree zero, which proves it (the image of the
 //! gcd divides the gcd of the images, so a lucky image never has a smaller
@@ -130,9 +140,14 @@ impl Field {
     }
 
     fn mul(self, left: u64, right: u64) -> u64 {
-        let product = left * right;
-        let quotient = ((u128::from(product) * u128::from(self.barrett)) >> 64) as u64;
-        let mut remainder = product - quotient * self.prime;
+        self.reduce(left * right)
+    }
+
+    /// `value mod prime` for any `u64` (Barrett): the estimated quotient
+    /// `⌊value·barrett / 2⁶⁴⌋` is at most two below `⌊value / prime⌋`.
+    fn reduce(self, value: u64) -> u64 {
+        let quotient = ((u128::from(value) * u128::from(self.barrett)) >> 64) as u64;
+        let mut remainder = value - quotient * self.prime;
         if remainder >= self.prime {
             remainder -= self.prime;
         }
@@ -140,6 +155,14 @@ impl Field {
             remainder -= self.prime;
         }
         remainder
+    }
+
+    /// How many Horner steps `acc·point + c` can run on a reduced `acc`
+    /// before the value might leave a `u64`: each step adds the bits of
+    /// `point` (and at most one carry) to a value below 2³².
+    fn lazy_steps(point: u64) -> usize {
+        let bits = 64 - point.leading_zeros() as usize;
+        (31 / (bits + 1)).max(1)
     }
 
     fn power(self, mut base: u64, mut exponent: u64) -> u64 {
@@ -166,7 +189,7 @@ impl Field {
         old_s.rem_euclid(self.prime as i64) as u64
     }
 
-    fn reduce(self, value: i64) -> u64 {
+    fn residue_of(self, value: i64) -> u64 {
         value.rem_euclid(self.prime as i64) as u64
     }
 
@@ -179,10 +202,23 @@ impl Field {
         }
     }
 
+    /// `poly(point)` by Horner's rule, reducing only every
+    /// [`Field::lazy_steps`] steps (evaluation points are small integers).
     fn evaluate(self, poly: &[u64], point: u64) -> u64 {
-        poly.iter().rev().fold(0, |value, &coefficient| {
-            self.add(self.mul(value, point), coefficient)
-        })
+        let steps = Field::lazy_steps(point);
+        let mut value = 0u64;
+        // A countdown, not `count % steps`: a division per step would cost
+        // more than the reductions it saves.
+        let mut until_reduction = steps;
+        for &coefficient in poly.iter().rev() {
+            value = value * point + coefficient;
+            until_reduction -= 1;
+            if until_reduction == 0 {
+                value = self.reduce(value);
+                until_reduction = steps;
+            }
+        }
+        self.reduce(value)
     }
 
     fn scale(self, poly: &mut [u64], factor: u64) {
@@ -199,20 +235,27 @@ impl Field {
         }
     }
 
-    /// `first mod second` in place (`second` nonzero).
+    /// A nonzero constant multiple of `first mod second`, in place
+    /// (`second` nonzero): each step replaces `first` by
+    /// `lc(second)·first − lc(first)·x^s·second`, which needs no inverse —
+    /// the gcd only cares about remainders up to a unit, and an inverse
+    /// (an extended Euclid of hardware divisions) per step was the slowest
+    /// part of the univariate gcds.
     fn remainder(self, first: &mut Vec<u64>, second: &[u64]) {
         let degree = second.len() - 1;
-        let leading_inverse = self.inverse(second[degree]);
+        let second_leading = second[degree];
         while first.len() > degree {
             let shift = first.len() - 1 - degree;
-            let factor = self.mul(first[first.len() - 1], leading_inverse);
-            if factor != 0 {
-                for (index, &coefficient) in second.iter().enumerate() {
-                    let slot = &mut first[index + shift];
-                    *slot = self.sub(*slot, self.mul(factor, coefficient));
-                }
-            }
+            let first_leading = first[first.len() - 1];
             first.pop();
+            // Both products are below 2⁶², so their sum is one reduction.
+            let negated_leading = self.sub(0, first_leading);
+            for slot in &mut first[..shift] {
+                *slot = self.mul(*slot, second_leading);
+            }
+            for (slot, &coefficient) in first[shift..].iter_mut().zip(&second[..degree]) {
+                *slot = self.reduce(*slot * second_leading + negated_leading * coefficient);
+            }
             Field::trim(first);
         }
     }
@@ -306,28 +349,41 @@ struct Chunks {
     lengths: Vec<usize>,
     data: Vec<u64>,
     stride: usize,
+    /// The same coefficients power-major (`columns[power · len + chunk]`),
+    /// made by [`Chunks::transpose`] for evaluation.
+    columns: Vec<u64>,
 }
 
 impl Chunks {
     fn of(poly: &ModPoly, last_dim: usize) -> Chunks {
-        let mut chunks = Chunks {
-            indices: Vec::new(),
-            lengths: Vec::new(),
-            data: Vec::new(),
-            stride: last_dim,
-        };
-        for &(index, coefficient) in poly {
-            let (outer, power) = (index / last_dim, index % last_dim);
-            if chunks.indices.last() != Some(&outer) {
-                chunks.indices.push(outer);
-                chunks.lengths.push(0);
-                chunks.data.resize(chunks.data.len() + last_dim, 0);
+        // Terms come in increasing index, so a division is needed only when
+        // a term passes the end of the current chunk.
+        let mut indices = Vec::new();
+        let mut lengths = Vec::new();
+        let mut powers = Vec::with_capacity(poly.len());
+        let (mut base, mut end) = (0usize, 0usize);
+        for &(index, _) in poly {
+            if indices.is_empty() || index >= end {
+                let outer = index / last_dim;
+                base = outer * last_dim;
+                end = base + last_dim;
+                indices.push(outer);
+                lengths.push(0);
             }
-            let chunk = chunks.indices.len() - 1;
-            chunks.data[chunk * last_dim + power] = coefficient;
-            chunks.lengths[chunk] = power + 1;
+            powers.push((indices.len() - 1, index - base));
         }
-        chunks
+        let mut data = vec![0; indices.len() * last_dim];
+        for (&(chunk, power), &(_, coefficient)) in powers.iter().zip(poly) {
+            data[chunk * last_dim + power] = coefficient;
+            lengths[chunk] = power + 1;
+        }
+        Chunks {
+            indices,
+            lengths,
+            data,
+            stride: last_dim,
+            columns: Vec::new(),
+        }
     }
 
     fn len(&self) -> usize {
@@ -345,6 +401,22 @@ impl Chunks {
 
     fn leading(&self) -> Option<&[u64]> {
         self.len().checked_sub(1).map(|last| self.chunk(last))
+    }
+
+    /// Fills `columns` from `data` (after the last change to `data`).
+    fn transpose(&mut self) {
+        let (count, longest) = (self.len(), self.longest());
+        self.columns.clear();
+        self.columns.resize(count * longest, 0);
+        for chunk in 0..count {
+            for power in 0..self.lengths[chunk] {
+                self.columns[power * count + chunk] = self.data[chunk * self.stride + power];
+            }
+        }
+    }
+
+    fn longest(&self) -> usize {
+        self.lengths.iter().copied().max().unwrap_or(0)
     }
 
     /// Divides every chunk by `divisor` (an exact division).
@@ -393,23 +465,71 @@ fn gcd_unless_constant(field: Field, first: &[u64], second: &[u64]) -> Vec<u64> 
     }
 }
 
-/// The dense univariate image of `chunks` at `point`, into `buffer`.
-fn evaluate_dense(field: Field, chunks: &Chunks, point: u64, length: usize, buffer: &mut Vec<u64>) {
-    buffer.clear();
-    buffer.resize(length, 0);
-    for (index, coefficient) in chunks.iter() {
-        buffer[index] = field.evaluate(coefficient, point);
+/// The values of all chunks at `point`, in chunk order, into `values`.
+///
+/// Horner's rule runs power by power across all chunks rather than chunk by
+/// chunk, on the power-major `columns` (see [`Chunks::transpose`]): the
+/// chunks' multiply–add chains are independent and contiguous, so the
+/// compiler vectorises them and the processor overlaps them. The zeros
+/// above a chunk's length do not change its value.
+fn evaluate_chunks(field: Field, chunks: &Chunks, point: u64, values: &mut Vec<u64>) {
+    let count = chunks.len();
+    values.clear();
+    values.resize(count, 0);
+    let longest = chunks.longest();
+    debug_assert_eq!(
+        chunks.columns.len(),
+        count * longest,
+        "chunks not transposed"
+    );
+    let steps = Field::lazy_steps(point);
+    let mut until_reduction = steps;
+    for power in (0..longest).rev() {
+        let column = &chunks.columns[power * count..(power + 1) * count];
+        for (value, &coefficient) in values.iter_mut().zip(column) {
+            *value = *value * point + coefficient;
+        }
+        until_reduction -= 1;
+        if until_reduction == 0 {
+            for value in values.iter_mut() {
+                *value = field.reduce(*value);
+            }
+            until_reduction = steps;
+        }
+    }
+    for value in values.iter_mut() {
+        *value = field.reduce(*value);
     }
 }
 
-/// The image of `chunks` at `point` as a polynomial in one variable fewer.
-fn evaluate_sparse(field: Field, chunks: &Chunks, point: u64) -> ModPoly {
+/// The dense univariate image of `chunks` at `point`, into `buffer`
+/// (`values` is scratch).
+fn evaluate_dense(
+    field: Field,
+    chunks: &Chunks,
+    point: u64,
+    length: usize,
+    buffer: &mut Vec<u64>,
+    values: &mut Vec<u64>,
+) {
+    evaluate_chunks(field, chunks, point, values);
+    buffer.clear();
+    buffer.resize(length, 0);
+    for (&index, &value) in chunks.indices.iter().zip(values.iter()) {
+        buffer[index] = value;
+    }
+}
+
+/// The image of `chunks` at `point` as a polynomial in one variable fewer
+/// (`values` is scratch).
+fn evaluate_sparse(field: Field, chunks: &Chunks, point: u64, values: &mut Vec<u64>) -> ModPoly {
+    evaluate_chunks(field, chunks, point, values);
     chunks
+        .indices
         .iter()
-        .filter_map(|(index, coefficient)| {
-            let value = field.evaluate(coefficient, point);
-            (value != 0).then_some((index, value))
-        })
+        .zip(values.iter())
+        .filter(|&(_, &value)| value != 0)
+        .map(|(&index, &value)| (index, value))
         .collect()
 }
 
@@ -417,22 +537,31 @@ fn evaluate_sparse(field: Field, chunks: &Chunks, point: u64) -> ModPoly {
 /// inner index a dense polynomial, increasing in the index.
 type Interpolant = Vec<(usize, Vec<u64>)>;
 
-/// Adds the image `image` at `point` (scaled by `scale`) to `interpolant`
-/// by Newton's formula H ← H + (v − H(α))·q(x)/q(α), where `basis` is
-/// q = Π (x − αᵢ) over the earlier points. Returns whether H changed.
+/// Adds the image `image` at `point` (scaled by `scale`) to the workspace's
+/// interpolant by Newton's formula H ← H + (v − H(α))·q(x)/q(α), where the
+/// workspace's Newton basis is q = Π (x − αᵢ) over the earlier points.
+/// Returns whether H changed.
 fn newton_step(
     field: Field,
-    interpolant: &mut Interpolant,
-    spare: &mut Interpolant,
+    workspace: &mut Workspace,
     image: &ModPoly,
     scale: u64,
-    basis: &[u64],
     point: u64,
 ) -> bool {
+    let Workspace {
+        interpolant,
+        spare,
+        pool,
+        newton_basis,
+        ..
+    } = workspace;
+    let basis: &[u64] = newton_basis;
     let basis_inverse = field.inverse(field.evaluate(basis, point));
     let mut changed = false;
     spare.clear();
-    let mut old = std::mem::take(interpolant).into_iter().peekable();
+    // Drained rather than consumed, so that its buffer becomes the next spare.
+    let mut previous = std::mem::take(interpolant);
+    let mut old = previous.drain(..).peekable();
     let mut new = image.iter().peekable();
     loop {
         let (index, mut dense, target) = match (old.peek(), new.peek()) {
@@ -460,7 +589,8 @@ fn newton_step(
                 new.next();
                 (
                     new_index,
-                    Vec::with_capacity(basis.len() + 4),
+                    pool.pop()
+                        .unwrap_or_else(|| Vec::with_capacity(basis.len() + 4)),
                     field.mul(value, scale),
                 )
             }
@@ -477,22 +607,66 @@ fn newton_step(
             }
             Field::trim(&mut dense);
         }
-        if !dense.is_empty() {
+        if dense.is_empty() {
+            pool.push(dense);
+        } else {
             spare.push((index, dense));
         }
     }
+    drop(old);
     std::mem::swap(interpolant, spare);
+    *spare = previous;
     changed
+}
+
+/// Buffers of one level of [`gcd_modulo_prime`], kept across its calls (one
+/// per value of the outer variables), so that the inner loops allocate
+/// almost nothing: the interpolant and its spare, the Newton basis, the
+/// univariate images and a pool of dense coefficient vectors.
+#[derive(Default)]
+struct Workspace {
+    interpolant: Interpolant,
+    spare: Interpolant,
+    newton_basis: Vec<u64>,
+    a_buffer: Vec<u64>,
+    b_buffer: Vec<u64>,
+    values: Vec<u64>,
+    leaf_image: ModPoly,
+    pool: Vec<Vec<u64>>,
+}
+
+impl Workspace {
+    /// Empties the interpolant, keeping its coefficient vectors in the pool.
+    fn recycle_interpolant(&mut self) {
+        for (_, mut dense) in self.interpolant.drain(..) {
+            dense.clear();
+            self.pool.push(dense);
+        }
+    }
 }
 
 /// The gcd modulo p of two nonzero polynomials in the variables `0..k`
 /// (`dims[i]` bounds the exponents of variable `i`), normalised so that
-/// the coefficient of the lex-leading term is 1 (Brown's PGCD). `None`
-/// when no good evaluation points were found.
-fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> Option<ModPoly> {
+/// the coefficient of the lex-leading term is 1 (Brown's PGCD), and the
+/// degree in the last variable of the interpolant it was built from.
+/// `None` when no good evaluation points were found.
+///
+/// `degree_hint`, the interpolant degree of the previous call at this level
+/// (for the previous value of the caller's variable), stops the
+/// interpolation after `hint + 1` points instead of waiting for one more
+/// point that confirms it. A wrong hint gives a wrong image, which the
+/// exact trial division at the top rejects.
+fn gcd_modulo_prime(
+    field: Field,
+    a: &ModPoly,
+    b: &ModPoly,
+    dims: &[usize],
+    degree_hint: Option<usize>,
+    workspaces: &mut [Workspace],
+) -> Option<(ModPoly, usize)> {
     let k = dims.len();
     if k == 0 {
-        return Some(vec![(0, 1)]);
+        return Some((vec![(0, 1)], 0));
     }
     let last_dim = dims[k - 1];
     if k == 1 {
@@ -504,7 +678,7 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
             result
         };
         let gcd = field.gcd_of_owned(dense(a), dense(b));
-        return Some(sparse_of(&gcd));
+        return Some((sparse_of(&gcd), 0));
     }
     let (mut a_chunks, mut b_chunks) = (Chunks::of(a, last_dim), Chunks::of(b, last_dim));
     let a_content = content_of(field, a_chunks.iter().map(|(_, chunk)| chunk));
@@ -512,6 +686,8 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
     let content_gcd = gcd_unless_constant(field, &a_content, &b_content);
     a_chunks.divide_each(field, &a_content);
     b_chunks.divide_each(field, &b_content);
+    a_chunks.transpose();
+    b_chunks.transpose();
     let (a_leading, b_leading) = (a_chunks.leading()?, b_chunks.leading()?);
     let gamma = gcd_unless_constant(field, a_leading, b_leading);
     let degree_in_last = |chunks: &Chunks| {
@@ -527,12 +703,13 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
     let bound =
         degree_in_last(&a_chunks).min(degree_in_last(&b_chunks)) + gamma.len().saturating_sub(1);
     let inner_dims = &dims[..k - 1];
-    let mut interpolant: Interpolant = Vec::new();
-    let mut spare: Interpolant = Vec::new();
-    let mut newton_basis: Vec<u64> = Vec::with_capacity(bound + 3);
-    newton_basis.push(1);
-    let (mut a_buffer, mut b_buffer) = (Vec::new(), Vec::new());
+    let (inner_workspaces, own) = workspaces.split_at_mut(k - 1);
+    let workspace = own.first_mut()?;
+    workspace.recycle_interpolant();
+    workspace.newton_basis.clear();
+    workspace.newton_basis.push(1);
     let mut leading_index: Option<usize> = None;
+    let mut inner_hint: Option<usize> = None;
     let mut points_used = 0usize;
     let mut point = 0u64;
     let max_point = (bound as u64 + 1) * 4 + 64;
@@ -546,17 +723,45 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
         }
         let image = if k == 2 {
             // The images are univariate: evaluate straight into dense form.
-            evaluate_dense(field, &a_chunks, point, inner_dims[0], &mut a_buffer);
-            evaluate_dense(field, &b_chunks, point, inner_dims[0], &mut b_buffer);
-            field.gcd_in_place(&mut a_buffer, &mut b_buffer);
-            sparse_of(&a_buffer)
-        } else {
-            gcd_modulo_prime(
+            let ws = &mut *workspace;
+            evaluate_dense(
                 field,
-                &evaluate_sparse(field, &a_chunks, point),
-                &evaluate_sparse(field, &b_chunks, point),
+                &a_chunks,
+                point,
+                inner_dims[0],
+                &mut ws.a_buffer,
+                &mut ws.values,
+            );
+            evaluate_dense(
+                field,
+                &b_chunks,
+                point,
+                inner_dims[0],
+                &mut ws.b_buffer,
+                &mut ws.values,
+            );
+            field.gcd_in_place(&mut ws.a_buffer, &mut ws.b_buffer);
+            let mut leaf_image = std::mem::take(&mut ws.leaf_image);
+            leaf_image.clear();
+            leaf_image.extend(
+                ws.a_buffer
+                    .iter()
+                    .enumerate()
+                    .filter(|&(_, &coefficient)| coefficient != 0)
+                    .map(|(power, &coefficient)| (power, coefficient)),
+            );
+            leaf_image
+        } else {
+            let (image, degree) = gcd_modulo_prime(
+                field,
+                &evaluate_sparse(field, &a_chunks, point, &mut workspace.values),
+                &evaluate_sparse(field, &b_chunks, point, &mut workspace.values),
                 inner_dims,
-            )?
+                inner_hint,
+                inner_workspaces,
+            )?;
+            inner_hint = Some(degree);
+            image
         };
         let image_leading = image.last()?.0;
         match leading_index.map(|current| image_leading.cmp(&current)) {
@@ -564,37 +769,38 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
             Some(Ordering::Greater) => continue,
             // Every earlier point was unlucky: start again from this one.
             Some(Ordering::Less) => {
-                interpolant.clear();
-                newton_basis.clear();
-                newton_basis.push(1);
+                workspace.recycle_interpolant();
+                workspace.newton_basis.clear();
+                workspace.newton_basis.push(1);
                 points_used = 0;
             }
             _ => {}
         }
         leading_index = Some(image_leading);
         let scale = field.evaluate(&gamma, point);
-        let changed = newton_step(
-            field,
-            &mut interpolant,
-            &mut spare,
-            &image,
-            scale,
-            &newton_basis,
-            point,
-        );
-        field.multiply_by_linear(&mut newton_basis, point);
+        let changed = newton_step(field, workspace, &image, scale, point);
+        // Keep the image's buffer for the next univariate image.
+        workspace.leaf_image = image;
+        field.multiply_by_linear(&mut workspace.newton_basis, point);
         points_used += 1;
-        if (!changed && points_used > 1) || points_used > bound {
+        let hinted = degree_hint.is_some_and(|hint| points_used > hint);
+        if (!changed && points_used > 1) || points_used > bound || hinted {
             break;
         }
     }
+    let interpolant = &workspace.interpolant;
+    let interpolant_degree = interpolant
+        .iter()
+        .map(|(_, dense)| dense.len().saturating_sub(1))
+        .max()
+        .unwrap_or(0);
     // Primitive part in the inner variables, times the gcd of the contents.
     let interpolant_content = content_of(field, interpolant.iter().map(|(_, dense)| &dense[..]));
     if interpolant_content.is_empty() {
         return None;
     }
     let mut result: ModPoly = Vec::new();
-    for (index, dense) in &interpolant {
+    for (index, dense) in interpolant {
         let scaled;
         let coefficient: &[u64] = if interpolant_content.len() == 1 && content_gcd.len() == 1 {
             dense
@@ -615,7 +821,7 @@ fn gcd_modulo_prime(field: Field, a: &ModPoly, b: &ModPoly, dims: &[usize]) -> O
     for (_, value) in &mut result {
         *value = field.mul(*value, leading_inverse);
     }
-    Some(result)
+    Some((result, interpolant_degree))
 }
 
 /// The nonzero coefficients of a dense univariate polynomial as terms.
@@ -667,9 +873,62 @@ fn integer_gcd(mut a: i128, mut b: i128) -> i128 {
     a
 }
 
-/// True when `dividend` is divisible by `divisor` over Z (dense remainder
-/// with checked `i128` arithmetic; an overflow counts as "not shown").
+/// True when `dividend` is divisible by `divisor` over Z. The division
+/// runs in `i64` when the coefficients allow (native overflow checks) and
+/// is redone in `i128` if an `i64` step overflows; an `i128` overflow counts
+/// as "not shown".
 fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -> bool {
+    let narrow: Option<Vec<(usize, i64)>> = divisor
+        .iter()
+        .map(|&(index, value)| i64::try_from(value).ok().map(|value| (index, value)))
+        .collect();
+    if let Some(narrow) = narrow
+        && let Some(answer) = divides_in(&narrow, dividend, dims)
+    {
+        return answer;
+    }
+    divides_in(divisor, dividend, dims).unwrap_or(false)
+}
+
+/// The integer types [`divides_in`] runs in.
+trait CheckedInteger: Copy + PartialEq + From<i64> {
+    const ZERO: Self;
+    fn checked_rem(self, other: Self) -> Option<Self>;
+    fn checked_div(self, other: Self) -> Option<Self>;
+    fn checked_mul(self, other: Self) -> Option<Self>;
+    fn checked_sub(self, other: Self) -> Option<Self>;
+}
+
+macro_rules! checked_integer {
+    ($type:ty) => {
+        impl CheckedInteger for $type {
+            const ZERO: Self = 0;
+            fn checked_rem(self, other: Self) -> Option<Self> {
+                <$type>::checked_rem(self, other)
+            }
+            fn checked_div(self, other: Self) -> Option<Self> {
+                <$type>::checked_div(self, other)
+            }
+            fn checked_mul(self, other: Self) -> Option<Self> {
+                <$type>::checked_mul(self, other)
+            }
+            fn checked_sub(self, other: Self) -> Option<Self> {
+                <$type>::checked_sub(self, other)
+            }
+        }
+    };
+}
+
+checked_integer!(i64);
+checked_integer!(i128);
+
+/// Exact division by a dense remainder in the integer type `T`: `Some`
+/// answer, or `None` when an intermediate value overflows `T`.
+fn divides_in<T: CheckedInteger>(
+    divisor: &[(usize, T)],
+    dividend: &IntegerImage,
+    dims: &[usize],
+) -> Option<bool> {
     let size: usize = dims.iter().product();
     let exponents_into = |mut index: usize, exponents: &mut [usize]| {
         for (slot, &dim) in exponents.iter_mut().zip(dims).rev() {
@@ -684,7 +943,7 @@ fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -
     };
     let mut exponents = vec![0usize; dims.len()];
     let Some(&(leading_index, leading_value)) = divisor.last() else {
-        return false;
+        return Some(false);
     };
     let leading_exponents = exponents_of(leading_index);
     let mut divisor_degrees = vec![0usize; dims.len()];
@@ -693,17 +952,17 @@ fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -
             *degree = (*degree).max(exponent);
         }
     }
-    let mut remainder = vec![0i128; size];
+    let mut remainder = vec![T::ZERO; size];
     for &(index, value) in &dividend.terms {
-        remainder[index] = i128::from(value);
+        remainder[index] = T::from(value);
     }
     for position in (0..size).rev() {
         let value = remainder[position];
-        if value == 0 {
+        if value == T::ZERO {
             continue;
         }
-        if value % leading_value != 0 {
-            return false;
+        if value.checked_rem(leading_value)? != T::ZERO {
+            return Some(false);
         }
         exponents_into(position, &mut exponents);
         for ((&exponent, &leading), (&degree, &dim)) in exponents
@@ -714,23 +973,17 @@ fn divides(divisor: &[(usize, i128)], dividend: &IntegerImage, dims: &[usize]) -
             // The quotient term's exponent must be non-negative, and the
             // product may not leave the dividend's degrees.
             if exponent < leading || exponent - leading + degree >= dim {
-                return false;
+                return Some(false);
             }
         }
-        let factor = value / leading_value;
+        let factor = value.checked_div(leading_value)?;
         let shift = position - leading_index;
         for &(index, coefficient) in divisor {
-            let Some(product) = factor.checked_mul(coefficient) else {
-                return false;
-            };
             let slot = &mut remainder[index + shift];
-            let Some(difference) = slot.checked_sub(product) else {
-                return false;
-            };
-            *slot = difference;
+            *slot = slot.checked_sub(factor.checked_mul(coefficient)?)?;
         }
     }
-    true
+    Some(true)
 }
 
 /// The gcd of `a` and `b` (same `n_vars`, both with at least two terms and
@@ -773,6 +1026,7 @@ pub(crate) fn modular_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
     let mut modulus: u128 = 1;
     let mut residues: Vec<(usize, u128)> = Vec::new();
     let mut leading_index: Option<usize> = None;
+    let mut workspaces: Vec<Workspace> = (0..dims.len()).map(|_| Workspace::default()).collect();
     for &prime in primes() {
         let field = Field::new(prime);
         if a_leading % prime as i64 == 0 || b_leading % prime as i64 == 0 {
@@ -783,14 +1037,19 @@ pub(crate) fn modular_gcd(a: &Poly, b: &Poly) -> Option<Poly> {
                 .terms
                 .iter()
                 .filter_map(|&(index, value)| {
-                    let residue = field.reduce(value);
+                    let residue = field.residue_of(value);
                     (residue != 0).then_some((index, residue))
                 })
                 .collect()
         };
-        let Some(mut image) =
-            gcd_modulo_prime(field, &reduce(&a_integer), &reduce(&b_integer), &dims)
-        else {
+        let Some((mut image, _)) = gcd_modulo_prime(
+            field,
+            &reduce(&a_integer),
+            &reduce(&b_integer),
+            &dims,
+            None,
+            &mut workspaces,
+        ) else {
             continue;
         };
         let image_leading = image.last()?.0;
@@ -946,10 +1205,32 @@ mod tests {
     fn field_arithmetic_matches_integers() {
         let field = Field::new(101);
         assert_eq!(field.inverse(7), 29); // 7 · 29 = 203 = 2 · 101 + 1
-        assert_eq!(field.reduce(-3), 98);
+        assert_eq!(field.residue_of(-3), 98);
         // (x + 1)(x + 2) and (x + 1)(x + 3) modulo 101: gcd x + 1.
         assert_eq!(field.gcd(&[2, 3, 1], &[3, 4, 1]), vec![1, 1]);
         assert_eq!(field.quotient(&[2, 3, 1], &[1, 1]), vec![2, 1]);
+    }
+
+    #[test]
+    fn trial_division_falls_back_to_i128_on_overflow() {
+        // (x + 2^62) does not divide x^2 + 1: the second quotient term is
+        // −2^62, whose product with 2^62 overflows i64 but not i128.
+        let big = 1i64 << 62;
+        let dividend = IntegerImage {
+            terms: vec![(0, 1), (2, 1)],
+        };
+        assert_eq!(divides_in(&[(0, big), (1, 1)], &dividend, &[3]), None);
+        assert!(!divides(&[(0, i128::from(big)), (1, 1)], &dividend, &[3]));
+        // x^2 − 1 = (x − 1)(x + 1), in both widths.
+        let difference = IntegerImage {
+            terms: vec![(0, -1), (2, 1)],
+        };
+        assert_eq!(
+            divides_in(&[(0, -1i64), (1, 1)], &difference, &[3]),
+            Some(true)
+        );
+        assert!(divides(&[(0, 1i128), (1, 1)], &difference, &[3]));
+        assert!(!divides(&[(0, 2i128), (1, 1)], &difference, &[3]));
     }
 
     #[test]
@@ -973,6 +1254,22 @@ mod tests {
         let skewed = &(&x * &y).scale(&Rational::from(2)) + &constant(3);
         let g = modular_gcd(&(&skewed * &(&x + &z)), &(&skewed * &(&y - &z).pow(2)));
         assert_eq!(g, Some(skewed));
+    }
+
+    #[test]
+    fn combines_primes_for_coefficients_beyond_one_prime() {
+        let (x, y, z) = xyz();
+        // Coefficients 2^40 and 3^25 (about 2^39.6) need two primes below 2^31,
+        // and 2^60 · … needs three: the Chinese remaindering must recover them.
+        let big = |value: i64| Rational::from(value);
+        let g = &(&x.scale(&big(1 << 40)) + &y.scale(&big(847_288_609_443))) + &constant(1);
+        let a = &g * &(&x + &z);
+        let b = &g * &(&(&y - &z) + &constant(2));
+        assert_eq!(modular_gcd(&a, &b), Some(g.clone()));
+        let huge = &(&x.scale(&big(1 << 60)) - &y) + &z;
+        let a = &huge * &(&x - &constant(1));
+        let b = &huge * &(&y + &z);
+        assert_eq!(modular_gcd(&a, &b), Some(huge));
     }
 
     #[test]
@@ -1009,6 +1306,47 @@ mod tests {
                 Ok(())
             })
             .unwrap();
+    }
+
+    /// Random polynomials in three variables with coefficients up to 2²⁴,
+    /// so that gcds of their products need several primes.
+    fn wide_poly() -> impl Strategy<Value = Poly> {
+        prop::collection::vec(
+            (
+                prop::collection::vec(0..=2u32, 3),
+                -(1i64 << 24)..=(1i64 << 24),
+            ),
+            1..=4,
+        )
+        .prop_map(|terms| {
+            Poly::from_terms(
+                3,
+                terms
+                    .into_iter()
+                    .map(|(exponents, value)| (exponents, Rational::from(value)))
+                    .collect(),
+            )
+        })
+    }
+
+    #[test]
+    fn agrees_with_the_classical_algorithms_on_wide_coefficients() {
+        let mut runner = seeded_runner(60);
+        let strategy = (wide_poly(), wide_poly(), wide_poly());
+        let used = std::cell::Cell::new(0);
+        runner
+            .run(&strategy, |(a, b, common)| {
+                let (left, right) = (&a * &common, &b * &common);
+                if let Some(g) = modular_gcd(&left, &right) {
+                    prop_assert!(g.is_divisible_by(&common));
+                    prop_assert_eq!(g, classical_gcd(&left, &right));
+                    used.set(used.get() + 1);
+                }
+                Ok(())
+            })
+            .unwrap();
+        let used = used.get();
+        assert!(used > 10, "modular gcd used for only {used} of 60 pairs");
     }
 
     #[test]
