@@ -280,15 +280,20 @@ fn parse_errors_say_where_and_what_was_expected() {
 
 /// Depth of the nested expressions below: 20 000 levels of a recursive walk take tens of MiB
 /// of stack in a debug build, ten times what a 2 MiB thread holds, so without the guards of
-/// the engine's `stack` module every walk below overflows. (The walks were also run at
-/// 100 000 levels; RELIABILITY.md records it. That depth is not the default because these
-/// tests run unoptimised.)
-const DEEP: usize = 20_000;
+/// the engine's `stack` module every walk below overflows. `SYMLAB_NESTING_DEPTH` sets
+/// another depth (RELIABILITY.md records a run at 100 000; that is not the default because
+/// these tests run unoptimised).
+fn depth() -> usize {
+    std::env::var("SYMLAB_NESTING_DEPTH")
+        .ok()
+        .and_then(|depth| depth.parse().ok())
+        .unwrap_or(20_000)
+}
 
-/// `e_DEEP` of `e_0 = x`, `e_k = sin(e_(k-1)) + x`, built bottom-up.
+/// `e_depth()` of `e_0 = x`, `e_k = sin(e_(k-1)) + x`, built bottom-up.
 fn nested_sines(x: Expr) -> Expr {
     let mut value = x;
-    for _ in 0..DEEP {
+    for _ in 0..depth() {
         value = sin(value) + x;
     }
     value
@@ -305,21 +310,21 @@ fn deeply_nested_expressions_print_without_overflowing_the_stack() {
         )
     });
     // Every level adds `sin(`, `)` and ` + x` to the innermost `x`.
-    assert_eq!(input.len(), DEEP * "sin() + x".len() + 1);
-    assert_eq!(input.matches("sin(").count(), DEEP);
+    assert_eq!(input.len(), depth() * "sin() + x".len() + 1);
+    assert_eq!(input.matches("sin(").count(), depth());
     for length in [plain_length, typst_length] {
-        assert!(length > DEEP * 5, "{length}");
+        assert!(length > depth() * 5, "{length}");
     }
     // LaTeX asks at every call whether the argument holds a fraction (to size the
     // parentheses), which looks at the whole argument: quadratic in the depth, so a tenth.
     let latex = on_small_stack(|| {
         let mut value = sym("x");
-        for _ in 0..DEEP / 10 {
+        for _ in 0..depth() / 10 {
             value = sin(value) + sym("x");
         }
         value.to_latex()
     });
-    assert_eq!(latex.matches("\\sin").count(), DEEP / 10);
+    assert_eq!(latex.matches("\\sin").count(), depth() / 10);
 }
 
 #[test]
@@ -335,7 +340,7 @@ fn deeply_nested_expressions_substitute_differentiate_and_evaluate() {
         // The chain rule by hand: e_k' = cos(e_(k-1))·e_(k-1)' + 1 with e_0' = 1.
         let derivative = diff(value, x).unwrap();
         let (mut level, mut expected) = (x, Expr::one());
-        for _ in 0..DEEP {
+        for _ in 0..depth() {
             expected = cos(level) * expected + 1;
             level = sin(level) + x;
         }
@@ -346,7 +351,7 @@ fn deeply_nested_expressions_substitute_differentiate_and_evaluate() {
         // Numerically: the iteration v ↦ sin(v) + x from v = x, computed directly.
         let x_value = 0.5f64;
         let mut direct = x_value;
-        for _ in 0..DEEP {
+        for _ in 0..depth() {
             direct = direct.sin() + x_value;
         }
         let evaluated = value.eval_f64(&HashMap::from([(x, x_value)])).unwrap();
@@ -367,8 +372,8 @@ fn deeply_nested_products_and_sums_compare_substitute_and_print() {
             }
             value
         };
-        let left = tower(y, DEEP);
-        let right = tower(z, DEEP);
+        let left = tower(y, depth());
+        let right = tower(z, depth());
         assert_ne!(left, right);
         // The canonical order puts y before z, at the bottom as at the top.
         assert_eq!(left.cmp(&right), y.cmp(&z));
@@ -378,8 +383,8 @@ fn deeply_nested_products_and_sums_compare_substitute_and_print() {
         // Printing orders the terms of every sum by degree, which looks at the whole sum
         // below it: quadratic in the depth, so a tenth of the depth here (still far beyond
         // what fits a 2 MiB stack without the guards of `crate::stack`).
-        let printed = tower(y, DEEP / 10).to_input();
-        assert_eq!(printed.len(), DEEP / 10 * "x*( + 1)".len() + 1);
+        let printed = tower(y, depth() / 10).to_input();
+        assert_eq!(printed.len(), depth() / 10 * "x*( + 1)".len() + 1);
         assert!(printed.starts_with("x*(x*(x*("), "{}", &printed[..40]);
     });
 }

@@ -6,7 +6,11 @@
 //! `target/book/html/`.
 //!
 //! **Architecture invariant:** output directories are replaced only by a complete build: the
-//! site is rendered into a staging directory next to the old one and swapped in by renames.
+//! site is rendered into a staging directory next to the old one and swapped in by renames,
+//! and a build killed between those renames is repaired by the next one (see
+//! [`recover_interrupted_swap`]). One build of a book runs at a time: `build`, `test` and
+//! `clean` hold the book lock (`mdbook_symlab::lock`) from loading the book to their last
+//! rename.
 
 mod serve;
 
@@ -17,6 +21,7 @@ use anyhow::{Context, Result, bail};
 use mdbook_driver::MDBook;
 use mdbook_html::HtmlHandlebars;
 use mdbook_renderer::{RenderContext, Renderer};
+use mdbook_symlab::lock::BookLock;
 use mdbook_symlab::{BuildReport, ChapterStatus, SymlabPreprocessor};
 
 const USAGE: &str = "\
@@ -138,11 +143,34 @@ fn find_book_root(start: Option<&Path>) -> Result<PathBuf> {
 }
 
 /// The book with the symlab preprocessor linked in (it replaces the `command` of
-/// `[preprocessor.symlab]`, which is there for stock `mdbook build`).
+/// `[preprocessor.symlab]`, which is there for stock `mdbook build`). The caller holds the
+/// book lock.
+///
+/// Unlike stock mdBook, a chapter listed in `SUMMARY.md` whose file is missing is an error,
+/// not a new empty file: a typo in a link would otherwise publish an empty chapter. And the
+/// site loads nothing from the network, so mdBook's MathJax (from a CDN) is refused.
 fn load_book(root: &Path) -> Result<(MDBook, std::sync::Arc<SymlabPreprocessor>)> {
-    let mut book =
-        MDBook::load(root).with_context(|| format!("loading the book at {}", root.display()))?;
-    let preprocessor = std::sync::Arc::new(SymlabPreprocessor::new());
+    let manifest = root.join("book.toml");
+    let mut config = mdbook_driver::config::Config::from_disk(&manifest)
+        .with_context(|| format!("reading {}", manifest.display()))?;
+    config.build.create_missing = false;
+    if config
+        .html_config()
+        .is_some_and(|html| html.mathjax_support)
+    {
+        bail!(
+            "{}: `mathjax-support = true` in [output.html] would load MathJax from a CDN; symlab \
+             typesets math as MathML, which needs no script: remove the setting",
+            manifest.display()
+        );
+    }
+    let mut book = MDBook::load_with_config(root, config).with_context(|| {
+        format!(
+            "loading the book at {} (every chapter listed in SUMMARY.md must exist)",
+            root.display()
+        )
+    })?;
+    let preprocessor = std::sync::Arc::new(SymlabPreprocessor::for_caller_holding_lock());
     book.with_preprocessor(SharedPreprocessor(preprocessor.clone()));
     Ok((book, preprocessor))
 }
@@ -171,21 +199,45 @@ fn html_directory(book: &MDBook) -> PathBuf {
     book.root.join(&book.config.build.build_dir).join("html")
 }
 
+/// Takes the book lock, saying so if another build holds it.
+fn lock_book(root: &Path) -> Result<BookLock> {
+    BookLock::acquire_with_notice(root).context("locking the book")
+}
+
+/// Repairs the one state a killed build can leave that is not a complete site: the old site
+/// moved aside to `previous` and the new one not yet renamed into `destination`. The old site
+/// goes back; every other leftover (a partial staging directory, a `previous` next to a
+/// complete new site) is removed by the build that follows.
+fn recover_interrupted_swap(destination: &Path, previous: &Path) -> Result<()> {
+    if !destination.exists() && previous.exists() {
+        std::fs::rename(previous, destination).with_context(|| {
+            format!(
+                "restoring the site {} from an interrupted build",
+                destination.display()
+            )
+        })?;
+    }
+    Ok(())
+}
+
 /// Builds the HTML site; the previous site stays in place unless this build completes.
 pub fn build(root: &Path) -> Result<BuildReport> {
+    let _lock = lock_book(root)?;
     let (book, preprocessor) = load_book(root)?;
     let renderer = HtmlHandlebars::new();
-    let (processed, context) = book
-        .preprocess_book(&renderer)
-        .context("preparing the chapters")?;
     let destination = html_directory(&book);
     let parent = destination
         .parent()
         .context("the output directory has no parent")?
         .to_path_buf();
-    std::fs::create_dir_all(&parent).with_context(|| format!("creating {}", parent.display()))?;
     let staging = parent.join(".html-staging");
     let previous = parent.join(".html-previous");
+    // First, so that the old site is back in place even if this build fails.
+    recover_interrupted_swap(&destination, &previous)?;
+    let (processed, context) = book
+        .preprocess_book(&renderer)
+        .context("preparing the chapters")?;
+    std::fs::create_dir_all(&parent).with_context(|| format!("creating {}", parent.display()))?;
     for leftover in [&staging, &previous] {
         if leftover.exists() {
             std::fs::remove_dir_all(leftover)
@@ -223,6 +275,7 @@ pub fn build(root: &Path) -> Result<BuildReport> {
 
 /// Runs every block and self-check without rendering.
 fn test(root: &Path) -> Result<BuildReport> {
+    let _lock = lock_book(root)?;
     let (book, preprocessor) = load_book(root)?;
     struct TestRenderer;
     impl Renderer for TestRenderer {
@@ -242,6 +295,7 @@ fn test(root: &Path) -> Result<BuildReport> {
 }
 
 fn clean(root: &Path) -> Result<()> {
+    let _lock = lock_book(root)?;
     let (book, _) = load_book(root)?;
     for directory in [
         book.root.join(&book.config.build.build_dir),

@@ -25,6 +25,7 @@ pub mod cache;
 pub mod compile;
 pub mod error;
 pub mod generate;
+pub mod lock;
 pub mod math;
 pub mod render;
 pub mod run;
@@ -201,15 +202,28 @@ pub struct BuildReport {
 #[derive(Debug, Default)]
 pub struct SymlabPreprocessor {
     reports: Mutex<Vec<BuildReport>>,
+    /// True when the caller holds the book's [`lock::BookLock`] for the whole build (the CLI
+    /// holds it until the site is swapped in); otherwise each run takes it.
+    caller_holds_lock: bool,
 }
 
 impl SymlabPreprocessor {
     /// The preprocessor's name in `book.toml`.
     pub const NAME: &'static str = "symlab";
 
-    /// A preprocessor with no reports yet.
+    /// A preprocessor with no reports yet; each run takes the book lock itself.
     pub fn new() -> SymlabPreprocessor {
         SymlabPreprocessor::default()
+    }
+
+    /// A preprocessor for a caller that holds the book's [`lock::BookLock`] itself, from
+    /// before the first run until its output is in place (taking it again would wait for
+    /// ever: the lock is not reentrant).
+    pub fn for_caller_holding_lock() -> SymlabPreprocessor {
+        SymlabPreprocessor {
+            caller_holds_lock: true,
+            ..SymlabPreprocessor::default()
+        }
     }
 
     /// The reports of every run so far (one per renderer), oldest first.
@@ -232,6 +246,11 @@ impl Preprocessor for SymlabPreprocessor {
         book: Book,
     ) -> mdbook_preprocessor::errors::Result<Book> {
         let settings = Settings::from_context(context)?;
+        let _lock = if self.caller_holds_lock {
+            None
+        } else {
+            Some(lock::BookLock::acquire_with_notice(&context.root)?)
+        };
         let (book, report) = process_book(
             &context.root,
             &context.config.book.src,
@@ -314,6 +333,7 @@ pub fn process_book(
     let mut failures = Vec::new();
     let mut works: Vec<ChapterWork> = Vec::new();
     let mut used_packages = BTreeMap::new();
+    let tag = book_tag(root);
     for item in book.iter() {
         let BookItem::Chapter(chapter) = item else {
             continue;
@@ -337,7 +357,7 @@ pub fn process_book(
                 continue;
             }
         };
-        let package = unique_package_name(path, &mut used_packages);
+        let package = unique_package_name(path, &tag, &mut used_packages);
         let program = generate_program(&label, &scan.blocks);
         let options = serde_json::to_string(
             &scan
@@ -712,7 +732,17 @@ fn render_chapter(work: &ChapterWork, target: Target) -> Result<String, String> 
     Ok(splice(&work.content, replacements))
 }
 
-fn unique_package_name(path: &Path, used: &mut BTreeMap<String, usize>) -> String {
+/// A short tag of the book's location. Chapter packages carry it because the chapter build
+/// directory may be shared by several books (`$CARGO_TARGET_DIR/symlab/build`): cargo puts
+/// each package's executable at `<target>/debug/<package>` and does not put it there again
+/// when that package is already fresh, so two books with a chapter of the same name would
+/// otherwise run each other's programs.
+fn book_tag(root: &Path) -> String {
+    let location = root.canonicalize().unwrap_or_else(|_| root.to_path_buf());
+    cache::sha256_hex(location.display().to_string().as_bytes())[..8].to_string()
+}
+
+fn unique_package_name(path: &Path, tag: &str, used: &mut BTreeMap<String, usize>) -> String {
     let stem = path.with_extension("").display().to_string();
     let mut name: String = stem
         .chars()
@@ -729,7 +759,7 @@ fn unique_package_name(path: &Path, used: &mut BTreeMap<String, usize>) -> Strin
         .filter(|part| !part.is_empty())
         .collect::<Vec<_>>()
         .join("-");
-    let base = format!("chapter-{name}");
+    let base = format!("chapter-{name}-{tag}");
     let count = used.entry(base.clone()).or_insert(0);
     *count += 1;
     if *count == 1 {

@@ -195,16 +195,24 @@ pub fn run_chapter_program(
 }
 
 /// Caps the child's address space so that a block that allocates without bound fails with an
-/// allocation error instead of exhausting the machine.
+/// allocation error instead of exhausting the machine, and (on Linux) ties the child's life
+/// to this process.
 #[cfg(unix)]
 fn limit_memory(command: &mut Command, bytes: Option<u64>) {
     use std::os::unix::process::CommandExt;
-    let Some(bytes) = bytes else { return };
     // SAFETY: the closure runs in the child between fork and exec, where only
-    // async-signal-safe functions may be called; setrlimit is one, and the closure neither
-    // allocates nor takes locks.
+    // async-signal-safe functions may be called; prctl and setrlimit are system calls, and the
+    // closure neither allocates nor takes locks.
     unsafe {
         command.pre_exec(move || {
+            // The chapter program dies with the preprocessor: a build killed mid-run (Ctrl-C,
+            // a kill from the tests) leaves no block running on its own. Linux only; the
+            // closed stdout pipe ends the program elsewhere at its next output.
+            #[cfg(target_os = "linux")]
+            if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            let Some(bytes) = bytes else { return Ok(()) };
             let limit = libc::rlimit {
                 rlim_cur: bytes as libc::rlim_t,
                 rlim_max: bytes as libc::rlim_t,

@@ -1,0 +1,145 @@
+//! Fuzzing the parser and the simplifier with seeded random inputs (proptest).
+//!
+//! The inputs are random sequences of the grammar's tokens (names, numbers, operators,
+//! function calls, primes, stray commas and `=`), with random bytes mixed in, so most are
+//! ill-formed and some parse. Properties:
+//!
+//! - `parse` never panics, and whatever parses prints back (input form) to text that parses
+//!   to the same expression;
+//! - `simplify`, `expand`, `together` and `diff` never panic on what parses, and a
+//!   simplified expression has the value of the original wherever both are finite.
+//!
+//! CI runs `FUZZ_CASES_DEFAULT` cases per property; a long run sets `PROPTEST_CASES`
+//! (RELIABILITY.md records the runs). Failures found by a run are kept by proptest in
+//! `tests/fuzz.proptest-regressions` and replayed first.
+
+use std::collections::HashMap;
+
+use proptest::prelude::*;
+use symlab_cas::{Expr, Parsed, diff, parse, simplify, sym, together};
+
+/// Cases per property in an ordinary test run.
+const FUZZ_CASES_DEFAULT: u32 = 200;
+
+fn config() -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|cases| cases.parse().ok())
+        .unwrap_or(FUZZ_CASES_DEFAULT);
+    ProptestConfig {
+        cases,
+        // The inputs are cheap to make; shrinking long failures is what takes time.
+        max_shrink_iters: 2000,
+        ..ProptestConfig::default()
+    }
+}
+
+const TOKENS: &[&str] = &[
+    "x",
+    "y",
+    "t",
+    "alpha",
+    "omega_1",
+    "0",
+    "1",
+    "2",
+    "3",
+    "10",
+    "0.5",
+    "1e3",
+    "2.5e-3",
+    "123456789012345678901234567890",
+    "+",
+    "-",
+    "*",
+    "/",
+    "^",
+    "**",
+    "(",
+    ")",
+    "sin(",
+    "cos(",
+    "tan(",
+    "exp(",
+    "log(",
+    "sqrt(",
+    "abs(",
+    "sign(",
+    "atan2(",
+    "heaviside(",
+    "dirac(",
+    "q(",
+    "y'(",
+    "y''(",
+    ",",
+    "=",
+    " ",
+];
+
+/// A random input: grammar tokens, sometimes with random characters in between.
+fn input() -> impl Strategy<Value = String> {
+    let token = prop_oneof![
+        8 => proptest::sample::select(TOKENS).prop_map(str::to_string),
+        1 => "\\PC{0,3}",
+    ];
+    proptest::collection::vec(token, 0..24).prop_map(|tokens| tokens.concat())
+}
+
+/// A balanced input: more of them parse, which the simplifier property needs.
+fn balanced_input() -> impl Strategy<Value = String> {
+    input().prop_map(|mut text| {
+        let open = text.matches('(').count();
+        let close = text.matches(')').count();
+        text.push_str(&")".repeat(open.saturating_sub(close)));
+        text
+    })
+}
+
+fn values() -> HashMap<Expr, f64> {
+    HashMap::from([
+        (sym("x"), 0.37),
+        (sym("y"), -1.21),
+        (sym("t"), 2.05),
+        (sym("alpha"), 0.61),
+        (sym("omega_1"), 3.3),
+    ])
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn parsing_never_panics_and_round_trips(text in input()) {
+        if let Ok(Parsed::Expr(value)) = parse(&text) {
+            let printed = value.to_input();
+            let reparsed = parse(&printed);
+            prop_assert_eq!(
+                reparsed.clone(),
+                Ok(Parsed::Expr(value)),
+                "{:?} printed as {:?}, which parses to {:?}", text, printed, reparsed
+            );
+        }
+    }
+
+    #[test]
+    fn simplifying_never_panics_and_keeps_the_value(text in balanced_input()) {
+        let Ok(Parsed::Expr(value)) = parse(&text) else {
+            return Ok(());
+        };
+        let _ = value.expand();
+        let _ = together(value);
+        let _ = diff(value, sym("x"));
+        if let Ok(simplified) = simplify(value) {
+            let values = values();
+            if let (Ok(before), Ok(after)) = (value.eval_f64(&values), simplified.eval_f64(&values))
+                && before.abs() < 1e6
+            {
+                prop_assert!(
+                    (before - after).abs() <= 1e-6 * (1.0 + before.abs()),
+                    "{:?}: simplify gave {:?}; at the test point {} became {}",
+                    text, simplified, before, after
+                );
+            }
+        }
+    }
+}
