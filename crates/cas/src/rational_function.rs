@@ -147,9 +147,41 @@ impl RationalNormaliser {
             .unwrap_or_else(|| unreachable!("one expression gives one fraction"));
         Ok((ring, fraction.normalised()))
     }
+}
 
-    /// `value` with every kernel's own parts (function arguments, the base
-    /// and exponent of a non-integer power) in normal form; the rational
+impl KernelPartsNormaliser for RationalNormaliser {
+    fn part_normal_form(&mut self, value: Expr) -> Result<Expr, SimplifyError> {
+        self.normal_form(value)
+    }
+}
+
+/// A bottom-up normaliser that brings every kernel's own parts (function
+/// arguments, the base and exponent of a non-integer power) to its normal
+/// form while keeping the rational structure (sums, products, integer
+/// powers) of the expression around them. The rational normal form, the
+/// zero-test normal form and `simplify` differ only in what they do to a
+/// part and to a power with a non-integer exponent; the walk is this one.
+///
+/// Invariant: [`normalise_kernels`](Self::normalise_kernels) returns an
+/// expression equal to its input wherever the input is defined, provided
+/// [`part_normal_form`](Self::part_normal_form) and
+/// [`non_integer_power`](Self::non_integer_power) do.
+pub(crate) trait KernelPartsNormaliser {
+    /// The normal form of one kernel part (a function argument, the base or
+    /// exponent of a non-integer power), usually the normaliser's own
+    /// memoised entry point.
+    fn part_normal_form(&mut self, value: Expr) -> Result<Expr, SimplifyError>;
+
+    /// The kernel `base^exponent` whose exponent is not an integer; by
+    /// default both parts are brought to normal form.
+    fn non_integer_power(&mut self, base: Expr, exponent: Expr) -> Result<Expr, SimplifyError> {
+        Ok(canonical::pow(
+            self.part_normal_form(base)?,
+            self.part_normal_form(exponent)?,
+        )?)
+    }
+
+    /// `value` with every kernel's own parts in normal form; the rational
     /// structure (sums, products, integer powers) is kept.
     fn normalise_kernels(&mut self, value: Expr) -> Result<Expr, SimplifyError> {
         Ok(match value.node() {
@@ -157,12 +189,12 @@ impl RationalNormaliser {
             Node::Applied(applied) => canonical::applied(
                 &applied.name,
                 applied.derivative_order,
-                self.normal_form(applied.argument)?,
+                self.part_normal_form(applied.argument)?,
             ),
             Node::Function(kind, args) => {
                 let args = args
                     .iter()
-                    .map(|&arg| self.normal_form(arg))
+                    .map(|&arg| self.part_normal_form(arg))
                     .collect::<Result<Vec<_>, _>>()?;
                 canonical::function(*kind, &args)?
             }
@@ -187,6 +219,9 @@ impl RationalNormaliser {
         })
     }
 
+    /// `base^exponent` with an integer exponent kept as rational structure
+    /// (its base normalised kernel-wise) and any other exponent handed to
+    /// [`non_integer_power`](Self::non_integer_power).
     fn normalise_power(&mut self, base: Expr, exponent: Expr) -> Result<Expr, SimplifyError> {
         let integer_exponent = exponent
             .as_rational()
@@ -194,10 +229,7 @@ impl RationalNormaliser {
         if integer_exponent {
             Ok(canonical::pow(self.normalise_kernels(base)?, exponent)?)
         } else {
-            Ok(canonical::pow(
-                self.normal_form(base)?,
-                self.normal_form(exponent)?,
-            )?)
+            self.non_integer_power(base, exponent)
         }
     }
 }

@@ -76,7 +76,7 @@ use symlab_poly::{Rational, factor as factor_poly};
 use crate::canonical;
 use crate::expr::{Expr, FunctionKind, Node, View};
 use crate::kernels::{KernelRing, PolyFraction, SimplifyError, reduce_root_powers};
-use crate::rational_function::factorisation_to_expr;
+use crate::rational_function::{KernelPartsNormaliser, factorisation_to_expr};
 use crate::sign::{SignOutcome, is_real, sign_of};
 use crate::spot_check::SpotCheck;
 use crate::trig::{
@@ -354,7 +354,7 @@ impl ZeroNormaliser {
         if let Some(&known) = self.memo.get(&value) {
             return Ok(known);
         }
-        let inner = self.normalise_parts(value)?;
+        let inner = self.normalise_kernels(value)?;
         let (expanded, missing) = expand_with_base_angles(inner, &self.base_angles)?;
         self.missing.merge(&missing);
         let (ring, fraction) = top_level_fraction(expanded)?;
@@ -368,52 +368,11 @@ impl ZeroNormaliser {
         self.memo.insert(value, result);
         Ok(result)
     }
+}
 
-    fn normalise_parts(&mut self, value: Expr) -> Result<Expr, SimplifyError> {
-        Ok(match value.node() {
-            Node::Number(_) | Node::Symbol(_) => value,
-            Node::Applied(applied) => canonical::applied(
-                &applied.name,
-                applied.derivative_order,
-                self.normal_form(applied.argument)?,
-            ),
-            Node::Function(kind, args) => {
-                let args = args
-                    .iter()
-                    .map(|&arg| self.normal_form(arg))
-                    .collect::<Result<Vec<_>, _>>()?;
-                canonical::function(*kind, &args)?
-            }
-            Node::Pow(base, exponent) => self.normalise_power(*base, *exponent)?,
-            Node::Mul(seq) => {
-                let mut factors = vec![Expr::number(seq.number.clone())];
-                for pair in seq.pairs.iter() {
-                    factors.push(self.normalise_power(pair.rest, pair.coefficient)?);
-                }
-                canonical::mul(&factors)?
-            }
-            Node::Add(seq) => {
-                let mut terms = vec![Expr::number(seq.number.clone())];
-                for pair in seq.pairs.iter() {
-                    terms.push(canonical::mul(&[
-                        pair.coefficient,
-                        self.normalise_parts(pair.rest)?,
-                    ])?);
-                }
-                canonical::add(&terms)?
-            }
-        })
-    }
-
-    fn normalise_power(&mut self, base: Expr, exponent: Expr) -> Result<Expr, SimplifyError> {
-        if exponent.as_rational().is_some_and(Rational::is_integer) {
-            Ok(canonical::pow(self.normalise_parts(base)?, exponent)?)
-        } else {
-            Ok(canonical::pow(
-                self.normal_form(base)?,
-                self.normal_form(exponent)?,
-            )?)
-        }
+impl KernelPartsNormaliser for ZeroNormaliser {
+    fn part_normal_form(&mut self, value: Expr) -> Result<Expr, SimplifyError> {
+        self.normal_form(value)
     }
 }
 
@@ -466,54 +425,22 @@ impl Simplifier {
         if let Some(&known) = self.memo.get(&value) {
             return Ok(known);
         }
-        let inner = self.simplify_parts(value)?;
+        let inner = self.normalise_kernels(value)?;
         let result = best_form(inner)?;
         self.memo.insert(value, result);
         Ok(result)
     }
+}
 
-    /// Step 1.
-    fn simplify_parts(&mut self, value: Expr) -> Result<Expr, SimplifyError> {
-        Ok(match value.node() {
-            Node::Number(_) | Node::Symbol(_) => value,
-            Node::Applied(applied) => canonical::applied(
-                &applied.name,
-                applied.derivative_order,
-                self.simplify(applied.argument)?,
-            ),
-            Node::Function(kind, args) => {
-                let args = args
-                    .iter()
-                    .map(|&arg| self.simplify(arg))
-                    .collect::<Result<Vec<_>, _>>()?;
-                canonical::function(*kind, &args)?
-            }
-            Node::Pow(base, exponent) => self.simplify_power(*base, *exponent)?,
-            Node::Mul(seq) => {
-                let mut factors = vec![Expr::number(seq.number.clone())];
-                for pair in seq.pairs.iter() {
-                    factors.push(self.simplify_power(pair.rest, pair.coefficient)?);
-                }
-                canonical::mul(&factors)?
-            }
-            Node::Add(seq) => {
-                let mut terms = vec![Expr::number(seq.number.clone())];
-                for pair in seq.pairs.iter() {
-                    terms.push(canonical::mul(&[
-                        pair.coefficient,
-                        self.simplify_parts(pair.rest)?,
-                    ])?);
-                }
-                canonical::add(&terms)?
-            }
-        })
+/// Step 1: the walk of [`KernelPartsNormaliser`] with every part simplified
+/// and the roots of perfect powers taken.
+impl KernelPartsNormaliser for Simplifier {
+    fn part_normal_form(&mut self, value: Expr) -> Result<Expr, SimplifyError> {
+        self.simplify(value)
     }
 
-    fn simplify_power(&mut self, base: Expr, exponent: Expr) -> Result<Expr, SimplifyError> {
+    fn non_integer_power(&mut self, base: Expr, exponent: Expr) -> Result<Expr, SimplifyError> {
         match exponent.as_rational() {
-            Some(rational) if rational.is_integer() => {
-                Ok(canonical::pow(self.simplify_parts(base)?, exponent)?)
-            }
             Some(rational) => root_of_perfect_powers(self.simplify(base)?, rational),
             None => Ok(canonical::pow(
                 self.simplify(base)?,
