@@ -7,6 +7,7 @@
 
 use crate::equation::Equation;
 use crate::expr::{Expr, FunctionKind, View};
+use crate::laplace::terms::terms_of;
 
 use super::{DsolveError, derivative_of_unknown};
 
@@ -118,24 +119,6 @@ fn first_term_with(expression: Expr, part: Expr) -> Expr {
         .into_iter()
         .find(|term| term.has(part))
         .unwrap_or(expression)
-}
-
-/// The terms of a sum (the whole expression if it is not a sum); a non-zero constant counts.
-fn terms_of(expression: Expr) -> Vec<Expr> {
-    match expression.view() {
-        View::Add { constant, terms } => {
-            let mut all: Vec<Expr> = terms
-                .iter()
-                .map(|pair| pair.coefficient * pair.rest)
-                .collect();
-            let constant = Expr::number(constant.clone());
-            if !constant.is_zero() {
-                all.push(constant);
-            }
-            all
-        }
-        _ => vec![expression],
-    }
 }
 
 /// Terms tᵏ e^{at} cos/sin(bt) with the same (a, b), and the largest k among them.

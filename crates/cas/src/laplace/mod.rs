@@ -17,7 +17,7 @@
 //! never an unevaluated transform that swallows the rest of the sum.
 
 mod denominator;
-mod terms;
+pub(crate) mod terms;
 #[cfg(test)]
 mod tests;
 

@@ -31,7 +31,8 @@ pub(crate) struct ExponentialPolynomialTerm {
     pub(crate) oscillation: Oscillation,
 }
 
-/// The terms of a sum (a non-zero constant counts as a term).
+/// The terms of a sum (the whole expression if it is not a sum; a non-zero constant counts as
+/// a term). Shared with `dsolve`, which reads forcing terms the same way.
 pub(crate) fn terms_of(expression: Expr) -> Vec<Expr> {
     match expression.view() {
         View::Add { constant, terms } => {
