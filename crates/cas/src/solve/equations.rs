@@ -5,6 +5,8 @@
 //! exactly `Σ cⱼ·xⱼ + c₀` with every `cⱼ` and `c₀` free of the unknowns; anything else is a
 //! [`SolveError::Nonlinear`] naming the first offending term.
 
+use std::borrow::Borrow;
+
 use crate::equation::Equation;
 use crate::expr::{Expr, Node};
 use crate::matrix::Matrix;
@@ -150,31 +152,29 @@ impl SolveOutcome {
 
     /// `(unknown, value)` pairs of a unique linear solution, ready for `subs_many`.
     pub fn unique_values(&self) -> Option<Vec<(Expr, Expr)>> {
-        match self {
-            SolveOutcome::Linear {
-                unknowns, analysis, ..
-            } => analysis.solution.unique().map(|x| {
-                unknowns
-                    .iter()
-                    .copied()
-                    .zip(x.entries().iter().copied())
-                    .collect()
-            }),
-            SolveOutcome::Polynomial { .. } => None,
-        }
+        self.linear_values(LinSolution::unique)
     }
 
     /// `(unknown, value)` pairs of the general solution: the unique solution, or the
     /// parametric family in `t₁, t₂, …`; `None` if there is no solution (or for polynomials).
     pub fn parametric_values(&self) -> Option<Vec<(Expr, Expr)>> {
+        self.linear_values(LinSolution::parametric)
+    }
+
+    /// The unknowns paired with the entries of the solution column that `pick` reads off a
+    /// linear solution; `None` where `pick` finds none, and always for polynomials.
+    fn linear_values<'outcome, Column: Borrow<Matrix>>(
+        &'outcome self,
+        pick: impl FnOnce(&'outcome LinSolution) -> Option<Column>,
+    ) -> Option<Vec<(Expr, Expr)>> {
         match self {
             SolveOutcome::Linear {
                 unknowns, analysis, ..
-            } => analysis.solution.parametric().map(|x| {
+            } => pick(&analysis.solution).map(|x| {
                 unknowns
                     .iter()
                     .copied()
-                    .zip(x.entries().iter().copied())
+                    .zip(x.borrow().entries().iter().copied())
                     .collect()
             }),
             SolveOutcome::Polynomial { .. } => None,
