@@ -87,26 +87,15 @@ enum Instruction {
     Unary {
         target: usize,
         operand: usize,
-        function: UnaryFunction,
+        /// A one-argument kind with a value everywhere it is compiled: never `Atan2` (its own
+        /// instruction) nor `Dirac` (a compile error); see [`ApplyUnary`].
+        function: FunctionKind,
     },
     Atan2 {
         target: usize,
         y: usize,
         x: usize,
     },
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum UnaryFunction {
-    Sin,
-    Cos,
-    Tan,
-    Exp,
-    Log,
-    Abs,
-    Sign,
-    Heaviside,
-    Atan,
 }
 
 /// A vector of expressions compiled for fast numeric evaluation at many points.
@@ -406,17 +395,23 @@ unsafe fn write(registers: &mut [f64], index: usize, value: f64) {
     unsafe { *registers.get_unchecked_mut(index) = value }
 }
 
-impl UnaryFunction {
+/// The value of a one-argument function at an `f64`, for the evaluation loop's `Unary`
+/// instructions (which hold the engine's own [`FunctionKind`]).
+trait ApplyUnary {
     /// The function's value at `value`, as `eval_f64` computes it.
+    fn apply(self, value: f64) -> f64;
+}
+
+impl ApplyUnary for FunctionKind {
     fn apply(self, value: f64) -> f64 {
         match self {
-            UnaryFunction::Sin => value.sin(),
-            UnaryFunction::Cos => value.cos(),
-            UnaryFunction::Tan => value.tan(),
-            UnaryFunction::Exp => value.exp(),
-            UnaryFunction::Log => value.ln(),
-            UnaryFunction::Abs => value.abs(),
-            UnaryFunction::Sign => {
+            FunctionKind::Sin => value.sin(),
+            FunctionKind::Cos => value.cos(),
+            FunctionKind::Tan => value.tan(),
+            FunctionKind::Exp => value.exp(),
+            FunctionKind::Log => value.ln(),
+            FunctionKind::Abs => value.abs(),
+            FunctionKind::Sign => {
                 if value > 0.0 {
                     1.0
                 } else if value < 0.0 {
@@ -425,7 +420,7 @@ impl UnaryFunction {
                     0.0
                 }
             }
-            UnaryFunction::Heaviside => {
+            FunctionKind::Heaviside => {
                 if value > 0.0 {
                     1.0
                 } else if value < 0.0 {
@@ -434,7 +429,10 @@ impl UnaryFunction {
                     0.5
                 }
             }
-            UnaryFunction::Atan => value.atan(),
+            FunctionKind::Atan => value.atan(),
+            FunctionKind::Atan2 | FunctionKind::Dirac => {
+                unreachable!("compile emits no Unary instruction for {self:?}")
+            }
         }
     }
 }
@@ -451,7 +449,7 @@ struct Compiler {
 /// first of them (its operand is computed by then, and nothing reads the second's register
 /// before its own position).
 fn fuse_sines_and_cosines(instructions: Vec<Instruction>) -> Vec<Instruction> {
-    let unary = |instruction: &Instruction, wanted: UnaryFunction| match instruction {
+    let unary = |instruction: &Instruction, wanted: FunctionKind| match instruction {
         Instruction::Unary {
             target,
             operand,
@@ -462,8 +460,8 @@ fn fuse_sines_and_cosines(instructions: Vec<Instruction>) -> Vec<Instruction> {
     let mut fused: Vec<Option<Instruction>> = instructions.iter().copied().map(Some).collect();
     for first in 0..instructions.len() {
         for (own, other) in [
-            (UnaryFunction::Sin, UnaryFunction::Cos),
-            (UnaryFunction::Cos, UnaryFunction::Sin),
+            (FunctionKind::Sin, FunctionKind::Cos),
+            (FunctionKind::Cos, FunctionKind::Sin),
         ] {
             let Some((own_target, operand)) = fused[first]
                 .as_ref()
@@ -480,7 +478,7 @@ fn fuse_sines_and_cosines(instructions: Vec<Instruction>) -> Vec<Instruction> {
             if let Some(later) = partner {
                 let (other_target, _) =
                     unary(fused[later].as_ref().expect("found above"), other).expect("found above");
-                let (sine, cosine) = if own == UnaryFunction::Sin {
+                let (sine, cosine) = if own == FunctionKind::Sin {
                     (own_target, other_target)
                 } else {
                     (other_target, own_target)
@@ -629,15 +627,15 @@ impl Compiler {
                     function,
                 };
                 let instruction = match kind {
-                    FunctionKind::Sin => unary(UnaryFunction::Sin),
-                    FunctionKind::Cos => unary(UnaryFunction::Cos),
-                    FunctionKind::Tan => unary(UnaryFunction::Tan),
-                    FunctionKind::Exp => unary(UnaryFunction::Exp),
-                    FunctionKind::Log => unary(UnaryFunction::Log),
-                    FunctionKind::Abs => unary(UnaryFunction::Abs),
-                    FunctionKind::Sign => unary(UnaryFunction::Sign),
-                    FunctionKind::Heaviside => unary(UnaryFunction::Heaviside),
-                    FunctionKind::Atan => unary(UnaryFunction::Atan),
+                    FunctionKind::Sin
+                    | FunctionKind::Cos
+                    | FunctionKind::Tan
+                    | FunctionKind::Exp
+                    | FunctionKind::Log
+                    | FunctionKind::Abs
+                    | FunctionKind::Sign
+                    | FunctionKind::Heaviside
+                    | FunctionKind::Atan => unary(kind),
                     FunctionKind::Atan2 => Instruction::Atan2 {
                         target,
                         y: register(self, args[0]),
@@ -792,7 +790,7 @@ mod tests {
                 matches!(
                     instruction,
                     Instruction::Unary {
-                        function: UnaryFunction::Sin,
+                        function: FunctionKind::Sin,
                         ..
                     }
                 )
@@ -826,7 +824,7 @@ mod tests {
             count(|instruction| matches!(
                 instruction,
                 Instruction::Unary {
-                    function: UnaryFunction::Sin | UnaryFunction::Cos,
+                    function: FunctionKind::Sin | FunctionKind::Cos,
                     ..
                 }
             )),
