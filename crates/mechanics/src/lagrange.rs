@@ -465,21 +465,33 @@ impl<'a> MinorDeterminants<'a> {
     fn adjugate(&mut self) -> Result<Matrix, MechanicsError> {
         let n = self.matrix.n_rows();
         let all = (1u64 << n) - 1;
-        let mut entries = vec![Expr::zero(); n * n];
-        for row in 0..n {
-            for col in 0..n {
-                let cofactor = self.determinant(all & !(1u64 << row), all & !(1u64 << col))?;
-                // adj(A)[col][row] is the cofactor of (row, col).
-                entries[col * n + row] = if (row + col) % 2 == 0 {
-                    cofactor
-                } else {
-                    cofactor.try_mul(Expr::integer(-1))?
-                };
-            }
-        }
-        let rows: Vec<Vec<Expr>> = entries.chunks(n).map(<[Expr]>::to_vec).collect();
-        Ok(Matrix::try_from_rows(rows)?)
+        adjugate_from_minors(n, |row, col| {
+            self.determinant(all & !(1u64 << row), all & !(1u64 << col))
+        })
     }
+}
+
+/// The adjugate of an n×n matrix from its minors: `adj(A)[col][row] = (−1)^(row+col)·m(row, col)`
+/// with `m(row, col) = minor_determinant(row, col)`, the determinant of A without that row and
+/// column. Both ways of computing the minors ([`MinorDeterminants`], Berkowitz) assemble the
+/// adjugate here.
+fn adjugate_from_minors(
+    n: usize,
+    mut minor_determinant: impl FnMut(usize, usize) -> Result<Expr, MechanicsError>,
+) -> Result<Matrix, MechanicsError> {
+    let mut entries = vec![Expr::zero(); n * n];
+    for row in 0..n {
+        for col in 0..n {
+            let minor = minor_determinant(row, col)?;
+            entries[col * n + row] = if (row + col) % 2 == 0 {
+                minor
+            } else {
+                minor.try_mul(Expr::integer(-1))?
+            };
+        }
+    }
+    let rows: Vec<Vec<Expr>> = entries.chunks(n).map(<[Expr]>::to_vec).collect();
+    Ok(Matrix::try_from_rows(rows)?)
 }
 
 /// The adjugate (transposed cofactor matrix) of a square matrix, `A·adj(A) = det(A)·I`, each
@@ -490,25 +502,15 @@ fn adjugate_by_berkowitz(matrix: &Matrix) -> Result<Matrix, MechanicsError> {
     if n == 1 {
         return Ok(Matrix::identity(1));
     }
-    let mut entries = vec![Expr::zero(); n * n];
-    for row in 0..n {
+    adjugate_from_minors(n, |row, col| {
         let keep_rows: Vec<usize> = (0..n).filter(|&r| r != row).collect();
-        for col in 0..n {
-            let keep_cols: Vec<usize> = (0..n).filter(|&c| c != col).collect();
-            let Some(minor) = matrix.select(&keep_rows, &keep_cols) else {
-                continue;
-            };
-            let cofactor = trig_normal_form(minor.det()?)?;
-            // adj(A)[col][row] is the cofactor of (row, col).
-            entries[col * n + row] = if (row + col) % 2 == 0 {
-                cofactor
-            } else {
-                cofactor.try_mul(Expr::integer(-1))?
-            };
+        let keep_cols: Vec<usize> = (0..n).filter(|&c| c != col).collect();
+        // The selection is in range by construction; were it not, the entry stays zero.
+        match matrix.select(&keep_rows, &keep_cols) {
+            Some(minor) => Ok(trig_normal_form(minor.det()?)?),
+            None => Ok(Expr::zero()),
         }
-    }
-    let rows: Vec<Vec<Expr>> = entries.chunks(n).map(<[Expr]>::to_vec).collect();
-    Ok(Matrix::try_from_rows(rows)?)
+    })
 }
 
 /// The nonlinear state space `ẋ = F(x, u)`, `y = h(x, u)` with `x = [qᵀ q̇ᵀ]ᵀ` (1.28), held as
