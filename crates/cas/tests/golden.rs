@@ -175,6 +175,16 @@ fn cases() -> Vec<(&'static str, Shown)> {
         case("float_and_exact", rat(1, 2) * x + 0.25 * x),
         case("negated_sum", -(x + y - z)),
         case("difference_reversed", -(a - b)),
+        // Print-order step 4: a positive term first (`1 − x`), except for a polynomial in
+        // descending powers (`−x² + x − 1`).
+        case("constant_minus_variable", 1 - x),
+        case("constant_minus_two_variables", 1 - x - y),
+        case("descending_powers_keep_a_leading_minus", -x.pow(2) + x - 1),
+        // `lambda` is a main variable: ½λ² + 2αλ + 4 in descending powers of λ.
+        case(
+            "characteristic_polynomial_in_lambda",
+            rat(1, 2) * sym("lambda").pow(2) + 2 * alpha * sym("lambda") + 4,
+        ),
         case("product_of_sums", (x + 1) * (y - 2) * z),
         case("power_of_product", (2 * x * y).pow(3)),
         case("derivative_of_product", diff(x.pow(3) * sin(x), x).unwrap()),

@@ -9,14 +9,27 @@
 //! is explicit ([`Layout::Group`]) and inserted only where precedence
 //! requires it.
 //!
-//! Print order, which may differ from the canonical order: terms of a sum are
-//! sorted by descending degree in the function values of time (coordinates,
-//! higher derivatives first), then by descending total degree in the
-//! symbols, then positive before negative terms, then by descending degree
-//! in the symbols, variables (first letter `r`–`z`) by closeness to `x` as
-//! MATLAB's `symvar` orders them, then parameters alphabetically; constants
-//! come last; factors of a product are shown as
-//! number, symbols, function values, functions, then parenthesised sums.
+//! Print order, which may differ from the canonical (stored) order; only the
+//! printed order changes, the stored expression never does. The terms of a sum
+//! are ordered in these steps:
+//!
+//! 1. by descending degree in the function values of time (coordinates,
+//!    higher derivatives first), then by descending total degree in the
+//!    symbols;
+//! 2. then positive before negative terms, then by descending degree in the
+//!    symbols, variables (first letter `r`–`z`) by closeness to `x` as
+//!    MATLAB's `symvar` orders them, then `lambda` (the variable of
+//!    characteristic polynomials), then parameters alphabetically;
+//! 3. the constant term comes last;
+//! 4. a sum that would then start with a subtracted term while it has an
+//!    added one starts with its first added term instead, as SymPy and
+//!    MATLAB print it: `2 − α²`, `1 − x`, `y − x`, not `−α² + 2`. Exception: a
+//!    sum of three or more terms in strictly descending powers of its leading
+//!    generator keeps its order (`−x² + x − 1`), since a polynomial is read by
+//!    degree.
+//!
+//! Factors of a product are shown as number, symbols, function values,
+//! functions, then parenthesised sums.
 
 use std::cmp::{Ordering, Reverse};
 
@@ -310,12 +323,16 @@ fn generator_rank(value: Expr) -> Option<GeneratorRank> {
 /// The rank of a symbol as a "main variable": names starting with one of
 /// the letters `r`–`z` (the usual variables x, y, z, t, s, …) come first,
 /// ordered by closeness of that letter to `x` as MATLAB's `symvar` does
-/// (the later letter first on ties); all other names (parameters such as a,
-/// b, ω) follow alphabetically.
+/// (the later letter first on ties), then `lambda`, the variable of
+/// characteristic polynomials (so `λ²/2 + 2αλ + 4`, not `2αλ + λ²/2 + 4`);
+/// all other names (parameters such as a, b, ω) follow alphabetically.
 fn closeness_to_x(name: &str) -> (u32, u32) {
     let Some(first) = name.chars().next() else {
         return (2, 0);
     };
+    if name == "lambda" {
+        return (0, u32::MAX);
+    }
     if ('r'..='z').contains(&first) {
         let distance = (first as i64 - 'x' as i64).unsigned_abs() as u32;
         (0, distance * 2 + u32::from(first < 'x'))
@@ -413,9 +430,36 @@ fn sum_layout(constant: &Number, terms: &[Pair]) -> Layout {
         Ordering::Equal => a.cmp(&b),
         other => other,
     });
+    // Degrees in the leading generator, for the descending-powers exception below.
+    let mut leading_degrees: Vec<i64> = match generators.first() {
+        Some(&leading) => values
+            .iter()
+            .map(|&value| numerator_degree(value, leading))
+            .collect(),
+        None => vec![0; values.len()],
+    };
     let mut shown: Vec<(bool, Layout)> = values.into_iter().map(signed_layout).collect();
     if !constant.is_zero() {
         shown.push((constant.is_negative(), number_layout(&constant.neg_abs())));
+        leading_degrees.push(0);
     }
+    put_a_positive_term_first(&mut shown, &leading_degrees);
     Layout::Sum(shown)
+}
+
+/// Step 4 of the print order: a sum that would start with a subtracted term starts with its
+/// first added term instead (`1 − x`, `2 − α²`, `y − x`), unless it is written in strictly
+/// descending powers of its leading generator with three or more terms (`−x² + x − 1` keeps
+/// its order, as a polynomial is read by degree). `leading_degrees[i]` is the degree of
+/// `shown[i]` in the leading generator.
+fn put_a_positive_term_first(shown: &mut [(bool, Layout)], leading_degrees: &[i64]) {
+    let starts_negative = shown.first().is_some_and(|&(negative, _)| negative);
+    let Some(first_positive) = shown.iter().position(|&(negative, _)| !negative) else {
+        return;
+    };
+    let descending_powers =
+        shown.len() >= 3 && leading_degrees.windows(2).all(|pair| pair[0] > pair[1]);
+    if starts_negative && !descending_powers {
+        shown[..=first_positive].rotate_right(1);
+    }
 }
