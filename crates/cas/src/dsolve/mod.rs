@@ -149,6 +149,19 @@ pub enum Stability {
     Undecided,
 }
 
+impl std::fmt::Display for Stability {
+    /// The verdict in words, for prose: "asymptotically stable", "marginally stable",
+    /// "unstable", or "undecided by the assumptions".
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        formatter.write_str(match self {
+            Stability::AsymptoticallyStable => "asymptotically stable",
+            Stability::MarginallyStable => "marginally stable",
+            Stability::Unstable => "unstable",
+            Stability::Undecided => "undecided by the assumptions",
+        })
+    }
+}
+
 /// The solution of `dsolve`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OdeSolution {

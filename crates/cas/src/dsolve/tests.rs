@@ -298,3 +298,18 @@ fn the_repeated_root_check_fails_for_the_wrong_condition() {
         OdeCheck::Failed { .. }
     ));
 }
+
+#[test]
+fn stability_verdicts_read_as_words() {
+    // The prose form of each verdict, as a report would write it (not the enum's Debug name).
+    assert_eq!(
+        Stability::AsymptoticallyStable.to_string(),
+        "asymptotically stable"
+    );
+    assert_eq!(Stability::MarginallyStable.to_string(), "marginally stable");
+    assert_eq!(Stability::Unstable.to_string(), "unstable");
+    assert_eq!(
+        Stability::Undecided.to_string(),
+        "undecided by the assumptions"
+    );
+}

@@ -5,12 +5,14 @@
 //! printed by the expression printers, matrices by the matrix printers), choosing only the
 //! spelling per [`Target`], so the three forms always show the same thing.
 
-use crate::expr::Expr;
+use crate::expr::{Expr, Node};
 use crate::matrix::Matrix;
+use crate::number::Number;
 use crate::print::{print_latex, print_plain, print_typst};
 use crate::solve::{
     LinSolution, LinearSystemAnalysis, PolynomialRoots, Root, RootValue, SolveOutcome,
 };
+use symlab_poly::Rational;
 
 /// Which printer a formula is built for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -156,12 +158,7 @@ impl Root {
                 } else {
                     target.plus_minus().to_string()
                 };
-                let unit = target.imaginary_unit();
-                let imaginary = if imaginary_part.is_one() {
-                    unit.trim_start_matches([' ', '·']).to_string()
-                } else {
-                    format!("{}{unit}", target.expr(*imaginary_part))
-                };
+                let imaginary = imaginary_term(target, *imaginary_part);
                 format!("{real}{sign}{imaginary}")
             }
             RootValue::Numeric { real, imaginary } if *imaginary == 0.0 => target.float(*real),
@@ -184,6 +181,66 @@ impl Root {
         } else {
             value
         }
+    }
+}
+
+/// `b·i` for the imaginary part `b` of a conjugate pair, written as textbooks do: the unit
+/// right after an integer coefficient and before the other factors (`2i√(2 − α²)`, `i√3`,
+/// `3i`). An imaginary part with a denominator or a sum keeps the unit at the end
+/// (`1/2·√3·i`), where it cannot be misread as part of the fraction.
+fn imaginary_term(target: Target, imaginary_part: Expr) -> String {
+    let unit = target.imaginary_unit();
+    let bare_unit = unit.trim_start_matches([' ', '·']);
+    if imaginary_part.is_one() {
+        return bare_unit.to_string();
+    }
+    let fallback = || format!("{}{unit}", target.expr(imaginary_part));
+    // The imaginary part as an integer coefficient times a product without denominator.
+    let (coefficient, rest) = match imaginary_part.node() {
+        Node::Mul(product) => {
+            let Number::Exact(coefficient) = &product.number else {
+                return fallback();
+            };
+            if !coefficient.is_integer()
+                || coefficient.is_negative()
+                || product
+                    .pairs
+                    .iter()
+                    .any(|pair| crate::canonical::looks_negative(pair.coefficient))
+            {
+                return fallback();
+            }
+            let factors: Result<Vec<Expr>, _> = product
+                .pairs
+                .iter()
+                .map(|pair| crate::canonical::pow(pair.rest, pair.coefficient))
+                .collect();
+            match factors.and_then(|factors| crate::canonical::mul(&factors)) {
+                Ok(rest) => (coefficient.clone(), rest),
+                Err(_) => return fallback(),
+            }
+        }
+        Node::Pow(_, exponent) if !crate::canonical::looks_negative(*exponent) => {
+            (Rational::one(), imaginary_part)
+        }
+        Node::Symbol(_) | Node::Applied(_) | Node::Function(..) => {
+            (Rational::one(), imaginary_part)
+        }
+        _ => return fallback(),
+    };
+    let coefficient_text = if coefficient.is_one() {
+        String::new()
+    } else {
+        target.expr(Expr::from(&coefficient))
+    };
+    let rest_text = match rest.node() {
+        Node::Add(_) => format!("({})", target.expr(rest)),
+        _ => target.expr(rest),
+    };
+    if coefficient_text.is_empty() {
+        format!("{bare_unit}{}{rest_text}", target.times())
+    } else {
+        format!("{coefficient_text}{unit}{}{rest_text}", target.times())
     }
 }
 
@@ -267,8 +324,52 @@ mod tests {
         };
         assert_eq!(root.render(Target::Plain), "−1 ± 2·i, multiplicity 2");
         assert_eq!(
+            root.render(Target::Typst),
+            "-1 plus.minus 2 upright(i),quad \"multiplicity 2\""
+        );
+        assert_eq!(
             root.render(Target::Latex),
             "-1 \\pm 2 \\mathrm{i},\\quad \\text{multiplicity 2}"
         );
+    }
+
+    #[test]
+    fn the_imaginary_unit_comes_before_a_root_as_in_textbooks() {
+        // The zeros of ½λ² + 2αλ + 4 for α ∈ (0, 1): λ = −2α ± 2i√(2 − α²).
+        let alpha = crate::sym("alpha").assume(crate::in_open(0, 1));
+        let root = Root {
+            value: RootValue::ConjugatePair {
+                real_part: -2 * alpha,
+                imaginary_part: 2 * crate::sqrt(2 - alpha.pow(2)),
+            },
+            multiplicity: 1,
+        };
+        assert_eq!(root.render(Target::Plain), "−2·α ± 2·i·√(2 − α²)");
+        assert_eq!(
+            root.render(Target::Latex),
+            "-2 \\alpha \\pm 2 \\mathrm{i} \\sqrt{2 - \\alpha^{2}}"
+        );
+        assert_eq!(
+            root.render(Target::Typst),
+            "-2 alpha plus.minus 2 upright(i) sqrt(2 - alpha^2)"
+        );
+        // Without an integer coefficient the unit still leads: ± i√3.
+        let unit_coefficient = Root {
+            value: RootValue::ConjugatePair {
+                real_part: 0.into(),
+                imaginary_part: crate::sqrt(Expr::from(3)),
+            },
+            multiplicity: 1,
+        };
+        assert_eq!(unit_coefficient.render(Target::Plain), "± i·√3");
+        // A fraction keeps the unit at the end, outside the fraction bar.
+        let fraction = Root {
+            value: RootValue::ConjugatePair {
+                real_part: crate::rat(-1, 2),
+                imaginary_part: crate::sqrt(Expr::from(3)) / 2,
+            },
+            multiplicity: 1,
+        };
+        assert_eq!(fraction.render(Target::Plain), "−1/2 ± 1/2·√3·i");
     }
 }
