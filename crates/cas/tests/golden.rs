@@ -180,6 +180,7 @@ fn cases() -> Vec<(&'static str, Shown)> {
         case("constant_minus_variable", 1 - x),
         case("constant_minus_two_variables", 1 - x - y),
         case("descending_powers_keep_a_leading_minus", -x.pow(2) + x - 1),
+        case("linear_form_keeps_variable_order", -2 * x1 + 2 * x2 + x3),
         // `lambda` is a main variable: ½λ² + 2αλ + 4 in descending powers of λ.
         case(
             "characteristic_polynomial_in_lambda",

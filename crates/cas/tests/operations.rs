@@ -85,7 +85,7 @@ fn canonical_construction_rules() {
         (
             "subtracted difference distributes",
             z - (x - y),
-            "y + z - x",
+            "-x + y + z",
         ),
         ("scaled sum in a quotient", 2 * (x + 1) / y, "2*(x + 1)/y"),
         ("sin odd", sin(-x), "-sin(x)"),

@@ -16,17 +16,18 @@
 //! 1. by descending degree in the function values of time (coordinates,
 //!    higher derivatives first), then by descending total degree in the
 //!    symbols;
-//! 2. then positive before negative terms, then by descending degree in the
-//!    symbols, variables (first letter `r`–`z`) by closeness to `x` as
-//!    MATLAB's `symvar` orders them, then `lambda` (the variable of
-//!    characteristic polynomials), then parameters alphabetically;
+//! 2. then by descending degree in the symbols, variables (first letter
+//!    `r`–`z`) by closeness to `x` as MATLAB's `symvar` orders them, then
+//!    `lambda` (the variable of characteristic polynomials), then parameters
+//!    alphabetically; then positive before negative terms;
 //! 3. the constant term comes last;
 //! 4. a sum that would then start with a subtracted term while it has an
 //!    added one starts with its first added term instead, as SymPy and
-//!    MATLAB print it: `2 − α²`, `1 − x`, `y − x`, not `−α² + 2`. Exception: a
-//!    sum of three or more terms in strictly descending powers of its leading
-//!    generator keeps its order (`−x² + x − 1`), since a polynomial is read by
-//!    degree.
+//!    MATLAB print it: `2 − α²`, `1 − x`, `y − x`, not `−α² + 2`. Exceptions,
+//!    for sums of three or more terms: strictly descending powers of the
+//!    leading generator keep their order (`−x² + x − 1`, a polynomial is read
+//!    by degree), and so does a linear form in distinct variables
+//!    (`−2x₁ + 2x₂ + x₃`, read by variable).
 //!
 //! Factors of a product are shown as number, symbols, function values,
 //! functions, then parenthesised sums.
@@ -406,8 +407,9 @@ fn sum_layout(constant: &Number, terms: &[Pair]) -> Layout {
         .partition(|generator| matches!(generator.node(), Node::Applied(_)));
     // Print key, compared in this order: degrees in the function values of
     // time (lexicographic, descending); total degree in the symbols
-    // (descending); positive terms before negative ones (so `a - b`, not
-    // `-b + a`); degrees in the symbols (lexicographic, descending).
+    // (descending); degrees in the symbols (lexicographic, descending);
+    // positive terms before negative ones. A leading minus is then avoided by
+    // step 4 (`put_a_positive_term_first`).
     let key = |value: Expr| {
         let applied_degrees: Vec<i64> = applied
             .iter()
@@ -422,15 +424,16 @@ fn sum_layout(constant: &Number, terms: &[Pair]) -> Layout {
         (
             Reverse(applied_degrees),
             Reverse(total),
-            negative,
             Reverse(symbol_degrees),
+            negative,
         )
     };
     values.sort_by(|&a, &b| match key(a).cmp(&key(b)) {
         Ordering::Equal => a.cmp(&b),
         other => other,
     });
-    // Degrees in the leading generator, for the descending-powers exception below.
+    // Degrees in the leading generator, and whether the sum is a linear form in distinct
+    // symbols (`−2x₁ + 2x₂ + x₃`), for the exceptions of step 4.
     let mut leading_degrees: Vec<i64> = match generators.first() {
         Some(&leading) => values
             .iter()
@@ -438,28 +441,51 @@ fn sum_layout(constant: &Number, terms: &[Pair]) -> Layout {
             .collect(),
         None => vec![0; values.len()],
     };
+    let symbol_monomials: Vec<Vec<i64>> = values
+        .iter()
+        .map(|&value| {
+            generators
+                .iter()
+                .map(|&generator| numerator_degree(value, generator))
+                .collect()
+        })
+        .collect();
+    let linear_form = constant.is_zero()
+        && symbol_monomials.iter().all(|degrees| {
+            degrees.iter().copied().fold(0, i64::saturating_add) == 1
+                && degrees.iter().all(|&degree| degree >= 0)
+        })
+        && symbol_monomials
+            .iter()
+            .enumerate()
+            .all(|(index, degrees)| !symbol_monomials[..index].contains(degrees));
     let mut shown: Vec<(bool, Layout)> = values.into_iter().map(signed_layout).collect();
     if !constant.is_zero() {
         shown.push((constant.is_negative(), number_layout(&constant.neg_abs())));
         leading_degrees.push(0);
     }
-    put_a_positive_term_first(&mut shown, &leading_degrees);
+    put_a_positive_term_first(&mut shown, &leading_degrees, linear_form);
     Layout::Sum(shown)
 }
 
 /// Step 4 of the print order: a sum that would start with a subtracted term starts with its
-/// first added term instead (`1 − x`, `2 − α²`, `y − x`), unless it is written in strictly
-/// descending powers of its leading generator with three or more terms (`−x² + x − 1` keeps
-/// its order, as a polynomial is read by degree). `leading_degrees[i]` is the degree of
-/// `shown[i]` in the leading generator.
-fn put_a_positive_term_first(shown: &mut [(bool, Layout)], leading_degrees: &[i64]) {
+/// first added term instead (`1 − x`, `2 − α²`, `y − x`), unless it has three or more terms
+/// and is written in strictly descending powers of its leading generator (`−x² + x − 1`, as
+/// a polynomial is read by degree) or is a linear form in distinct variables
+/// (`−2x₁ + 2x₂ + x₃`, read by variable). `leading_degrees[i]` is the degree of `shown[i]`
+/// in the leading generator.
+fn put_a_positive_term_first(
+    shown: &mut [(bool, Layout)],
+    leading_degrees: &[i64],
+    linear_form: bool,
+) {
     let starts_negative = shown.first().is_some_and(|&(negative, _)| negative);
     let Some(first_positive) = shown.iter().position(|&(negative, _)| !negative) else {
         return;
     };
-    let descending_powers =
-        shown.len() >= 3 && leading_degrees.windows(2).all(|pair| pair[0] > pair[1]);
-    if starts_negative && !descending_powers {
+    let descending_powers = leading_degrees.windows(2).all(|pair| pair[0] > pair[1]);
+    let keeps_order = shown.len() >= 3 && (descending_powers || linear_form);
+    if starts_negative && !keeps_order {
         shown[..=first_positive].rotate_right(1);
     }
 }
