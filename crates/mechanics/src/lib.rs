@@ -45,9 +45,10 @@
 //! ```
 //!
 //! Layout: `normal_form` (the trig normal form that proves the identities), `rotation`,
-//! `frames` (frames, points, velocities), `energy`, `lagrange`, `linearise`, `pendulum` (the
+//! `frames` (frames, points, velocities), `energy`, `lagrange`, `elimination` (the accelerations factored, for large models), `linearise`, `pendulum` (the
 //! n-link pendulum on a cart), `error`.
 
+mod elimination;
 mod energy;
 mod error;
 mod frames;
@@ -57,6 +58,7 @@ mod normal_form;
 mod pendulum;
 mod rotation;
 
+pub use crate::elimination::FactoredAccelerations;
 pub use crate::energy::{
     RigidBody, generalized_forces_of_force, generalized_forces_of_torque,
     inertia_in_inertial_frame, inertia_tensor, potential_energy, rayleigh_of_coordinates,
