@@ -13,7 +13,7 @@
 //! Hessian of a kinetic energy — no pivot is zero at any state and no row exchange is needed
 //! (Golub & Van Loan, *Matrix Computations*, §4.1).
 
-use symlab_cas::{Expr, Matrix, try_sum};
+use symlab_cas::{Expr, Matrix, View, try_product, try_sum};
 
 use crate::error::MechanicsError;
 use crate::lagrange::LagrangeModel;
@@ -69,6 +69,70 @@ impl LagrangeModel {
             pivots,
         })
     }
+}
+
+/// The coefficients of the accelerations in one residual and the rest, read off its terms in
+/// one pass: for a residual `Σ_j c_j·q̈_j + r` in which every q̈_j occurs only as a plain
+/// factor (exponent 1) of a term, returns `([c_1, …, c_n], r)` unnormalised; `None` for any
+/// other shape (a term with two accelerations, a power or a function of one), which the
+/// caller then treats by differentiation. For an expanded residual this replaces n
+/// differentiations and a substitution, each a walk over the whole residual, by one walk.
+pub(crate) fn split_linear_in_accelerations(
+    residual: Expr,
+    accelerations: &[Expr],
+) -> Option<(Vec<Expr>, Expr)> {
+    let single = [symlab_cas::Pair {
+        rest: residual,
+        coefficient: Expr::one(),
+    }];
+    let (constant, terms): (Expr, &[symlab_cas::Pair]) = match residual.view() {
+        View::Add { constant, terms } => (Expr::number(constant.clone()), terms),
+        _ => (Expr::zero(), &single),
+    };
+    let mut coefficients: Vec<Vec<Expr>> = vec![Vec::new(); accelerations.len()];
+    let mut rest = vec![constant];
+    for term in terms {
+        let found = accelerations
+            .iter()
+            .position(|&a| term.rest.has(a))
+            .map(|index| (index, accelerations[index]));
+        let Some((index, acceleration)) = found else {
+            rest.push(term.coefficient.try_mul(term.rest).ok()?);
+            continue;
+        };
+        let coefficient = if term.rest == acceleration {
+            term.coefficient
+        } else {
+            let View::Mul {
+                coefficient,
+                factors,
+            } = term.rest.view()
+            else {
+                return None;
+            };
+            let mut others = vec![Expr::number(coefficient.clone()), term.coefficient];
+            let mut seen = false;
+            for factor in factors {
+                if factor.rest == acceleration && factor.coefficient.is_one() && !seen {
+                    seen = true;
+                } else {
+                    others.push(factor.rest.try_pow(factor.coefficient).ok()?);
+                }
+            }
+            let coefficient = try_product(&others).ok()?;
+            if !seen || accelerations.iter().any(|&a| coefficient.has(a)) {
+                return None;
+            }
+            coefficient
+        };
+        coefficients[index].push(coefficient);
+    }
+    let coefficients = coefficients
+        .iter()
+        .map(|parts| try_sum(parts))
+        .collect::<Result<Vec<_>, _>>()
+        .ok()?;
+    Some((coefficients, try_sum(&rest).ok()?))
 }
 
 /// Solves `M·x = b` for a symmetric `M` whose leading principal minors are nonzero, by
@@ -173,6 +237,31 @@ mod tests {
         for (value, expected) in x.iter().zip(expected) {
             let value = value.eval_f64(&values).unwrap();
             assert!((value - expected).abs() < 1e-14, "{value} vs {expected}");
+        }
+    }
+
+    #[test]
+    fn coefficients_of_the_accelerations_are_read_off_the_terms() {
+        use symlab_cas::{coord, sin};
+        // r = 3·m·q̈₁ + m·cos(φ)·q̈₂ − k·φ̇ + 5: coefficients [3m, m·cos φ], rest 5 − k·φ̇.
+        let [q_1, q_2, phi] = [coord("q_1"), coord("q_2"), coord("phi")];
+        let [m, k] = [sym("m"), sym("k")];
+        let accelerations = [q_1.ddot(), q_2.ddot()];
+        let residual =
+            Expr::integer(3) * m * q_1.ddot() + m * cos(phi) * q_2.ddot() - k * phi.dot() + Expr::integer(5);
+        let (coefficients, rest) = split_linear_in_accelerations(residual, &accelerations).unwrap();
+        assert_eq!(coefficients, vec![Expr::integer(3) * m, m * cos(phi)]);
+        assert_eq!(rest, Expr::integer(5) - k * phi.dot());
+        // A single acceleration alone, and shapes that need differentiation.
+        let (alone, nothing) = split_linear_in_accelerations(q_2.ddot(), &accelerations).unwrap();
+        assert_eq!(alone, vec![Expr::zero(), Expr::one()]);
+        assert_eq!(nothing, Expr::zero());
+        for other_shape in [
+            m * q_1.ddot().pow(2),
+            m * sin(q_1.ddot()),
+            m * q_1.ddot() * q_2.ddot(),
+        ] {
+            assert_eq!(split_linear_in_accelerations(other_shape + Expr::one(), &accelerations), None);
         }
     }
 

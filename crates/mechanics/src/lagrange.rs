@@ -323,6 +323,20 @@ impl LagrangeModel {
         let mut mass_rows = Vec::with_capacity(n);
         let mut remaining = Vec::with_capacity(n);
         for (equation, &residual) in residuals.iter().enumerate() {
+            // Fast path: one walk over the terms instead of n derivatives and a substitution;
+            // the same values, brought to the same normal form.
+            if let Some((coefficients, rest)) =
+                crate::elimination::split_linear_in_accelerations(residual, &accelerations)
+            {
+                mass_rows.push(
+                    coefficients
+                        .into_iter()
+                        .map(trig_normal_form)
+                        .collect::<Result<Vec<_>, _>>()?,
+                );
+                remaining.push(trig_normal_form(rest.try_mul(Expr::integer(-1))?)?);
+                continue;
+            }
             let mut row = Vec::with_capacity(n);
             for (&acceleration, &q) in accelerations.iter().zip(&self.coordinates) {
                 let coefficient = trig_normal_form(residual.diff(acceleration)?)?;
