@@ -16,7 +16,7 @@
 use symlab_cas::{Expr, Matrix, View, try_product, try_sum};
 
 use crate::error::MechanicsError;
-use crate::lagrange::LagrangeModel;
+use crate::lagrange::{LagrangeModel, StateSpaceModel};
 
 /// The accelerations of a model in factored form: `M = L·D·Lᵀ` and `q̈ = L⁻ᵀ·D⁻¹·L⁻¹·f`, each
 /// acceleration one node of a shared expression graph.
@@ -68,6 +68,20 @@ impl LagrangeModel {
             accelerations,
             pivots,
         })
+    }
+}
+
+impl StateSpaceModel {
+    /// `F(x, u) = [q̇; M(q)⁻¹·f]` (2n×1) with the accelerations by LDLᵀ elimination, unexpanded:
+    /// the same values as [`StateSpaceModel::explicit_rhs`], as a compact shared graph for
+    /// compiling or evaluating (substitute parameter values first, with
+    /// [`StateSpaceModel::subs_many`], so that constant parts fold to numbers).
+    pub fn explicit_rhs_factored(&self) -> Result<Matrix, MechanicsError> {
+        let (accelerations, _) =
+            solve_symmetric_by_ldlt(self.mass_matrix(), self.remaining_terms())?;
+        let mut entries: Vec<Expr> = self.coordinates().iter().map(|&q| q.dot()).collect();
+        entries.extend(accelerations);
+        Ok(Matrix::column(entries))
     }
 }
 
@@ -262,6 +276,35 @@ mod tests {
             m * q_1.ddot() * q_2.ddot(),
         ] {
             assert_eq!(split_linear_in_accelerations(other_shape + Expr::one(), &accelerations), None);
+        }
+    }
+
+    #[test]
+    fn the_factored_state_space_agrees_with_cramers_rule() {
+        use crate::{CartDrive, JointFriction, LinkModel, PendulumConfig, pendulum_on_cart};
+        let config = PendulumConfig {
+            n_links: 2,
+            link_model: LinkModel::General,
+            cart_drive: CartDrive::Force,
+            joint_friction: JointFriction::RelativeRates,
+        };
+        let pendulum = pendulum_on_cart(&config).unwrap();
+        let state_space = pendulum.model.state_space().unwrap();
+        let factored = state_space.explicit_rhs_factored().unwrap();
+        let cramer = state_space.explicit_rhs().unwrap();
+        let mut values: HashMap<Expr, f64> = HashMap::new();
+        for (index, &variable) in state_space.state().iter().enumerate() {
+            values.insert(variable, 0.3 * index as f64 - 0.8);
+        }
+        let names = ["g", "m_W", "F_y", "l_1", "l_2", "l_S1", "l_S2", "m_G1", "m_G2"];
+        let more = ["J_G1xx", "J_G2xx", "k_G1", "k_G2"];
+        for (index, name) in names.iter().chain(&more).enumerate() {
+            values.insert(sym(name), 0.5 + 0.1 * index as f64);
+        }
+        assert_eq!(factored.shape(), (6, 1));
+        for (a, b) in factored.entries().iter().zip(cramer.entries()) {
+            let (a, b) = (a.eval_f64(&values).unwrap(), b.eval_f64(&values).unwrap());
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
         }
     }
 

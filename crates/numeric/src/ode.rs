@@ -10,7 +10,8 @@
 //! t₁ exactly, with one state vector per time; a failed integration is an error, never a
 //! truncated trajectory.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, OVector};
 use ode_solvers::System;
 use ode_solvers::dopri5::Dopri5;
 
@@ -162,12 +163,19 @@ struct ClosureSystem<'a, F> {
     rhs: &'a F,
 }
 
-impl<F: Fn(f64, &[f64], &mut [f64])> System<f64, DVector<f64>> for ClosureSystem<'_, F> {
-    fn system(&self, time: f64, state: &DVector<f64>, derivative: &mut DVector<f64>) {
+impl<F: Fn(f64, &[f64], &mut [f64]), D: Dim> System<f64, OVector<f64, D>> for ClosureSystem<'_, F>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    fn system(&self, time: f64, state: &OVector<f64, D>, derivative: &mut OVector<f64, D>) {
         (self.rhs)(time, state.as_slice(), derivative.as_mut_slice());
     }
 }
 
+/// Dormand–Prince on a state vector of compile-time size for the small systems of the book
+/// (up to 12 states: the vector arithmetic of every stage then allocates nothing, which was a
+/// third of the time for the double pendulum), on a heap vector otherwise. Same method, same
+/// arithmetic, same results.
 fn dormand_prince<F: Fn(f64, &[f64], &mut [f64])>(
     rhs: &F,
     start: f64,
@@ -176,6 +184,31 @@ fn dormand_prince<F: Fn(f64, &[f64], &mut [f64])>(
     options: OdeOptions,
     n_intervals: usize,
 ) -> Result<Trajectory, NumericError> {
+    let arguments = (start, end, initial, options, n_intervals);
+    match initial.len() {
+        1 => dormand_prince_in(rhs, Const::<1>, arguments),
+        2 => dormand_prince_in(rhs, Const::<2>, arguments),
+        3 => dormand_prince_in(rhs, Const::<3>, arguments),
+        4 => dormand_prince_in(rhs, Const::<4>, arguments),
+        5 => dormand_prince_in(rhs, Const::<5>, arguments),
+        6 => dormand_prince_in(rhs, Const::<6>, arguments),
+        7 => dormand_prince_in(rhs, Const::<7>, arguments),
+        8 => dormand_prince_in(rhs, Const::<8>, arguments),
+        10 => dormand_prince_in(rhs, Const::<10>, arguments),
+        12 => dormand_prince_in(rhs, Const::<12>, arguments),
+        size => dormand_prince_in(rhs, Dyn(size), arguments),
+    }
+}
+
+fn dormand_prince_in<F: Fn(f64, &[f64], &mut [f64]), D: Dim>(
+    rhs: &F,
+    dimension: D,
+    (start, end, initial, options, n_intervals): (f64, f64, &[f64], OdeOptions, usize),
+) -> Result<Trajectory, NumericError>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
     let step = (end - start) / n_intervals as f64;
     let system = ClosureSystem { rhs };
     let mut stepper = Dopri5::new(
@@ -183,7 +216,7 @@ fn dormand_prince<F: Fn(f64, &[f64], &mut [f64])>(
         start,
         end,
         step,
-        DVector::from_row_slice(initial),
+        OVector::<f64, D>::from_row_slice_generic(dimension, Const::<1>, initial),
         options.relative_tolerance,
         options.absolute_tolerance,
     );
