@@ -12,6 +12,9 @@
 #   NLINK_TIME_LIMIT=120    seconds per (tool, n); a tool that runs out is not run for
 #                           larger n at that stage (the times only grow with n)
 #   NLINK_TOOLS="symlab sympy maxima symplex"
+#   NLINK_REPEATS=3         fresh processes per (tool, n) for symlab, Maxima and symplex (the
+#                           fastest counts: on a shared machine the noise only adds time);
+#                           SymPy runs once
 # SymPy (pinned) is installed from PyPI into $CARGO_TARGET_DIR/bench-venv, Maxima with
 # apt-get if missing. Raw outputs: $CARGO_TARGET_DIR/bench-nlink/results.jsonl.
 set -euo pipefail
@@ -24,6 +27,7 @@ out="$target/bench-nlink"
 max_n="${NLINK_MAX_N:-12}"
 limit="${NLINK_TIME_LIMIT:-120}"
 tools="${NLINK_TOOLS:-symlab sympy maxima symplex}"
+repeats="${NLINK_REPEATS:-3}"
 sympy_spec="${SYMPY_SPEC:-sympy==1.14.0}"
 mkdir -p "$out"
 results="$out/results.jsonl"
@@ -93,9 +97,16 @@ for n in $(seq 1 "$max_n"); do
         [[ "${stopped[$tool]:-}" == solve ]] && mode=derive
         echo "== $tool n=$n ($mode)" >&2
         status=0
-        run "$tool" "$n" "$mode" || status=$?
+        tries=1
+        [[ "$tool" != sympy ]] && tries="$repeats"
+        for _ in $(seq 1 "$tries"); do
+            run "$tool" "$n" "$mode" || status=$?
+            (( status == 0 )) || break
+        done
         if (( status == 124 )); then
-            if grep -q '"stage": "derive"' "$out/run.txt"; then
+            if grep -q '"stage": "solve"' "$out/run.txt"; then
+                echo "$tool n=$n: evaluating the result at the state ran out of time" >&2
+            elif grep -q '"stage": "derive"' "$out/run.txt"; then
                 stopped[$tool]=solve
                 echo "{\"tool\": \"$tool\", \"n\": $n, \"stage\": \"solve\", \"timed_out\": $limit}" >>"$results"
             else

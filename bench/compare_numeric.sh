@@ -45,7 +45,7 @@ worst = max(abs(a - b) / max(abs(b), 1.0)
 print(f"Load average {sys.argv[3]} at the start, {sys.argv[4]} at the end. Right-hand sides at the "
       f"sample state agree to {worst:.1e} (relative).")
 print()
-print("| right-hand side | integrator | seconds (best of 3) | evaluations | evaluations / s | "
+print("| right-hand side | integrator | seconds (best of 10 Rust, 3 scipy) | evaluations | evaluations / s | "
       "time / symlab compiled |")
 print("|---|---|---:|---:|---:|---:|")
 own = by_name["symlab compiled"]["seconds"]

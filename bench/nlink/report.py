@@ -51,7 +51,14 @@ def main():
     machine, limit = sys.argv[2], float(sys.argv[3])
     by_key = {}
     for record in records:
-        by_key[(record["tool"], record["n"], record["stage"])] = record
+        key = (record["tool"], record["n"], record["stage"])
+        known = by_key.get(key)
+        # Repeated runs: keep the fastest; values (separate records) are the same in each.
+        if known is None or record.get("seconds", float("inf")) < known.get("seconds", float("inf")):
+            by_key[key] = record
+    for (tool, n, stage), record in list(by_key.items()):
+        if stage == "solve_values" and (tool, n, "solve") in by_key:
+            by_key[(tool, n, "solve")] = {**by_key[(tool, n, "solve")], **record, "stage": "solve"}
     ns = sorted({record["n"] for record in records})
     versions = {r["tool"]: r["version"] for r in records if "version" in r}
 
@@ -85,7 +92,8 @@ def main():
 
     print(f"Machine: {machine}.")
     print("Versions: " + ", ".join(f"{tool} {version}" for tool, version in sorted(versions.items()))
-          + f"; time limit {limit:g} s per tool and n; every (tool, n) a fresh process.")
+          + f"; time limit {limit:g} s per tool and n; every (tool, n) a fresh process; "
+          "times are the fastest of the repeats.")
     print()
     print("Agreement at the shared state (max relative difference to symlab; symlab to a numeric "
           "solve of its M·q̈ = f): " + ", ".join(f"{tool} {error:.1e}" for tool, error in worst.items())

@@ -12,12 +12,13 @@ of crates/mechanics/reference/pendulum_on_cart.py. Prints two JSON lines, flushe
 that a time limit on the second keeps the first:
 - `derive`: seconds for building the model and `form_lagranges_equations()`, with M and f
   (M·q̈ = f) at the shared pseudo-random state;
-- `solve`: seconds for the above plus `M.LUsolve(f)` (what `LagrangesMethod.rhs()` does), with
-  the accelerations at that state.
+- `solve`: seconds for the above plus `M.LUsolve(f)` (what `LagrangesMethod.rhs()` does), then
+  `solve_values` with the accelerations at that state.
 The cache is cleared before the timed work, so every call is cold.
 """
 
 import json
+import math
 import sys
 import time
 
@@ -92,8 +93,37 @@ def substitution(n, coordinates):
 
 
 def numbers(matrix, replacements):
-    """The float values of a matrix's entries at the state, row by row."""
-    return [float(entry.xreplace(replacements).evalf(17)) for entry in matrix]
+    """The float values of a matrix's entries at the state, row by row, by one walk over the
+    expression graph that evaluates each distinct subexpression once (`xreplace` and `evalf`
+    would walk the written-out tree, which LUsolve's results make huge)."""
+    memo = {}
+
+    def value(expression):
+        known = memo.get(expression)
+        if known is not None:
+            return known
+        if expression in replacements:
+            result = float(replacements[expression])
+        elif expression.is_Number:
+            result = float(expression)
+        elif expression.is_Add:
+            result = sum(value(argument) for argument in expression.args)
+        elif expression.is_Mul:
+            result = 1.0
+            for argument in expression.args:
+                result *= value(argument)
+        elif expression.is_Pow:
+            result = value(expression.base) ** value(expression.exp)
+        elif isinstance(expression, sp.sin):
+            result = math.sin(value(expression.args[0]))
+        elif isinstance(expression, sp.cos):
+            result = math.cos(value(expression.args[0]))
+        else:
+            result = float(expression.xreplace(replacements).evalf(17))
+        memo[expression] = result
+        return result
+
+    return [value(entry) for entry in matrix]
 
 
 def main():
@@ -114,10 +144,11 @@ def main():
     start = time.perf_counter()
     accelerations = mass.LUsolve(forcing)
     solve_seconds = time.perf_counter() - start
-    record = {"tool": "sympy", "version": sp.__version__, "n": n, "stage": "solve",
-              "seconds": derive_seconds + solve_seconds,
-              "accelerations": numbers(accelerations, replacements)}
-    print(json.dumps(record), flush=True)
+    # The time first: evaluating a large result at the state may run into the time limit.
+    print(json.dumps({"tool": "sympy", "n": n, "stage": "solve",
+                      "seconds": derive_seconds + solve_seconds}), flush=True)
+    print(json.dumps({"tool": "sympy", "n": n, "stage": "solve_values",
+                      "accelerations": numbers(accelerations, replacements)}), flush=True)
     if sys.argv[2:] != ["size"]:
         return
     operations = sum(sp.count_ops(entry) for entry in accelerations)

@@ -11,7 +11,9 @@
 
 use std::time::Instant;
 
-use symplex::dynamics::{GeneralizedCoordinate, euler_lagrange, mass_matrix, total_time_derivative};
+use symplex::dynamics::{
+    GeneralizedCoordinate, euler_lagrange, mass_matrix, total_time_derivative,
+};
 use symplex::prelude::*;
 
 /// The values of bench/nlink/state.py, as (name, value) in the order drawn.
@@ -65,8 +67,14 @@ fn main() {
 
     let start = Instant::now();
     let q: Vec<Ex> = names.iter().map(|name| ctx.symbol(name)).collect();
-    let q_dot: Vec<Ex> = names.iter().map(|name| ctx.symbol(&format!("dot_{name}"))).collect();
-    let q_ddot: Vec<Ex> = names.iter().map(|name| ctx.symbol(&format!("ddot_{name}"))).collect();
+    let q_dot: Vec<Ex> = names
+        .iter()
+        .map(|name| ctx.symbol(&format!("dot_{name}")))
+        .collect();
+    let q_ddot: Vec<Ex> = names
+        .iter()
+        .map(|name| ctx.symbol(&format!("ddot_{name}")))
+        .collect();
     let coordinates: Vec<GeneralizedCoordinate<'_>> = (0..=n)
         .map(|i| GeneralizedCoordinate {
             q: &q[i],
@@ -136,7 +144,11 @@ fn main() {
     let values = shared_values(n);
     let symbols: Vec<Ex> = values.iter().map(|(name, _)| ctx.symbol(name)).collect();
     let pairs: Vec<(&Ex, f64)> = symbols.iter().zip(values.iter().map(|(_, v)| *v)).collect();
-    let at_state = |entry: &Ex| entry.eval_f64_with(&pairs).expect("every symbol has a value");
+    let at_state = |entry: &Ex| {
+        entry
+            .eval_f64_with(&pairs)
+            .expect("every symbol has a value")
+    };
     let mass_values: Vec<f64> = mass.iter().map(at_state).collect();
     let forcing_values: Vec<f64> = forcing.iter().map(at_state).collect();
     println!(

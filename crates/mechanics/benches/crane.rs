@@ -27,11 +27,17 @@ fn main() {
         let start = Instant::now();
         let model = crane_model();
         let model_seconds = start.elapsed().as_secs_f64();
-        model.equations_of_motion().expect("the crane's equations derive");
+        model
+            .equations_of_motion()
+            .expect("the crane's equations derive");
         let equations_seconds = start.elapsed().as_secs_f64() - model_seconds;
         let linear = linearise_crane(&model);
         let total_seconds = start.elapsed().as_secs_f64();
-        assert_eq!(linear.input_at_rest[1], sym("m_M") * sym("g"), "F_Mr = m_M·g");
+        assert_eq!(
+            linear.input_at_rest[1],
+            sym("m_M") * sym("g"),
+            "F_Mr = m_M·g"
+        );
         println!(
             "{{\"model\": {model_seconds:e}, \"equations\": {equations_seconds:e}, \"linearisation\": {:e}, \"total\": {total_seconds:e}}}",
             total_seconds - model_seconds - equations_seconds
@@ -44,7 +50,9 @@ fn main() {
 #[divan::bench(sample_count = 10, sample_size = 1)]
 fn model_equations_linearisation() {
     let model = crane_model();
-    model.equations_of_motion().expect("the crane's equations derive");
+    model
+        .equations_of_motion()
+        .expect("the crane's equations derive");
     black_box(linearise_crane(&model));
 }
 
@@ -76,7 +84,8 @@ fn crane_model() -> LagrangeModel {
         .expect("a body");
     let carriage =
         RigidBody::point_mass(m_w, tower.clone(), column([zero, l_w, zero])).expect("a body");
-    let load = RigidBody::point_mass(m_m, rope.clone(), column([zero, zero, -l_s])).expect("a body");
+    let load =
+        RigidBody::point_mass(m_m, rope.clone(), column([zero, zero, -l_s])).expect("a body");
     let bodies = [&jib, &carriage, &load];
     let kinetic = bodies
         .iter()

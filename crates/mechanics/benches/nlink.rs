@@ -23,7 +23,10 @@ use symlab_mechanics::{
 
 fn main() {
     match std::env::var("SYMLAB_NLINK_ONE_SHOT") {
-        Ok(n) => one_shot(n.parse().expect("SYMLAB_NLINK_ONE_SHOT is a number of links")),
+        Ok(n) => one_shot(
+            n.parse()
+                .expect("SYMLAB_NLINK_ONE_SHOT is a number of links"),
+        ),
         Err(_) => divan::main(),
     }
 }
@@ -107,7 +110,8 @@ impl State {
 /// part unless it is 0 or 1), one per coefficient or exponent other than ±1, and one for a
 /// power or a function; SymPy's `count_ops` counts the same way, up to signs.
 fn local_operations(node: Expr) -> u64 {
-    let non_unit = |coefficient: Expr| u64::from(!(coefficient.is_one() || coefficient == -Expr::one()));
+    let non_unit =
+        |coefficient: Expr| u64::from(!(coefficient.is_one() || coefficient == -Expr::one()));
     match node.view() {
         View::Number(_) | View::Symbol(_) | View::Applied { .. } => 0,
         View::Function { .. } | View::Pow { .. } => 1,
@@ -165,7 +169,12 @@ fn one_shot(n_links: usize) {
     let model = derive(n_links);
     let derive_seconds = start.elapsed().as_secs_f64();
     let equations = model.equations_of_motion().expect("derived above");
-    let mass: Vec<f64> = equations.mass_matrix.entries().iter().map(|&e| evaluate(e)).collect();
+    let mass: Vec<f64> = equations
+        .mass_matrix
+        .entries()
+        .iter()
+        .map(|&e| evaluate(e))
+        .collect();
     let forcing: Vec<f64> = equations
         .remaining_terms
         .entries()
@@ -184,7 +193,11 @@ fn one_shot(n_links: usize) {
     let start = Instant::now();
     let factored = model.accelerations_factored().expect("M(q) is regular");
     let solve_seconds = start.elapsed().as_secs_f64();
-    let accelerations: Vec<f64> = factored.accelerations.iter().map(|&e| evaluate(e)).collect();
+    let accelerations: Vec<f64> = factored
+        .accelerations
+        .iter()
+        .map(|&e| evaluate(e))
+        .collect();
     let (distinct, written_out) = operation_counts(&factored.accelerations);
     println!(
         "{{\"tool\": \"symlab\", \"n\": {n_links}, \"stage\": \"solve\", \"seconds\": {:e}, \"accelerations\": {}, \"operations_graph\": {distinct}, \"operations_tree\": {written_out:e}}}",

@@ -85,12 +85,16 @@ impl StateSpaceModel {
     }
 }
 
-/// The coefficients of the accelerations in one residual and the rest, read off its terms in
-/// one pass: for a residual `Σ_j c_j·q̈_j + r` in which every q̈_j occurs only as a plain
-/// factor (exponent 1) of a term, returns `([c_1, …, c_n], r)` unnormalised; `None` for any
+/// The coefficients of the accelerations in one residual and the negated rest, read off its
+/// terms in one pass: for a residual `Σ_j c_j·q̈_j + r` in which every q̈_j occurs only as a
+/// plain factor (exponent 1) of a term, returns `([c_1, …, c_n], −r)`, each a sum of the
+/// residual's own terms (with q̈_j divided out, or negated), so a residual in the trig normal
+/// form gives parts in the trig normal form: an expanded sum's sub-sums are expanded, and no
+/// compound angle or power of a sine appears that the residual did not have. `None` for any
 /// other shape (a term with two accelerations, a power or a function of one), which the
 /// caller then treats by differentiation. For an expanded residual this replaces n
-/// differentiations and a substitution, each a walk over the whole residual, by one walk.
+/// differentiations and a substitution, each a walk over the whole residual, and n + 1
+/// normalisations, by one walk.
 pub(crate) fn split_linear_in_accelerations(
     residual: Expr,
     accelerations: &[Expr],
@@ -103,15 +107,17 @@ pub(crate) fn split_linear_in_accelerations(
         View::Add { constant, terms } => (Expr::number(constant.clone()), terms),
         _ => (Expr::zero(), &single),
     };
+    let minus_one = Expr::integer(-1);
     let mut coefficients: Vec<Vec<Expr>> = vec![Vec::new(); accelerations.len()];
-    let mut rest = vec![constant];
+    let mut negated_rest = vec![minus_one.try_mul(constant).ok()?];
     for term in terms {
         let found = accelerations
             .iter()
             .position(|&a| term.rest.has(a))
             .map(|index| (index, accelerations[index]));
         let Some((index, acceleration)) = found else {
-            rest.push(term.coefficient.try_mul(term.rest).ok()?);
+            let negated = minus_one.try_mul(term.coefficient).ok()?;
+            negated_rest.push(negated.try_mul(term.rest).ok()?);
             continue;
         };
         let coefficient = if term.rest == acceleration {
@@ -146,7 +152,7 @@ pub(crate) fn split_linear_in_accelerations(
         .map(|parts| try_sum(parts))
         .collect::<Result<Vec<_>, _>>()
         .ok()?;
-    Some((coefficients, try_sum(&rest).ok()?))
+    Some((coefficients, try_sum(&negated_rest).ok()?))
 }
 
 /// Solves `M·x = b` for a symmetric `M` whose leading principal minors are nonzero, by
@@ -166,7 +172,11 @@ fn solve_symmetric_by_ldlt(
     for j in 0..n {
         let mut terms = vec![matrix[(j, j)]];
         for k in 0..j {
-            terms.push(Expr::integer(-1).try_mul(lower[j][k])?.try_mul(scaled[j][k])?);
+            terms.push(
+                Expr::integer(-1)
+                    .try_mul(lower[j][k])?
+                    .try_mul(scaled[j][k])?,
+            );
         }
         let pivot = try_sum(&terms)?;
         if pivot.is_zero() {
@@ -180,7 +190,11 @@ fn solve_symmetric_by_ldlt(
         for i in j + 1..n {
             let mut terms = vec![matrix[(i, j)]];
             for k in 0..j {
-                terms.push(Expr::integer(-1).try_mul(lower[i][k])?.try_mul(scaled[j][k])?);
+                terms.push(
+                    Expr::integer(-1)
+                        .try_mul(lower[i][k])?
+                        .try_mul(scaled[j][k])?,
+                );
             }
             let numerator = try_sum(&terms)?;
             scaled[i][j] = numerator;
@@ -200,7 +214,11 @@ fn solve_symmetric_by_ldlt(
     for i in (0..n).rev() {
         let mut terms = vec![forward[i].try_mul(reciprocals[i])?];
         for k in i + 1..n {
-            terms.push(Expr::integer(-1).try_mul(lower[k][i])?.try_mul(solution[k])?);
+            terms.push(
+                Expr::integer(-1)
+                    .try_mul(lower[k][i])?
+                    .try_mul(solution[k])?,
+            );
         }
         solution[i] = try_sum(&terms)?;
     }
@@ -226,7 +244,10 @@ mod tests {
         .unwrap();
         let b = Matrix::column([Expr::integer(2), Expr::integer(-1), Expr::integer(5)]);
         let (x, pivots) = solve_symmetric_by_ldlt(&m, &b).unwrap();
-        assert_eq!(x, vec![Expr::integer(1), Expr::integer(-1), Expr::integer(2)]);
+        assert_eq!(
+            x,
+            vec![Expr::integer(1), Expr::integer(-1), Expr::integer(2)]
+        );
         // D₁ = 4, D₂ = 5 − 2²/4 = 4, D₃ = 3 − 1²/4 = 11/4: the product is det M = 44.
         let det: Expr = pivots.iter().fold(Expr::one(), |p, &d| p * d);
         assert_eq!(det, Expr::integer(44));
@@ -239,9 +260,16 @@ mod tests {
         let m = Matrix::try_from_rows(vec![vec![a, b * cos(phi)], vec![b * cos(phi), c]]).unwrap();
         let rhs = Matrix::column([u, v]);
         let (x, _) = solve_symmetric_by_ldlt(&m, &rhs).unwrap();
-        let values: HashMap<Expr, f64> = [(a, 2.0), (b, 0.5), (c, 1.5), (u, 0.25), (v, -1.0), (phi, 0.4)]
-            .into_iter()
-            .collect();
+        let values: HashMap<Expr, f64> = [
+            (a, 2.0),
+            (b, 0.5),
+            (c, 1.5),
+            (u, 0.25),
+            (v, -1.0),
+            (phi, 0.4),
+        ]
+        .into_iter()
+        .collect();
         let (av, bv, cv, uv, vv, cphi) = (2.0, 0.5, 1.5, 0.25, -1.0, 0.4f64.cos());
         let det = av * cv - bv * bv * cphi * cphi;
         let expected = [
@@ -257,15 +285,16 @@ mod tests {
     #[test]
     fn coefficients_of_the_accelerations_are_read_off_the_terms() {
         use symlab_cas::{coord, sin};
-        // r = 3·m·q̈₁ + m·cos(φ)·q̈₂ − k·φ̇ + 5: coefficients [3m, m·cos φ], rest 5 − k·φ̇.
+        // r = 3·m·q̈₁ + m·cos(φ)·q̈₂ − k·φ̇ + 5: coefficients [3m, m·cos φ], −rest k·φ̇ − 5.
         let [q_1, q_2, phi] = [coord("q_1"), coord("q_2"), coord("phi")];
         let [m, k] = [sym("m"), sym("k")];
         let accelerations = [q_1.ddot(), q_2.ddot()];
-        let residual =
-            Expr::integer(3) * m * q_1.ddot() + m * cos(phi) * q_2.ddot() - k * phi.dot() + Expr::integer(5);
+        let residual = Expr::integer(3) * m * q_1.ddot() + m * cos(phi) * q_2.ddot()
+            - k * phi.dot()
+            + Expr::integer(5);
         let (coefficients, rest) = split_linear_in_accelerations(residual, &accelerations).unwrap();
         assert_eq!(coefficients, vec![Expr::integer(3) * m, m * cos(phi)]);
-        assert_eq!(rest, Expr::integer(5) - k * phi.dot());
+        assert_eq!(rest, k * phi.dot() - Expr::integer(5));
         // A single acceleration alone, and shapes that need differentiation.
         let (alone, nothing) = split_linear_in_accelerations(q_2.ddot(), &accelerations).unwrap();
         assert_eq!(alone, vec![Expr::zero(), Expr::one()]);
@@ -275,7 +304,10 @@ mod tests {
             m * sin(q_1.ddot()),
             m * q_1.ddot() * q_2.ddot(),
         ] {
-            assert_eq!(split_linear_in_accelerations(other_shape + Expr::one(), &accelerations), None);
+            assert_eq!(
+                split_linear_in_accelerations(other_shape + Expr::one(), &accelerations),
+                None
+            );
         }
     }
 
@@ -296,7 +328,9 @@ mod tests {
         for (index, &variable) in state_space.state().iter().enumerate() {
             values.insert(variable, 0.3 * index as f64 - 0.8);
         }
-        let names = ["g", "m_W", "F_y", "l_1", "l_2", "l_S1", "l_S2", "m_G1", "m_G2"];
+        let names = [
+            "g", "m_W", "F_y", "l_1", "l_2", "l_S1", "l_S2", "m_G1", "m_G2",
+        ];
         let more = ["J_G1xx", "J_G2xx", "k_G1", "k_G2"];
         for (index, name) in names.iter().chain(&more).enumerate() {
             values.insert(sym(name), 0.5 + 0.1 * index as f64);
@@ -305,6 +339,33 @@ mod tests {
         for (a, b) in factored.entries().iter().zip(cramer.entries()) {
             let (a, b) = (a.eval_f64(&values).unwrap(), b.eval_f64(&values).unwrap());
             assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
+        }
+    }
+
+    /// The fast path of `equations_of_motion` skips normalising M and f because the parts of
+    /// a normal-form residual are in normal form already; this checks that claim on models
+    /// of every configuration of the generator.
+    #[test]
+    fn mass_matrix_and_forcing_come_out_in_the_normal_form() {
+        use crate::normal_form::trig_normal_form;
+        use crate::{CartDrive, JointFriction, LinkModel, PendulumConfig, pendulum_on_cart};
+        for n_links in 1..=3 {
+            for link_model in [LinkModel::PointMass, LinkModel::UniformRod, LinkModel::General] {
+                for cart_drive in [CartDrive::Force, CartDrive::Acceleration, CartDrive::Fixed] {
+                    let config = PendulumConfig {
+                        n_links,
+                        link_model,
+                        cart_drive,
+                        joint_friction: JointFriction::RelativeRates,
+                    };
+                    let model = pendulum_on_cart(&config).unwrap().model;
+                    let equations = model.equations_of_motion().unwrap();
+                    let entries = equations.mass_matrix.entries().iter();
+                    for &entry in entries.chain(equations.remaining_terms.entries()) {
+                        assert_eq!(trig_normal_form(entry).unwrap(), entry, "{config:?}");
+                    }
+                }
+            }
         }
     }
 

@@ -324,17 +324,13 @@ impl LagrangeModel {
         let mut remaining = Vec::with_capacity(n);
         for (equation, &residual) in residuals.iter().enumerate() {
             // Fast path: one walk over the terms instead of n derivatives and a substitution;
-            // the same values, brought to the same normal form.
-            if let Some((coefficients, rest)) =
+            // the parts of a normal-form residual are in the normal form already (see
+            // `split_linear_in_accelerations`), so the result is the same.
+            if let Some((coefficients, negated_rest)) =
                 crate::elimination::split_linear_in_accelerations(residual, &accelerations)
             {
-                mass_rows.push(
-                    coefficients
-                        .into_iter()
-                        .map(trig_normal_form)
-                        .collect::<Result<Vec<_>, _>>()?,
-                );
-                remaining.push(trig_normal_form(rest.try_mul(Expr::integer(-1))?)?);
+                mass_rows.push(coefficients);
+                remaining.push(negated_rest);
                 continue;
             }
             let mut row = Vec::with_capacity(n);
