@@ -350,7 +350,11 @@ mod tests {
         use crate::normal_form::trig_normal_form;
         use crate::{CartDrive, JointFriction, LinkModel, PendulumConfig, pendulum_on_cart};
         for n_links in 1..=3 {
-            for link_model in [LinkModel::PointMass, LinkModel::UniformRod, LinkModel::General] {
+            for link_model in [
+                LinkModel::PointMass,
+                LinkModel::UniformRod,
+                LinkModel::General,
+            ] {
                 for cart_drive in [CartDrive::Force, CartDrive::Acceleration, CartDrive::Fixed] {
                     let config = PendulumConfig {
                         n_links,

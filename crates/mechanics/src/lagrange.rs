@@ -366,7 +366,9 @@ impl LagrangeModel {
     /// The expanded numerators grow quickly with the number of coordinates (the pendulum on a
     /// cart: 514 terms for 3 coordinates, 8 390 for 4, 126 528 for 5, which takes about 30 s in
     /// a debug build): beyond the double pendulum, keep `M(q)·q̈ = f` ([`LagrangeModel::state_space`],
-    /// [`StateSpaceModel::eval_rhs`]) and linearise without inverting `M(q)`.
+    /// [`StateSpaceModel::eval_rhs`]) and linearise without inverting `M(q)`, or use
+    /// [`LagrangeModel::accelerations_factored`] (unexpanded, O(n³) operations) to evaluate or
+    /// compile the accelerations.
     pub fn accelerations(&self) -> Result<Accelerations, MechanicsError> {
         let derived = self.equations_of_motion()?;
         let (numerators, determinant) = cramer(
