@@ -57,6 +57,7 @@ mod print;
 mod rebuild;
 mod sign;
 mod spot_check;
+mod stack;
 mod transform;
 
 pub use crate::assume::{
@@ -110,7 +111,8 @@ pub use crate::solve::{
 // ordinary differential equations
 mod dsolve;
 pub use crate::dsolve::{
-    DsolveError, OdeCheck, OdeSolution, Stability, dsolve, dsolve_with_initial_values,
+    DiscriminantSign, DsolveError, DsolveOutcome, OdeCase, OdeCases, OdeCheck, OdeSolution,
+    Stability, dsolve, dsolve_cases, dsolve_with_initial_values,
 };
 
 // Laplace transforms

@@ -44,8 +44,9 @@
 //! # Ok::<(), MechanicsError>(())
 //! ```
 //!
-//! Layout: `normal_form` (the trig normal form that proves the identities), `rotation`,
-//! `frames` (frames, points, velocities), `energy`, `lagrange`, `elimination` (the accelerations factored, for large models), `linearise`, `pendulum` (the
+//! Layout: `normal_form` (the canonical trig form results are kept in; zero tests by the engine), `rotation`,
+//! `frames` (frames, points, velocities), `energy`, `lagrange`, `elimination` (the accelerations factored, for large models),
+//! `linearise`, `pendulum` (the
 //! n-link pendulum on a cart), `error`.
 
 mod elimination;
