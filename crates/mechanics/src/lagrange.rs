@@ -323,6 +323,16 @@ impl LagrangeModel {
         let mut mass_rows = Vec::with_capacity(n);
         let mut remaining = Vec::with_capacity(n);
         for (equation, &residual) in residuals.iter().enumerate() {
+            // Fast path: one walk over the terms instead of n derivatives and a substitution;
+            // the parts of a normal-form residual are in the normal form already (see
+            // `split_linear_in_accelerations`), so the result is the same.
+            if let Some((coefficients, negated_rest)) =
+                crate::elimination::split_linear_in_accelerations(residual, &accelerations)
+            {
+                mass_rows.push(coefficients);
+                remaining.push(negated_rest);
+                continue;
+            }
             let mut row = Vec::with_capacity(n);
             for (&acceleration, &q) in accelerations.iter().zip(&self.coordinates) {
                 let coefficient = trig_normal_form(residual.diff(acceleration)?)?;
@@ -356,7 +366,9 @@ impl LagrangeModel {
     /// The expanded numerators grow quickly with the number of coordinates (the pendulum on a
     /// cart: 514 terms for 3 coordinates, 8 390 for 4, 126 528 for 5, which takes about 30 s in
     /// a debug build): beyond the double pendulum, keep `M(q)·q̈ = f` ([`LagrangeModel::state_space`],
-    /// [`StateSpaceModel::eval_rhs`]) and linearise without inverting `M(q)`.
+    /// [`StateSpaceModel::eval_rhs`]) and linearise without inverting `M(q)`, or use
+    /// [`LagrangeModel::accelerations_factored`] (unexpanded, O(n³) operations) to evaluate or
+    /// compile the accelerations.
     pub fn accelerations(&self) -> Result<Accelerations, MechanicsError> {
         let derived = self.equations_of_motion()?;
         let (numerators, determinant) = cramer(
