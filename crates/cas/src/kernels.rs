@@ -38,6 +38,11 @@ const MAX_EXPANDED_POWER_OF_SUM: u64 = 64;
 /// Root and Pythagorean reductions whose replacement power could have more
 /// terms than this are skipped (the unreduced form has the same value).
 pub(crate) const MAX_REDUCTION_TERMS: f64 = 10_000.0;
+/// The most bits an exact number to an integer power may have to be computed here; above
+/// it the power stays a kernel, as construction leaves it unevaluated (`canonical.rs` uses
+/// the same bound). `(1/3)^(11^6)` has 2.8 million bits; computing it and then taking gcds
+/// with it made `simplify` run for minutes (found by `tests/fuzz.rs`).
+const MAX_NUMBER_POWER_BITS: u64 = 1 << 20;
 
 /// Why an expression could not be brought into a rational normal form, or
 /// simplified.
@@ -499,6 +504,16 @@ impl Converter {
                         expression: power_expression(),
                     });
                 };
+                if let Some(number) = base.as_rational()
+                    && number
+                        .numer()
+                        .bits()
+                        .max(number.denom().bits())
+                        .saturating_mul(power.unsigned_abs())
+                        > MAX_NUMBER_POWER_BITS
+                {
+                    return Ok(self.kernel(canonical::pow(base, exponent)?));
+                }
                 let converted_base = if matches!(base.node(), Node::Add(_))
                     && power.unsigned_abs() > MAX_EXPANDED_POWER_OF_SUM
                 {

@@ -242,6 +242,13 @@ fn huge_exponents_stay_symbolic_or_are_refused() {
     let error = (x + y).pow(1_000_000).expand().unwrap_err();
     assert!(matches!(error, MathError::TooLarge { .. }), "{error:?}");
     assert!(error.to_string().starts_with("expand:"), "{error}");
+    // simplify keeps such a power whole instead of computing its 2.8 million bits (it ran
+    // for minutes before; found by tests/fuzz.rs).
+    let third_to_a_huge_power = Expr::rational(symlab_cas::Rational::new(1, 3).unwrap())
+        .try_pow(Expr::integer(1_771_561))
+        .unwrap();
+    let value = symlab_cas::tan(y) * third_to_a_huge_power;
+    assert_eq!(symlab_cas::simplify(value).unwrap(), value);
     // A float power that overflows is an error, not an infinity.
     let float = Expr::float(10.0).unwrap();
     assert_eq!(

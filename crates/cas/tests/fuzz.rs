@@ -85,14 +85,53 @@ fn input() -> impl Strategy<Value = String> {
     proptest::collection::vec(token, 0..24).prop_map(|tokens| tokens.concat())
 }
 
-/// A balanced input: more of them parse, which the simplifier property needs.
-fn balanced_input() -> impl Strategy<Value = String> {
-    input().prop_map(|mut text| {
-        let open = text.matches('(').count();
-        let close = text.matches(')').count();
-        text.push_str(&")".repeat(open.saturating_sub(close)));
-        text
+/// A well-formed expression text built from the grammar (up to 4 levels deep, a few dozen
+/// tokens): what the simplifier property needs, since most token soups do not parse.
+fn expression_text() -> impl Strategy<Value = String> {
+    let leaf = prop_oneof![
+        proptest::sample::select(&["x", "y", "t", "alpha", "omega_1", "q(t)", "y'(t)"][..])
+            .prop_map(str::to_string),
+        (0i64..12).prop_map(|value| value.to_string()),
+        proptest::sample::select(&["0.5", "1e-3", "2.25", "1/3", "-2"][..])
+            .prop_map(|text| format!("({text})")),
+    ];
+    let exponent = leaf.clone();
+    leaf.prop_recursive(4, 48, 3, move |inner| {
+        prop_oneof![
+            (
+                inner.clone(),
+                proptest::sample::select(&["+", "-", "*", "/"][..]),
+                inner.clone()
+            )
+                .prop_map(|(left, operator, right)| format!("({left} {operator} {right})")),
+            (inner.clone(), -3i64..5).prop_map(|(base, power)| format!("({base})^({power})")),
+            // Exponents are leaves: a tower such as (1/3)^(11^6) is a huge-exponent case,
+            // covered by tests/bad_input.rs; RELIABILITY.md lists the ones found slow here.
+            (inner.clone(), exponent.clone())
+                .prop_map(|(base, power)| format!("({base})^({power})")),
+            (
+                proptest::sample::select(
+                    &["sin", "cos", "tan", "exp", "log", "sqrt", "abs", "sign"][..]
+                ),
+                inner.clone()
+            )
+                .prop_map(|(function, argument)| format!("{function}({argument})")),
+            (inner.clone(), inner).prop_map(|(y, x)| format!("atan2({y}, {x})")),
+        ]
     })
+}
+
+/// What the simplifier is fed: mostly well-formed expressions, some token soup.
+fn balanced_input() -> impl Strategy<Value = String> {
+    prop_oneof![
+        6 => expression_text(),
+        1 => input().prop_map(|mut text| {
+            let open = text.matches('(').count();
+            let close = text.matches(')').count();
+            text.push_str(&")".repeat(open.saturating_sub(close)));
+            text
+        }),
+    ]
 }
 
 fn values() -> HashMap<Expr, f64> {
@@ -109,7 +148,7 @@ proptest! {
     #![proptest_config(config())]
 
     #[test]
-    fn parsing_never_panics_and_round_trips(text in input()) {
+    fn parsing_never_panics_and_round_trips(text in prop_oneof![input(), expression_text()]) {
         if let Ok(Parsed::Expr(value)) = parse(&text) {
             let printed = value.to_input();
             let reparsed = parse(&printed);
@@ -123,6 +162,9 @@ proptest! {
 
     #[test]
     fn simplifying_never_panics_and_keeps_the_value(text in balanced_input()) {
+        if std::env::var_os("FUZZ_TRACE").is_some() {
+            eprintln!("simplify input: {text}");
+        }
         let Ok(Parsed::Expr(value)) = parse(&text) else {
             return Ok(());
         };

@@ -161,7 +161,11 @@ fn a_build_killed_at_random_points_leaves_a_complete_site_and_a_usable_cache() {
         let context = format!("round {round}, killed after {kill_after:?}");
         println!(
             "{context} of a {rebuild:?} rebuild: site {}",
-            if site.exists() { "in place" } else { "aside, to be restored" }
+            if site.exists() {
+                "in place"
+            } else {
+                "aside, to be restored"
+            }
         );
         // Either the site is in place, or the swap was cut between its two renames and the
         // old site waits beside it for the next build to put it back.
