@@ -6,9 +6,9 @@
 //! [`RED_ZONE`] bytes of it are left, and otherwise on a fresh heap-allocated stack segment
 //! of [`SEGMENT`] bytes (the `stacker` crate, as rustc itself does for deep recursion). The
 //! depth is then bounded only by memory, which the chapter program's memory limit caps; a
-//! walk 100 000 levels deep runs on a 2 MiB thread (`tests/bad_input.rs`). The check costs a
-//! comparison of the stack pointer with a thread-local limit, so it is cheap enough for
-//! every level of every walk.
+//! walk 100 000 levels deep runs on a 2 MiB thread (`tests/bad_input.rs`). The check reads
+//! the stack pointer and a thread-local limit at every level; its cost on the engine
+//! benchmarks (`benches/core.rs`) is not measured yet.
 
 /// Bytes of stack that must be left before a level runs on the current stack. A level of
 /// the deepest walks (printing in a debug build) takes a few KiB; this leaves a wide margin.
