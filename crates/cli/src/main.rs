@@ -3,7 +3,8 @@
 //! `symlab` (or `cargo run --release` in the repository) builds the book found in the current
 //! directory or above it: every chapter's `rust,symlab` blocks are compiled and run by the
 //! preprocessor (`mdbook-symlab`, linked in), and the HTML site lands in
-//! `target/book/html/`.
+//! `target/book/html/`; when `book.toml` has `[output.pdf]`, the whole book is also typeset by
+//! `symlab-pdf` into `target/book/pdf/<file-name>.pdf`.
 //!
 //! **Architecture invariant:** output directories are replaced only by a complete build: the
 //! site is rendered into a staging directory next to the old one and swapped in by renames.
@@ -25,14 +26,15 @@ symlab — builds a book whose chapters compute their own results
 usage: symlab [COMMAND] [--book DIR]
 
 commands:
-  build         compile and run every block, render the HTML site (the default)
+  build         compile and run every block, render the HTML site and, with
+                [output.pdf] in book.toml, the PDF (the default)
   serve         build, serve on http://127.0.0.1:3000 and rebuild on every change
                 (--port N to choose the port)
   test          run every block and self-check, render nothing
   clean         remove the built site and the block cache
 
 The book is the nearest directory with a book.toml, from the current directory upwards,
-or DIR. The site lands in target/book/html/ below the book.";
+or DIR. The site lands in target/book/html/ below the book, the PDF in target/book/pdf/.";
 
 fn main() {
     if let Err(error) = run() {
@@ -204,6 +206,13 @@ pub fn build(root: &Path) -> Result<BuildReport> {
     renderer
         .render(&render_context)
         .context("rendering the HTML site")?;
+    // The PDF is made before anything is swapped in, so a book that fails to typeset leaves
+    // both the old site and the old PDF in place.
+    let pdf = if book.config.contains_key("output.pdf") {
+        Some(render_pdf(&book, &parent).context("making the PDF")?)
+    } else {
+        None
+    };
     if destination.exists() {
         std::fs::rename(&destination, &previous)
             .with_context(|| format!("moving the old site {} aside", destination.display()))?;
@@ -214,11 +223,56 @@ pub fn build(root: &Path) -> Result<BuildReport> {
         std::fs::remove_dir_all(&previous)
             .with_context(|| format!("removing {}", previous.display()))?;
     }
+    if let Some((pdf_path, pdf)) = pdf {
+        write_atomically(&pdf_path, &pdf.bytes)?;
+        for warning in &pdf.warnings {
+            eprintln!("warning: {warning}");
+        }
+    }
+    // The first report is the HTML run's: it compiled and ran what changed, and the PDF run
+    // after it found every chapter in the cache.
     let report = preprocessor
         .reports()
-        .pop()
+        .into_iter()
+        .next()
         .context("the symlab preprocessor did not run: is [preprocessor.symlab] in book.toml?")?;
     Ok(report)
+}
+
+/// Prepares the book for the `pdf` renderer and typesets it; returns where the PDF belongs
+/// (`<build-dir>/pdf/<file-name>.pdf`) and the compiled PDF. Nothing is written.
+fn render_pdf(book: &MDBook, build_directory: &Path) -> Result<(PathBuf, symlab_pdf::CompiledPdf)> {
+    let renderer = symlab_pdf::PdfRenderer;
+    let (processed, context) = book
+        .preprocess_book(&renderer)
+        .context("preparing the chapters for the PDF")?;
+    let destination = build_directory.join("pdf");
+    let mut render_context =
+        RenderContext::new(book.root.clone(), processed, book.config.clone(), &destination);
+    render_context
+        .chapter_titles
+        .extend(context.chapter_titles.borrow_mut().drain());
+    let options = symlab_pdf::PdfOptions::from_config(&book.config)?;
+    let pdf = symlab_pdf::render_pdf(&render_context, &options)?;
+    let path = destination.join(format!("{}.pdf", options.file_name(&book.config)));
+    Ok((path, pdf))
+}
+
+/// Writes `bytes` to a temporary file beside `path` and renames it over `path`.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    let directory = path.parent().context("the PDF path has no directory")?;
+    std::fs::create_dir_all(directory)
+        .with_context(|| format!("creating {}", directory.display()))?;
+    let file_name = path
+        .file_name()
+        .context("the PDF path has no file name")?
+        .to_string_lossy();
+    let temporary = directory.join(format!(".{file_name}.partial"));
+    std::fs::write(&temporary, bytes)
+        .with_context(|| format!("writing {}", temporary.display()))?;
+    std::fs::rename(&temporary, path)
+        .with_context(|| format!("putting the new PDF in {}", path.display()))?;
+    Ok(())
 }
 
 /// Runs every block and self-check without rendering.

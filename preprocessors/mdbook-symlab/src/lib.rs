@@ -695,6 +695,12 @@ fn render_chapter(work: &ChapterWork, target: Target) -> Result<String, String> 
                 block.fence_line
             )
         })?;
+        let replacement = if target == Target::Pdf {
+            let next_line = work.content[..block.range.end].matches('\n').count() + 1;
+            format!("{replacement}<!-- symlab-source-line {next_line} -->\n\n")
+        } else {
+            replacement
+        };
         replacements.push((block.range.clone(), replacement));
     }
     if target == Target::Html {
@@ -748,10 +754,18 @@ fn toolchain_version() -> String {
         .unwrap_or_default()
 }
 
+/// Writes the report to `last-build.json`; the PDF run's report goes to `last-build-pdf.json`
+/// instead, because that run follows the HTML run of the same build and finds every chapter in
+/// the cache, and `last-build.json` should say what the build compiled and ran.
 fn write_report(work_directory: &Path, report: &BuildReport) {
+    let file_name = if report.renderer == "pdf" {
+        "last-build-pdf.json"
+    } else {
+        "last-build.json"
+    };
     if std::fs::create_dir_all(work_directory).is_ok()
         && let Ok(json) = serde_json::to_string_pretty(report)
     {
-        let _ = compile::write_if_changed(&work_directory.join("last-build.json"), &json);
+        let _ = compile::write_if_changed(&work_directory.join(file_name), &json);
     }
 }

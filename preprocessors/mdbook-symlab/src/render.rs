@@ -5,6 +5,21 @@
 //! renderer the code is handed on as `rust,ignore`, so `mdbook test` does not try to compile
 //! it with rustdoc.
 //!
+//! For the `pdf` renderer (`crates/pdf`) outputs become Typst, written here from the records'
+//! Typst forms (the engine's own Typst printer, never converted from LaTeX). The exchange format:
+//! - the code as a fenced block with info string `rust,symlab-source` (the renderer may drop it);
+//! - each output as a fenced block with info string `symlab-typst` whose body is Typst markup,
+//!   calling only `symlab-equation`, `symlab-output`, `symlab-error`, `symlab-table` and
+//!   `symlab-figure`, which the PDF renderer defines;
+//! - an engine formula inside `md!` prose as the inline HTML comment
+//!   `<!--symlab-typst:MATH-->`, MATH being Typst math with `%`, `-`, `<`, `>` and newlines
+//!   percent-encoded (see [`encode_inline_typst`]);
+//! - after each block, an HTML comment `<!-- symlab-source-line N -->` saying that the text after
+//!   it is line N of the chapter's file, so that the renderer can name lines of the Markdown
+//!   source in its errors.
+//!
+//! Author-written `$…$` math is left in place for the PDF renderer, which converts it.
+//!
 //! **Invariant:** replacements are self-contained Markdown: they begin and end with a blank
 //! line, raw HTML blocks contain no blank lines, and nothing a block printed can open or close
 //! an element of the page.
@@ -20,6 +35,8 @@ use crate::run::Shown;
 pub enum Target {
     /// The HTML site.
     Html,
+    /// The PDF renderer of `crates/pdf`: outputs as Typst (see the module documentation).
+    Pdf,
     /// `mdbook test` and other renderers that only need the code.
     CodeOnly,
 }
@@ -29,6 +46,7 @@ impl Target {
     pub fn for_renderer(renderer: &str) -> Target {
         match renderer {
             "html" => Target::Html,
+            "pdf" => Target::Pdf,
             _ => Target::CodeOnly,
         }
     }
@@ -61,11 +79,16 @@ pub fn render_block(
         let fence = "`".repeat(fence);
         let language = match target {
             Target::Html => "rust,noplayground",
+            Target::Pdf => "rust,symlab-source",
             Target::CodeOnly => "rust,ignore",
         };
         out.push_str(&format!("{fence}{language}\n{code}\n{fence}\n\n"));
     }
     if target == Target::CodeOnly || shown.is_empty() {
+        return Ok(out);
+    }
+    if target == Target::Pdf {
+        out.push_str(&render_pdf_outputs(shown));
         return Ok(out);
     }
     out.push_str("<div class=\"symlab-outputs\">\n\n");
@@ -206,6 +229,153 @@ fn render_record(record: &Record) -> Result<String, String> {
     })
 }
 
+/// The outputs of one block for the PDF renderer: Typst blocks and `md!` prose, in order.
+fn render_pdf_outputs(shown: &[Shown]) -> String {
+    let mut out = String::new();
+    let mut typst = String::new();
+    let mut pending_text = String::new();
+    let flush_typst = |out: &mut String, typst: &mut String| {
+        if !typst.is_empty() {
+            let fence = "`".repeat(longest_backtick_run(typst).max(2) + 1);
+            out.push_str(&format!("{fence}symlab-typst\n{typst}{fence}\n\n"));
+            typst.clear();
+        }
+    };
+    for item in shown {
+        if let Shown::Text { text } = item {
+            pending_text.push_str(text);
+            continue;
+        }
+        if !pending_text.is_empty() {
+            let text = pending_text.trim_end_matches('\n');
+            typst.push_str(&format!("#symlab-output({})\n", typst_string(text)));
+            pending_text.clear();
+        }
+        let Shown::Record { record } = item else {
+            continue;
+        };
+        match record {
+            Record::Math { label, formula } => {
+                let label = match label {
+                    Some(label) => format!("$ {} $", label.typst),
+                    None => "none".to_string(),
+                };
+                typst.push_str(&format!(
+                    "#symlab-equation({label}, $ {} $)\n",
+                    formula.typst
+                ));
+            }
+            Record::Text { text } => {
+                typst.push_str(&format!("#symlab-output({})\n", typst_string(text)));
+            }
+            Record::Markdown {
+                markdown,
+                inline_math,
+            } => {
+                flush_typst(&mut out, &mut typst);
+                let mut text = markdown.clone();
+                for (index, formula) in inline_math.iter().enumerate() {
+                    let comment = format!(
+                        "<!--symlab-typst:{}-->",
+                        encode_inline_typst(&formula.typst)
+                    );
+                    text = text.replace(&math_placeholder(index), &comment);
+                }
+                out.push_str(&text);
+                out.push_str("\n\n");
+            }
+            Record::Table {
+                header,
+                rows,
+                caption,
+            } => {
+                let cells = |cells: &[Cell]| {
+                    let cells: Vec<String> = cells.iter().map(pdf_cell).collect();
+                    format!("({},)", cells.join(", "))
+                };
+                let rows: Vec<String> = rows.iter().map(|row| cells(row)).collect();
+                typst.push_str(&format!(
+                    "#symlab-table({}, ({}), caption: {})\n",
+                    cells(header),
+                    if rows.is_empty() {
+                        String::new()
+                    } else {
+                        format!("{},", rows.join(", "))
+                    },
+                    optional_string(caption.as_deref())
+                ));
+            }
+            Record::Figure { svg, caption } => {
+                typst.push_str(&format!(
+                    "#symlab-figure({}, caption: {})\n",
+                    typst_string(svg),
+                    optional_string(caption.as_deref())
+                ));
+            }
+            Record::ExpectedFailure { message } => {
+                typst.push_str(&format!("#symlab-error({})\n", typst_string(message)));
+            }
+            Record::BlockStart { .. }
+            | Record::Failure { .. }
+            | Record::UnexpectedSuccess
+            | Record::ChapterEnd => {}
+        }
+    }
+    if !pending_text.is_empty() {
+        let text = pending_text.trim_end_matches('\n');
+        typst.push_str(&format!("#symlab-output({})\n", typst_string(text)));
+    }
+    flush_typst(&mut out, &mut typst);
+    out
+}
+
+fn pdf_cell(cell: &Cell) -> String {
+    match cell {
+        Cell::Text { text } => typst_string(text),
+        Cell::Math { formula } => format!("${}$", formula.typst),
+    }
+}
+
+fn optional_string(text: Option<&str>) -> String {
+    text.map(typst_string).unwrap_or_else(|| "none".to_string())
+}
+
+/// A Typst string literal holding `text` exactly.
+pub fn typst_string(text: &str) -> String {
+    let mut quoted = String::with_capacity(text.len() + 2);
+    quoted.push('"');
+    for character in text.chars() {
+        match character {
+            '"' => quoted.push_str("\\\""),
+            '\\' => quoted.push_str("\\\\"),
+            '\n' => quoted.push_str("\\n"),
+            '\r' => quoted.push_str("\\r"),
+            '\t' => quoted.push_str("\\t"),
+            other => quoted.push(other),
+        }
+    }
+    quoted.push('"');
+    quoted
+}
+
+/// Percent-encodes the characters that could end an HTML comment or a line (`%`, `-`, `<`,
+/// `>`, newlines), so Typst math can travel inside `<!--symlab-typst:…-->`.
+pub fn encode_inline_typst(typst: &str) -> String {
+    let mut encoded = String::with_capacity(typst.len());
+    for character in typst.chars() {
+        match character {
+            '%' => encoded.push_str("%25"),
+            '-' => encoded.push_str("%2D"),
+            '<' => encoded.push_str("%3C"),
+            '>' => encoded.push_str("%3E"),
+            '\n' => encoded.push_str("%0A"),
+            '\r' => encoded.push_str("%0D"),
+            other => encoded.push(other),
+        }
+    }
+    encoded
+}
+
 fn render_cell(cell: &Cell) -> Result<String, String> {
     match cell {
         Cell::Text { text } => Ok(escape_html(text)),
@@ -305,6 +475,54 @@ mod tests {
         };
         let html = render_record(&record).unwrap();
         assert!(!html.contains("<script>"), "{html}");
+    }
+
+    #[test]
+    fn the_pdf_renderer_gets_the_engines_typst_and_no_latex() {
+        let block = block("```rust,symlab\n# let hidden = 1;\nshow!(x);\n```\n");
+        let formula = Formula {
+            latex: "\\frac{47}{31}".into(),
+            typst: "47/31".into(),
+            text: "47/31".into(),
+        };
+        let shown = vec![
+            Shown::Record {
+                record: Record::Math {
+                    label: Some(Formula {
+                        latex: "x_{1}".into(),
+                        typst: "x_1".into(),
+                        text: "x1".into(),
+                    }),
+                    formula: formula.clone(),
+                },
+            },
+            Shown::Text {
+                text: "say \"hi\"\n".into(),
+            },
+            Shown::Record {
+                record: Record::Markdown {
+                    markdown: format!("So {} and $x$.", math_placeholder(0)),
+                    inline_math: vec![Formula {
+                        typst: "a->b".into(),
+                        ..formula.clone()
+                    }],
+                },
+            },
+        ];
+        let rendered = render_block(&block, &shown, Target::Pdf).unwrap();
+        assert!(rendered.contains("```rust,symlab-source\nshow!(x);\n```"), "{rendered}");
+        assert!(
+            rendered.contains("```symlab-typst\n#symlab-equation($ x_1 $, $ 47/31 $)\n#symlab-output(\"say \\\"hi\\\"\")\n```"),
+            "{rendered}"
+        );
+        assert!(rendered.contains("So <!--symlab-typst:a%2D%3Eb--> and $x$."), "{rendered}");
+        assert!(!rendered.contains("frac"), "{rendered}");
+    }
+
+    #[test]
+    fn typst_strings_hold_any_text() {
+        assert_eq!(typst_string("a\"b\\c\nd"), "\"a\\\"b\\\\c\\nd\"");
+        assert_eq!(encode_inline_typst("50% <-->\n"), "50%25 %3C%2D%2D%3E%0A");
     }
 
     #[test]

@@ -1,0 +1,295 @@
+//! End-to-end tests of the hand-in PDF: `symlab build` typesets the fixture book and the
+//! repository's book with Typst, and poppler's tools read the result back.
+//!
+//! `pdftotext`, `pdfinfo` and `pdffonts` (Debian's poppler-utils, installed by `.ci/run`) are
+//! what a reader's viewer would see: the text of every heading and selected results, a sane
+//! page count, and every font embedded.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::Mutex;
+
+/// Chapter builds share one cargo target directory; one build at a time keeps the
+/// executables of different fixture copies from replacing each other mid-test.
+static ONE_BUILD_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+fn repository_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .unwrap()
+}
+
+/// A copy of `tests/fixture-book` in a temporary directory, pointed at this repository's engine.
+struct FixtureBook {
+    directory: tempfile::TempDir,
+}
+
+impl FixtureBook {
+    fn copy() -> FixtureBook {
+        let directory = tempfile::tempdir().unwrap();
+        let source = repository_root().join("tests/fixture-book");
+        for entry in std::fs::read_dir(source.join("book")).unwrap() {
+            let entry = entry.unwrap();
+            let target = directory.path().join("book").join(entry.file_name());
+            std::fs::create_dir_all(target.parent().unwrap()).unwrap();
+            std::fs::copy(entry.path(), target).unwrap();
+        }
+        let engine = repository_root().join("crates/symlab");
+        let build_directory = repository_root().join(mdbook_symlab::default_build_directory());
+        let manifest = std::fs::read_to_string(source.join("book.toml"))
+            .unwrap()
+            .replace(
+                "engine = \"../../crates/symlab\"",
+                &format!(
+                    "engine = {:?}\nbuild-dir = {:?}",
+                    engine.display().to_string(),
+                    build_directory.display().to_string()
+                ),
+            );
+        std::fs::write(directory.path().join("book.toml"), manifest).unwrap();
+        std::fs::copy(
+            repository_root().join("Cargo.lock"),
+            directory.path().join("Cargo.lock"),
+        )
+        .unwrap();
+        FixtureBook { directory }
+    }
+
+    fn root(&self) -> &Path {
+        self.directory.path()
+    }
+
+    fn build(&self, environment: &[(&str, &str)]) -> Output {
+        symlab_build(self.root(), environment)
+    }
+
+    fn pdf_path(&self) -> PathBuf {
+        self.root().join("target/book/pdf/symlab-fixture.pdf")
+    }
+}
+
+fn symlab_build(root: &Path, environment: &[(&str, &str)]) -> Output {
+    let _guard = ONE_BUILD_AT_A_TIME
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    let mut command = Command::new(env!("CARGO_BIN_EXE_symlab"));
+    command.arg("build").arg("--book").arg(root);
+    command.env_remove("SYMLAB_PDF_DATE");
+    for (name, value) in environment {
+        command.env(name, value);
+    }
+    command.output().unwrap()
+}
+
+fn assert_success(output: &Output) {
+    assert!(
+        output.status.success(),
+        "the build failed:\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// Runs a poppler tool on `pdf` and returns its standard output.
+fn poppler(tool: &str, arguments: &[&str], pdf: &Path) -> String {
+    let output = Command::new(tool)
+        .args(arguments)
+        .arg(pdf)
+        .args(if tool == "pdftotext" { &["-"][..] } else { &[][..] })
+        .output()
+        .unwrap_or_else(|error| {
+            panic!("{tool} cannot be run ({error}); install Debian's poppler-utils")
+        });
+    assert!(
+        output.status.success(),
+        "{tool} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8(output.stdout).unwrap()
+}
+
+fn page_count(pdf: &Path) -> usize {
+    let info = poppler("pdfinfo", &[], pdf);
+    info.lines()
+        .find_map(|line| line.strip_prefix("Pages:"))
+        .expect("pdfinfo reports the pages")
+        .trim()
+        .parse()
+        .unwrap()
+}
+
+/// Every font of the PDF is embedded: `pdffonts` prints "yes" in the `emb` column of each.
+fn assert_fonts_embedded(pdf: &Path) {
+    let fonts = poppler("pdffonts", &[], pdf);
+    let mut lines = fonts.lines();
+    let header = lines.next().expect("pdffonts prints a header");
+    let emb_column = header.find("emb").expect("pdffonts has an emb column");
+    let rows: Vec<&str> = lines.skip(1).filter(|line| !line.trim().is_empty()).collect();
+    assert!(!rows.is_empty(), "the PDF uses fonts:\n{fonts}");
+    for row in rows {
+        assert_eq!(
+            row.get(emb_column..emb_column + 3),
+            Some("yes"),
+            "a font is not embedded:\n{fonts}"
+        );
+    }
+}
+
+/// Text with all white space removed, so that line breaks and the spacing of formulas do not
+/// matter when looking for a phrase.
+fn squeezed(text: &str) -> String {
+    text.chars().filter(|character| !character.is_whitespace()).collect()
+}
+
+#[test]
+fn the_fixture_book_becomes_one_pdf_with_everything_a_reader_needs() {
+    let book = FixtureBook::copy();
+    assert_success(&book.build(&[]));
+    let pdf = book.pdf_path();
+    assert!(pdf.is_file(), "{} exists", pdf.display());
+    let text = poppler("pdftotext", &["-layout"], &pdf);
+    let compact = squeezed(&text);
+    for phrase in [
+        // The title page, from book.toml.
+        "symlab fixture",
+        "symlab tests",
+        "PDF fixture",
+        "15 January 2026",
+        "Contents",
+        // Every chapter, numbered like the book where SUMMARY.md numbers it.
+        "Shared state",
+        "1 Options",
+        "Prose only",
+        "Prose that the PDF must carry",
+        // Block outputs: a labelled result, printed text, md! prose, an expected error.
+        "plain output: answer = 42",
+        "The answer is 42",
+        "error:",
+        // Prose features.
+        "The footnote's text.",
+        "A quoted remark.",
+        "An admonition.",
+        "a nested, numbered item",
+        "let visible = 2;",
+    ] {
+        assert!(
+            compact.contains(&squeezed(phrase)),
+            "the PDF text lacks {phrase:?}:\n{text}"
+        );
+    }
+    // n = 40 + 2 from the first block: the engine's Typst, typeset.
+    assert!(compact.contains("n=42"), "{text}");
+    // Hidden lines and the code of `hide` blocks stay out, as in HTML.
+    for absent in ["hidden_offset", "let hidden = 1", "secret_line_of_code", "symlab-"] {
+        assert!(!text.contains(absent), "the PDF shows {absent:?}:\n{text}");
+    }
+    let pages = page_count(&pdf);
+    assert!((4..=20).contains(&pages), "{pages} pages");
+    assert_fonts_embedded(&pdf);
+}
+
+#[test]
+fn a_pdf_is_reproducible_for_a_fixed_date_and_the_date_can_be_set_from_the_environment() {
+    let book = FixtureBook::copy();
+    assert_success(&book.build(&[]));
+    let first = std::fs::read(book.pdf_path()).unwrap();
+    assert_success(&book.build(&[]));
+    let second = std::fs::read(book.pdf_path()).unwrap();
+    assert!(first == second, "two builds of the same book differ");
+    assert_success(&book.build(&[("SYMLAB_PDF_DATE", "2031-05-06")]));
+    let text = poppler("pdftotext", &[], &book.pdf_path());
+    assert!(text.contains("6 May 2031"), "{text}");
+    assert!(!text.contains("15 January 2026"), "{text}");
+}
+
+#[test]
+fn an_unconvertible_formula_fails_the_build_at_its_line_and_keeps_the_old_pdf() {
+    let book = FixtureBook::copy();
+    assert_success(&book.build(&[]));
+    let before = std::fs::read(book.pdf_path()).unwrap();
+    let chapter = book.root().join("book/prose-only.md");
+    let mut content = std::fs::read_to_string(&chapter).unwrap();
+    let line = content.lines().count() + 2;
+    content.push_str("\nA formula no converter knows: $\\nosuchmacro{x}$.\n");
+    std::fs::write(&chapter, content).unwrap();
+    let output = book.build(&[]);
+    assert!(!output.status.success(), "the build succeeded");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains(&format!("book/prose-only.md:{line}:")) && stderr.contains("\\nosuchmacro"),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read(book.pdf_path()).unwrap(), before);
+}
+
+#[test]
+fn the_code_of_blocks_can_be_left_out_of_the_pdf() {
+    let book = FixtureBook::copy();
+    let manifest = book.root().join("book.toml");
+    let text = std::fs::read_to_string(&manifest)
+        .unwrap()
+        .replace("[output.pdf]", "[output.pdf]\ninclude-code = false\npaper = \"us-letter\"");
+    std::fs::write(&manifest, text).unwrap();
+    assert_success(&book.build(&[]));
+    let text = poppler("pdftotext", &[], &book.pdf_path());
+    assert!(!text.contains("first_value"), "{text}");
+    assert!(squeezed(&text).contains("plainoutput:answer=42"), "{text}");
+    // Code that is not a block's (a plain Markdown code block) stays.
+    assert!(text.contains("let visible = 2;"), "{text}");
+    let info = poppler("pdfinfo", &[], &book.pdf_path());
+    assert!(info.contains("612 x 792 pts"), "US letter pages:\n{info}");
+}
+
+#[test]
+fn the_lab_book_pdf_has_every_heading_and_the_results() {
+    let repository = repository_root();
+    assert_success(&symlab_build(&repository, &[("SYMLAB_PDF_DATE", "2026-01-15")]));
+    let pdf = repository.join("target/book/pdf/system-analysis-with-symlab.pdf");
+    let text = poppler("pdftotext", &[], &pdf);
+    let compact = squeezed(&text);
+    let summary = std::fs::read_to_string(repository.join("book/SUMMARY.md")).unwrap();
+    let mut n_headings = 0;
+    for line in summary.lines() {
+        let Some(start) = line.find("](") else {
+            continue;
+        };
+        let chapter = &line[start + 2..line.rfind(')').unwrap()];
+        let content = std::fs::read_to_string(repository.join("book").join(chapter)).unwrap();
+        let mut in_code = false;
+        for source_line in content.lines() {
+            if source_line.starts_with("```") {
+                in_code = !in_code;
+                continue;
+            }
+            let Some(heading) = source_line.strip_prefix('#') else {
+                continue;
+            };
+            if in_code || !(heading.starts_with(' ') || heading.starts_with('#')) {
+                continue;
+            }
+            let heading = heading.trim_start_matches('#').trim();
+            // Headings with formulas or code are compared without them.
+            let words: String = heading
+                .split('$')
+                .step_by(2)
+                .collect::<String>()
+                .replace('`', "");
+            for piece in words.split("  ").filter(|piece| !piece.trim().is_empty()) {
+                assert!(
+                    compact.contains(&squeezed(piece)),
+                    "{chapter}: the heading {heading:?} is not in the PDF"
+                );
+            }
+            n_headings += 1;
+        }
+    }
+    assert!(n_headings >= 20, "{n_headings} headings checked");
+    // Exercise 1.2's solution of (1.1): x1 = 47/31, x2 = 25/31 and x3 = -8/31 (by hand:
+    // x1 = 1 - 2 x3 from the third equation, then 31 x3 = -8 from the other two).
+    for fraction in ["47", "25"] {
+        assert!(compact.contains(&format!("{fraction}31")), "{fraction}/31 in:\n{text}");
+    }
+    let pages = page_count(&pdf);
+    assert!((15..=150).contains(&pages), "{pages} pages");
+    assert_fonts_embedded(&pdf);
+}

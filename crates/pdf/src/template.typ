@@ -1,0 +1,186 @@
+// The layout of the hand-in PDF. crates/pdf/src/document.rs puts the book's settings in front
+// of this file (as `#let symlab-settings = (…)`) and the chapters after it.
+
+#let settings = symlab-settings
+
+#set document(title: settings.title, author: settings.authors, date: none)
+#set page(
+  paper: settings.paper,
+  margin: (x: 2.3cm, top: 2.6cm, bottom: 2.4cm),
+)
+#set text(font: "New Computer Modern", size: settings.font-size, lang: settings.language)
+#set par(justify: true, leading: 0.62em, spacing: 1.1em)
+#show math.equation: set text(font: "New Computer Modern Math")
+#show raw: set text(font: "DejaVu Sans Mono", size: 0.82em)
+#show link: it => {
+  if type(it.dest) == str { underline(stroke: 0.4pt + luma(150), offset: 2pt, it) } else { it }
+}
+#set heading(numbering: none)
+#show heading: set block(above: 1.5em, below: 0.9em)
+#show heading.where(level: 1): set text(size: 1.7em)
+#show heading.where(level: 2): set text(size: 1.35em)
+#show heading.where(level: 3): set text(size: 1.12em)
+#set list(indent: 0.8em)
+#set enum(indent: 0.8em)
+#set footnote.entry(separator: line(length: 30%, stroke: 0.5pt))
+
+// A display formula: centred when it fits the line; otherwise set as inline math, which Typst
+// breaks at relations and operators, so a long sum continues on the next line instead of running
+// into the margin.
+#let symlab-fit-math(body) = layout(size => {
+  let natural = measure(math.equation(block: false, math.display(body.body)))
+  if natural.width <= size.width {
+    math.equation(block: true, body.body)
+  } else {
+    block(width: 100%, inset: (left: 1.5em), {
+      set par(justify: false, hanging-indent: 2em)
+      math.equation(block: false, body.body)
+    })
+  }
+})
+
+#let symlab-display-math(body) = symlab-fit-math(body)
+
+// An engine result, optionally `label = formula`.
+#let symlab-equation(label, formula) = {
+  if label == none {
+    symlab-fit-math(formula)
+  } else {
+    symlab-fit-math(math.equation(block: true, label.body + $ = $.body + formula.body))
+  }
+}
+
+// Text a block printed.
+#let symlab-output(text) = block(
+  width: 100%,
+  fill: luma(246),
+  stroke: (left: 2pt + luma(200)),
+  inset: (x: 0.7em, y: 0.55em),
+  breakable: true,
+  raw(text, block: true),
+)
+
+// The error an `expect_error` block showed.
+#let symlab-error(text) = block(
+  width: 100%,
+  fill: rgb("#fdf1ec"),
+  stroke: (left: 2pt + rgb("#d55e00")),
+  inset: (x: 0.7em, y: 0.55em),
+  breakable: true,
+  raw("error: " + text, block: true),
+)
+
+// Code of a block, or any other code of the book.
+#let symlab-code(lang, text) = block(
+  width: 100%,
+  fill: luma(240),
+  radius: 2pt,
+  inset: (x: 0.7em, y: 0.6em),
+  breakable: true,
+  raw(text, block: true, lang: lang),
+)
+
+#let symlab-table-style(columns, align, header, body) = {
+  set text(size: 0.92em)
+  set par(justify: false)
+  block(width: 100%, breakable: true, table(
+    columns: columns,
+    align: align,
+    stroke: (x, y) => (
+      top: if y == 0 { 0.8pt } else if y == 1 { 0.5pt } else { 0pt },
+      bottom: 0.8pt + luma(120),
+    ),
+    inset: (x: 0.5em, y: 0.4em),
+    table.header(..header.map(cell => strong(cell))),
+    ..body,
+  ))
+}
+
+// A table a block showed: header cells and rows of strings or math.
+#let symlab-table(header, rows, caption: none) = {
+  let n = calc.max(header.len(), ..rows.map(row => row.len()))
+  let columns = if n > 4 { (auto,) * n } else { n }
+  let body = rows.map(row => row + ([],) * (n - row.len())).flatten()
+  figure(
+    symlab-table-style(columns, start + horizon, header, body),
+    caption: caption,
+    kind: table,
+    supplement: none,
+    numbering: none,
+  )
+}
+
+// A Markdown table of the prose.
+#let symlab-markdown-table(columns: 1, align: (), header: (), body: ()) = {
+  let widths = if columns > 3 { (auto,) * columns } else { columns }
+  symlab-table-style(widths, align, header, body)
+}
+
+// A figure a block drew: the same SVG as in HTML, as wide as the text.
+#let symlab-figure(svg, caption: none) = figure(
+  image(bytes(svg), format: "svg", width: 100%),
+  caption: caption,
+  numbering: none,
+  supplement: none,
+)
+
+#let symlab-image(path) = image(path, width: 100%)
+
+#let symlab-admonition(title, colour, body) = block(
+  width: 100%,
+  stroke: (left: 2.5pt + colour),
+  fill: colour.lighten(92%),
+  inset: (x: 0.8em, y: 0.6em),
+  breakable: true,
+  [#text(fill: colour, weight: "bold", title) \ #body],
+)
+
+// The title page.
+#page(numbering: none, header: none, footer: none)[
+  #v(1fr)
+  #align(center)[
+    #text(size: 2.3em, weight: "bold", settings.title)
+    #if settings.subtitle != none {
+      v(0.6em)
+      text(size: 1.35em, settings.subtitle)
+    }
+    #v(2.2em)
+    #text(size: 1.2em, settings.authors.join(", "))
+    #if settings.affiliation != none {
+      v(0.5em)
+      text(size: 1.05em, settings.affiliation)
+    }
+    #v(1.4em)
+    #text(size: 1.1em, settings.date)
+  ]
+  #v(1.4fr)
+]
+
+// The table of contents, then the chapters with page numbers and running headers.
+#page(numbering: none, header: none, footer: none)[
+  #outline(title: [Contents], depth: 3, indent: auto)
+]
+
+#set page(
+  numbering: "1",
+  header: context {
+    let page-number = here().page()
+    let chapter-starts = query(heading.where(level: 1).or(heading.where(level: 2))).filter(it => it.location().page() == page-number)
+    if chapter-starts.len() == 0 {
+      let before = query(heading.where(level: 1).or(heading.where(level: 2)).before(here()))
+      if before.len() > 0 {
+        set text(size: 0.85em, fill: luma(90))
+        emph(settings.title)
+        h(1fr)
+        before.last().body
+        v(-0.5em)
+        line(length: 100%, stroke: 0.4pt + luma(170))
+      }
+    }
+  },
+  footer: context {
+    set text(size: 0.9em)
+    align(center, counter(page).display("1"))
+  },
+)
+#counter(page).update(1)
