@@ -231,11 +231,10 @@ pub fn build(root: &Path) -> Result<BuildReport> {
     }
     // The first report is the HTML run's: it compiled and ran what changed, and the PDF run
     // after it found every chapter in the cache.
-    let report = preprocessor
-        .reports()
-        .into_iter()
-        .next()
-        .context("the symlab preprocessor did not run: is [preprocessor.symlab] in book.toml?")?;
+    let report =
+        preprocessor.reports().into_iter().next().context(
+            "the symlab preprocessor did not run: is [preprocessor.symlab] in book.toml?",
+        )?;
     Ok(report)
 }
 
@@ -247,8 +246,12 @@ fn render_pdf(book: &MDBook, build_directory: &Path) -> Result<(PathBuf, symlab_
         .preprocess_book(&renderer)
         .context("preparing the chapters for the PDF")?;
     let destination = build_directory.join("pdf");
-    let mut render_context =
-        RenderContext::new(book.root.clone(), processed, book.config.clone(), &destination);
+    let mut render_context = RenderContext::new(
+        book.root.clone(),
+        processed,
+        book.config.clone(),
+        &destination,
+    );
     render_context
         .chapter_titles
         .extend(context.chapter_titles.borrow_mut().drain());

@@ -95,7 +95,11 @@ fn poppler(tool: &str, arguments: &[&str], pdf: &Path) -> String {
     let output = Command::new(tool)
         .args(arguments)
         .arg(pdf)
-        .args(if tool == "pdftotext" { &["-"][..] } else { &[][..] })
+        .args(if tool == "pdftotext" {
+            &["-"][..]
+        } else {
+            &[][..]
+        })
         .output()
         .unwrap_or_else(|error| {
             panic!("{tool} cannot be run ({error}); install Debian's poppler-utils")
@@ -124,7 +128,10 @@ fn assert_fonts_embedded(pdf: &Path) {
     let mut lines = fonts.lines();
     let header = lines.next().expect("pdffonts prints a header");
     let emb_column = header.find("emb").expect("pdffonts has an emb column");
-    let rows: Vec<&str> = lines.skip(1).filter(|line| !line.trim().is_empty()).collect();
+    let rows: Vec<&str> = lines
+        .skip(1)
+        .filter(|line| !line.trim().is_empty())
+        .collect();
     assert!(!rows.is_empty(), "the PDF uses fonts:\n{fonts}");
     for row in rows {
         assert_eq!(
@@ -138,7 +145,9 @@ fn assert_fonts_embedded(pdf: &Path) {
 /// Text with all white space removed, so that line breaks and the spacing of formulas do not
 /// matter when looking for a phrase.
 fn squeezed(text: &str) -> String {
-    text.chars().filter(|character| !character.is_whitespace()).collect()
+    text.chars()
+        .filter(|character| !character.is_whitespace())
+        .collect()
 }
 
 #[test]
@@ -180,7 +189,12 @@ fn the_fixture_book_becomes_one_pdf_with_everything_a_reader_needs() {
     // n = 40 + 2 from the first block: the engine's Typst, typeset.
     assert!(compact.contains("n=42"), "{text}");
     // Hidden lines and the code of `hide` blocks stay out, as in HTML.
-    for absent in ["hidden_offset", "let hidden = 1", "secret_line_of_code", "symlab-"] {
+    for absent in [
+        "hidden_offset",
+        "let hidden = 1",
+        "secret_line_of_code",
+        "symlab-",
+    ] {
         assert!(!text.contains(absent), "the PDF shows {absent:?}:\n{text}");
     }
     let pages = page_count(&pdf);
@@ -226,9 +240,10 @@ fn an_unconvertible_formula_fails_the_build_at_its_line_and_keeps_the_old_pdf() 
 fn the_code_of_blocks_can_be_left_out_of_the_pdf() {
     let book = FixtureBook::copy();
     let manifest = book.root().join("book.toml");
-    let text = std::fs::read_to_string(&manifest)
-        .unwrap()
-        .replace("[output.pdf]", "[output.pdf]\ninclude-code = false\npaper = \"us-letter\"");
+    let text = std::fs::read_to_string(&manifest).unwrap().replace(
+        "[output.pdf]",
+        "[output.pdf]\ninclude-code = false\npaper = \"us-letter\"",
+    );
     std::fs::write(&manifest, text).unwrap();
     assert_success(&book.build(&[]));
     let text = poppler("pdftotext", &[], &book.pdf_path());
@@ -243,7 +258,10 @@ fn the_code_of_blocks_can_be_left_out_of_the_pdf() {
 #[test]
 fn the_lab_book_pdf_has_every_heading_and_the_results() {
     let repository = repository_root();
-    assert_success(&symlab_build(&repository, &[("SYMLAB_PDF_DATE", "2026-01-15")]));
+    assert_success(&symlab_build(
+        &repository,
+        &[("SYMLAB_PDF_DATE", "2026-01-15")],
+    ));
     let pdf = repository.join("target/book/pdf/system-analysis-with-symlab.pdf");
     let text = poppler("pdftotext", &[], &pdf);
     let compact = squeezed(&text);
@@ -287,7 +305,10 @@ fn the_lab_book_pdf_has_every_heading_and_the_results() {
     // Exercise 1.2's solution of (1.1): x1 = 47/31, x2 = 25/31 and x3 = -8/31 (by hand:
     // x1 = 1 - 2 x3 from the third equation, then 31 x3 = -8 from the other two).
     for fraction in ["47", "25"] {
-        assert!(compact.contains(&format!("{fraction}31")), "{fraction}/31 in:\n{text}");
+        assert!(
+            compact.contains(&format!("{fraction}31")),
+            "{fraction}/31 in:\n{text}"
+        );
     }
     let pages = page_count(&pdf);
     assert!((15..=150).contains(&pages), "{pages} pages");

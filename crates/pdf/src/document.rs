@@ -117,7 +117,10 @@ pub fn book_to_typst(
             continue;
         };
         let number = chapter.number.as_ref().map(|number| number.to_string());
-        let title_level = chapter.number.as_ref().map_or(1, |number| number.len().max(1));
+        let title_level = chapter
+            .number
+            .as_ref()
+            .map_or(1, |number| number.len().max(1));
         let input = ChapterInput {
             content: &chapter.content,
             source_path: &path,
@@ -170,10 +173,7 @@ pub fn book_to_typst(
 }
 
 fn chapter_path(chapter: &mdbook_renderer::book::Chapter) -> Option<PathBuf> {
-    chapter
-        .source_path
-        .clone()
-        .or_else(|| chapter.path.clone())
+    chapter.source_path.clone().or_else(|| chapter.path.clone())
 }
 
 impl TypstDocument {
@@ -226,7 +226,10 @@ impl TypstDocument {
             return text;
         };
         let source = world.main_source();
-        let line = source.lines().byte_to_line(range.start).map_or(0, |line| line + 1);
+        let line = source
+            .lines()
+            .byte_to_line(range.start)
+            .map_or(0, |line| line + 1);
         let line_text = source
             .text()
             .lines()
@@ -257,7 +260,9 @@ fn resolve_date(option: Option<&str>) -> Result<(String, Datetime), PdfError> {
         .or_else(|| option.map(str::to_string));
     let seconds = match std::env::var("SOURCE_DATE_EPOCH") {
         Ok(epoch) => epoch.trim().parse::<i64>().map_err(|_| {
-            PdfError::Config(format!("SOURCE_DATE_EPOCH={epoch:?} is not a number of seconds"))
+            PdfError::Config(format!(
+                "SOURCE_DATE_EPOCH={epoch:?} is not a number of seconds"
+            ))
         })?,
         Err(_) => std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)

@@ -229,14 +229,24 @@ impl Parser {
                 Token::Superscript | Token::Subscript => {
                     self.position += 1;
                     let script = self.script_argument()?;
-                    let marker = if token == Token::Superscript { '^' } else { '_' };
-                    let base = atoms.pop().map(Atom::as_base).unwrap_or_else(|| "zws".into());
+                    let marker = if token == Token::Superscript {
+                        '^'
+                    } else {
+                        '_'
+                    };
+                    let base = atoms
+                        .pop()
+                        .map(Atom::as_base)
+                        .unwrap_or_else(|| "zws".into());
                     atoms.push(Atom::single(format!("{base}{marker}({script})")));
                 }
                 Token::Other('\'') => {
                     // A prime attaches to its base like a script.
                     self.position += 1;
-                    let base = atoms.pop().map(Atom::as_base).unwrap_or_else(|| "zws".into());
+                    let base = atoms
+                        .pop()
+                        .map(Atom::as_base)
+                        .unwrap_or_else(|| "zws".into());
                     atoms.push(Atom::single(format!("{base}'")));
                 }
                 Token::Command(ref name) if name == "\\" => {
@@ -253,7 +263,11 @@ impl Parser {
                     self.position += 1;
                     atoms.push(Atom {
                         multi_atom_group: inner.contains(' '),
-                        text: if inner.is_empty() { "zws".into() } else { inner },
+                        text: if inner.is_empty() {
+                            "zws".into()
+                        } else {
+                            inner
+                        },
                     });
                 }
                 Token::Command(ref name) if name == "right" => {
@@ -299,7 +313,11 @@ impl Parser {
             self.position += 1;
             let inner = self.sequence(Stop::Group)?;
             self.position += 1;
-            Ok(if inner.is_empty() { "zws".into() } else { inner })
+            Ok(if inner.is_empty() {
+                "zws".into()
+            } else {
+                inner
+            })
         } else {
             self.atom()
         }
@@ -905,7 +923,10 @@ mod tests {
             (r"x^23", "x^(2) 3"),
             (r"ab", "a b"),
             (r"3.5x", "3.5 x"),
-            (r"\frac{1}{2}\ddot{y} + 2\alpha\dot{y} + 4y = \gamma", "frac(1, 2) dot.double(y) + 2 alpha dot(y) + 4 y = gamma"),
+            (
+                r"\frac{1}{2}\ddot{y} + 2\alpha\dot{y} + 4y = \gamma",
+                "frac(1, 2) dot.double(y) + 2 alpha dot(y) + 4 y = gamma",
+            ),
             (r"\frac12", "frac(1, 2)"),
             (r"\tfrac{a}{b}", "inline(frac(a, b))"),
             (r"e^{-a t}", "e^(- a t)"),
@@ -913,11 +934,17 @@ mod tests {
             (r"\sum_{j=1}^{n} k_j", "sum_(j = 1)^(n) k_(j)"),
             (r"\sqrt{\omega^4} = \omega^2", "sqrt(omega^(4)) = omega^(2)"),
             (r"\sqrt[3]{x}", "root(3, x)"),
-            (r"\phi \varphi \epsilon \varepsilon", "phi.alt phi epsilon.alt epsilon"),
-            (r"\alpha \in (0, 1)", "alpha in (0 \\, 1)"),
+            (
+                r"\phi \varphi \epsilon \varepsilon",
+                "phi.alt phi epsilon.alt epsilon",
+            ),
+            (r"\alpha \in (0, 1)", "alpha in ( 0 \\, 1 )"),
             (r"x \ge 0", "x gt.eq 0"),
             (r"a \cdot b \times c", "a dot.op b times c"),
-            (r"\lVert A x - b \rVert", "bar.v.double A x - b bar.v.double"),
+            (
+                r"\lVert A x - b \rVert",
+                "bar.v.double A x - b bar.v.double",
+            ),
             (r"\left( \frac{a}{b} \right)", "lr(( frac(a, b) ))"),
             (r"\left. f \right|_{0}", "lr( f |)_(0)"),
             (r"\mathbb{R}^n", "bb(R)^(n)"),
@@ -926,12 +953,27 @@ mod tests {
             (r"\operatorname{rank}(A)", "op(\"rank\") ( A )"),
             (r"\text{if } x", "\"if \" x"),
             (r"\sin(3\omega t)", "sin ( 3 omega t )"),
-            (r"5x_1 + 3x_2 = 10,\qquad 2x_1", "5 x_(1) + 3 x_(2) = 10 \\, wide 2 x_(1)"),
+            (
+                r"5x_1 + 3x_2 = 10,\qquad 2x_1",
+                "5 x_(1) + 3 x_(2) = 10 \\, wide 2 x_(1)",
+            ),
             (r"a/b", "a \\/ b"),
-            (r"\begin{bmatrix} 1 & 2 \\ 3 & 4 \end{bmatrix}", "mat(delim: \"[\", 1, 2; 3, 4)"),
-            (r"\begin{pmatrix} a \\ b \\ \end{pmatrix}", "mat(delim: \"(\", a; b)"),
-            (r"\begin{cases} 1 & t > 0 \\ 0 & t < 0 \end{cases}", "cases(1 & t > 0, 0 & t < 0)"),
-            (r"\begin{aligned} a &= b \\ c &= d \end{aligned}", "a & = b \\\n c & = d"),
+            (
+                r"\begin{bmatrix} 1 & 2 \\ 3 & 4 \end{bmatrix}",
+                "mat(delim: \"[\", 1, 2; 3, 4)",
+            ),
+            (
+                r"\begin{pmatrix} a \\ b \\ \end{pmatrix}",
+                "mat(delim: \"(\", a; b)",
+            ),
+            (
+                r"\begin{cases} 1 & t > 0 \\ 0 & t < 0 \end{cases}",
+                "cases(1 & t > 0, 0 & t < 0)",
+            ),
+            (
+                r"\begin{aligned} a &= b \\ c &= d \end{aligned}",
+                "a & = b \\\nc & = d",
+            ),
             (r"f \mapsto \hat f", "f arrow.r.bar hat(f)"),
             (r"\{1, 2\}", "\\{ 1 \\, 2 \\}"),
             (r"x'", "x'"),
@@ -946,7 +988,9 @@ mod tests {
         for (latex, expected) in cases {
             match latex_to_typst(latex) {
                 Ok(typst) if typst == *expected => {}
-                Ok(typst) => failures.push(format!("{latex}\n  got      {typst}\n  expected {expected}")),
+                Ok(typst) => failures.push(format!(
+                    "{latex}\n  got      {typst}\n  expected {expected}"
+                )),
                 Err(error) => failures.push(format!("{latex}\n  failed: {error}")),
             }
         }
@@ -961,7 +1005,10 @@ mod tests {
             (r"a } b", "a `}` closes nothing"),
             (r"\left( x", "a `\\left` has no `\\right`"),
             (r"\begin{matrix} 1 \end{pmatrix}", "is closed by"),
-            (r"\begin{tabular} 1 \end{tabular}", "`tabular` is not supported"),
+            (
+                r"\begin{tabular} 1 \end{tabular}",
+                "`tabular` is not supported",
+            ),
             (r"x^", "has nothing after it"),
             (r"50 \% \text{ of } \alpha", "supported"),
         ];

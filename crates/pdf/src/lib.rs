@@ -235,7 +235,10 @@ pub fn write_pdf(
         source,
     })?;
     let path = destination.join(format!("{}.pdf", options.file_name(&context.config)));
-    let temporary = destination.join(format!(".{}.pdf.partial", options.file_name(&context.config)));
+    let temporary = destination.join(format!(
+        ".{}.pdf.partial",
+        options.file_name(&context.config)
+    ));
     std::fs::write(&temporary, &pdf.bytes).map_err(|source| PdfError::Io {
         context: format!("writing {}", temporary.display()),
         source,

@@ -21,8 +21,6 @@ fn main() {
 fn run() -> Result<()> {
     let context = RenderContext::from_json(std::io::stdin().lock())
         .context("reading the render context mdBook sends on standard input")?;
-    PdfRenderer
-        .render(&context)
-        .context("rendering the PDF")?;
+    PdfRenderer.render(&context).context("rendering the PDF")?;
     Ok(())
 }

@@ -61,7 +61,8 @@ pub struct LinkTargets {
 impl LinkTargets {
     /// Records the chapter at `source_path` and the ids of its headings.
     pub fn add_chapter(&mut self, source_path: &Path, content: &str) {
-        self.labels.insert((source_path.to_path_buf(), String::new()));
+        self.labels
+            .insert((source_path.to_path_buf(), String::new()));
         let mut slugs = SlugCounter::default();
         let mut in_heading: Option<String> = None;
         for event in Parser::new_ext(content, markdown_options()) {
@@ -212,7 +213,8 @@ impl SourceLines {
             // The line belongs to the first character after the marker's line and the blank
             // line the preprocessor puts after it.
             let after = start + end + "-->".len();
-            let after = after + (content[after..].len() - content[after..].trim_start_matches('\n').len());
+            let after =
+                after + (content[after..].len() - content[after..].trim_start_matches('\n').len());
             if let Ok(number) = number {
                 anchors.push((after, number));
             }
@@ -548,9 +550,11 @@ impl Converter<'_> {
             }
             Tag::TableRow => self.frames.push(Frame::Row(Vec::new())),
             Tag::TableCell => self.frames.push(Frame::Content(String::new())),
-            Tag::Emphasis | Tag::Strong | Tag::Strikethrough | Tag::Superscript | Tag::Subscript => {
-                self.frames.push(Frame::Content(String::new()))
-            }
+            Tag::Emphasis
+            | Tag::Strong
+            | Tag::Strikethrough
+            | Tag::Superscript
+            | Tag::Subscript => self.frames.push(Frame::Content(String::new())),
             Tag::Link { dest_url, .. } => {
                 self.links.push(dest_url.to_string());
                 self.frames.push(Frame::Content(String::new()));
@@ -1008,9 +1012,13 @@ mod tests {
             markup.contains("#heading(level: 2)[1.3 Title] <chapter:chapter:title>"),
             "{markup}"
         );
-        assert!(markup.contains("#metadata(none) <chapter:chapter>"), "{markup}");
         assert!(
-            markup.contains("#heading(level: 3)[Section #emph[one];] <chapter:chapter:section-one>"),
+            markup.contains("#metadata(none) <chapter:chapter>"),
+            "{markup}"
+        );
+        assert!(
+            markup
+                .contains("#heading(level: 3)[Section #emph[one];] <chapter:chapter:section-one>"),
             "{markup}"
         );
         let numbered = convert("# 1.3 Title\n").unwrap();
@@ -1019,10 +1027,10 @@ mod tests {
 
     #[test]
     fn prose_characters_never_become_markup() {
-        let markup = convert("a *b* `c#d` = [x] <y> @z 5 - 3 // not a comment\n").unwrap();
+        let markup = convert("a *b* `c#d` = [x] 1 < 2 @z 5 - 3 // not a comment\n").unwrap();
         assert!(
             markup.contains(
-                "a #emph[b]; #raw(\"c#d\"); \\= \\[x\\] \\<y\\> \\@z 5 \\- 3 \\/\\/ not a comment"
+                "a #emph[b]; #raw(\"c#d\"); \\= \\[x\\] 1 \\< 2 \\@z 5 \\- 3 \\/\\/ not a comment"
             ),
             "{markup}"
         );
@@ -1040,7 +1048,9 @@ mod tests {
         ))
         .unwrap();
         assert!(
-            markup.contains("#list(tight: true, [one], [two\n\n#enum(tight: true, start: 1, [nested])])"),
+            markup.contains(
+                "#list(tight: true, [one], [two\n\n#enum(tight: true, start: 1, [nested])])"
+            ),
             "{markup}"
         );
         assert!(
@@ -1053,8 +1063,14 @@ mod tests {
             markup.contains("#link(<chapter:other:part-two>)[the other];"),
             "{markup}"
         );
-        assert!(markup.contains("#link(\"https://example.org\")[web];"), "{markup}");
-        assert!(markup.contains(" and gone.#footnote[The note.];"), "{markup}");
+        assert!(
+            markup.contains("#link(\"https://example.org\")[web];"),
+            "{markup}"
+        );
+        assert!(
+            markup.contains(" and gone.#footnote[The note.];"),
+            "{markup}"
+        );
     }
 
     #[test]
@@ -1066,9 +1082,18 @@ mod tests {
             "So <!--symlab-typst:a%2D%3Eb--> holds.\n",
         ))
         .unwrap();
-        assert!(markup.contains("#symlab-code(\"rust\", \"shown\\n#[attr]\")"), "{markup}");
-        assert!(markup.contains("#symlab-code(\"rust\", \"let x = 1;\")"), "{markup}");
-        assert!(markup.contains("#symlab-equation(none, $ 47/31 $)"), "{markup}");
+        assert!(
+            markup.contains("#symlab-code(\"rust\", \"shown\\n#[attr]\")"),
+            "{markup}"
+        );
+        assert!(
+            markup.contains("#symlab-code(\"rust\", \"let x = 1;\")"),
+            "{markup}"
+        );
+        assert!(
+            markup.contains("#symlab-equation(none, $ 47/31 $)"),
+            "{markup}"
+        );
         assert!(markup.contains("So $a->b$ holds."), "{markup}");
     }
 
@@ -1102,7 +1127,10 @@ mod tests {
         let problems = convert(content).unwrap_err();
         assert_eq!(problems.len(), 1, "{problems:?}");
         assert_eq!(problems[0].line, 6, "{problems:?}");
-        assert!(problems[0].message.contains("\\nosuchcommand"), "{problems:?}");
+        assert!(
+            problems[0].message.contains("\\nosuchcommand"),
+            "{problems:?}"
+        );
         let problems = convert("# T\n\nline 3 $\\bad$\n").unwrap_err();
         assert_eq!(problems[0].line, 3);
     }

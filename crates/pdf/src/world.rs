@@ -5,7 +5,7 @@
 //! no packages, and "today" is the date the caller fixed, so the same input gives the same PDF
 //! on every machine.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::sync::OnceLock;
 
 use typst::diag::{FileError, FileResult};
@@ -49,7 +49,7 @@ pub fn file_id(path: &str) -> FileId {
 /// One compilation's inputs.
 pub struct BookWorld {
     main: Source,
-    files: BTreeMap<FileId, Bytes>,
+    files: HashMap<FileId, Bytes>,
     today: Datetime,
 }
 
@@ -97,9 +97,10 @@ impl World for BookWorld {
         if id == self.main.id() {
             return Ok(Bytes::from_string(self.main.clone()));
         }
-        self.files.get(&id).cloned().ok_or_else(|| {
-            FileError::NotFound(id.vpath().get_without_slash().to_string().into())
-        })
+        self.files
+            .get(&id)
+            .cloned()
+            .ok_or_else(|| FileError::NotFound(id.vpath().get_without_slash().to_string().into()))
     }
 
     fn font(&self, index: usize) -> Option<Font> {

@@ -510,12 +510,18 @@ mod tests {
             },
         ];
         let rendered = render_block(&block, &shown, Target::Pdf).unwrap();
-        assert!(rendered.contains("```rust,symlab-source\nshow!(x);\n```"), "{rendered}");
+        assert!(
+            rendered.contains("```rust,symlab-source\nshow!(x);\n```"),
+            "{rendered}"
+        );
         assert!(
             rendered.contains("```symlab-typst\n#symlab-equation($ x_1 $, $ 47/31 $)\n#symlab-output(\"say \\\"hi\\\"\")\n```"),
             "{rendered}"
         );
-        assert!(rendered.contains("So <!--symlab-typst:a%2D%3Eb--> and $x$."), "{rendered}");
+        assert!(
+            rendered.contains("So <!--symlab-typst:a%2D%3Eb--> and $x$."),
+            "{rendered}"
+        );
         assert!(!rendered.contains("frac"), "{rendered}");
     }
 
