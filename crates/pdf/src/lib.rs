@@ -3,7 +3,7 @@
 //! [`PdfRenderer`] is an mdBook 0.5 renderer (`[output.pdf]` in `book.toml`; the `symlab` CLI
 //! runs it after the HTML site, and the `mdbook-symlab-pdf` binary serves a stock `mdbook
 //! build`). It writes every chapter, in the order of `SUMMARY.md`, into one Typst document
-//! after a title page and a table of contents ([`document`]), compiles it with the `typst`
+//! after a title page and a table of contents (module `document`), compiles it with the `typst`
 //! crates against fonts compiled into the binary, and writes
 //! `<destination>/<file-name>.pdf`.
 //!

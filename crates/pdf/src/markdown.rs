@@ -6,7 +6,7 @@
 //! in prose as `<!--symlab-typst:…-->` comments, and `<!-- symlab-source-line N -->` markers
 //! after blocks. Everything else is ordinary CommonMark with GitHub's tables, footnotes,
 //! strikethrough, task lists and admonitions, and `$…$`/`$$…$$` LaTeX math, which
-//! [`crate::latex`] converts.
+//! the `latex` module converts.
 //!
 //! **Invariant:** text of the book never becomes Typst syntax. Prose is escaped character by
 //! character, code and strings go through Typst string literals, and every element is written
