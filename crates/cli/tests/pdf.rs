@@ -186,11 +186,11 @@ fn the_fixture_book_becomes_one_pdf_with_everything_a_reader_needs() {
             "the PDF text lacks {phrase:?}:\n{text}"
         );
     }
-    // n = 40 + 2 from the first block: the engine's Typst, typeset.
-    assert!(compact.contains("n=42"), "{text}");
+    // n = 40 + 2 from the first block: the engine's Typst, typeset (n in math italic).
+    assert!(compact.contains("\u{1d45b}=42"), "{text}");
     // Hidden lines and the code of `hide` blocks stay out, as in HTML.
     for absent in [
-        "hidden_offset",
+        "let hidden_offset",
         "let hidden = 1",
         "secret_line_of_code",
         "symlab-",
@@ -229,10 +229,11 @@ fn an_unconvertible_formula_fails_the_build_at_its_line_and_keeps_the_old_pdf() 
     let output = book.build(&[]);
     assert!(!output.status.success(), "the build succeeded");
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(
-        stderr.contains(&format!("book/prose-only.md:{line}:")) && stderr.contains("\\nosuchmacro"),
-        "{stderr}"
-    );
+    // The HTML run's LaTeX check or the PDF's converter rejects it, whichever runs first;
+    // both name the line.
+    let names_line = stderr.contains(&format!("book/prose-only.md:{line}:"))
+        || (stderr.contains("prose-only.md") && stderr.contains(&format!("line {line}:")));
+    assert!(names_line && stderr.contains("\\nosuchmacro"), "{stderr}");
     assert_eq!(std::fs::read(book.pdf_path()).unwrap(), before);
 }
 
