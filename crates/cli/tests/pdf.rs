@@ -122,21 +122,23 @@ fn page_count(pdf: &Path) -> usize {
         .unwrap()
 }
 
-/// Every font of the PDF is embedded: `pdffonts` prints "yes" in the `emb` column of each.
+/// Every font of the PDF is embedded: `pdffonts` prints "yes" in the `emb` column of each. The
+/// name column can be wider than its header, so columns are counted from the right
+/// (`emb sub uni object generation`).
 fn assert_fonts_embedded(pdf: &Path) {
     let fonts = poppler("pdffonts", &[], pdf);
-    let mut lines = fonts.lines();
-    let header = lines.next().expect("pdffonts prints a header");
-    let emb_column = header.find("emb").expect("pdffonts has an emb column");
-    let rows: Vec<&str> = lines
-        .skip(1)
+    let rows: Vec<&str> = fonts
+        .lines()
+        .skip(2)
         .filter(|line| !line.trim().is_empty())
         .collect();
     assert!(!rows.is_empty(), "the PDF uses fonts:\n{fonts}");
     for row in rows {
+        let columns: Vec<&str> = row.split_whitespace().collect();
+        assert!(columns.len() >= 6, "a pdffonts row: {row}");
         assert_eq!(
-            row.get(emb_column..emb_column + 3),
-            Some("yes"),
+            columns[columns.len() - 5],
+            "yes",
             "a font is not embedded:\n{fonts}"
         );
     }
