@@ -236,7 +236,7 @@ impl Parser {
                     };
                     let base = atoms
                         .pop()
-                        .map(Atom::as_base)
+                        .map(Atom::into_base)
                         .unwrap_or_else(|| "zws".into());
                     atoms.push(Atom::single(format!("{base}{marker}({script})")));
                 }
@@ -245,7 +245,7 @@ impl Parser {
                     self.position += 1;
                     let base = atoms
                         .pop()
-                        .map(Atom::as_base)
+                        .map(Atom::into_base)
                         .unwrap_or_else(|| "zws".into());
                     atoms.push(Atom::single(format!("{base}'")));
                 }
@@ -624,7 +624,7 @@ impl Atom {
 
     /// The atom as the base of a script: a multi-atom group becomes one unit without visible
     /// delimiters (an inline equation in a box).
-    fn as_base(self) -> String {
+    fn into_base(self) -> String {
         if self.multi_atom_group {
             format!("#box($ {} $)", self.text)
         } else {
