@@ -5,74 +5,25 @@
 //! what a reader's viewer would see: the text of every heading and selected results, a sane
 //! page count, and every font embedded.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-use std::sync::Mutex;
 
-/// Chapter builds share one cargo target directory; one build at a time keeps the
-/// executables of different fixture copies from replacing each other mid-test.
-static ONE_BUILD_AT_A_TIME: Mutex<()> = Mutex::new(());
+use support::{FixtureBook, assert_success, one_build_at_a_time, repository_root};
 
-fn repository_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .canonicalize()
-        .unwrap()
+/// Runs `symlab build` on the fixture copy with `environment` set.
+fn build(book: &FixtureBook, environment: &[(&str, &str)]) -> Output {
+    symlab_build(book.root(), environment)
 }
 
-/// A copy of `tests/fixture-book` in a temporary directory, pointed at this repository's engine.
-struct FixtureBook {
-    directory: tempfile::TempDir,
-}
-
-impl FixtureBook {
-    fn copy() -> FixtureBook {
-        let directory = tempfile::tempdir().unwrap();
-        let source = repository_root().join("tests/fixture-book");
-        for entry in std::fs::read_dir(source.join("book")).unwrap() {
-            let entry = entry.unwrap();
-            let target = directory.path().join("book").join(entry.file_name());
-            std::fs::create_dir_all(target.parent().unwrap()).unwrap();
-            std::fs::copy(entry.path(), target).unwrap();
-        }
-        let engine = repository_root().join("crates/symlab");
-        let build_directory = repository_root().join(mdbook_symlab::default_build_directory());
-        let manifest = std::fs::read_to_string(source.join("book.toml"))
-            .unwrap()
-            .replace(
-                "engine = \"../../crates/symlab\"",
-                &format!(
-                    "engine = {:?}\nbuild-dir = {:?}",
-                    engine.display().to_string(),
-                    build_directory.display().to_string()
-                ),
-            );
-        std::fs::write(directory.path().join("book.toml"), manifest).unwrap();
-        std::fs::copy(
-            repository_root().join("Cargo.lock"),
-            directory.path().join("Cargo.lock"),
-        )
-        .unwrap();
-        FixtureBook { directory }
-    }
-
-    fn root(&self) -> &Path {
-        self.directory.path()
-    }
-
-    fn build(&self, environment: &[(&str, &str)]) -> Output {
-        symlab_build(self.root(), environment)
-    }
-
-    fn pdf_path(&self) -> PathBuf {
-        self.root().join("target/book/pdf/symlab-fixture.pdf")
-    }
+/// Where the fixture book's PDF lands.
+fn pdf_path(book: &FixtureBook) -> PathBuf {
+    book.root().join("target/book/pdf/symlab-fixture.pdf")
 }
 
 fn symlab_build(root: &Path, environment: &[(&str, &str)]) -> Output {
-    let _guard = ONE_BUILD_AT_A_TIME
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    let _guard = one_build_at_a_time();
     let mut command = Command::new(env!("CARGO_BIN_EXE_symlab"));
     command.arg("build").arg("--book").arg(root);
     command.env_remove("SYMLAB_PDF_DATE");
@@ -80,14 +31,6 @@ fn symlab_build(root: &Path, environment: &[(&str, &str)]) -> Output {
         command.env(name, value);
     }
     command.output().unwrap()
-}
-
-fn assert_success(output: &Output) {
-    assert!(
-        output.status.success(),
-        "the build failed:\n{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
 }
 
 /// Runs a poppler tool on `pdf` and returns its standard output.
@@ -155,8 +98,8 @@ fn squeezed(text: &str) -> String {
 #[test]
 fn the_fixture_book_becomes_one_pdf_with_everything_a_reader_needs() {
     let book = FixtureBook::copy();
-    assert_success(&book.build(&[]));
-    let pdf = book.pdf_path();
+    assert_success(&build(&book, &[]));
+    let pdf = pdf_path(&book);
     assert!(pdf.is_file(), "{} exists", pdf.display());
     let text = poppler("pdftotext", &["-layout"], &pdf);
     let compact = squeezed(&text);
@@ -207,13 +150,13 @@ fn the_fixture_book_becomes_one_pdf_with_everything_a_reader_needs() {
 #[test]
 fn a_pdf_is_reproducible_for_a_fixed_date_and_the_date_can_be_set_from_the_environment() {
     let book = FixtureBook::copy();
-    assert_success(&book.build(&[]));
-    let first = std::fs::read(book.pdf_path()).unwrap();
-    assert_success(&book.build(&[]));
-    let second = std::fs::read(book.pdf_path()).unwrap();
+    assert_success(&build(&book, &[]));
+    let first = std::fs::read(pdf_path(&book)).unwrap();
+    assert_success(&build(&book, &[]));
+    let second = std::fs::read(pdf_path(&book)).unwrap();
     assert!(first == second, "two builds of the same book differ");
-    assert_success(&book.build(&[("SYMLAB_PDF_DATE", "2031-05-06")]));
-    let text = poppler("pdftotext", &[], &book.pdf_path());
+    assert_success(&build(&book, &[("SYMLAB_PDF_DATE", "2031-05-06")]));
+    let text = poppler("pdftotext", &[], &pdf_path(&book));
     assert!(text.contains("6 May 2031"), "{text}");
     assert!(!text.contains("15 January 2026"), "{text}");
 }
@@ -221,14 +164,14 @@ fn a_pdf_is_reproducible_for_a_fixed_date_and_the_date_can_be_set_from_the_envir
 #[test]
 fn an_unconvertible_formula_fails_the_build_at_its_line_and_keeps_the_old_pdf() {
     let book = FixtureBook::copy();
-    assert_success(&book.build(&[]));
-    let before = std::fs::read(book.pdf_path()).unwrap();
+    assert_success(&build(&book, &[]));
+    let before = std::fs::read(pdf_path(&book)).unwrap();
     let chapter = book.root().join("book/prose-only.md");
     let mut content = std::fs::read_to_string(&chapter).unwrap();
     let line = content.lines().count() + 2;
     content.push_str("\nA formula no converter knows: $\\nosuchmacro{x}$.\n");
     std::fs::write(&chapter, content).unwrap();
-    let output = book.build(&[]);
+    let output = build(&book, &[]);
     assert!(!output.status.success(), "the build succeeded");
     let stderr = String::from_utf8_lossy(&output.stderr);
     // The HTML run's LaTeX check or the PDF's converter rejects it, whichever runs first;
@@ -236,7 +179,7 @@ fn an_unconvertible_formula_fails_the_build_at_its_line_and_keeps_the_old_pdf() 
     let names_line = stderr.contains(&format!("book/prose-only.md:{line}:"))
         || (stderr.contains("prose-only.md") && stderr.contains(&format!("line {line}:")));
     assert!(names_line && stderr.contains("\\nosuchmacro"), "{stderr}");
-    assert_eq!(std::fs::read(book.pdf_path()).unwrap(), before);
+    assert_eq!(std::fs::read(pdf_path(&book)).unwrap(), before);
 }
 
 #[test]
@@ -248,13 +191,13 @@ fn the_code_of_blocks_can_be_left_out_of_the_pdf() {
         "[output.pdf]\ninclude-code = false\npaper = \"us-letter\"",
     );
     std::fs::write(&manifest, text).unwrap();
-    assert_success(&book.build(&[]));
-    let text = poppler("pdftotext", &[], &book.pdf_path());
+    assert_success(&build(&book, &[]));
+    let text = poppler("pdftotext", &[], &pdf_path(&book));
     assert!(!text.contains("first_value"), "{text}");
     assert!(squeezed(&text).contains("plainoutput:answer=42"), "{text}");
     // Code that is not a block's (a plain Markdown code block) stays.
     assert!(text.contains("let visible = 2;"), "{text}");
-    let info = poppler("pdfinfo", &[], &book.pdf_path());
+    let info = poppler("pdfinfo", &[], &pdf_path(&book));
     assert!(info.contains("612 x 792 pts"), "US letter pages:\n{info}");
 }
 
