@@ -286,13 +286,19 @@ impl Parser {
         }
     }
 
-    /// The argument of `^` or `_`: one token, or a group.
+    /// The argument of `^` or `_`: one token, or a group. `x^23` means x² followed by 3 in
+    /// LaTeX: only the first digit is the script.
     fn script_argument(&mut self) -> Result<String, LatexError> {
+        self.single_argument("a `^` or `_` has nothing after it")
+    }
+
+    /// One argument as TeX reads it: a group, one atom, or the first digit of a number (the
+    /// other digits stay for what follows). `missing` is the error when nothing is left.
+    fn single_argument(&mut self, missing: &str) -> Result<String, LatexError> {
         self.skip_spaces();
         match self.peek() {
-            None => error("a `^` or `_` has nothing after it"),
+            None => error(missing),
             Some(Token::Number(digits)) => {
-                // `x^23` means x² followed by 3 in LaTeX: only the first digit is the script.
                 let digits = digits.clone();
                 let first: String = digits.chars().take(1).collect();
                 let rest: String = digits.chars().skip(1).collect();
@@ -323,25 +329,10 @@ impl Parser {
         }
     }
 
-    /// A required argument: a `{…}` group or a single token.
+    /// A required argument: a `{…}` group or a single token (`\frac12` takes the digits one
+    /// at a time, as TeX does).
     fn argument(&mut self) -> Result<String, LatexError> {
-        self.skip_spaces();
-        match self.peek() {
-            None => error("a command is missing its argument"),
-            Some(Token::Number(digits)) => {
-                // `\frac12` takes the digits one at a time, as TeX does.
-                let digits = digits.clone();
-                let first: String = digits.chars().take(1).collect();
-                let rest: String = digits.chars().skip(1).collect();
-                if rest.is_empty() {
-                    self.position += 1;
-                } else {
-                    self.tokens[self.position] = Token::Number(rest);
-                }
-                Ok(first)
-            }
-            Some(_) => self.group_or_atom(),
-        }
+        self.single_argument("a command is missing its argument")
     }
 
     /// A raw-text argument (`\text{…}`, `\operatorname{…}`, environment names).
