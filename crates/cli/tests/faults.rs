@@ -360,8 +360,8 @@ fn page_requests(net_log: &Path) -> Vec<String> {
 #[test]
 fn the_site_loads_in_headless_chromium_without_network_requests_or_console_messages() {
     let Some(chromium) = chromium() else {
-        println!("skipped: Chromium is not installed (.ci/run installs it)");
-        eprintln!("skipped: Chromium is not installed (.ci/run installs it)");
+        println!("skipped: Chromium is not installed (scripts/install-test-tools installs it)");
+        eprintln!("skipped: Chromium is not installed (scripts/install-test-tools installs it)");
         return;
     };
     let book = FixtureBook::copy();
