@@ -1,9 +1,9 @@
 //! End-to-end tests of the hand-in PDF: `symlab build` typesets the fixture book and the
 //! repository's book with Typst, and poppler's tools read the result back.
 //!
-//! `pdftotext`, `pdfinfo` and `pdffonts` (Debian's poppler-utils, installed by `scripts/install-test-tools`) are
-//! what a reader's viewer would see: the text of every heading and selected results, a sane
-//! page count, and every font embedded.
+//! `pdftotext`, `pdfinfo` and `pdffonts` (Debian's poppler-utils, installed by
+//! `scripts/install-test-tools`) are what a reader's viewer would see: the text of every heading
+//! and selected results, a sane page count, and every font embedded.
 
 mod support;
 
