@@ -30,6 +30,20 @@ pub enum SignOutcome {
     Unknown,
 }
 
+impl std::fmt::Display for SignOutcome {
+    /// The outcome in words, for prose: "positive", "not known from the assumptions", ...
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        formatter.write_str(match self {
+            SignOutcome::Positive => "positive",
+            SignOutcome::Negative => "negative",
+            SignOutcome::Zero => "zero",
+            SignOutcome::Nonnegative => "nonnegative",
+            SignOutcome::Nonpositive => "nonpositive",
+            SignOutcome::Unknown => "not known from the assumptions",
+        })
+    }
+}
+
 /// The sign of `value` as far as the assumptions on its symbols determine it.
 ///
 /// ```
@@ -38,6 +52,7 @@ pub enum SignOutcome {
 /// assert_eq!(sign_of(8 - 4 * alpha.pow(2)), SignOutcome::Positive);
 /// assert_eq!(sign_of(alpha - 1), SignOutcome::Negative);
 /// assert_eq!(sign_of(sym("x")), SignOutcome::Unknown);
+/// assert_eq!(sign_of(alpha).to_string(), "positive");
 /// ```
 pub fn sign_of(value: Expr) -> SignOutcome {
     match interval_of(value) {
