@@ -231,6 +231,30 @@ impl StreamReader {
     }
 }
 
+/// A Typst string literal holding `text` exactly: what a renderer writes when a record's text
+/// (a caption, a table cell, a title) becomes Typst source. Shared by the preprocessor's `pdf`
+/// rendering and the PDF renderer, so both quote the same way.
+///
+/// ```
+/// assert_eq!(symlab_outputs::typst_string("a \"b\"\n"), "\"a \\\"b\\\"\\n\"");
+/// ```
+pub fn typst_string(text: &str) -> String {
+    let mut quoted = String::with_capacity(text.len() + 2);
+    quoted.push('"');
+    for character in text.chars() {
+        match character {
+            '"' => quoted.push_str("\\\""),
+            '\\' => quoted.push_str("\\\\"),
+            '\n' => quoted.push_str("\\n"),
+            '\r' => quoted.push_str("\\r"),
+            '\t' => quoted.push_str("\\t"),
+            other => quoted.push(other),
+        }
+    }
+    quoted.push('"');
+    quoted
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -14,6 +14,7 @@
 //! (`/ , ; " # $ \ _ ^ &`) is escaped. A command outside the subset is an error, never dropped.
 
 use std::fmt;
+use symlab_outputs::typst_string;
 
 /// Why a formula could not be converted.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -638,20 +639,6 @@ fn other_character(character: char) -> Result<String, LatexError> {
         // Non-ASCII characters (α, ≤, −, …) are symbols in Typst math as they are.
         other => other.to_string(),
     })
-}
-
-/// A Typst string literal.
-fn typst_string(text: &str) -> String {
-    let mut quoted = String::from("\"");
-    for character in text.chars() {
-        match character {
-            '"' => quoted.push_str("\\\""),
-            '\\' => quoted.push_str("\\\\"),
-            other => quoted.push(other),
-        }
-    }
-    quoted.push('"');
-    quoted
 }
 
 /// `\mathrm{…}`: single letters upright, longer text as an upright string.

@@ -22,6 +22,8 @@ use pulldown_cmark::{
     Alignment, BlockQuoteKind, CodeBlockKind, Event, HeadingLevel, Options, Parser, Tag, TagEnd,
 };
 
+pub use symlab_outputs::typst_string;
+
 use crate::latex::latex_to_typst;
 
 /// The Markdown extensions the book may use.
@@ -935,24 +937,6 @@ pub fn escape_markup(text: &str) -> String {
         }
     }
     escaped
-}
-
-/// A Typst string literal holding `text` exactly.
-pub fn typst_string(text: &str) -> String {
-    let mut quoted = String::with_capacity(text.len() + 2);
-    quoted.push('"');
-    for character in text.chars() {
-        match character {
-            '"' => quoted.push_str("\\\""),
-            '\\' => quoted.push_str("\\\\"),
-            '\n' => quoted.push_str("\\n"),
-            '\r' => quoted.push_str("\\r"),
-            '\t' => quoted.push_str("\\t"),
-            other => quoted.push(other),
-        }
-    }
-    quoted.push('"');
-    quoted
 }
 
 /// Reverses the preprocessor's percent-encoding of inline Typst math.

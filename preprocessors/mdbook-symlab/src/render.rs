@@ -24,7 +24,7 @@
 //! line, raw HTML blocks contain no blank lines, and nothing a block printed can open or close
 //! an element of the page.
 
-use symlab_outputs::{Cell, Formula, Record, math_placeholder};
+use symlab_outputs::{Cell, Formula, Record, math_placeholder, typst_string};
 
 use crate::blocks::{CodeLine, SymlabBlock};
 use crate::math::{escape_html, latex_to_mathml};
@@ -338,24 +338,6 @@ fn pdf_cell(cell: &Cell) -> String {
 
 fn optional_string(text: Option<&str>) -> String {
     text.map(typst_string).unwrap_or_else(|| "none".to_string())
-}
-
-/// A Typst string literal holding `text` exactly.
-pub fn typst_string(text: &str) -> String {
-    let mut quoted = String::with_capacity(text.len() + 2);
-    quoted.push('"');
-    for character in text.chars() {
-        match character {
-            '"' => quoted.push_str("\\\""),
-            '\\' => quoted.push_str("\\\\"),
-            '\n' => quoted.push_str("\\n"),
-            '\r' => quoted.push_str("\\r"),
-            '\t' => quoted.push_str("\\t"),
-            other => quoted.push(other),
-        }
-    }
-    quoted.push('"');
-    quoted
 }
 
 /// Percent-encodes the characters that could end an HTML comment or a line (`%`, `-`, `<`,
