@@ -43,9 +43,38 @@ impl Expr {
     }
 
     /// True if `part` occurs in `self` as a subexpression.
+    ///
+    /// Each distinct node is visited once (a shared subexpression is not walked again), so
+    /// the cost is linear in the size of the graph, not of the written-out tree.
     pub fn has(self, part: Expr) -> bool {
-        self == part
-            || crate::stack::deep(|| self.children().into_iter().any(|child| child.has(part)))
+        let mut seen: HashSet<Expr> = HashSet::new();
+        let mut pending = vec![self];
+        let mut visit = |child: Expr, pending: &mut Vec<Expr>| {
+            if seen.insert(child) {
+                pending.push(child);
+            }
+        };
+        while let Some(node) = pending.pop() {
+            if node == part {
+                return true;
+            }
+            match node.node() {
+                Node::Number(_) | Node::Symbol(_) => {}
+                Node::Applied(applied) => visit(applied.argument, &mut pending),
+                Node::Function(_, args) => args.iter().for_each(|&arg| visit(arg, &mut pending)),
+                Node::Pow(base, exponent) => {
+                    visit(*base, &mut pending);
+                    visit(*exponent, &mut pending);
+                }
+                Node::Mul(seq) | Node::Add(seq) => {
+                    for pair in &seq.pairs {
+                        visit(pair.rest, &mut pending);
+                        visit(pair.coefficient, &mut pending);
+                    }
+                }
+            }
+        }
+        false
     }
 
     /// The symbols occurring in `self` (including the `t` inside `y(t)`), in

@@ -6,11 +6,12 @@
 //! `q̇(t)` in the trig normal form of [`trig_normal_form`], all vectors in inertial coordinates
 //! unless a function says otherwise. Gravity acts along −z_i, as the sheet assumes in (1.24).
 
-use symlab_cas::{Expr, Matrix, dt, jacobian, matrix, rat};
+use symlab_cas::{Expr, Matrix, Rational, dt, jacobian, matrix, rat};
 
 use crate::error::MechanicsError;
 use crate::frames::{Frame, require_column, require_shape, translational_velocity};
-use crate::normal_form::trig_normal_form;
+use crate::normal_form::{shared_trig_normal_form, trig_normal_form};
+use crate::trig_polynomial::{KernelTable, TrigPolynomial};
 
 /// The symmetric inertia tensor (1.21) from its six entries.
 pub fn inertia_tensor([j_xx, j_yy, j_zz]: [Expr; 3], [j_xy, j_xz, j_yz]: [Expr; 3]) -> Matrix {
@@ -28,7 +29,7 @@ pub fn inertia_in_inertial_frame(
     Ok(rotation
         .try_mul(body_inertia)?
         .try_mul(&rotation.transpose())?
-        .map(trig_normal_form)?)
+        .map(shared_trig_normal_form())?)
 }
 
 /// The rotational kinetic energy `½·ωᵀ·J·ω` (1.23) with the inertia tensor `inertia` and the
@@ -132,7 +133,10 @@ fn project_onto_velocities(
         .map(|&q| dt(q))
         .collect::<Result<Vec<_>, _>>()?;
     let jacobian = jacobian(velocity.entries(), &velocities)?;
-    Ok(jacobian.transpose().try_mul(load)?.map(trig_normal_form)?)
+    Ok(jacobian
+        .transpose()
+        .try_mul(load)?
+        .map(shared_trig_normal_form())?)
 }
 
 /// `aᵀ·b` of two columns of the same length.
@@ -212,6 +216,14 @@ impl RigidBody {
     /// The kinetic energy `½·ωᵀ·J_i·ω + ½·m·vᵀ·v` (1.23), with the rotational part about the
     /// centre of gravity (König's theorem).
     pub fn kinetic_energy(&self, coordinates: &[Expr]) -> Result<Expr, MechanicsError> {
+        match self.kinetic_energy_by_polynomials(coordinates)? {
+            Some(energy) => Ok(energy),
+            None => self.kinetic_energy_by_expressions(coordinates),
+        }
+    }
+
+    /// [`RigidBody::kinetic_energy`] by matrix products of expressions, each normalised.
+    fn kinetic_energy_by_expressions(&self, coordinates: &[Expr]) -> Result<Expr, MechanicsError> {
         let translational = translational_kinetic_energy(self.mass, &self.velocity(coordinates)?)?;
         if self.inertia.is_zero() {
             return Ok(translational);
@@ -219,6 +231,112 @@ impl RigidBody {
         let rotational =
             rotational_kinetic_energy(&self.inertia_inertial()?, &self.angular_velocity()?)?;
         Ok(trig_normal_form(translational.try_add(rotational)?)?)
+    }
+
+    /// [`RigidBody::kinetic_energy`] with the velocity `∂s/∂q·q̇` and `½·m·vᵀ·v` worked out
+    /// on [`TrigPolynomial`]s, which gives the same normal form without building and
+    /// normalising the intermediate expressions; `None` if a part does not fit them.
+    fn kinetic_energy_by_polynomials(
+        &self,
+        coordinates: &[Expr],
+    ) -> Result<Option<Expr>, MechanicsError> {
+        let mut table = KernelTable::new();
+        let position = self.centre_position()?;
+        let mut rates = Vec::with_capacity(coordinates.len());
+        for &q in coordinates {
+            let (Some(coordinate), Some(rate)) = (table.atom_id(q), table.atom_id(dt(q)?)) else {
+                return Ok(None);
+            };
+            rates.push((coordinate, table.monomial(rate)));
+        }
+        let Some(mass) = table.polynomial_of(self.mass) else {
+            return Ok(None);
+        };
+        let mut speed_squared = TrigPolynomial::zero();
+        for &component in position.entries() {
+            let Some(component) = table.polynomial_of(component) else {
+                return Ok(None);
+            };
+            let mut velocity = TrigPolynomial::zero();
+            for (coordinate, rate) in &rates {
+                let partial = table.derivative(&component, *coordinate);
+                velocity.add_scaled(&table.multiply(&partial, rate), &Rational::one());
+            }
+            speed_squared.add_scaled(&table.multiply(&velocity, &velocity), &Rational::one());
+        }
+        let mut energy = table.multiply(&mass, &speed_squared);
+        energy = table.multiply(
+            &energy,
+            &TrigPolynomial::constant(Rational::new(1, 2).expect("2 ≠ 0")),
+        );
+        if !self.inertia.is_zero() {
+            let Some(rotational) = self.rotational_energy_polynomial(&mut table) else {
+                return Ok(None);
+            };
+            energy.add_scaled(&rotational, &Rational::one());
+        }
+        Ok(Some(table.to_expr(&energy)?))
+    }
+
+    /// `½·ωᵀ·J_i·ω` (1.19), (1.22), (1.23) on polynomials: `S = Ṙ·Rᵀ`, `ω` read off it once
+    /// `S + Sᵀ` is exactly zero, and `J_i = R·J·Rᵀ`. `None` if an entry does not fit the
+    /// polynomials or `S + Sᵀ` is not exactly zero (the expression route then decides, and
+    /// reports a matrix that is not a rotation).
+    fn rotational_energy_polynomial(&self, table: &mut KernelTable) -> Option<TrigPolynomial> {
+        let entries = |matrix: &Matrix, table: &mut KernelTable| -> Option<Vec<TrigPolynomial>> {
+            matrix
+                .entries()
+                .iter()
+                .map(|&entry| table.polynomial_of(entry).map(|p| (*p).clone()))
+                .collect()
+        };
+        let rotation = entries(self.frame.orientation(), table)?;
+        let body_inertia = entries(&self.inertia, table)?;
+        let rate: Vec<TrigPolynomial> = rotation.iter().map(|r| table.time_derivative(r)).collect();
+        let at = |i: usize, j: usize| 3 * i + j;
+        // S[i][j] = Σ_k Ṙ[i][k]·R[j][k].
+        let mut skew = vec![TrigPolynomial::zero(); 9];
+        for i in 0..3 {
+            for j in 0..3 {
+                for k in 0..3 {
+                    let product = table.multiply(&rate[at(i, k)], &rotation[at(j, k)]);
+                    skew[at(i, j)].add_scaled(&product, &Rational::one());
+                }
+            }
+        }
+        for i in 0..3 {
+            for j in i..3 {
+                if !skew[at(i, j)].plus(&skew[at(j, i)]).is_zero() {
+                    return None;
+                }
+            }
+        }
+        let omega = [&skew[at(2, 1)], &skew[at(0, 2)], &skew[at(1, 0)]];
+        // J_i[a][b] = Σ_c,d R[a][c]·J[c][d]·R[b][d], then ½·Σ_a,b ω_a·J_i[a][b]·ω_b.
+        let mut turned = vec![TrigPolynomial::zero(); 9];
+        for a in 0..3 {
+            for b in 0..3 {
+                for c in 0..3 {
+                    for d in 0..3 {
+                        if body_inertia[at(c, d)].is_zero() {
+                            continue;
+                        }
+                        let left = table.multiply(&rotation[at(a, c)], &body_inertia[at(c, d)]);
+                        let term = table.multiply(&left, &rotation[at(b, d)]);
+                        turned[at(a, b)].add_scaled(&term, &Rational::one());
+                    }
+                }
+            }
+        }
+        let mut energy = TrigPolynomial::zero();
+        let half = Rational::new(1, 2).expect("2 ≠ 0");
+        for a in 0..3 {
+            for b in 0..3 {
+                let left = table.multiply(omega[a], &turned[at(a, b)]);
+                energy.add_scaled(&table.multiply(&left, omega[b]), &half);
+            }
+        }
+        Some(energy)
     }
 
     /// The potential energy in gravity `gravity` along −z_i (1.24).
@@ -277,6 +395,32 @@ mod tests {
         assert_eq!(
             body.potential_energy(g).unwrap(),
             trig_normal_form(m * g * l * cos(phi)).unwrap()
+        );
+    }
+
+    /// Both routes to the kinetic energy give the same normal form, for a body that turns
+    /// about two axes and moves with the coordinates (a chain of an x and a z rotation).
+    #[test]
+    fn both_kinetic_energy_routes_agree() {
+        let [a, b, s] = [coord("a"), coord("b"), coord("s")];
+        let [j_1, j_2, j_3, l] = [sym("J_1"), sym("J_2"), sym("J_3"), sym("l")];
+        let rotation = compose(
+            &[(Axis::Z, a), (Axis::X, b)],
+            RotationConvention::RightHanded,
+        )
+        .unwrap();
+        let frame = Frame::new(Matrix::column([s, 0.into(), s * b]), rotation).unwrap();
+        let inertia = inertia_tensor([j_1, j_2, j_3], [0.into(), sym("J_4"), 0.into()]);
+        let body =
+            RigidBody::new(sym("m"), frame, Matrix::column([l, 0.into(), l]), inertia).unwrap();
+        let coordinates = [a, b, s];
+        let by_polynomials = body
+            .kinetic_energy_by_polynomials(&coordinates)
+            .unwrap()
+            .expect("the body fits the polynomials");
+        assert_eq!(
+            by_polynomials,
+            body.kinetic_energy_by_expressions(&coordinates).unwrap()
         );
     }
 

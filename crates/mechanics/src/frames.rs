@@ -12,7 +12,7 @@
 use symlab_cas::{Expr, Matrix, dt, jacobian};
 
 use crate::error::MechanicsError;
-use crate::normal_form::{NormalFormMethod, ZeroCheck, trig_normal_form, zero_check};
+use crate::normal_form::{NormalFormMethod, ZeroCheck, shared_trig_normal_form, zero_check};
 
 /// The pose of a frame in the inertial frame: `p_inertial = origin + orientation · p_local`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -37,8 +37,8 @@ impl Frame {
         require_shape(&origin, (3, 1), "a frame origin")?;
         require_shape(&orientation, (3, 3), "a frame orientation")?;
         Ok(Frame {
-            origin: origin.map(trig_normal_form)?,
-            orientation: orientation.map(trig_normal_form)?,
+            origin: origin.map(shared_trig_normal_form())?,
+            orientation: orientation.map(shared_trig_normal_form())?,
         })
     }
 
@@ -69,7 +69,10 @@ impl Frame {
     pub fn child(&self, offset: &Matrix, rotation: &Matrix) -> Result<Frame, MechanicsError> {
         require_shape(rotation, (3, 3), "a relative rotation")?;
         let origin = self.point(offset)?;
-        let orientation = self.orientation.try_mul(rotation)?.map(trig_normal_form)?;
+        let orientation = self
+            .orientation
+            .try_mul(rotation)?
+            .map(shared_trig_normal_form())?;
         Ok(Frame {
             origin,
             orientation,
@@ -83,7 +86,7 @@ impl Frame {
         Ok(self
             .origin
             .try_add(&self.orientation.try_mul(local)?)?
-            .map(trig_normal_form)?)
+            .map(shared_trig_normal_form())?)
     }
 
     /// The angular velocity of this frame relative to the inertial frame, in inertial
@@ -133,7 +136,7 @@ pub fn angular_velocity_matrix(rotation: &Matrix) -> Result<Matrix, MechanicsErr
     let derivative = time_derivative(rotation)?;
     Ok(derivative
         .try_mul(&rotation.transpose())?
-        .map(trig_normal_form)?)
+        .map(shared_trig_normal_form())?)
 }
 
 /// Whether a 3×3 matrix is skew-symmetric, `S + Sᵀ = 0`, and how that is known.
@@ -253,7 +256,7 @@ pub fn compose_angular_velocity(
     require_shape(rotation_outer, (3, 3), "a rotation matrix")?;
     Ok(outer
         .try_add(&rotation_outer.try_mul(inner)?)?
-        .map(trig_normal_form)?)
+        .map(shared_trig_normal_form())?)
 }
 
 /// An error unless `matrix` has the shape `expected`.

@@ -21,7 +21,10 @@ use std::sync::OnceLock;
 use symlab_cas::{Equation, Expr, Matrix, dt, eq};
 
 use crate::error::MechanicsError;
-use crate::normal_form::trig_normal_form;
+use crate::normal_form::{shared_trig_normal_form, trig_normal_form};
+use crate::trig_polynomial::{
+    KernelId, KernelTable, TrigPolynomial, exponent_in, monomial_without,
+};
 
 /// A mechanical system in generalized coordinates, ready for the Lagrange formalism.
 ///
@@ -53,8 +56,6 @@ pub struct LagrangeModel {
 /// The equations of motion in the form `M(q)·q̈ = f(q, q̇, u)`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct EquationsOfMotion {
-    /// The Euler–Lagrange residuals `d/dt ∂L/∂q̇ᵢ − ∂L/∂qᵢ + ∂R/∂q̇ᵢ − Qᵢ`, one per coordinate.
-    pub residuals: Vec<Expr>,
     /// `M(q)`, the coefficients of q̈ (n×n, symmetric).
     pub mass_matrix: Matrix,
     /// `f(q, q̇, u)` (n×1), so that `M·q̈ = f`.
@@ -250,12 +251,27 @@ impl LagrangeModel {
     /// The equations of motion `d/dt ∂L/∂q̇ᵢ − ∂L/∂qᵢ + ∂R/∂q̇ᵢ = Qᵢ` (1.16), one per
     /// coordinate, with the left side in the trig normal form.
     pub fn equations(&self) -> Result<Vec<Equation>, MechanicsError> {
-        let derived = self.equations_of_motion()?;
-        derived
-            .residuals
+        self.residuals()?
             .iter()
             .zip(&self.generalized_forces)
             .map(|(&residual, &force)| Ok(eq(trig_normal_form(residual.try_add(force)?)?, force)))
+            .collect()
+    }
+
+    /// The Euler–Lagrange residuals `d/dt ∂L/∂q̇ᵢ − ∂L/∂qᵢ + ∂R/∂q̇ᵢ − Qᵢ`, one per
+    /// coordinate, in the trig normal form: `M(q)·q̈ − f` row by row.
+    pub fn residuals(&self) -> Result<Vec<Expr>, MechanicsError> {
+        let derived = self.equations_of_motion()?;
+        let n = self.coordinates.len();
+        (0..n)
+            .map(|row| {
+                let mut parts = Vec::with_capacity(n + 1);
+                for (col, &q) in self.coordinates.iter().enumerate() {
+                    parts.push(derived.mass_matrix[(row, col)].try_mul(q.ddot())?);
+                }
+                parts.push(derived.remaining_terms[(row, 0)].try_mul(Expr::integer(-1))?);
+                Ok(trig_normal_form(symlab_cas::try_sum(&parts)?)?)
+            })
             .collect()
     }
 
@@ -269,7 +285,7 @@ impl LagrangeModel {
         Ok(self.equations_of_motion()?.remaining_terms)
     }
 
-    /// The residuals, `M(q)` and `f`, derived once and kept.
+    /// `M(q)` and `f`, derived once and kept.
     pub fn equations_of_motion(&self) -> Result<EquationsOfMotion, MechanicsError> {
         if let Some(known) = self.derived.get() {
             return Ok(known.clone());
@@ -280,8 +296,18 @@ impl LagrangeModel {
         Ok(derived)
     }
 
+    /// The derivation on polynomials where the model fits them, else on expressions.
     fn derive(&self) -> Result<EquationsOfMotion, MechanicsError> {
         let lagrangian = self.lagrangian()?;
+        match self.derive_by_polynomials(lagrangian)? {
+            Some(derived) => Ok(derived),
+            None => self.derive_by_expressions(lagrangian),
+        }
+    }
+
+    /// The derivation on expressions: every residual built with the engine's `diff` and `dt`,
+    /// brought into the trig normal form, and split into `M` and `f`.
+    fn derive_by_expressions(&self, lagrangian: Expr) -> Result<EquationsOfMotion, MechanicsError> {
         let velocities = self.velocities();
         let accelerations: Vec<Expr> = self.coordinates.iter().map(|&q| q.ddot()).collect();
         let mut parts = vec![
@@ -349,10 +375,101 @@ impl LagrangeModel {
             remaining.push(trig_normal_form(rest.try_mul(Expr::integer(-1))?)?);
         }
         Ok(EquationsOfMotion {
-            residuals,
             mass_matrix: Matrix::try_from_rows(mass_rows)?,
             remaining_terms: Matrix::column(remaining),
         })
+    }
+
+    /// The same derivation as `derive` on [`TrigPolynomial`]s: the residuals are built by
+    /// differentiating term by term and split into `M` and `f`, and only the results become
+    /// expressions. Since both work in the one trig normal form, the results are the same
+    /// expressions. `None` when an energy, the dissipation, a force or a prescribed motion
+    /// has a part the polynomials cannot hold, or a residual is not linear in the
+    /// accelerations, or a part depends on an acceleration (the expression path then reports
+    /// it).
+    fn derive_by_polynomials(
+        &self,
+        lagrangian: Expr,
+    ) -> Result<Option<EquationsOfMotion>, MechanicsError> {
+        let mut table = KernelTable::new();
+        let Some(lagrangian) = table.polynomial_of(lagrangian) else {
+            return Ok(None);
+        };
+        let Some(dissipation) = table.polynomial_of(self.dissipation) else {
+            return Ok(None);
+        };
+        let mut forces = Vec::with_capacity(self.generalized_forces.len());
+        for &force in &self.generalized_forces {
+            let Some(force) = table.polynomial_of(force) else {
+                return Ok(None);
+            };
+            forces.push(force);
+        }
+        // The table holds only the kernels of what was converted, so an acceleration kernel
+        // in it means a model part depends on an acceleration: the expression path names it.
+        if self.coordinates.iter().any(|&q| table.has_atom(q.ddot())) {
+            return Ok(None);
+        }
+        let mut prescribed = Vec::with_capacity(self.prescribed.len());
+        for &(motion, value) in &self.prescribed {
+            let (Some(motion), Some(value)) = (table.atom_id(motion), table.polynomial_of(value))
+            else {
+                return Ok(None);
+            };
+            prescribed.push((motion, value));
+        }
+        let mut ids = |expressions: Vec<Expr>| -> Option<Vec<KernelId>> {
+            expressions.into_iter().map(|e| table.atom_id(e)).collect()
+        };
+        let (Some(coordinates), Some(velocities), Some(accelerations)) = (
+            ids(self.coordinates.clone()),
+            ids(self.velocities()),
+            ids(self.coordinates.iter().map(|&q| q.ddot()).collect()),
+        ) else {
+            return Ok(None);
+        };
+        let n = coordinates.len();
+        let mut mass_rows = Vec::with_capacity(n);
+        let mut remaining = Vec::with_capacity(n);
+        for index in 0..n {
+            let momentum = table.derivative(&lagrangian, velocities[index]);
+            let mut residual = table
+                .time_derivative(&momentum)
+                .minus(&table.derivative(&lagrangian, coordinates[index]))
+                .plus(&table.derivative(&dissipation, velocities[index]))
+                .minus(&forces[index]);
+            for (motion, value) in &prescribed {
+                let Some(substituted) = table.substitute(&residual, *motion, value) else {
+                    return Ok(None);
+                };
+                residual = substituted;
+            }
+            let mut row = vec![TrigPolynomial::zero(); n];
+            let mut rest = TrigPolynomial::zero();
+            for (monomial, coefficient) in residual.terms() {
+                let mut found = accelerations.iter().enumerate().filter_map(|(j, &a)| {
+                    let exponent = exponent_in(monomial, a);
+                    (exponent != 0).then_some((j, a, exponent))
+                });
+                match (found.next(), found.next()) {
+                    (None, _) => rest.add_term(monomial.clone(), -coefficient),
+                    (Some((j, a, 1)), None) => {
+                        row[j].add_term(monomial_without(monomial, a), coefficient.clone())
+                    }
+                    _ => return Ok(None),
+                }
+            }
+            mass_rows.push(
+                row.iter()
+                    .map(|entry| table.to_expr(entry))
+                    .collect::<Result<Vec<_>, _>>()?,
+            );
+            remaining.push(table.to_expr(&rest)?);
+        }
+        Ok(Some(EquationsOfMotion {
+            mass_matrix: Matrix::try_from_rows(mass_rows)?,
+            remaining_terms: Matrix::column(remaining),
+        }))
     }
 
     /// The standard form `q̈ = adj(M)·f / det M` (Cramer's rule; see the module documentation).
@@ -420,7 +537,9 @@ pub(crate) fn cramer(
     if determinant.is_zero() {
         return Err(MechanicsError::SingularMassMatrix { context });
     }
-    let numerators = adjugate.try_mul(right_hand_side)?.map(trig_normal_form)?;
+    let numerators = adjugate
+        .try_mul(right_hand_side)?
+        .map(shared_trig_normal_form())?;
     Ok((numerators, determinant))
 }
 
@@ -592,11 +711,11 @@ impl StateSpaceModel {
             mass_matrix: self
                 .mass_matrix
                 .subs_many(replacements)?
-                .map(trig_normal_form)?,
+                .map(shared_trig_normal_form())?,
             remaining_terms: self
                 .remaining_terms
                 .subs_many(replacements)?
-                .map(trig_normal_form)?,
+                .map(shared_trig_normal_form())?,
             outputs,
         })
     }
@@ -690,6 +809,46 @@ pub(crate) fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f
 
 #[cfg(test)]
 mod tests {
+    /// The two derivations are independent implementations of the same equations in the same
+    /// normal form, so they must give the same expressions, for every kind of pendulum model
+    /// (force and acceleration drive, fixed cart, every link model and friction).
+    #[test]
+    fn polynomial_and_expression_derivations_agree() {
+        use crate::pendulum::{
+            CartDrive, JointFriction, LinkModel, PendulumConfig, pendulum_on_cart,
+        };
+        for n_links in 1..=3 {
+            for link_model in [
+                LinkModel::PointMass,
+                LinkModel::UniformRod,
+                LinkModel::General,
+            ] {
+                for cart_drive in [CartDrive::Force, CartDrive::Acceleration, CartDrive::Fixed] {
+                    for joint_friction in [
+                        JointFriction::None,
+                        JointFriction::RelativeRates,
+                        JointFriction::AbsoluteRates,
+                    ] {
+                        let config = PendulumConfig {
+                            n_links,
+                            link_model,
+                            cart_drive,
+                            joint_friction,
+                        };
+                        let model = pendulum_on_cart(&config).unwrap().model;
+                        let lagrangian = model.lagrangian().unwrap();
+                        let by_polynomials = model
+                            .derive_by_polynomials(lagrangian)
+                            .unwrap()
+                            .expect("the pendulum fits the polynomials");
+                        let by_expressions = model.derive_by_expressions(lagrangian).unwrap();
+                        assert_eq!(by_polynomials, by_expressions, "{config:?}");
+                    }
+                }
+            }
+        }
+    }
+
     use super::*;
     use symlab_cas::{coord, cos, rat, sin, sym};
 

@@ -44,7 +44,8 @@
 //! # Ok::<(), MechanicsError>(())
 //! ```
 //!
-//! Layout: `normal_form` (the canonical trig form results are kept in; zero tests by the engine), `rotation`,
+//! Layout: `normal_form` (the canonical trig form results are kept in; zero tests by the engine),
+//! `trig_polynomial` (the fast representation of that form: derivation and energies run on it), `rotation`,
 //! `frames` (frames, points, velocities), `energy`, `lagrange`, `elimination` (the accelerations factored, for large models),
 //! `linearise`, `pendulum` (the
 //! n-link pendulum on a cart), `error`.
@@ -58,6 +59,7 @@ mod linearise;
 mod normal_form;
 mod pendulum;
 mod rotation;
+mod trig_polynomial;
 
 pub use crate::elimination::FactoredAccelerations;
 pub use crate::energy::{

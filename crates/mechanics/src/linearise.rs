@@ -13,7 +13,7 @@ use symlab_cas::{Expr, LinSolution, Matrix, jacobian, linsolve};
 
 use crate::error::MechanicsError;
 use crate::lagrange::{StateSpaceModel, cramer};
-use crate::normal_form::{ZeroCheck, trig_normal_form, zero_check};
+use crate::normal_form::{ZeroCheck, shared_trig_normal_form, trig_normal_form, zero_check};
 
 /// The value of one input at the operating point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -215,7 +215,9 @@ pub fn linearise(
     let n_inputs = model.inputs().len();
     let substitutions = rest_substitutions(model, point, Some(&input_at_rest));
     let at_rest = |matrix: Matrix| -> Result<Matrix, MechanicsError> {
-        Ok(matrix.subs_many(&substitutions)?.map(trig_normal_form)?)
+        Ok(matrix
+            .subs_many(&substitutions)?
+            .map(shared_trig_normal_form())?)
     };
     let forces = model.remaining_terms().entries();
     let mut variables = model.state().to_vec();

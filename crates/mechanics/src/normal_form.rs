@@ -20,6 +20,12 @@
 //! 3. every power `sinᵏ(a)` with `k ≥ 2` becomes `sin^(k mod 2)(a)·(1 − cos²a)^⌊k/2⌋`, and the
 //!    result is expanded again, so that every monomial has degree ≤ 1 in each sine.
 //!
+//! Two implementations give this form. [`trig_normal_form`] first converts the expression to a
+//! [`TrigPolynomial`](crate::trig_polynomial) (the steps on flat term tables, fast); what that
+//! representation cannot hold (floats, fractional powers, other functions, angles that are not
+//! integer combinations of atoms) goes through the rewrite of the expression graph, steps 1–3
+//! as written. The form is unique, so both give the same expression (a tested claim).
+//!
 //! Why this stays beside the engine's `simplify`: `simplify` returns the *shortest* of several
 //! equal forms, which is good for reading but not canonical, while the Lagrange steps need a
 //! canonical expanded polynomial (coefficients of q̈ are read off by differentiation, the mass
@@ -31,6 +37,8 @@
 use std::collections::HashMap;
 
 use symlab_cas::{Expr, FunctionKind, MathError, View, ZeroTest, cos, sin, try_function, try_sum};
+
+use crate::trig_polynomial::KernelTable;
 
 /// The largest integer multiple `n` in `sin(n·a)` that step 1 expands; larger multiples stay
 /// kernels of their own (the normal form is then unique only among expressions that use them
@@ -94,6 +102,41 @@ impl ZeroCheck {
 /// assert_eq!(trig_normal_form(sin(a).pow(2) + cos(a).pow(2)).unwrap(), 1.into());
 /// ```
 pub fn trig_normal_form(value: Expr) -> Result<Expr, MathError> {
+    TrigNormaliser::default().normal_form(value)
+}
+
+/// [`trig_normal_form`] for many expressions that share parts (the entries of one matrix),
+/// converting the shared parts once: use it as `matrix.map(shared_trig_normal_form())`.
+pub(crate) fn shared_trig_normal_form() -> impl FnMut(Expr) -> Result<Expr, MathError> {
+    let mut normaliser = TrigNormaliser::default();
+    move |value| normaliser.normal_form(value)
+}
+
+/// The normal form through one [`KernelTable`], falling back to the expression rewrite.
+#[derive(Default)]
+struct TrigNormaliser {
+    table: KernelTable,
+}
+
+impl TrigNormaliser {
+    fn normal_form(&mut self, value: Expr) -> Result<Expr, MathError> {
+        if matches!(
+            value.view(),
+            View::Number(_) | View::Symbol(_) | View::Applied { .. }
+        ) {
+            return Ok(value);
+        }
+        match self.table.polynomial_of(value) {
+            Some(polynomial) => self.table.to_expr(&polynomial),
+            None => generic_trig_normal_form(value),
+        }
+    }
+}
+
+/// The normal form by rewriting the expression graph (steps 1–3 above), for what the
+/// polynomial representation of [`crate::trig_polynomial`] cannot hold; it gives the same
+/// result wherever both apply (a tested claim).
+pub(crate) fn generic_trig_normal_form(value: Expr) -> Result<Expr, MathError> {
     let split = TrigRewriter::new(Rewrite::SplitAngles).rewrite(value)?;
     let expanded = split.expand()?;
     let reduced = TrigRewriter::new(Rewrite::ReduceSinePowers).rewrite(expanded)?;
