@@ -348,27 +348,13 @@ mod tests {
     #[test]
     fn mass_matrix_and_forcing_come_out_in_the_normal_form() {
         use crate::normal_form::trig_normal_form;
-        use crate::{CartDrive, JointFriction, LinkModel, PendulumConfig, pendulum_on_cart};
-        for n_links in 1..=3 {
-            for link_model in [
-                LinkModel::PointMass,
-                LinkModel::UniformRod,
-                LinkModel::General,
-            ] {
-                for cart_drive in [CartDrive::Force, CartDrive::Acceleration, CartDrive::Fixed] {
-                    let config = PendulumConfig {
-                        n_links,
-                        link_model,
-                        cart_drive,
-                        joint_friction: JointFriction::RelativeRates,
-                    };
-                    let model = pendulum_on_cart(&config).unwrap().model;
-                    let equations = model.equations_of_motion().unwrap();
-                    let entries = equations.mass_matrix.entries().iter();
-                    for &entry in entries.chain(equations.remaining_terms.entries()) {
-                        assert_eq!(trig_normal_form(entry).unwrap(), entry, "{config:?}");
-                    }
-                }
+        use crate::pendulum::{every_configuration, pendulum_on_cart};
+        for config in every_configuration(3) {
+            let model = pendulum_on_cart(&config).unwrap().model;
+            let equations = model.equations_of_motion().unwrap();
+            let entries = equations.mass_matrix.entries().iter();
+            for &entry in entries.chain(equations.remaining_terms.entries()) {
+                assert_eq!(trig_normal_form(entry).unwrap(), entry, "{config:?}");
             }
         }
     }

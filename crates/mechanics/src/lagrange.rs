@@ -814,41 +814,18 @@ mod tests {
     /// (force and acceleration drive, fixed cart, every link model and friction).
     #[test]
     fn polynomial_and_expression_derivations_agree() {
-        use crate::pendulum::{
-            CartDrive, JointFriction, LinkModel, PendulumConfig, pendulum_on_cart,
-        };
-        for n_links in 1..=3 {
-            for link_model in [
-                LinkModel::PointMass,
-                LinkModel::UniformRod,
-                LinkModel::General,
-            ] {
-                for cart_drive in [CartDrive::Force, CartDrive::Acceleration, CartDrive::Fixed] {
-                    for joint_friction in [
-                        JointFriction::None,
-                        JointFriction::RelativeRates,
-                        JointFriction::AbsoluteRates,
-                    ] {
-                        let config = PendulumConfig {
-                            n_links,
-                            link_model,
-                            cart_drive,
-                            joint_friction,
-                        };
-                        let model = pendulum_on_cart(&config).unwrap().model;
-                        let lagrangian = model.lagrangian().unwrap();
-                        let by_polynomials = model
-                            .derive_by_polynomials(lagrangian)
-                            .unwrap()
-                            .expect("the pendulum fits the polynomials");
-                        let by_expressions = model.derive_by_expressions(lagrangian).unwrap();
-                        assert_eq!(by_polynomials, by_expressions, "{config:?}");
-                    }
-                }
-            }
+        use crate::pendulum::{every_configuration, pendulum_on_cart};
+        for config in every_configuration(3) {
+            let model = pendulum_on_cart(&config).unwrap().model;
+            let lagrangian = model.lagrangian().unwrap();
+            let by_polynomials = model
+                .derive_by_polynomials(lagrangian)
+                .unwrap()
+                .expect("the pendulum fits the polynomials");
+            let by_expressions = model.derive_by_expressions(lagrangian).unwrap();
+            assert_eq!(by_polynomials, by_expressions, "{config:?}");
         }
     }
-
     use super::*;
     use symlab_cas::{coord, cos, rat, sin, sym};
 

@@ -227,6 +227,36 @@ pub fn pendulum_on_cart(config: &PendulumConfig) -> Result<PendulumOnCart, Mecha
     })
 }
 
+/// Every configuration of the generator with 1 to `max_links` links, for checks that must
+/// hold for all of them.
+#[cfg(test)]
+pub(crate) fn every_configuration(max_links: usize) -> Vec<PendulumConfig> {
+    let mut configurations = Vec::new();
+    for n_links in 1..=max_links {
+        for link_model in [
+            LinkModel::PointMass,
+            LinkModel::UniformRod,
+            LinkModel::General,
+        ] {
+            for cart_drive in [CartDrive::Force, CartDrive::Acceleration, CartDrive::Fixed] {
+                for joint_friction in [
+                    JointFriction::None,
+                    JointFriction::RelativeRates,
+                    JointFriction::AbsoluteRates,
+                ] {
+                    configurations.push(PendulumConfig {
+                        n_links,
+                        link_model,
+                        cart_drive,
+                        joint_friction,
+                    });
+                }
+            }
+        }
+    }
+    configurations
+}
+
 /// The parameters of link `k` (1-based) for the configuration's link model and friction.
 fn link_parameters(k: usize, config: &PendulumConfig) -> LinkParameters {
     let length = sym(&format!("l_{k}"));

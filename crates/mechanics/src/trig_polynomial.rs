@@ -75,6 +75,15 @@ struct KernelEntry {
     sine_and_cosine: Option<(KernelId, KernelId)>,
 }
 
+/// How the derivative of one kernel is formed in [`KernelTable::differentiate`].
+#[derive(Clone, Copy, Default)]
+struct ChainFactor {
+    /// For `sin a` or `cos a`: the atom `a` (the derivative is `cos a` or `−sin a`).
+    trig_of: Option<KernelId>,
+    /// The inner derivative of the chain rule, as an atom (φ̇₁ for d/dt of φ₁), if any.
+    rate: Option<KernelId>,
+}
+
 /// A polynomial in the kernels of one [`KernelTable`], in the trig normal form.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct TrigPolynomial {
@@ -382,28 +391,33 @@ impl KernelTable {
             let (sine_id, cosine_id) = self.sine_and_cosine(id);
             let unit_sine = self.monomial_polynomial(vec![(sine_id, 1)]);
             let unit_cosine = self.monomial_polynomial(vec![(cosine_id, 1)]);
-            let (mut multiple_sine, mut multiple_cosine) = (unit_sine.clone(), unit_cosine.clone());
+            let unit = (unit_sine, unit_cosine);
+            let mut multiple_angle = unit.clone();
             for _ in 1..multiple.abs() {
-                let next_sine = self
-                    .multiply(&multiple_sine, &unit_cosine)
-                    .plus(&self.multiply(&multiple_cosine, &unit_sine));
-                let next_cosine = self
-                    .multiply(&multiple_cosine, &unit_cosine)
-                    .minus(&self.multiply(&multiple_sine, &unit_sine));
-                (multiple_sine, multiple_cosine) = (next_sine, next_cosine);
+                multiple_angle = self.angle_sum(&multiple_angle, &unit);
             }
             if multiple < 0 {
-                multiple_sine = TrigPolynomial::zero().minus(&multiple_sine);
+                multiple_angle.0 = TrigPolynomial::zero().minus(&multiple_angle.0);
             }
-            let next_sine = self
-                .multiply(&sine, &multiple_cosine)
-                .plus(&self.multiply(&cosine, &multiple_sine));
-            let next_cosine = self
-                .multiply(&cosine, &multiple_cosine)
-                .minus(&self.multiply(&sine, &multiple_sine));
-            (sine, cosine) = (next_sine, next_cosine);
+            (sine, cosine) = self.angle_sum(&(sine, cosine), &multiple_angle);
         }
         Some((sine, cosine))
+    }
+
+    /// `(sin(a + b), cos(a + b))` from `(sin a, cos a)` and `(sin b, cos b)` by the addition
+    /// theorems.
+    fn angle_sum(
+        &self,
+        (sine_a, cosine_a): &(TrigPolynomial, TrigPolynomial),
+        (sine_b, cosine_b): &(TrigPolynomial, TrigPolynomial),
+    ) -> (TrigPolynomial, TrigPolynomial) {
+        let sine = self
+            .multiply(sine_a, cosine_b)
+            .plus(&self.multiply(cosine_a, sine_b));
+        let cosine = self
+            .multiply(cosine_a, cosine_b)
+            .minus(&self.multiply(sine_a, sine_b));
+        (sine, cosine)
     }
 
     /// `left · right` (steps 2 and 3 of the normal form).
@@ -469,55 +483,73 @@ impl KernelTable {
         variable: KernelId,
     ) -> TrigPolynomial {
         let trig = self.entries[variable as usize].sine_and_cosine;
-        let mut result = TrigPolynomial::zero();
-        for (monomial, coefficient) in &value.terms {
-            for (position, &(id, exponent)) in monomial.iter().enumerate() {
-                let inner = if id == variable {
-                    None
-                } else if trig.is_some_and(|(sine, cosine)| id == sine || id == cosine) {
-                    Some(variable)
-                } else {
-                    continue;
-                };
-                self.add_chain_rule_term(
-                    &mut result,
-                    monomial,
-                    coefficient,
-                    position,
-                    exponent,
-                    inner,
-                    None,
-                );
+        self.differentiate(value, |_, id| {
+            if id == variable {
+                Some(ChainFactor::default())
+            } else if trig.is_some_and(|(sine, cosine)| id == sine || id == cosine) {
+                Some(ChainFactor {
+                    trig_of: Some(variable),
+                    rate: None,
+                })
+            } else {
+                None
             }
-        }
-        result
+        })
     }
 
     /// The total time derivative `d value/dt` (chain rule through every moving atom).
     pub(crate) fn time_derivative(&mut self, value: &TrigPolynomial) -> TrigPolynomial {
+        self.differentiate(value, |table, id| {
+            let (atom, is_trig) = match table.entries[id as usize].kernel {
+                Kernel::Atom(_) => (id, false),
+                Kernel::Sin(atom) | Kernel::Cos(atom) => (atom, true),
+            };
+            let rate = match table.entries[atom as usize].time {
+                TimeDependence::Constant => return None,
+                TimeDependence::Time => None,
+                TimeDependence::Moving(Some(rate)) => Some(rate),
+                TimeDependence::Moving(None) => Some(table.rate_of(atom)),
+            };
+            Some(ChainFactor {
+                trig_of: is_trig.then_some(atom),
+                rate,
+            })
+        })
+    }
+
+    /// The product rule over every factor of every term: `factor_rule` says, for a kernel,
+    /// how its derivative is formed (`None`: it is constant), and each factor `k^e` with a
+    /// derivative contributes `e·k^(e−1)·k'·(the other factors)`, where `k'` is 1 for an atom,
+    /// `cos a` for `sin a` and `−sin a` for `cos a`, times the rate of the chain rule if any.
+    fn differentiate(
+        &mut self,
+        value: &TrigPolynomial,
+        mut factor_rule: impl FnMut(&mut KernelTable, KernelId) -> Option<ChainFactor>,
+    ) -> TrigPolynomial {
         let mut result = TrigPolynomial::zero();
         for (monomial, coefficient) in &value.terms {
-            for (position, &(id, exponent)) in monomial.iter().enumerate() {
-                let (atom, is_trig) = match self.entries[id as usize].kernel {
-                    Kernel::Atom(_) => (id, false),
-                    Kernel::Sin(atom) | Kernel::Cos(atom) => (atom, true),
+            for &(id, exponent) in monomial {
+                let Some(chain) = factor_rule(self, id) else {
+                    continue;
                 };
-                let rate = match self.entries[atom as usize].time {
-                    TimeDependence::Constant => continue,
-                    TimeDependence::Time => None,
-                    TimeDependence::Moving(Some(rate)) => Some(rate),
-                    TimeDependence::Moving(None) => Some(self.rate_of(atom)),
-                };
-                let inner = is_trig.then_some(atom);
-                self.add_chain_rule_term(
-                    &mut result,
-                    monomial,
-                    coefficient,
-                    position,
-                    exponent,
-                    inner,
-                    rate,
-                );
+                let mut term = monomial.clone();
+                set_exponent(&mut term, id, exponent - 1);
+                let mut factor = coefficient * &Rational::from(i64::from(exponent));
+                if let Some(atom) = chain.trig_of {
+                    let (sine, cosine) = self.entries[atom as usize]
+                        .sine_and_cosine
+                        .expect("a trig kernel's atom knows its pair");
+                    if id == sine {
+                        add_exponent(&mut term, cosine, 1);
+                    } else {
+                        add_exponent(&mut term, sine, 1);
+                        factor = -factor;
+                    }
+                }
+                if let Some(rate) = chain.rate {
+                    add_exponent(&mut term, rate, 1);
+                }
+                self.add_reduced(&mut result, term, factor);
             }
         }
         result
@@ -533,42 +565,6 @@ impl KernelTable {
             .expect("the derivative of a function of time is a function of time");
         self.entries[atom as usize].time = TimeDependence::Moving(Some(rate));
         rate
-    }
-
-    /// Adds the derivative of the factor at `position` of `coefficient·monomial`:
-    /// `exponent·k^(exponent−1)·k'·(the other factors)`, where `k'` is 1 for the variable
-    /// itself, `±cos/sin` of `inner` for a sine or cosine of it, and the factor `rate` (if
-    /// any) is the inner derivative of a time derivative.
-    #[allow(clippy::too_many_arguments)]
-    fn add_chain_rule_term(
-        &self,
-        result: &mut TrigPolynomial,
-        monomial: &Monomial,
-        coefficient: &Rational,
-        position: usize,
-        exponent: i32,
-        inner: Option<KernelId>,
-        rate: Option<KernelId>,
-    ) {
-        let (id, _) = monomial[position];
-        let mut term = monomial.clone();
-        set_exponent(&mut term, id, exponent - 1);
-        let mut factor = coefficient * &Rational::from(i64::from(exponent));
-        if let Some(atom) = inner {
-            let (sine, cosine) = self.entries[atom as usize]
-                .sine_and_cosine
-                .expect("a trig kernel's atom knows its pair");
-            if id == sine {
-                add_exponent(&mut term, cosine, 1);
-            } else {
-                add_exponent(&mut term, sine, 1);
-                factor = -factor;
-            }
-        }
-        if let Some(rate) = rate {
-            add_exponent(&mut term, rate, 1);
-        }
-        self.add_reduced(result, term, factor);
     }
 
     /// The polynomial with the atom `variable` replaced by `replacement`.
