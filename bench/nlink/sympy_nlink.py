@@ -8,7 +8,7 @@ accelerations (slow for large results).
 Builds the model of `symlab_mechanics::pendulum_on_cart` (force on the cart, independent link
 parameters, joint friction on the relative rates) with SymPy's frames, points, bodies and
 `LagrangesMethod`, the friction as torque pairs on the links a joint connects — the derivation
-of crates/mechanics/reference/pendulum_on_cart.py. Prints two JSON lines, flushed one by one so
+of crates/mechanics/reference/pendulum_on_cart.py, imported from there. Prints two JSON lines, flushed one by one so
 that a time limit on the second keeps the first:
 - `derive`: seconds for building the model and `form_lagranges_equations()`, with M and f
   (M·q̈ = f) at the shared pseudo-random state;
@@ -19,6 +19,7 @@ The cache is cleared before the timed work, so every call is cold.
 
 import json
 import math
+import pathlib
 import sys
 import time
 
@@ -27,52 +28,15 @@ import sympy.physics.mechanics as me
 
 from state import shared_values
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "crates" / "mechanics" / "reference"))
+from pendulum_on_cart import derive as derive_reference  # noqa: E402
+
 
 def build(n):
-    """The Lagrange equations of the n-link model: (coordinates, parameters, M, f)."""
-    t = me.dynamicsymbols._t
-    y = me.dynamicsymbols("y")
-    phis = list(me.dynamicsymbols(f"phi_1:{n + 1}"))
-    g, m_w, force = sp.symbols("g m_W F_y")
-    lengths = sp.symbols(f"l_1:{n + 1}")
-    centres = sp.symbols(f"l_S1:{n + 1}")
-    masses = sp.symbols(f"m_G1:{n + 1}")
-    inertias = [sp.Symbol(f"J_G{k}xx") for k in range(1, n + 1)]
-    frictions = sp.symbols(f"k_G1:{n + 1}")
-
-    inertial = me.ReferenceFrame("N")
-    origin = me.Point("O")
-    origin.set_vel(inertial, 0)
-    cart = origin.locatenew("C", y * inertial.y)
-    cart.set_vel(inertial, y.diff(t) * inertial.y)
-    cart_particle = me.Particle("cart", cart, m_w)
-    cart_particle.potential_energy = 0
-    bodies = [cart_particle]
-    loads = [(cart, force * inertial.y)]
-    joint = cart
-    link_frames = []
-    for k in range(n):
-        frame = inertial.orientnew(f"A{k}", "Axis", [phis[k], inertial.x])
-        frame.set_ang_vel(inertial, phis[k].diff(t) * inertial.x)
-        centre = joint.locatenew(f"G{k}", centres[k] * frame.z)
-        centre.v2pt_theory(joint, inertial, frame)
-        inertia = me.inertia(frame, inertias[k], inertias[k], 0)
-        body = me.RigidBody(f"B{k}", centre, frame, masses[k], (inertia, centre))
-        body.potential_energy = masses[k] * g * centre.pos_from(origin).dot(inertial.z)
-        bodies.append(body)
-        relative_rate = phis[k].diff(t) - (phis[k - 1].diff(t) if k > 0 else 0)
-        loads.append((frame, -frictions[k] * relative_rate * inertial.x))
-        if k > 0:
-            loads.append((link_frames[k - 1], frictions[k] * relative_rate * inertial.x))
-        link_frames.append(frame)
-        next_joint = joint.locatenew(f"P{k + 1}", lengths[k] * frame.z)
-        next_joint.v2pt_theory(joint, inertial, frame)
-        joint = next_joint
-
-    lagrangian = me.Lagrangian(inertial, *bodies)
-    method = me.LagrangesMethod(lagrangian, [y] + phis, forcelist=loads, frame=inertial)
-    method.form_lagranges_equations()
-    return [y] + phis, method.mass_matrix, method.forcing
+    """The Lagrange equations of the n-link model: (coordinates, M, f), by the derivation of the
+    reference script (one model for the reference data and the benchmark)."""
+    coordinates, _parameters, mass, forcing = derive_reference(n)
+    return coordinates, mass, forcing
 
 
 def substitution(n, coordinates):

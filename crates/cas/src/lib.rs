@@ -60,6 +60,8 @@ mod spot_check;
 mod stack;
 mod transform;
 
+pub use crate::transform::{MAX_EXPANDED_TERMS, expanded_power_terms};
+
 pub use crate::assume::{
     Assumption, Assumptions, Bound, in_closed, in_open, integer, negative, nonnegative, positive,
     real, sym,

@@ -320,18 +320,14 @@ fn expand_level(value: Expr, memo: &mut HashMap<Expr, Expr>) -> Result<Expr, Mat
 /// The most terms [`Expr::expand`] builds when it multiplies out a power of a sum: like
 /// `kernels.rs`'s reduction limit, far above what a report needs ((x + y)^100 has 101 terms),
 /// far below what runs out of memory (the coefficients of (x + y)^p have up to p bits each).
-pub(crate) const MAX_EXPANDED_TERMS: u64 = 10_000;
+pub const MAX_EXPANDED_TERMS: u64 = 10_000;
 
 /// Refuses to expand a sum of `n_terms` terms to the power `power` when the result could
 /// have more than [`MAX_EXPANDED_TERMS`] terms: with distinct kernels it has
 /// C(n_terms + power − 1, power) of them, and that is the bound used (exact for two or more
 /// terms without common kernels, an upper bound otherwise).
 fn refuse_huge_expansion(n_terms: usize, power: i64) -> Result<(), MathError> {
-    // C(n + p − 1, p) = Π_{i=1..n−1} (p + i) / i, computed in f64 (an estimate is enough).
-    let mut estimate = 1.0f64;
-    for i in 1..n_terms {
-        estimate *= (power as f64 + i as f64) / i as f64;
-    }
+    let estimate = expanded_power_terms(n_terms, power);
     if estimate > MAX_EXPANDED_TERMS as f64 {
         return Err(MathError::TooLarge {
             operation: "expand",
@@ -340,6 +336,18 @@ fn refuse_huge_expansion(n_terms: usize, power: i64) -> Result<(), MathError> {
         });
     }
     Ok(())
+}
+
+/// The number of terms of a sum of `n_terms` terms to the power `power`, multiplied out, when
+/// the terms share no kernels: C(n_terms + power − 1, power), estimated in `f64` (an upper
+/// bound otherwise). [`Expr::expand`] refuses powers above [`MAX_EXPANDED_TERMS`] by it.
+pub fn expanded_power_terms(n_terms: usize, power: i64) -> f64 {
+    // C(n + p − 1, p) = Π_{i=1..n−1} (p + i) / i.
+    let mut estimate = 1.0f64;
+    for i in 1..n_terms {
+        estimate *= (power as f64 + i as f64) / i as f64;
+    }
+    estimate
 }
 
 /// Expands `base^exponent`; a sum to a positive integer power is multiplied

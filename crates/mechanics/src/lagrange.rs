@@ -21,7 +21,7 @@ use std::sync::OnceLock;
 use symlab_cas::{Equation, Expr, Matrix, dt, eq};
 
 use crate::error::MechanicsError;
-use crate::normal_form::{shared_trig_normal_form, trig_normal_form};
+use crate::normal_form::{linear_parts, shared_trig_normal_form, trig_normal_form};
 use crate::trig_polynomial::{
     KernelId, KernelTable, TrigPolynomial, exponent_in, monomial_without,
 };
@@ -344,8 +344,6 @@ impl LagrangeModel {
             residuals.push(residual);
         }
         let n = self.coordinates.len();
-        let at_rest_accelerations: Vec<(Expr, Expr)> =
-            accelerations.iter().map(|&a| (a, Expr::zero())).collect();
         let mut mass_rows = Vec::with_capacity(n);
         let mut remaining = Vec::with_capacity(n);
         for (equation, &residual) in residuals.iter().enumerate() {
@@ -359,20 +357,18 @@ impl LagrangeModel {
                 remaining.push(negated_rest);
                 continue;
             }
-            let mut row = Vec::with_capacity(n);
-            for (&acceleration, &q) in accelerations.iter().zip(&self.coordinates) {
-                let coefficient = trig_normal_form(residual.diff(acceleration)?)?;
-                if accelerations.iter().any(|&a| coefficient.has(a)) {
+            match linear_parts(residual, &accelerations)? {
+                Ok((row, negated_rest)) => {
+                    mass_rows.push(row);
+                    remaining.push(negated_rest);
+                }
+                Err(index) => {
                     return Err(MechanicsError::NotLinearInAccelerations {
                         equation: equation + 1,
-                        coordinate: q.to_input(),
+                        coordinate: self.coordinates[index].to_input(),
                     });
                 }
-                row.push(coefficient);
             }
-            mass_rows.push(row);
-            let rest = residual.subs_many(&at_rest_accelerations)?;
-            remaining.push(trig_normal_form(rest.try_mul(Expr::integer(-1))?)?);
         }
         Ok(EquationsOfMotion {
             mass_matrix: Matrix::try_from_rows(mass_rows)?,

@@ -13,7 +13,9 @@ use symlab_cas::{Expr, LinSolution, Matrix, jacobian, linsolve};
 
 use crate::error::MechanicsError;
 use crate::lagrange::{StateSpaceModel, cramer};
-use crate::normal_form::{ZeroCheck, shared_trig_normal_form, trig_normal_form, zero_check};
+use crate::normal_form::{
+    ZeroCheck, linear_parts, shared_trig_normal_form, trig_normal_form, zero_check,
+};
 
 /// The value of one input at the operating point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -126,23 +128,19 @@ pub fn holding_inputs(
     if !unknowns.is_empty() {
         let mut coefficients = Vec::with_capacity(static_terms.len());
         let mut constants = Vec::with_capacity(static_terms.len());
-        let to_zero: Vec<(Expr, Expr)> = unknowns.iter().map(|&u| (u, Expr::zero())).collect();
         for (equation, &term) in static_terms.iter().enumerate() {
-            let mut row = Vec::with_capacity(unknowns.len());
-            for &unknown in &unknowns {
-                let coefficient = trig_normal_form(term.diff(unknown)?)?;
-                if unknowns.iter().any(|&u| coefficient.has(u)) {
+            match linear_parts(term, &unknowns)? {
+                Ok((row, constant)) => {
+                    coefficients.push(row);
+                    constants.push(constant);
+                }
+                Err(index) => {
                     return Err(MechanicsError::NonlinearInput {
                         equation: equation + 1,
-                        input: unknown.to_input(),
+                        input: unknowns[index].to_input(),
                     });
                 }
-                row.push(coefficient);
             }
-            coefficients.push(row);
-            constants.push(trig_normal_form(
-                term.subs_many(&to_zero)?.try_mul(Expr::integer(-1))?,
-            )?);
         }
         let analysis = linsolve(
             &Matrix::try_from_rows(coefficients)?,

@@ -166,6 +166,27 @@ pub fn zero_check(value: Expr) -> Result<ZeroCheck, MathError> {
     })
 }
 
+/// The parts of `value` as a linear function of `unknowns`: `value = Σⱼ cⱼ·uⱼ − r` gives
+/// `Ok(Ok(([c₁, …], r)))`, every part in the trig normal form (each `cⱼ = ∂value/∂uⱼ`, and
+/// `r = −value` at `u = 0`); `Ok(Err(j))` if the coefficient of `unknowns[j]` still contains
+/// an unknown, so `value` is not linear in them.
+pub(crate) fn linear_parts(
+    value: Expr,
+    unknowns: &[Expr],
+) -> Result<Result<(Vec<Expr>, Expr), usize>, crate::MechanicsError> {
+    let mut coefficients = Vec::with_capacity(unknowns.len());
+    for (index, &unknown) in unknowns.iter().enumerate() {
+        let coefficient = trig_normal_form(symlab_cas::diff(value, unknown)?)?;
+        if unknowns.iter().any(|&u| coefficient.has(u)) {
+            return Ok(Err(index));
+        }
+        coefficients.push(coefficient);
+    }
+    let at_zero: Vec<(Expr, Expr)> = unknowns.iter().map(|&u| (u, Expr::zero())).collect();
+    let negated_rest = trig_normal_form(value.subs_many(&at_zero)?.try_mul(Expr::integer(-1))?)?;
+    Ok(Ok((coefficients, negated_rest)))
+}
+
 /// `value` rewritten in relative angles, for reading: the trig normal form of `value` in the
 /// atoms `reference` and `angle − reference` for each pair `(angle, reference)`, with the
 /// relative angle put back as the kernel `angle − reference`. So the double pendulum's

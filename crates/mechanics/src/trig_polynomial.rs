@@ -69,7 +69,7 @@ struct KernelEntry {
     kernel: Kernel,
     /// The kernel as an expression (`sin(φ₁(t))` for `Sin`).
     expr: Expr,
-    /// For an atom, how it depends on time; for sin and cos, the sine/cosine pair's atom.
+    /// For an atom, how it depends on time (not used for sin and cos: their atom says).
     time: TimeDependence,
     /// For an atom: its `Sin` and `Cos` kernels once made.
     sine_and_cosine: Option<(KernelId, KernelId)>,
@@ -351,6 +351,14 @@ impl KernelTable {
             return Some(self.monomial_polynomial(vec![(id, i32::try_from(exponent).ok()?)]));
         }
         let base = self.polynomial_of(base)?;
+        // The engine's bound on multiplying out powers: beyond it the expression path refuses
+        // with an error that says so.
+        if base.len() >= 2
+            && symlab_cas::expanded_power_terms(base.len(), exponent)
+                > symlab_cas::MAX_EXPANDED_TERMS as f64
+        {
+            return None;
+        }
         Some(self.integer_power(&base, u32::try_from(exponent).ok()?))
     }
 
@@ -876,6 +884,7 @@ mod tests {
             (x + 1).pow(-1),
             symlab_cas::sin(x).pow(-1),
             symlab_cas::pi() * x,
+            (x + sym("y") + sym("z")).pow(200),
         ];
         for value in refused {
             assert!(
@@ -884,5 +893,12 @@ mod tests {
                 value.to_input()
             );
         }
+    }
+
+    #[test]
+    fn a_power_too_large_to_multiply_out_is_an_error_not_a_stall() {
+        let [x, y, z] = [sym("x"), sym("y"), sym("z")];
+        let error = crate::trig_normal_form((x + y + symlab_cas::sin(z)).pow(300)).unwrap_err();
+        assert!(matches!(error, MathError::TooLarge { .. }), "{error}");
     }
 }

@@ -22,17 +22,9 @@ use symlab_cas::{Expr, sym};
 use symlab_mechanics::{CartDrive, JointFriction, LinkModel, PendulumConfig, pendulum_on_cart};
 use symlab_numeric::{CompiledFunction, OdeOptions, Trajectory, integrate_ode};
 
-/// Table 1.2 of the lab sheet.
-const L_1: f64 = 0.323;
-const L_S1: f64 = 0.187;
-const L_S2: f64 = 0.194;
-const M_G1: f64 = 0.881;
-const M_G2: f64 = 0.551;
-const J_G1: f64 = 0.0134;
-const J_G2: f64 = 0.0208;
-const K_G1: f64 = 0.0032;
-const K_G2: f64 = 0.0012;
-const G: f64 = 9.81;
+#[path = "common/double_pendulum.rs"]
+mod double_pendulum;
+use double_pendulum::*;
 
 /// The initial state [φ₁, φ₂, φ̇₁, φ̇₂] (angles from the upward vertical), and the interval.
 const INITIAL: [f64; 4] = [0.5, -0.3, 0.0, 0.0];
@@ -72,26 +64,6 @@ fn compiled_rhs() -> CompiledFunction {
     CompiledFunction::compile(rhs.entries(), state_space.state()).expect("the rhs compiles")
 }
 
-/// The same right-hand side by hand, with the common subexpressions a person would share.
-fn rhs_by_hand(state: &[f64], derivative: &mut [f64]) {
-    let [phi_1, phi_2, rate_1, rate_2] = [state[0], state[1], state[2], state[3]];
-    let (sine, cosine) = (phi_2 - phi_1).sin_cos();
-    let coupling = M_G2 * L_1 * L_S2;
-    let m11 = J_G1 + M_G1 * L_S1 * L_S1 + M_G2 * L_1 * L_1;
-    let m22 = J_G2 + M_G2 * L_S2 * L_S2;
-    let m12 = coupling * cosine;
-    let f1 = coupling * rate_2 * rate_2 * sine + G * (M_G2 * L_1 + M_G1 * L_S1) * phi_1.sin()
-        - K_G1 * rate_1
-        + K_G2 * (rate_2 - rate_1);
-    let f2 = -coupling * rate_1 * rate_1 * sine + G * M_G2 * L_S2 * phi_2.sin()
-        - K_G2 * (rate_2 - rate_1);
-    let determinant = m11 * m22 - m12 * m12;
-    derivative[0] = rate_1;
-    derivative[1] = rate_2;
-    derivative[2] = (f1 * m22 - m12 * f2) / determinant;
-    derivative[3] = (m11 * f2 - m12 * f1) / determinant;
-}
-
 fn options() -> OdeOptions {
     OdeOptions {
         relative_tolerance: 1e-8,
@@ -126,7 +98,8 @@ fn integrate_by_hand() -> (Trajectory, u64) {
     let trajectory = integrate_ode(
         |_, state, derivative| {
             count.set(count.get() + 1);
-            rhs_by_hand(state, derivative);
+            let state = state.try_into().expect("four states");
+            rhs_by_hand(state, derivative.try_into().expect("four derivatives"));
         },
         (0.0, END_TIME),
         &INITIAL,

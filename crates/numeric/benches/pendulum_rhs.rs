@@ -10,17 +10,9 @@ use std::hint::black_box;
 use symlab_cas::{Expr, coord, cos, sin};
 use symlab_numeric::CompiledFunction;
 
-/// Table 1.2 of the lab sheet.
-const L_1: f64 = 0.323;
-const L_S1: f64 = 0.187;
-const L_S2: f64 = 0.194;
-const M_G1: f64 = 0.881;
-const M_G2: f64 = 0.551;
-const J_G1: f64 = 0.0134;
-const J_G2: f64 = 0.0208;
-const K_G1: f64 = 0.0032;
-const K_G2: f64 = 0.0012;
-const G: f64 = 9.81;
+#[path = "common/double_pendulum.rs"]
+mod double_pendulum;
+use double_pendulum::*;
 
 /// The accelerations by Cramer's rule on M(φ)·φ̈ = f(φ, φ̇), with the mass matrix and forces of
 /// the Lagrange equations derived by hand (joint friction on the relative velocity φ̇₂ − φ̇₁).
@@ -48,34 +40,13 @@ fn accelerations_symbolic() -> (Vec<Expr>, Vec<Expr>) {
     (outputs, vec![phi_1, phi_2, rate_1, rate_2])
 }
 
-/// The same right-hand side written by hand, with the common subexpressions a person would
-/// share.
-fn accelerations_by_hand(state: &[f64; 4], derivative: &mut [f64; 4]) {
-    let [phi_1, phi_2, rate_1, rate_2] = *state;
-    let (sine, cosine) = (phi_2 - phi_1).sin_cos();
-    let coupling = M_G2 * L_1 * L_S2;
-    let m11 = J_G1 + M_G1 * L_S1 * L_S1 + M_G2 * L_1 * L_1;
-    let m22 = J_G2 + M_G2 * L_S2 * L_S2;
-    let m12 = coupling * cosine;
-    let f1 = coupling * rate_2 * rate_2 * sine + G * (M_G2 * L_1 + M_G1 * L_S1) * phi_1.sin()
-        - K_G1 * rate_1
-        + K_G2 * (rate_2 - rate_1);
-    let f2 = -coupling * rate_1 * rate_1 * sine + G * M_G2 * L_S2 * phi_2.sin()
-        - K_G2 * (rate_2 - rate_1);
-    let determinant = m11 * m22 - m12 * m12;
-    derivative[0] = rate_1;
-    derivative[1] = rate_2;
-    derivative[2] = (f1 * m22 - m12 * f2) / determinant;
-    derivative[3] = (m11 * f2 - m12 * f1) / determinant;
-}
-
 fn main() {
     let (outputs, inputs) = accelerations_symbolic();
     let compiled =
         CompiledFunction::compile(&outputs, &inputs).expect("the right-hand side compiles");
     let state = [0.3, -0.7, 1.1, -0.4];
     let mut by_hand = [0.0; 4];
-    accelerations_by_hand(&state, &mut by_hand);
+    rhs_by_hand(&state, &mut by_hand);
     let from_compiled = compiled.eval(&state).expect("four inputs");
     for (compiled_value, hand_value) in from_compiled.iter().zip(by_hand) {
         assert!(
@@ -109,7 +80,7 @@ fn compiled(bencher: divan::Bencher) {
 fn hand_written(bencher: divan::Bencher) {
     let mut derivative = [0.0; 4];
     bencher.bench_local(|| {
-        accelerations_by_hand(black_box(&[0.3, -0.7, 1.1, -0.4]), &mut derivative);
+        rhs_by_hand(black_box(&[0.3, -0.7, 1.1, -0.4]), &mut derivative);
         black_box(derivative);
     });
 }
