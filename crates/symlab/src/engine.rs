@@ -101,11 +101,7 @@ impl Typeset for Verification {
             }
             Verification::Fails { equation, .. } => format!("equation {} fails", equation + 1),
         };
-        Formula {
-            latex: format!("\\text{{{}}}", crate::typeset::escape_latex_text(&words)),
-            typst: format!("\"{}\"", crate::typeset::escape_typst_text(&words)),
-            text: words,
-        }
+        crate::typeset::text_formula(&words)
     }
 }
 

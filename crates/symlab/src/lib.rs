@@ -30,7 +30,7 @@ pub use figure::Figure;
 pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_entries};
 pub use symlab_outputs::{Cell, Formula};
 pub use table::{IntoCell, Table, cell};
-pub use typeset::{Typeset, escape_latex_text, escape_typst_text};
+pub use typeset::{Typeset, escape_latex_text, text_formula};
 
 /// The whole engine, for what the prelude does not name.
 pub use symlab_cas as cas;

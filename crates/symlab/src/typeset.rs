@@ -154,11 +154,16 @@ pub fn label_formula(label: &str) -> Formula {
     }
     match symlab_cas::parse_expr(label) {
         Ok(expression) if !label.trim().is_empty() => expression.typeset(),
-        _ => Formula {
-            latex: format!("\\text{{{}}}", escape_latex_text(label)),
-            typst: format!("\"{}\"", escape_typst_text(label)),
-            text: label.to_string(),
-        },
+        _ => text_formula(label),
+    }
+}
+
+/// Words set as upright text in a formula: `\text{…}` in LaTeX, a string in Typst.
+pub fn text_formula(words: &str) -> Formula {
+    Formula {
+        latex: format!("\\text{{{}}}", escape_latex_text(words)),
+        typst: symlab_outputs::typst_string(words),
+        text: words.to_string(),
     }
 }
 
@@ -211,11 +216,6 @@ fn entry_label_formula(label: &str) -> Option<Formula> {
         typst: format!("{}_({row},{col})", name.typst),
         text: format!("{}_{row},{col}", name.text),
     })
-}
-
-/// Escapes text for use inside a Typst string literal (`"..."`).
-pub fn escape_typst_text(text: &str) -> String {
-    text.replace('\\', "\\\\").replace('"', "\\\"")
 }
 
 #[cfg(test)]
@@ -282,6 +282,8 @@ mod tests {
     #[test]
     fn text_escapes_protect_markup_characters() {
         assert_eq!(escape_latex_text("a_b {c} 50%"), "a_b ❴c❵ 50%");
-        assert_eq!(escape_typst_text("say \"hi\" \\"), "say \\\"hi\\\" \\\\");
+        let words = text_formula("say \"hi\"\nthen");
+        assert_eq!(words.typst, "\"say \\\"hi\\\"\\nthen\"");
+        assert_eq!(words.latex, "\\text{say \"hi\"\nthen}");
     }
 }
