@@ -275,9 +275,12 @@ pub fn build(root: &Path) -> Result<BuildReport> {
         std::fs::remove_dir_all(&previous)
             .with_context(|| format!("removing {}", previous.display()))?;
     }
-    if let Some((pdf_path, pdf)) = pdf {
-        write_atomically(&pdf_path, &pdf.bytes)?;
-        for warning in &pdf.warnings {
+    if let Some((pdf_path, build)) = pdf {
+        if let symlab_pdf::PdfBuild::Compiled { pdf, digest } = &build {
+            symlab_pdf::write_pdf_and_stamp(&pdf_path, pdf, digest)
+                .with_context(|| format!("putting the new PDF in {}", pdf_path.display()))?;
+        }
+        for warning in build.warnings() {
             eprintln!("warning: {warning}");
         }
     }
@@ -290,9 +293,10 @@ pub fn build(root: &Path) -> Result<BuildReport> {
     Ok(report)
 }
 
-/// Prepares the book for the `pdf` renderer and typesets it; returns where the PDF belongs
-/// (`<build-dir>/pdf/<file-name>.pdf`) and the compiled PDF. Nothing is written.
-fn render_pdf(book: &MDBook, build_directory: &Path) -> Result<(PathBuf, symlab_pdf::CompiledPdf)> {
+/// Prepares the book for the `pdf` renderer and typesets it unless the PDF there is current;
+/// returns where the PDF belongs (`<build-dir>/pdf/<file-name>.pdf`) and what was found or
+/// compiled. Nothing is written.
+fn render_pdf(book: &MDBook, build_directory: &Path) -> Result<(PathBuf, symlab_pdf::PdfBuild)> {
     let renderer = symlab_pdf::PdfRenderer;
     let (processed, context) = book
         .preprocess_book(&renderer)
@@ -308,26 +312,10 @@ fn render_pdf(book: &MDBook, build_directory: &Path) -> Result<(PathBuf, symlab_
         .chapter_titles
         .extend(context.chapter_titles.borrow_mut().drain());
     let options = symlab_pdf::PdfOptions::from_config(&book.config)?;
-    let pdf = symlab_pdf::render_pdf(&render_context, &options)?;
+    let document = symlab_pdf::book_to_typst(&render_context, &options)?;
     let path = destination.join(format!("{}.pdf", options.file_name(&book.config)));
-    Ok((path, pdf))
-}
-
-/// Writes `bytes` to a temporary file beside `path` and renames it over `path`.
-fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
-    let directory = path.parent().context("the PDF path has no directory")?;
-    std::fs::create_dir_all(directory)
-        .with_context(|| format!("creating {}", directory.display()))?;
-    let file_name = path
-        .file_name()
-        .context("the PDF path has no file name")?
-        .to_string_lossy();
-    let temporary = directory.join(format!(".{file_name}.partial"));
-    std::fs::write(&temporary, bytes)
-        .with_context(|| format!("writing {}", temporary.display()))?;
-    std::fs::rename(&temporary, path)
-        .with_context(|| format!("putting the new PDF in {}", path.display()))?;
-    Ok(())
+    let build = symlab_pdf::compile_unless_current(&document, &path)?;
+    Ok((path, build))
 }
 
 /// Runs every block and self-check without rendering.

@@ -152,6 +152,8 @@ fn a_pdf_is_reproducible_for_a_fixed_date_and_the_date_can_be_set_from_the_envir
     let book = FixtureBook::copy();
     assert_success(&build(&book, &[]));
     let first = std::fs::read(pdf_path(&book)).unwrap();
+    // Without its stamp the PDF is typeset again, so this compares two compilations.
+    std::fs::remove_file(symlab_pdf::stamp_path(&pdf_path(&book))).unwrap();
     assert_success(&build(&book, &[]));
     let second = std::fs::read(pdf_path(&book)).unwrap();
     assert!(first == second, "two builds of the same book differ");
@@ -159,6 +161,40 @@ fn a_pdf_is_reproducible_for_a_fixed_date_and_the_date_can_be_set_from_the_envir
     let text = poppler("pdftotext", &[], &pdf_path(&book));
     assert!(text.contains("6 May 2031"), "{text}");
     assert!(!text.contains("15 January 2026"), "{text}");
+}
+
+/// A warm rebuild does not typeset an unchanged book again (the PDF file is not even
+/// rewritten), but any change to the text, a lost PDF or a damaged stamp does.
+#[test]
+fn an_unchanged_book_keeps_its_pdf_and_a_changed_one_is_typeset_again() {
+    let book = FixtureBook::copy();
+    let pdf = pdf_path(&book);
+    let stamp = symlab_pdf::stamp_path(&pdf);
+    let modified = |path: &Path| std::fs::metadata(path).unwrap().modified().unwrap();
+    assert_success(&build(&book, &[]));
+    let first = modified(&pdf);
+    assert!(stamp.is_file(), "no stamp beside {}", pdf.display());
+
+    assert_success(&build(&book, &[]));
+    assert_eq!(modified(&pdf), first, "an unchanged book was typeset again");
+
+    let chapter = book.root().join("book/prose-only.md");
+    let mut content = std::fs::read_to_string(&chapter).unwrap();
+    content.push_str("\nA sentence added after the first build.\n");
+    std::fs::write(&chapter, content).unwrap();
+    assert_success(&build(&book, &[]));
+    assert_ne!(modified(&pdf), first, "a changed book kept its old PDF");
+    let text = squeezed(&poppler("pdftotext", &[], &pdf));
+    assert!(text.contains("Asentenceaddedafterthefirstbuild."), "{text}");
+
+    std::fs::write(&stamp, "not a stamp").unwrap();
+    let before = modified(&pdf);
+    assert_success(&build(&book, &[]));
+    assert_ne!(modified(&pdf), before, "a damaged stamp was trusted");
+
+    std::fs::remove_file(&pdf).unwrap();
+    assert_success(&build(&book, &[]));
+    assert!(pdf.is_file(), "a lost PDF was not made again");
 }
 
 #[test]

@@ -177,6 +177,28 @@ fn chapter_path(chapter: &mdbook_renderer::book::Chapter) -> Option<PathBuf> {
 }
 
 impl TypstDocument {
+    /// A digest of everything the PDF is made from — the source, the images, the date, and
+    /// the program that compiles it (its size and modification time, so that any rebuild of
+    /// the program counts as a change) — for deciding whether a PDF on disk is current.
+    pub fn digest(&self) -> String {
+        use std::hash::{DefaultHasher, Hash, Hasher};
+        // The hasher's output is only compared with digests written by the same program, so it
+        // need not be stable across Rust versions.
+        let mut hasher = DefaultHasher::new();
+        self.source.hash(&mut hasher);
+        self.files.hash(&mut hasher);
+        format!("{:?}", self.today).hash(&mut hasher);
+        let program = std::env::current_exe()
+            .and_then(std::fs::metadata)
+            .map(|metadata| (metadata.len(), metadata.modified().ok()));
+        match program {
+            Ok(identity) => format!("{identity:?}").hash(&mut hasher),
+            // Without a program identity a stored PDF can never be trusted as current.
+            Err(_) => std::time::SystemTime::now().hash(&mut hasher),
+        }
+        format!("{:016x}", hasher.finish())
+    }
+
     /// Compiles the document to PDF.
     pub fn compile(&self) -> Result<CompiledPdf, PdfError> {
         let world = BookWorld::new(self.source.clone(), self.files.clone(), self.today);

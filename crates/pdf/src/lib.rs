@@ -222,32 +222,173 @@ pub fn render_pdf(context: &RenderContext, options: &PdfOptions) -> Result<Compi
     document.compile()
 }
 
-/// Makes the PDF and writes it to `<destination>/<file name>.pdf`, replacing the old file only
-/// when the new one is complete. Returns the path written.
-pub fn write_pdf(
-    context: &RenderContext,
-    destination: &Path,
-) -> Result<(PathBuf, CompiledPdf), PdfError> {
-    let options = PdfOptions::from_config(&context.config)?;
-    let pdf = render_pdf(context, &options)?;
-    std::fs::create_dir_all(destination).map_err(|source| PdfError::Io {
-        context: format!("creating {}", destination.display()),
+/// What [`compile_unless_current`] found or made.
+#[derive(Debug, Clone)]
+pub enum PdfBuild {
+    /// The PDF at the path was made from the same document by the same program (its stamp
+    /// says so), so it is what compiling would give again: nothing to do.
+    Current {
+        /// Its number of pages.
+        n_pages: usize,
+        /// The warnings of the compilation that made it.
+        warnings: Vec<String>,
+    },
+    /// Compiled anew: write it with [`write_pdf_and_stamp`].
+    Compiled {
+        /// The PDF.
+        pdf: CompiledPdf,
+        /// The digest of the document it was compiled from, for its stamp.
+        digest: String,
+    },
+}
+
+impl PdfBuild {
+    /// The warnings of the compilation, new or recorded.
+    pub fn warnings(&self) -> &[String] {
+        match self {
+            PdfBuild::Current { warnings, .. } => warnings,
+            PdfBuild::Compiled { pdf, .. } => &pdf.warnings,
+        }
+    }
+
+    /// The number of pages.
+    pub fn n_pages(&self) -> usize {
+        match self {
+            PdfBuild::Current { n_pages, .. } => *n_pages,
+            PdfBuild::Compiled { pdf, .. } => pdf.n_pages,
+        }
+    }
+}
+
+/// The PDF for `document` at `pdf_path`: [`PdfBuild::Current`] when the file exists and its
+/// stamp (written by [`write_pdf_and_stamp`] beside it) records `document`'s
+/// [digest](TypstDocument::digest), else the document compiled. Typesetting is most of a
+/// warm rebuild, so a book whose text did not change is not typeset again. Nothing is written.
+pub fn compile_unless_current(
+    document: &TypstDocument,
+    pdf_path: &Path,
+) -> Result<PdfBuild, PdfError> {
+    let digest = document.digest();
+    if let Some(stamp) = read_stamp(pdf_path)
+        && stamp.digest == digest
+        && pdf_path.is_file()
+    {
+        return Ok(PdfBuild::Current {
+            n_pages: stamp.n_pages,
+            warnings: stamp.warnings,
+        });
+    }
+    let pdf = document.compile()?;
+    Ok(PdfBuild::Compiled { pdf, digest })
+}
+
+/// Writes a compiled PDF to `pdf_path`, replacing the old file only when the new one is
+/// complete, then its stamp (the document's `digest`, pages and warnings). A crash between
+/// the two leaves an old stamp, so the next build compiles again: never a stale PDF.
+pub fn write_pdf_and_stamp(
+    pdf_path: &Path,
+    pdf: &CompiledPdf,
+    digest: &str,
+) -> Result<(), PdfError> {
+    let mut stamp = format!("{STAMP_HEADER}\ndigest {digest}\npages {}\n", pdf.n_pages);
+    for warning in &pdf.warnings {
+        stamp.push_str(&format!(
+            "warning {}\n",
+            warning.replace('\\', "\\\\").replace('\n', "\\n")
+        ));
+    }
+    write_atomically(pdf_path, &pdf.bytes)?;
+    write_atomically(&stamp_path(pdf_path), stamp.as_bytes())
+}
+
+const STAMP_HEADER: &str = "symlab-pdf stamp 1";
+
+/// Where the stamp of the PDF at `pdf_path` lives: `.<file name>.stamp` beside it.
+pub fn stamp_path(pdf_path: &Path) -> PathBuf {
+    let name = pdf_path
+        .file_name()
+        .map(|name| name.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    pdf_path.with_file_name(format!(".{name}.stamp"))
+}
+
+/// A stamp's contents.
+struct Stamp {
+    digest: String,
+    n_pages: usize,
+    warnings: Vec<String>,
+}
+
+/// The stamp beside `pdf_path`, or `None` if it is missing or not one this program wrote.
+fn read_stamp(pdf_path: &Path) -> Option<Stamp> {
+    let text = std::fs::read_to_string(stamp_path(pdf_path)).ok()?;
+    let mut lines = text.lines();
+    if lines.next()? != STAMP_HEADER {
+        return None;
+    }
+    let digest = lines.next()?.strip_prefix("digest ")?.to_string();
+    let n_pages = lines.next()?.strip_prefix("pages ")?.parse().ok()?;
+    let mut warnings = Vec::new();
+    for line in lines {
+        let escaped = line.strip_prefix("warning ")?;
+        let mut warning = String::with_capacity(escaped.len());
+        let mut characters = escaped.chars();
+        while let Some(character) = characters.next() {
+            if character == '\\' {
+                match characters.next()? {
+                    'n' => warning.push('\n'),
+                    other => warning.push(other),
+                }
+            } else {
+                warning.push(character);
+            }
+        }
+        warnings.push(warning);
+    }
+    Some(Stamp {
+        digest,
+        n_pages,
+        warnings,
+    })
+}
+
+/// Writes `bytes` to a temporary file beside `path` and renames it over `path`.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), PdfError> {
+    let directory = path.parent().unwrap_or(Path::new("."));
+    std::fs::create_dir_all(directory).map_err(|source| PdfError::Io {
+        context: format!("creating {}", directory.display()),
         source,
     })?;
-    let path = destination.join(format!("{}.pdf", options.file_name(&context.config)));
-    let temporary = destination.join(format!(
-        ".{}.pdf.partial",
-        options.file_name(&context.config)
-    ));
-    std::fs::write(&temporary, &pdf.bytes).map_err(|source| PdfError::Io {
+    let name = path
+        .file_name()
+        .map(|name| name.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let temporary = directory.join(format!(".{name}.partial"));
+    std::fs::write(&temporary, bytes).map_err(|source| PdfError::Io {
         context: format!("writing {}", temporary.display()),
         source,
     })?;
-    std::fs::rename(&temporary, &path).map_err(|source| PdfError::Io {
+    std::fs::rename(&temporary, path).map_err(|source| PdfError::Io {
         context: format!("renaming {} to {}", temporary.display(), path.display()),
         source,
-    })?;
-    Ok((path, pdf))
+    })
+}
+
+/// Makes the PDF and writes it to `<destination>/<file name>.pdf` (unless the one there is
+/// current, see [`compile_unless_current`]), replacing the old file only when the new one is
+/// complete. Returns the path and what was done.
+pub fn write_pdf(
+    context: &RenderContext,
+    destination: &Path,
+) -> Result<(PathBuf, PdfBuild), PdfError> {
+    let options = PdfOptions::from_config(&context.config)?;
+    let document = book_to_typst(context, &options)?;
+    let path = destination.join(format!("{}.pdf", options.file_name(&context.config)));
+    let build = compile_unless_current(&document, &path)?;
+    if let PdfBuild::Compiled { pdf, digest } = &build {
+        write_pdf_and_stamp(&path, pdf, digest)?;
+    }
+    Ok((path, build))
 }
 
 /// The mdBook renderer `pdf`.
@@ -266,12 +407,16 @@ impl Renderer for PdfRenderer {
 
     fn render(&self, context: &RenderContext) -> mdbook_renderer::errors::Result<()> {
         let destination = context.destination.clone();
-        let (path, pdf) = write_pdf(context, &destination)?;
-        for warning in &pdf.warnings {
+        let (path, build) = write_pdf(context, &destination)?;
+        for warning in build.warnings() {
             eprintln!("warning: {warning}");
         }
         if std::env::var_os("SYMLAB_QUIET").is_none() {
-            eprintln!("pdf: wrote {} ({} pages)", path.display(), pdf.n_pages);
+            let done = match build {
+                PdfBuild::Current { .. } => "unchanged",
+                PdfBuild::Compiled { .. } => "wrote",
+            };
+            eprintln!("pdf: {done} {} ({} pages)", path.display(), build.n_pages());
         }
         Ok(())
     }
