@@ -164,7 +164,7 @@ fn a_pdf_is_reproducible_for_a_fixed_date_and_the_date_can_be_set_from_the_envir
 }
 
 /// A warm rebuild does not typeset an unchanged book again (the PDF file is not even
-/// rewritten), but any change to the text, a lost PDF or a damaged stamp does.
+/// rewritten), but any change to the text, a damaged stamp, or a lost or replaced PDF does.
 #[test]
 fn an_unchanged_book_keeps_its_pdf_and_a_changed_one_is_typeset_again() {
     let book = FixtureBook::copy();
@@ -195,6 +195,15 @@ fn an_unchanged_book_keeps_its_pdf_and_a_changed_one_is_typeset_again() {
     std::fs::remove_file(&pdf).unwrap();
     assert_success(&build(&book, &[]));
     assert!(pdf.is_file(), "a lost PDF was not made again");
+
+    let good = std::fs::read(&pdf).unwrap();
+    std::fs::write(&pdf, b"%PDF-1.7 replaced by another program").unwrap();
+    assert_success(&build(&book, &[]));
+    assert_eq!(
+        std::fs::read(&pdf).unwrap(),
+        good,
+        "a replaced PDF was trusted"
+    );
 }
 
 #[test]

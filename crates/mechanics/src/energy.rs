@@ -275,6 +275,9 @@ impl RigidBody {
             };
             energy.add_scaled(&rotational, &Rational::one());
         }
+        if table.overflowed() {
+            return Ok(None);
+        }
         Ok(Some(table.to_expr(&energy)?))
     }
 

@@ -299,7 +299,7 @@ impl LagrangeModel {
     /// The derivation on polynomials where the model fits them, else on expressions.
     fn derive(&self) -> Result<EquationsOfMotion, MechanicsError> {
         let lagrangian = self.lagrangian()?;
-        match self.derive_by_polynomials(lagrangian)? {
+        match self.derive_by_polynomials()? {
             Some(derived) => Ok(derived),
             None => self.derive_by_expressions(lagrangian),
         }
@@ -383,14 +383,17 @@ impl LagrangeModel {
     /// has a part the polynomials cannot hold, or a residual is not linear in the
     /// accelerations, or a part depends on an acceleration (the expression path then reports
     /// it).
-    fn derive_by_polynomials(
-        &self,
-        lagrangian: Expr,
-    ) -> Result<Option<EquationsOfMotion>, MechanicsError> {
+    fn derive_by_polynomials(&self) -> Result<Option<EquationsOfMotion>, MechanicsError> {
         let mut table = KernelTable::new();
-        let Some(lagrangian) = table.polynomial_of(lagrangian) else {
+        // T and V one by one, so that the acceleration check below sees both even where a
+        // term of theirs cancels in T − V.
+        let (Some(kinetic), Some(potential)) = (
+            table.polynomial_of(self.kinetic_energy),
+            table.polynomial_of(self.potential_energy),
+        ) else {
             return Ok(None);
         };
+        let lagrangian = kinetic.minus(&potential);
         let Some(dissipation) = table.polynomial_of(self.dissipation) else {
             return Ok(None);
         };
@@ -434,8 +437,8 @@ impl LagrangeModel {
                 .minus(&table.derivative(&lagrangian, coordinates[index]))
                 .plus(&table.derivative(&dissipation, velocities[index]))
                 .minus(&forces[index]);
-            for (motion, value) in &prescribed {
-                let Some(substituted) = table.substitute(&residual, *motion, value) else {
+            if !prescribed.is_empty() {
+                let Some(substituted) = table.substitute(&residual, &prescribed) else {
                     return Ok(None);
                 };
                 residual = substituted;
@@ -454,6 +457,9 @@ impl LagrangeModel {
                     }
                     _ => return Ok(None),
                 }
+            }
+            if table.overflowed() {
+                return Ok(None);
             }
             mass_rows.push(
                 row.iter()
@@ -808,6 +814,54 @@ mod tests {
     /// The two derivations are independent implementations of the same equations in the same
     /// normal form, so they must give the same expressions, for every kind of pendulum model
     /// (force and acceleration drive, fixed cart, every link model and friction).
+    /// Prescribed motion of a coordinate that occurs inside an angle cannot be substituted on
+    /// polynomials (it would need the sine of its replacement), and several prescribed pairs
+    /// are replaced at once, as `subs_many` does: both cases give the expression route's result.
+    #[test]
+    fn prescribed_motion_inside_angles_and_several_pairs_match_the_expression_route() {
+        use symlab_cas::{coord, cos, rat, sym, time};
+        let [phi, psi, y, z] = [coord("phi"), coord("psi"), coord("y"), coord("z")];
+        let [m, l, r, g, omega, a, c] = ["m", "l", "r", "g", "Omega", "a", "c"].map(sym);
+        // A pendulum on an arm that turns at the prescribed rate Ω.
+        let kinetic = rat(1, 2) * m * l.pow(2) * phi.dot().pow(2)
+            + m * l * r * psi.dot() * phi.dot() * cos(phi - psi);
+        let turning = LagrangeModel::new(&[phi], kinetic, -m * g * l * cos(phi))
+            .unwrap()
+            .with_prescribed_motion(&[
+                (psi, omega * time()),
+                (psi.dot(), omega),
+                (psi.ddot(), Expr::zero()),
+            ]);
+        // A mass dragged by a prescribed y, where ÿ is renamed z̈ and z̈ is the input a: at
+        // once, ÿ becomes z̈ and stays so.
+        let kinetic = rat(1, 2) * m * y.dot().pow(2) + c * y.dot() * coord("x").dot();
+        let dragged = LagrangeModel::new(&[coord("x")], kinetic, Expr::zero())
+            .unwrap()
+            .with_prescribed_motion(&[(y.ddot(), z.ddot()), (z.ddot(), a)]);
+        for model in [turning, dragged] {
+            let lagrangian = model.lagrangian().unwrap();
+            let by_expressions = model.derive_by_expressions(lagrangian).unwrap();
+            if let Some(by_polynomials) = model.derive_by_polynomials().unwrap() {
+                assert_eq!(by_polynomials, by_expressions);
+            }
+            assert_eq!(model.equations_of_motion().unwrap(), by_expressions);
+        }
+    }
+
+    /// An acceleration in T that V cancels in T − V is still reported, as the expression
+    /// route does.
+    #[test]
+    fn an_acceleration_cancelled_in_the_lagrangian_is_still_reported() {
+        use symlab_cas::{coord, sym};
+        let q = coord("q");
+        let extra = sym("c") * q.ddot();
+        let model = LagrangeModel::new(&[q], q.dot().pow(2) + extra, extra).unwrap();
+        assert!(matches!(
+            model.equations_of_motion(),
+            Err(MechanicsError::AccelerationInModel { .. })
+        ));
+    }
+
     #[test]
     fn polynomial_and_expression_derivations_agree() {
         use crate::pendulum::{every_configuration, pendulum_on_cart};
@@ -815,7 +869,7 @@ mod tests {
             let model = pendulum_on_cart(&config).unwrap().model;
             let lagrangian = model.lagrangian().unwrap();
             let by_polynomials = model
-                .derive_by_polynomials(lagrangian)
+                .derive_by_polynomials()
                 .unwrap()
                 .expect("the pendulum fits the polynomials");
             let by_expressions = model.derive_by_expressions(lagrangian).unwrap();

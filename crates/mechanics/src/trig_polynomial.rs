@@ -11,8 +11,10 @@
 //! generic rewrite of `normal_form` gives for the same value. What cannot be represented
 //! (floats, fractional powers, functions other than sin and cos, angles that are not integer
 //! combinations of atoms with multiples up to
-//! [`MAX_ANGLE_MULTIPLE`](crate::normal_form::MAX_ANGLE_MULTIPLE)) makes
-//! [`KernelTable::polynomial_of`] return `None`, and callers fall back to the generic path.
+//! [`MAX_ANGLE_MULTIPLE`](crate::normal_form::MAX_ANGLE_MULTIPLE), exponents past
+//! [`MAX_EXPONENT`], powers past the engine's bound for multiplying out) makes
+//! [`KernelTable::polynomial_of`] return `None`, and callers fall back to the generic path,
+//! which computes the result or refuses it with the engine's error.
 //!
 //! The steps of the normal form (numbered in [`normal_form`](crate::normal_form)) on monomials
 //! `c·Π kᵢ^eᵢ`, kept as kernel-sorted exponent lists: step 1 when a sine or cosine is read
@@ -97,7 +99,15 @@ pub(crate) struct KernelTable {
     entries: Vec<KernelEntry>,
     index: FastMap<Kernel, KernelId>,
     converted: FastMap<Expr, Rc<TrigPolynomial>>,
+    /// Set once an exponent passed [`MAX_EXPONENT`]: every polynomial of the table is then
+    /// suspect, and [`KernelTable::overflowed`] tells callers to take the expression path.
+    overflow: std::cell::Cell<bool>,
 }
+
+/// The largest exponent a monomial holds (in absolute value). Larger ones, read from an
+/// expression or made by a product, are refused (the expression path handles them), so
+/// exponent arithmetic never overflows.
+const MAX_EXPONENT: i64 = 1 << 20;
 
 impl TrigPolynomial {
     /// The zero polynomial.
@@ -249,6 +259,33 @@ impl KernelTable {
     /// `value` as a polynomial, or `None` if it has a part this representation cannot hold
     /// (see the module documentation). Conversions are remembered per node.
     pub(crate) fn polynomial_of(&mut self, value: Expr) -> Option<Rc<TrigPolynomial>> {
+        let result = self.convert(value);
+        if self.overflowed() { None } else { result }
+    }
+
+    /// Whether an exponent of some polynomial of this table passed [`MAX_EXPONENT`] (its
+    /// results must not be used).
+    pub(crate) fn overflowed(&self) -> bool {
+        self.overflow.get()
+    }
+
+    /// `exponent` if it is within [`MAX_EXPONENT`]; otherwise the table is marked overflowed.
+    fn checked_exponent(&self, exponent: i64) -> i32 {
+        if exponent.abs() > MAX_EXPONENT {
+            self.overflow.set(true);
+            return 0;
+        }
+        exponent as i32
+    }
+
+    /// Adds `extra` to the exponent of `id` in a sorted monomial.
+    fn add_exponent(&self, monomial: &mut Monomial, id: KernelId, extra: i64) {
+        let exponent = self.checked_exponent(i64::from(exponent_in(monomial, id)) + extra);
+        set_exponent(monomial, id, exponent);
+    }
+
+    /// [`KernelTable::polynomial_of`] without the overflow check, for the recursion.
+    fn convert(&mut self, value: Expr) -> Option<Rc<TrigPolynomial>> {
         if let Some(known) = self.converted.get(&value) {
             return Some(Rc::clone(known));
         }
@@ -262,7 +299,7 @@ impl KernelTable {
                 let mut sum = TrigPolynomial::constant(constant.as_exact()?.clone());
                 for term in terms {
                     let coefficient = term.coefficient.as_rational()?;
-                    let part = self.polynomial_of(term.rest)?;
+                    let part = self.convert(term.rest)?;
                     sum.add_scaled(&part, coefficient);
                 }
                 sum
@@ -304,7 +341,10 @@ impl KernelTable {
     fn kernel_monomial(&mut self, factors: &[symlab_cas::Pair]) -> Option<Monomial> {
         let mut monomial: Monomial = Vec::with_capacity(factors.len());
         for factor in factors {
-            let exponent = i32::try_from(factor.coefficient.as_i64()?).ok()?;
+            let exponent = factor.coefficient.as_i64()?;
+            if exponent.abs() > MAX_EXPONENT {
+                return None;
+            }
             let id = match factor.rest.view() {
                 View::Symbol(_) | View::Applied { .. } => self.atom(factor.rest)?,
                 View::Function {
@@ -316,15 +356,17 @@ impl KernelTable {
                         _ => return None,
                     };
                     let (sine, cosine) = self.sine_and_cosine(atom);
-                    if kind == FunctionKind::Sin {
-                        sine
-                    } else {
+                    if kind == FunctionKind::Cos {
                         cosine
+                    } else if exceeds_sine_reduction_bound(exponent) {
+                        return None;
+                    } else {
+                        sine
                     }
                 }
                 _ => return None,
             };
-            add_exponent(&mut monomial, id, exponent);
+            self.add_exponent(&mut monomial, id, exponent);
         }
         Some(monomial)
     }
@@ -343,23 +385,34 @@ impl KernelTable {
     /// `base^exponent` for an integer exponent; a negative one only on an atom.
     fn power(&mut self, base: Expr, exponent: Expr) -> Option<TrigPolynomial> {
         let exponent = exponent.as_i64()?;
+        if exponent.abs() > MAX_EXPONENT {
+            return None;
+        }
         if exponent < 0 {
             let id = match base.view() {
                 View::Symbol(_) | View::Applied { .. } => self.atom(base)?,
                 _ => return None,
             };
-            return Some(self.monomial_polynomial(vec![(id, i32::try_from(exponent).ok()?)]));
+            return Some(self.monomial_polynomial(vec![(id, exponent as i32)]));
         }
-        let base = self.polynomial_of(base)?;
-        // The engine's bound on multiplying out powers: beyond it the expression path refuses
-        // with an error that says so.
-        if base.len() >= 2
-            && symlab_cas::expanded_power_terms(base.len(), exponent)
+        let base = self.convert(base)?;
+        // The engine's bounds on multiplying out powers: beyond them the expression path
+        // refuses with an error that says so.
+        let too_large = if base.len() >= 2 {
+            symlab_cas::expanded_power_terms(base.len(), exponent)
                 > symlab_cas::MAX_EXPANDED_TERMS as f64
-        {
+        } else {
+            base.terms()
+                .flat_map(|(monomial, _)| monomial)
+                .any(|&(id, power)| {
+                    matches!(self.entries[id as usize].kernel, Kernel::Sin(_))
+                        && exceeds_sine_reduction_bound(i64::from(power) * exponent)
+                })
+        };
+        if too_large {
             return None;
         }
-        Some(self.integer_power(&base, u32::try_from(exponent).ok()?))
+        Some(self.integer_power(&base, exponent as u32))
     }
 
     /// `base^exponent` by repeated squaring.
@@ -392,7 +445,7 @@ impl KernelTable {
             if multiple == 0 {
                 continue;
             }
-            if multiple.abs() > MAX_ANGLE_MULTIPLE {
+            if multiple.unsigned_abs() > MAX_ANGLE_MULTIPLE.unsigned_abs() {
                 return None;
             }
             let id = self.atom(atom)?;
@@ -437,10 +490,42 @@ impl KernelTable {
         result.terms.reserve(left.len().max(right.len()));
         for (left_monomial, left_coefficient) in &left.terms {
             for (right_monomial, right_coefficient) in &right.terms {
-                let monomial = multiply_monomials(left_monomial, right_monomial);
+                let monomial = self.multiply_monomials(left_monomial, right_monomial);
                 self.add_reduced(&mut result, monomial, left_coefficient * right_coefficient);
             }
         }
+        result
+    }
+
+    /// The product of two monomials: exponents added kernel by kernel (step 2 of the normal form).
+    fn multiply_monomials(&self, left: &Monomial, right: &Monomial) -> Monomial {
+        let mut result = Vec::with_capacity(left.len() + right.len());
+        let (mut i, mut j) = (0, 0);
+        while i < left.len() && j < right.len() {
+            let (left_id, left_exponent) = left[i];
+            let (right_id, right_exponent) = right[j];
+            match left_id.cmp(&right_id) {
+                std::cmp::Ordering::Less => {
+                    result.push(left[i]);
+                    i += 1;
+                }
+                std::cmp::Ordering::Greater => {
+                    result.push(right[j]);
+                    j += 1;
+                }
+                std::cmp::Ordering::Equal => {
+                    let exponent =
+                        self.checked_exponent(i64::from(left_exponent) + i64::from(right_exponent));
+                    if exponent != 0 {
+                        result.push((left_id, exponent));
+                    }
+                    i += 1;
+                    j += 1;
+                }
+            }
+        }
+        result.extend_from_slice(&left[i..]);
+        result.extend_from_slice(&right[j..]);
         result
     }
 
@@ -469,7 +554,7 @@ impl KernelTable {
         let mut binomial = Rational::one();
         for j in 0..=half {
             let mut term = reduced.clone();
-            add_exponent(&mut term, cosine_id, 2 * j);
+            self.add_exponent(&mut term, cosine_id, 2 * i64::from(j));
             let sign = if j % 2 == 0 {
                 Rational::one()
             } else {
@@ -548,14 +633,14 @@ impl KernelTable {
                         .sine_and_cosine
                         .expect("a trig kernel's atom knows its pair");
                     if id == sine {
-                        add_exponent(&mut term, cosine, 1);
+                        self.add_exponent(&mut term, cosine, 1);
                     } else {
-                        add_exponent(&mut term, sine, 1);
+                        self.add_exponent(&mut term, sine, 1);
                         factor = -factor;
                     }
                 }
                 if let Some(rate) = chain.rate {
-                    add_exponent(&mut term, rate, 1);
+                    self.add_exponent(&mut term, rate, 1);
                 }
                 self.add_reduced(&mut result, term, factor);
             }
@@ -575,24 +660,44 @@ impl KernelTable {
         rate
     }
 
-    /// The polynomial with the atom `variable` replaced by `replacement`.
+    /// The polynomial with every atom of `replacements` replaced by its polynomial, all at
+    /// once (like the engine's `subs_many`). `None` where that cannot be done on polynomials:
+    /// a negative power of a replaced atom, or a replaced atom inside a sine or cosine (that
+    /// would need the sine of its replacement).
     pub(crate) fn substitute(
         &self,
         value: &TrigPolynomial,
-        variable: KernelId,
-        replacement: &TrigPolynomial,
+        replacements: &[(KernelId, Rc<TrigPolynomial>)],
     ) -> Option<TrigPolynomial> {
+        let trig_of_replaced: Vec<KernelId> = replacements
+            .iter()
+            .filter_map(|&(atom, _)| self.entries[atom as usize].sine_and_cosine)
+            .flat_map(|(sine, cosine)| [sine, cosine])
+            .collect();
         let mut result = TrigPolynomial::zero();
         for (monomial, coefficient) in &value.terms {
-            match monomial.iter().find(|&&(id, _)| id == variable) {
+            if monomial.iter().any(|(id, _)| trig_of_replaced.contains(id)) {
+                return None;
+            }
+            let mut rest = monomial.clone();
+            let mut product: Option<TrigPolynomial> = None;
+            for (atom, replacement) in replacements {
+                let exponent = exponent_in(monomial, *atom);
+                if exponent == 0 {
+                    continue;
+                }
+                set_exponent(&mut rest, *atom, 0);
+                let power = self.integer_power(replacement, u32::try_from(exponent).ok()?);
+                product = Some(match product {
+                    None => power,
+                    Some(earlier) => self.multiply(&earlier, &power),
+                });
+            }
+            match product {
                 None => result.add_term(monomial.clone(), coefficient.clone()),
-                Some(&(_, exponent)) => {
-                    let exponent = u32::try_from(exponent).ok()?;
-                    let mut rest = monomial.clone();
-                    set_exponent(&mut rest, variable, 0);
-                    let power = self.integer_power(replacement, exponent);
+                Some(product) => {
                     let rest = self.monomial_polynomial(rest);
-                    result.add_scaled(&self.multiply(&rest, &power), coefficient);
+                    result.add_scaled(&self.multiply(&rest, &product), coefficient);
                 }
             }
         }
@@ -681,37 +786,6 @@ fn linear_combination(angle: Expr, scale: i64, combination: &mut Vec<(Expr, i64)
     }
 }
 
-/// The product of two monomials: exponents added kernel by kernel (step 2 of the normal form).
-fn multiply_monomials(left: &Monomial, right: &Monomial) -> Monomial {
-    let mut result = Vec::with_capacity(left.len() + right.len());
-    let (mut i, mut j) = (0, 0);
-    while i < left.len() && j < right.len() {
-        let (left_id, left_exponent) = left[i];
-        let (right_id, right_exponent) = right[j];
-        match left_id.cmp(&right_id) {
-            std::cmp::Ordering::Less => {
-                result.push(left[i]);
-                i += 1;
-            }
-            std::cmp::Ordering::Greater => {
-                result.push(right[j]);
-                j += 1;
-            }
-            std::cmp::Ordering::Equal => {
-                let exponent = left_exponent + right_exponent;
-                if exponent != 0 {
-                    result.push((left_id, exponent));
-                }
-                i += 1;
-                j += 1;
-            }
-        }
-    }
-    result.extend_from_slice(&left[i..]);
-    result.extend_from_slice(&right[j..]);
-    result
-}
-
 /// Sets the exponent of `id` in a sorted monomial (0 removes it).
 fn set_exponent(monomial: &mut Monomial, id: KernelId, exponent: i32) {
     match monomial.binary_search_by_key(&id, |&(kernel, _)| kernel) {
@@ -724,10 +798,11 @@ fn set_exponent(monomial: &mut Monomial, id: KernelId, exponent: i32) {
     }
 }
 
-/// Adds `extra` to the exponent of `id` in a sorted monomial.
-fn add_exponent(monomial: &mut Monomial, id: KernelId, extra: i32) {
-    let current = exponent_in(monomial, id);
-    set_exponent(monomial, id, current + extra);
+/// Whether `sin^power` is beyond the engine's bound for multiplying out: step 3 writes it
+/// with `(1 − cos²)^⌊power/2⌋`, which the expression path refuses to expand past
+/// [`MAX_EXPANDED_TERMS`](symlab_cas::MAX_EXPANDED_TERMS) terms.
+fn exceeds_sine_reduction_bound(power: i64) -> bool {
+    symlab_cas::expanded_power_terms(2, power / 2) > symlab_cas::MAX_EXPANDED_TERMS as f64
 }
 
 #[cfg(test)]
@@ -849,25 +924,68 @@ mod tests {
             );
         }
 
-        /// Substituting an atom agrees with the engine's `subs`.
+        /// Substituting two atoms at once agrees with the engine's simultaneous `subs_many`
+        /// (a replacement may contain the other replaced atom).
         #[test]
-        fn substitution_agrees_with_the_engine(tree in tree(), replacement in tree()) {
-            let (value, replacement) = (tree.build(), replacement.build());
-            let variable = coord("y").dot();
+        fn substitution_agrees_with_the_engine(
+            tree in tree(),
+            first in tree(),
+            second in tree(),
+        ) {
+            let (value, first, second) = (tree.build(), first.build(), second.build());
+            let [rate, mass] = [coord("y").dot(), sym("m")];
             let mut table = KernelTable::new();
             let polynomial = table.polynomial_of(value).unwrap();
-            let replacement_polynomial = table.polynomial_of(replacement).unwrap();
-            let id = table.atom_id(variable).unwrap();
-            let Some(substituted) = table.substitute(&polynomial, id, &replacement_polynomial) else {
-                // A negative power of the variable has no polynomial substitution.
-                prop_assert!(value.has(variable));
+            let replacements = [
+                (table.atom_id(rate).unwrap(), table.polynomial_of(first).unwrap()),
+                (table.atom_id(mass).unwrap(), table.polynomial_of(second).unwrap()),
+            ];
+            let Some(substituted) = table.substitute(&polynomial, &replacements) else {
+                // Only a negative power of a replaced atom has no polynomial substitution.
+                let replaced = [replacements[0].0, replacements[1].0];
+                let negative_power = polynomial.terms().any(|(monomial, _)| {
+                    monomial.iter().any(|&(id, exponent)| exponent < 0 && replaced.contains(&id))
+                });
+                prop_assert!(negative_power, "{}", value.to_input());
                 return Ok(());
             };
-            prop_assert_eq!(
-                table.to_expr(&substituted).unwrap(),
-                generic_trig_normal_form(value.subs(variable, replacement).unwrap()).unwrap()
-            );
+            let expected = value.subs_many(&[(rate, first), (mass, second)]).unwrap();
+            // The rewrite bounds expansions by the terms of unreduced sums, so it may refuse
+            // what the polynomials, which reduce as they go, can still hold: compare where
+            // both give a result.
+            let Ok(expected) = generic_trig_normal_form(expected) else {
+                return Ok(());
+            };
+            prop_assert_eq!(table.to_expr(&substituted).unwrap(), expected);
         }
+    }
+
+    #[test]
+    fn an_atom_inside_a_sine_is_not_substituted_on_polynomials() {
+        let phi = coord("phi_1");
+        let mut table = KernelTable::new();
+        let value = table.polynomial_of(phi * symlab_cas::cos(phi)).unwrap();
+        let zero = table.polynomial_of(Expr::zero()).unwrap();
+        let id = table.atom_id(phi).unwrap();
+        assert!(table.substitute(&value, &[(id, zero)]).is_none());
+    }
+
+    #[test]
+    fn exponents_too_large_for_the_polynomials_are_refused() {
+        let x = sym("x");
+        let mut table = KernelTable::new();
+        assert!(table.polynomial_of(x.pow(1i64 << 40)).is_none());
+        // Each factor is small; their product's exponent is not.
+        let factor = table.polynomial_of(x.pow(1 << 18) + 1).unwrap();
+        let square = table.multiply(&factor, &factor);
+        let fourth = table.multiply(&square, &square);
+        assert!(!table.overflowed());
+        let _eighth = table.multiply(&fourth, &fourth);
+        assert!(table.overflowed(), "x^(2^21) was made without notice");
+        assert!(
+            table.polynomial_of(x).is_none(),
+            "an overflowed table still converts"
+        );
     }
 
     #[test]
@@ -885,6 +1003,10 @@ mod tests {
             symlab_cas::sin(x).pow(-1),
             symlab_cas::pi() * x,
             (x + sym("y") + sym("z")).pow(200),
+            symlab_cas::sin(x).pow(1_000_000),
+            sym("m") * symlab_cas::sin(x).pow(1_000_000),
+            (sym("m") * symlab_cas::sin(x)).pow(1_000_000),
+            symlab_cas::sin(x - Expr::integer(i64::MIN) * sym("y")),
         ];
         for value in refused {
             assert!(

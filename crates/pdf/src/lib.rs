@@ -271,7 +271,8 @@ pub fn compile_unless_current(
     let digest = document.digest();
     if let Some(stamp) = read_stamp(pdf_path)
         && stamp.digest == digest
-        && pdf_path.is_file()
+        && std::fs::metadata(pdf_path)
+            .is_ok_and(|file| file.is_file() && file.len() == stamp.n_bytes)
     {
         return Ok(PdfBuild::Current {
             n_pages: stamp.n_pages,
@@ -283,25 +284,41 @@ pub fn compile_unless_current(
 }
 
 /// Writes a compiled PDF to `pdf_path`, replacing the old file only when the new one is
-/// complete, then its stamp (the document's `digest`, pages and warnings). A crash between
-/// the two leaves an old stamp, so the next build compiles again: never a stale PDF.
+/// complete, then its stamp (the document's `digest`, the PDF's size, pages and warnings). The
+/// old stamp is removed before the new PDF takes the old one's place, so a crash or a failed
+/// write anywhere in between leaves no stamp that could vouch for the wrong PDF: the next
+/// build typesets again.
 pub fn write_pdf_and_stamp(
     pdf_path: &Path,
     pdf: &CompiledPdf,
     digest: &str,
 ) -> Result<(), PdfError> {
-    let mut stamp = format!("{STAMP_HEADER}\ndigest {digest}\npages {}\n", pdf.n_pages);
+    let mut stamp = format!(
+        "{STAMP_HEADER}\ndigest {digest}\nbytes {}\npages {}\n",
+        pdf.bytes.len(),
+        pdf.n_pages
+    );
     for warning in &pdf.warnings {
-        stamp.push_str(&format!(
-            "warning {}\n",
-            warning.replace('\\', "\\\\").replace('\n', "\\n")
-        ));
+        let escaped = warning.replace('\\', "\\\\").replace('\n', "\\n");
+        stamp.push_str(&format!("warning {escaped}\n"));
     }
-    write_atomically(pdf_path, &pdf.bytes)?;
-    write_atomically(&stamp_path(pdf_path), stamp.as_bytes())
+    let stamp_file = stamp_path(pdf_path);
+    let temporary = write_beside(pdf_path, &pdf.bytes)?;
+    match std::fs::remove_file(&stamp_file) {
+        Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
+            return Err(PdfError::Io {
+                context: format!("removing {}", stamp_file.display()),
+                source: error,
+            });
+        }
+        _ => {}
+    }
+    rename(&temporary, pdf_path)?;
+    let temporary = write_beside(&stamp_file, stamp.as_bytes())?;
+    rename(&temporary, &stamp_file)
 }
 
-const STAMP_HEADER: &str = "symlab-pdf stamp 1";
+const STAMP_HEADER: &str = "symlab-pdf stamp 2";
 
 /// Where the stamp of the PDF at `pdf_path` lives: `.<file name>.stamp` beside it.
 pub fn stamp_path(pdf_path: &Path) -> PathBuf {
@@ -315,6 +332,7 @@ pub fn stamp_path(pdf_path: &Path) -> PathBuf {
 /// A stamp's contents.
 struct Stamp {
     digest: String,
+    n_bytes: u64,
     n_pages: usize,
     warnings: Vec<String>,
 }
@@ -327,6 +345,7 @@ fn read_stamp(pdf_path: &Path) -> Option<Stamp> {
         return None;
     }
     let digest = lines.next()?.strip_prefix("digest ")?.to_string();
+    let n_bytes = lines.next()?.strip_prefix("bytes ")?.parse().ok()?;
     let n_pages = lines.next()?.strip_prefix("pages ")?.parse().ok()?;
     let mut warnings = Vec::new();
     for line in lines {
@@ -347,13 +366,14 @@ fn read_stamp(pdf_path: &Path) -> Option<Stamp> {
     }
     Some(Stamp {
         digest,
+        n_bytes,
         n_pages,
         warnings,
     })
 }
 
-/// Writes `bytes` to a temporary file beside `path` and renames it over `path`.
-fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), PdfError> {
+/// Writes `bytes` to a temporary file beside `path` (made with its directory) and returns it.
+fn write_beside(path: &Path, bytes: &[u8]) -> Result<PathBuf, PdfError> {
     let directory = path.parent().unwrap_or(Path::new("."));
     std::fs::create_dir_all(directory).map_err(|source| PdfError::Io {
         context: format!("creating {}", directory.display()),
@@ -368,8 +388,13 @@ fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), PdfError> {
         context: format!("writing {}", temporary.display()),
         source,
     })?;
-    std::fs::rename(&temporary, path).map_err(|source| PdfError::Io {
-        context: format!("renaming {} to {}", temporary.display(), path.display()),
+    Ok(temporary)
+}
+
+/// Renames `from` over `to`.
+fn rename(from: &Path, to: &Path) -> Result<(), PdfError> {
+    std::fs::rename(from, to).map_err(|source| PdfError::Io {
+        context: format!("renaming {} to {}", from.display(), to.display()),
         source,
     })
 }
