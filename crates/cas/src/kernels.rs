@@ -627,8 +627,17 @@ pub(crate) fn reduce_root_powers(
 /// `poly` with `x_index^k` replaced by `x_index^(k mod degree) · replacement^(k div degree)`.
 fn reduce_powers_of(poly: &Poly, index: usize, degree: u32, replacement: &Poly) -> Poly {
     let times = poly.degree(index) / degree;
+    // The replacement's coefficients grow to about `times` times their bits: past
+    // MAX_NUMBER_POWER_BITS the power stays as it is, as in `convert_power`
+    // (`(sqrt(1/3))^(7^8 + 7)` would need (1/3)^2882404, found by `tests/fuzz.rs`).
+    let coefficient_bits = replacement
+        .terms()
+        .map(|(_, coefficient)| coefficient.numer().bits().max(coefficient.denom().bits()))
+        .max()
+        .unwrap_or(0);
     if times == 0
         || power_terms_bound(replacement.n_terms(), u64::from(times)) > MAX_REDUCTION_TERMS
+        || coefficient_bits.saturating_mul(u64::from(times)) > MAX_NUMBER_POWER_BITS
     {
         return poly.clone();
     }

@@ -249,6 +249,18 @@ fn huge_exponents_stay_symbolic_or_are_refused() {
         .unwrap();
     let value = symlab_cas::tan(y) * third_to_a_huge_power;
     assert_eq!(symlab_cas::simplify(value).unwrap(), value);
+    // (sqrt(1/3))^(7^8 + 7) = (1/3)^2882404: the root reduction keeps 3^2882404 a power
+    // instead of computing its 4.6 million bits (five minutes before; found by tests/fuzz.rs).
+    let root_power = symlab_cas::parse_expr("(sqrt(1/3))^(7^8 + 7)").unwrap();
+    let simplified = symlab_cas::simplify(root_power).unwrap();
+    let keeps_the_power = |pair: &symlab_cas::Pair| {
+        pair.rest == Expr::integer(3) && pair.coefficient == Expr::integer(2_882_404)
+    };
+    let kept = match simplified.view() {
+        symlab_cas::View::Mul { factors, .. } => factors.iter().any(keeps_the_power),
+        _ => false,
+    };
+    assert!(kept, "the power was computed out");
     // A float power that overflows is an error, not an infinity.
     let float = Expr::float(10.0).unwrap();
     assert_eq!(

@@ -611,10 +611,12 @@ fn add_rationals(left: &Rational, right: &Rational) -> Rational {
     }
 }
 
-/// `gcd(value, other)`, answering 1 at once when `other` is 1 (a common
-/// case: integers have denominator 1).
+/// `gcd(value, other)`, answering 1 at once when either is ±1 (common cases:
+/// integers have denominator 1, unit fractions numerator 1). The binary gcd
+/// would still walk every bit of the other number, which for a power such as
+/// 3^2882404 takes minutes.
 fn gcd_skipping_units(value: &BigInt, other: &BigInt) -> BigInt {
-    if other.is_one() {
+    if value.magnitude().is_one() || other.magnitude().is_one() {
         BigInt::one()
     } else {
         value.gcd(other)
