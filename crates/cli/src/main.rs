@@ -311,11 +311,7 @@ fn render_pdf(book: &MDBook, build_directory: &Path) -> Result<(PathBuf, symlab_
     render_context
         .chapter_titles
         .extend(context.chapter_titles.borrow_mut().drain());
-    let options = symlab_pdf::PdfOptions::from_config(&book.config)?;
-    let document = symlab_pdf::book_to_typst(&render_context, &options)?;
-    let path = destination.join(format!("{}.pdf", options.file_name(&book.config)));
-    let build = symlab_pdf::compile_unless_current(&document, &path)?;
-    Ok((path, build))
+    Ok(symlab_pdf::prepare_pdf(&render_context, &destination)?)
 }
 
 /// Runs every block and self-check without rendering.

@@ -342,9 +342,11 @@ mod tests {
         }
     }
 
-    /// The fast path of `equations_of_motion` skips normalising M and f because the parts of
-    /// a normal-form residual are in normal form already; this checks that claim on models
-    /// of every configuration of the generator.
+    /// `equations_of_motion` does not normalise M and f again: the polynomial route makes
+    /// them in the normal form, and the expression route reads them off normal-form
+    /// residuals (`split_linear_in_accelerations`, whose parts are in normal form already;
+    /// `polynomial_and_expression_derivations_agree` compares the two routes). This checks
+    /// the result on models of every configuration of the generator.
     #[test]
     fn mass_matrix_and_forcing_come_out_in_the_normal_form() {
         use crate::normal_form::trig_normal_form;

@@ -264,10 +264,10 @@ impl RigidBody {
             }
             speed_squared.add_scaled(&table.multiply(&velocity, &velocity), &Rational::one());
         }
-        let mut energy = table.multiply(&mass, &speed_squared);
-        energy = table.multiply(
-            &energy,
-            &TrigPolynomial::constant(Rational::new(1, 2).expect("2 ≠ 0")),
+        let mut energy = TrigPolynomial::zero();
+        energy.add_scaled(
+            &table.multiply(&mass, &speed_squared),
+            &Rational::new(1, 2).expect("2 ≠ 0"),
         );
         if !self.inertia.is_zero() {
             let Some(rotational) = self.rotational_energy_polynomial(&mut table) else {

@@ -22,9 +22,8 @@
 //!
 //! Two implementations give this form. [`trig_normal_form`] first converts the expression to a
 //! [`TrigPolynomial`](crate::trig_polynomial) (the steps on flat term tables, fast); what that
-//! representation cannot hold (floats, fractional powers, other functions, angles that are not
-//! integer combinations of atoms) goes through the rewrite of the expression graph, steps 1–3
-//! as written. The form is unique, so both give the same expression (a tested claim).
+//! representation cannot hold (listed in its module) goes through the rewrite of the
+//! expression graph, steps 1–3 as written. The form is unique, so both give the same expression (a tested claim).
 //!
 //! Why this stays beside the engine's `simplify`: `simplify` returns the *shortest* of several
 //! equal forms, which is good for reading but not canonical, while the Lagrange steps need a

@@ -399,10 +399,10 @@ fn rename(from: &Path, to: &Path) -> Result<(), PdfError> {
     })
 }
 
-/// Makes the PDF and writes it to `<destination>/<file name>.pdf` (unless the one there is
-/// current, see [`compile_unless_current`]), replacing the old file only when the new one is
-/// complete. Returns the path and what was done.
-pub fn write_pdf(
+/// Where the book's PDF belongs (`<destination>/<file name>.pdf`) and what
+/// [`compile_unless_current`] finds or makes for it; nothing is written, so a caller can
+/// decide when to [`write_pdf_and_stamp`] (the CLI does it after swapping in the HTML site).
+pub fn prepare_pdf(
     context: &RenderContext,
     destination: &Path,
 ) -> Result<(PathBuf, PdfBuild), PdfError> {
@@ -410,6 +410,17 @@ pub fn write_pdf(
     let document = book_to_typst(context, &options)?;
     let path = destination.join(format!("{}.pdf", options.file_name(&context.config)));
     let build = compile_unless_current(&document, &path)?;
+    Ok((path, build))
+}
+
+/// Makes the PDF and writes it to `<destination>/<file name>.pdf` (unless the one there is
+/// current, see [`compile_unless_current`]), replacing the old file only when the new one is
+/// complete. Returns the path and what was done.
+pub fn write_pdf(
+    context: &RenderContext,
+    destination: &Path,
+) -> Result<(PathBuf, PdfBuild), PdfError> {
+    let (path, build) = prepare_pdf(context, destination)?;
     if let PdfBuild::Compiled { pdf, digest } = &build {
         write_pdf_and_stamp(&path, pdf, digest)?;
     }
