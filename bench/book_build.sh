@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Times the book build (issue 9, suite item 5): a cold build (no cache, no compiled chapter
+# Times the book build: a cold build (no cache, no compiled chapter
 # programs), a warm build with nothing changed, and a build after editing one chapter (a new
 # block appended to book/introduction.md), each with wall time and peak memory from
 # /usr/bin/time -v, and the CLI's own timing report (target/symlab/last-build.json) after each.

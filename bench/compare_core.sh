@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Compares the engine core of symlab with SymPy on this machine (issue 3,
-# "Quality gates"): runs the divan benchmarks crates/cas/benches/core.rs and
-# bench/sympy_core.py, the same operations on the same inputs, one after the
-# other in this run, and prints a table of symlab's median time, SymPy's best
+# The engine-core comparison: symlab against SymPy on this machine. Runs the
+# divan benchmarks crates/cas/benches/core.rs and bench/sympy_core.py, the
+# same operations on the same inputs, one after the other in one run, and
+# prints a table of symlab's median time, SymPy's best
 # time and the ratio SymPy / symlab for each operation (goal: >= 50x).
 #
 # Usage: bench/compare_core.sh        (from anywhere; honours CARGO_TARGET_DIR)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Compares symlab with SymPy, Maxima and symplex on the equations of motion of the n-link
-# pendulum on a cart (issue 9, suite item 1), all in one run on this machine: for n = 1…12
+# pendulum on a cart (the n-link suite), all in one run on this machine: for n = 1…12
 # every tool (a) derives M(q)·q̈ = f and (b) also solves for the accelerations, each (tool, n)
 # in a fresh process (so every call is cold), under a time limit. Every tool prints M, f and
 # the accelerations at the same pseudo-random state (bench/nlink/state.py); the report checks

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Compares symlab's numeric path with scipy on the double pendulum of the lab sheet (issue 9,
-# suite item 4): 100 s at rtol 1e-8, atol 1e-10 with symlab's compiled right-hand side and
+# Compares symlab's numeric path with scipy on the double pendulum of the lab sheet:
+# 100 s at rtol 1e-8, atol 1e-10 with symlab's compiled right-hand side and
 # ode45, with the same right-hand side written by hand in Rust (same integrator), and with
 # scipy's solve_ivp (RK45) driven by a SymPy-lambdified and by a hand-written NumPy right-hand
 # side, all in one run. Prints seconds per integration, right-hand-side evaluations, their

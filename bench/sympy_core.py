@@ -1,4 +1,4 @@
-"""Times the engine-core operations of issue 3 in SymPy: the same operations,
+"""Times the engine-core comparison's operations in SymPy: the same operations,
 on the same inputs, that crates/cas/benches/core.rs times in symlab
 (construction, expand, diff, multivariate gcd, simplify of R^T R).
 

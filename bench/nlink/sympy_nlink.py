@@ -1,4 +1,4 @@
-"""The n-link pendulum on a cart with sympy.physics.mechanics (issue 9, suite item 1).
+"""The n-link pendulum on a cart with sympy.physics.mechanics, for the n-link suite.
 
 Usage: python sympy_nlink.py N [derive | size]
 

@@ -1,5 +1,5 @@
-"""The double pendulum of crates/numeric/benches/double_pendulum_ode.rs with scipy (issue 9,
-suite item 4): solve_ivp RK45 for 100 s at rtol 1e-8, atol 1e-10, with two right-hand sides:
+"""The double pendulum of crates/numeric/benches/double_pendulum_ode.rs with scipy:
+solve_ivp RK45 for 100 s at rtol 1e-8, atol 1e-10, with two right-hand sides:
 
 - `sympy lambdify`: the accelerations q'' = M^-1 f by Cramer's rule derived in SymPy from M and
   f (the Lagrange equations of Exercise 1.8 (ii), friction on the relative joint rates) with

@@ -1,4 +1,4 @@
-//! The n-link pendulum on a cart with symplex (issue 9, suite item 1): the model of
+//! The n-link pendulum on a cart with symplex, for the n-link suite: the model of
 //! `symlab_mechanics::pendulum_on_cart` (force on the cart, independent link parameters,
 //! friction on the relative joint rates) written with symplex's `dynamics` module, timed.
 //!

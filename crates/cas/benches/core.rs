@@ -1,4 +1,4 @@
-//! Benchmarks of the engine core required by issue 3 ("Quality gates"):
+//! Benchmarks of the engine core, the symlab side of the engine-core comparison:
 //! construction, expand, diff, multivariate gcd and simplify — the same
 //! operations, on the same inputs, that `bench/sympy_core.py` times in SymPy,
 //! so that `bench/compare_core.sh` can print the ratio.

@@ -267,8 +267,8 @@ fn two_builds_of_one_book_at_once_take_turns() {
     );
 }
 
-/// Every output of every renderer below `target/book`: the HTML site now, and the PDF (issue
-/// 7) as soon as its renderer writes `target/book/pdf/`; dot-directories are the swap's own.
+/// Every output of every renderer below `target/book`: the HTML site and the PDF in
+/// `target/book/pdf/`; dot-directories are the swap's own.
 fn all_outputs(book: &FixtureBook) -> Vec<(PathBuf, Vec<u8>)> {
     let outputs = book.root().join("target/book");
     let mut contents = Vec::new();

@@ -1,4 +1,4 @@
-//! Benchmark (issue 9, suite item 2): the tower crane of the lab sheet (Section 1.5,
+//! Benchmark: the tower crane of the lab sheet (Section 1.5,
 //! Figure 1.1) — model, equations of motion and linearisation, total time.
 //!
 //! The model is the five-coordinate crane of `tests/tower_crane.rs` (carriage position l_W,

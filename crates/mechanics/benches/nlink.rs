@@ -1,6 +1,6 @@
-//! Benchmark (issue 9, suite item 1): the equations of motion of the n-link pendulum on a cart,
-//! n = 1…12, (a) derived — `pendulum_on_cart` and `M(q)·q̈ = f` — and (b) solved for the
-//! accelerations by [`LagrangeModel::accelerations_factored`].
+//! Benchmark, the symlab side of the n-link suite: the equations of motion of the n-link
+//! pendulum on a cart, n = 1…12, (a) derived — `pendulum_on_cart` and `M(q)·q̈ = f` — and
+//! (b) solved for the accelerations by [`LagrangeModel::accelerations_factored`].
 //!
 //! Two modes:
 //! - `cargo bench -p symlab-mechanics --bench nlink`: divan medians, warm (the arena already

@@ -1,4 +1,4 @@
-//! Benchmark (issue 9, suite item 4): the double pendulum of the lab sheet (Exercise 1.8 (ii),
+//! Benchmark: the double pendulum of the lab sheet (Exercise 1.8 (ii),
 //! cart fixed, parameters of Table 1.2) integrated for 100 s with `ode45` at rtol 1e-8, atol
 //! 1e-10, once with the right-hand side symlab derives and compiles and once with the same
 //! right-hand side written by hand in Rust.

@@ -1,7 +1,7 @@
 //! Benchmark: the double pendulum's right-hand side (Exercise 1.8 of the lab sheet) evaluated
 //! by a `CompiledFunction` against the same formulas written by hand in Rust.
 //!
-//! The goal (issue 5) is the compiled function within 3× of hand-written Rust. Run with
+//! The goal is the compiled function within 3× of hand-written Rust. Run with
 //! `cargo bench -p symlab-numeric --bench pendulum_rhs`; the ratio is the two medians of one run.
 //! Before timing, both are checked to agree at a sample state.
 
