@@ -274,7 +274,8 @@ impl Evaluator<'_> {
     /// One forward pass over the instructions, `inputs.len()` being `n_inputs`.
     ///
     /// The loop reads and writes registers with `get_unchecked`: bounds checks on every operand
-    /// were about a tenth of an evaluation of the pendulum's right-hand side (BENCHMARKS.md).
+    /// were about a tenth of an evaluation of the pendulum's right-hand side (54.3 ns with them,
+    /// 50.4 ns without, in the `pendulum_rhs` benchmark).
     fn run(&mut self, inputs: &[f64]) {
         let registers = &mut self.registers[..];
         let terms = &self.function.terms[..];
