@@ -105,8 +105,9 @@ pub const LONG_FILES: &[LongFile] = &[
     },
     LongFile {
         path: "crates/pdf/src/latex.rs",
-        reason: "one recursive-descent parser of the LaTeX subset with its symbol tables; the \
-                 code is under the limit, the rest (about 120 lines) is its unit tests.",
+        reason: "the tokenizer and recursive-descent parser of the LaTeX subset with its symbol \
+                 tables; the code is under the limit, the rest (about 120 lines) is its unit \
+                 tests.",
     },
 ];
 
