@@ -9,9 +9,11 @@
 //!
 //! Inverse: each term N(s)/D(s) is split over the roots of D (`roots`, the discriminant's sign
 //! from assumptions). A real root r of multiplicity m contributes the residue of
-//! F(s)e^{st} at r, Σⱼ C(m−1, j) Gʲ(r) t^{m−1−j} e^{rt}/(m−1)! with G = (s − r)ᵐ F; a simple
-//! conjugate pair α ± iβ contributes 2e^{αt}(Re R cos βt − Im R sin βt) with R the residue at
-//! α + iβ, computed with i² = −1. Results are real.
+//! F(s)e^{st} at r, Σⱼ C(m−1, j) Gʲ(r) t^{m−1−j} e^{rt}/(m−1)! with G = (s − r)ᵐ F; a
+//! conjugate pair p, p̄ = α ± iβ of multiplicity m contributes twice the real part of the
+//! residue at p, 2e^{αt} Σⱼ C(m−1, j) t^{m−1−j} (Re Gʲ(p) cos βt − Im Gʲ(p) sin βt)/(m−1)! with
+//! G = (s − p)ᵐ F = N/(others·(s − p̄)ᵐ), each Gʲ brought to one fraction before p is put in
+//! and its real and imaginary parts taken with i² = −1. Results are real.
 //!
 //! **Invariant:** linearity is term by term: a term outside the table is an error naming it,
 //! never an unevaluated transform that swallows the rest of the sum.
@@ -490,7 +492,11 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
                     if order > 0 {
                         derivative = diff(derivative, s)?;
                     }
-                    let (top, bottom) = derivative.numer_denom();
+                    // After the first derivative G⁽ʲ⁾ is a sum of fractions; its value at p is
+                    // split into real and imaginary parts only from one fraction, so the
+                    // rational normal form comes first (a structural numerator of a sum would
+                    // leave i inside denominators, where i² = −1 is never applied).
+                    let (top, bottom) = crate::rational_function::numer_denom(derivative)?;
                     let top = complex_parts(top.subs(s, point)?, unit)?;
                     let bottom = complex_parts(bottom.subs(s, point)?, unit)?;
                     let (real, imaginary) = complex_divide(top, bottom)?;

@@ -230,3 +230,40 @@ fn hyperbolic_functions_transform_through_their_exponentials() {
         transformed.to_plain()
     );
 }
+
+#[test]
+fn a_repeated_complex_pair_with_a_real_pole() {
+    // Regression: the derivatives of G = (s − p)ᵐF at a repeated pair p were split into real
+    // and imaginary parts as one fraction although they were sums of fractions, which gave
+    // f(0.7) ≈ −0.12244 here.
+    // 1/((s² + 1)²(s + 1)) = (1/4)/(s + 1) + (1 − s)/(4(s² + 1)) + (1 − s)/(2(s² + 1)²), and
+    // L⁻¹{1/(s² + 1)²} = (sin t − t cos t)/2, L⁻¹{s/(s² + 1)²} = t sin t/2, so
+    // f(t) = e^{−t}/4 + (2 sin t − cos t − t sin t − t cos t)/4, f(0.7) = 0.0084591447….
+    let t = time();
+    let back = ilaplace(1 / ((s().pow(2) + 1).pow(2) * (s() + 1)), s(), t).unwrap();
+    let expected = exp(-t) / 4 + (2 * sin(t) - cos(t) - t * sin(t) - t * cos(t)) / 4;
+    assert!(
+        (back - expected).expand().unwrap().is_zero(),
+        "{}",
+        back.to_plain()
+    );
+    let at = std::collections::HashMap::from([(t, 0.7)]);
+    assert!((back.eval_f64(&at).unwrap() - 0.008_459_144_7).abs() < 1e-9);
+    // The same pair cubed: 1/((s² + 1)³(s + 1)) = (1/8)/(s + 1) + (1 − s)/(8(s² + 1))
+    // + (1 − s)/(4(s² + 1)²) + (1 − s)/(2(s² + 1)³); with L⁻¹{1/(s² + 1)³} =
+    // ((3 − t²) sin t − 3t cos t)/8 and L⁻¹{s/(s² + 1)³} = (t sin t − t² cos t)/8:
+    let back = ilaplace(1 / ((s().pow(2) + 1).pow(3) * (s() + 1)), s(), t).unwrap();
+    let inverse_cubed = ((3 - t.pow(2)) * sin(t) - 3 * t * cos(t)) / 8;
+    let inverse_s_cubed = (t * sin(t) - t.pow(2) * cos(t)) / 8;
+    let inverse_squared = (sin(t) - t * cos(t)) / 2;
+    let inverse_s_squared = t * sin(t) / 2;
+    let expected = exp(-t) / 8
+        + (sin(t) - cos(t)) / 8
+        + (inverse_squared - inverse_s_squared) / 4
+        + (inverse_cubed - inverse_s_cubed) / 2;
+    assert!(
+        (back - expected).expand().unwrap().is_zero(),
+        "{}",
+        back.to_plain()
+    );
+}
