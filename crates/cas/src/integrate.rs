@@ -48,6 +48,7 @@ use crate::kernels::{KernelRing, SimplifyError};
 use crate::partial_fractions::RationalIntegral;
 use crate::rational_function::together;
 use crate::simplify::simplify;
+use crate::verify::Verified;
 
 /// Why an integral could not be computed.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
@@ -84,6 +85,15 @@ pub enum IntegrationError {
     /// Arithmetic failed while building the result.
     #[error(transparent)]
     Math(#[from] MathError),
+    /// The result did not pass its check (the derivative of the antiderivative is not the
+    /// integrand): a fault of the engine, reported instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, `integrate` or `integrate_definite`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }
 
 /// An antiderivative of `value` with respect to the symbol `variable` (no
@@ -100,6 +110,36 @@ pub enum IntegrationError {
 /// assert!(integrate(exp(x.pow(2)), x).unwrap_err().to_string().contains("exp(x^2)"));
 /// ```
 pub fn integrate(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> {
+    Ok(integrate_verified(value, variable)?.value)
+}
+
+/// An antiderivative of `value` with the check it passed: its derivative minus the integrand
+/// reduces to 0 (or, where the rational normal form does not decide it, is 0 at sample
+/// points). A result that fails is [`IntegrationError::Unverified`].
+///
+/// ```
+/// use symlab_cas::{integrate_verified, sym};
+/// let x = sym("x");
+/// let antiderivative = integrate_verified(x.pow(2), x).unwrap();
+/// assert_eq!(antiderivative.value, x.pow(3) / 3);
+/// assert_eq!(antiderivative.check.to_string(), "checked: d/dx ∫f dx = f exactly");
+/// ```
+pub fn integrate_verified(value: Expr, variable: Expr) -> Result<Verified<Expr>, IntegrationError> {
+    let antiderivative = integrate_unverified(value, variable)?;
+    let check = crate::verify::check_antiderivative(value, antiderivative, variable).map_err(
+        |mismatch| IntegrationError::Unverified {
+            operation: "integrate",
+            detail: mismatch.detail,
+        },
+    )?;
+    Ok(Verified {
+        value: antiderivative,
+        check,
+    })
+}
+
+/// The antiderivative, unchecked.
+fn integrate_unverified(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> {
     Integrator::new(variable, LogStyle::Plain)?.integrate(value)
 }
 
@@ -116,6 +156,40 @@ pub fn integrate(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> 
 /// assert!(integrate_definite(1 / x, x, Expr::integer(-1), Expr::one()).is_err());
 /// ```
 pub fn integrate_definite(
+    value: Expr,
+    variable: Expr,
+    lower: Expr,
+    upper: Expr,
+) -> Result<Expr, IntegrationError> {
+    Ok(integrate_definite_verified(value, variable, lower, upper)?.value)
+}
+
+/// The definite integral with the check it passed: the antiderivative it is built from
+/// (the same construction with `log f` for `log|f|`) differentiates back to the integrand.
+pub fn integrate_definite_verified(
+    value: Expr,
+    variable: Expr,
+    lower: Expr,
+    upper: Expr,
+) -> Result<Verified<Expr>, IntegrationError> {
+    let definite = integrate_definite_unverified(value, variable, lower, upper)?;
+    let check = integrate_verified(value, variable)
+        .map_err(|error| match error {
+            IntegrationError::Unverified { detail, .. } => IntegrationError::Unverified {
+                operation: "integrate_definite",
+                detail,
+            },
+            other => other,
+        })?
+        .check;
+    Ok(Verified {
+        value: definite,
+        check,
+    })
+}
+
+/// The definite integral, unchecked.
+fn integrate_definite_unverified(
     value: Expr,
     variable: Expr,
     lower: Expr,

@@ -119,7 +119,11 @@ pub use crate::dsolve::{
 
 // Laplace transforms
 mod laplace;
-pub use crate::laplace::{LaplaceError, ilaplace, laplace};
+pub use crate::laplace::{LaplaceError, ilaplace, ilaplace_verified, laplace, laplace_verified};
+
+// results that carry the check they passed
+mod verify;
+pub use crate::verify::{Check, CheckMethod, Verified};
 
 // state-space models
 mod state_space;
@@ -132,7 +136,10 @@ mod partial_fractions;
 mod rational_function;
 mod simplify;
 mod trig;
-pub use crate::integrate::{IntegrationError, integrate, integrate_definite};
+pub use crate::integrate::{
+    IntegrationError, integrate, integrate_definite, integrate_definite_verified,
+    integrate_verified,
+};
 pub use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
 pub use crate::rational_function::{cancel, denom, factor, numer, numer_denom, together};
 pub use crate::simplify::{

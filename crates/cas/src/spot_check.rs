@@ -34,7 +34,7 @@ pub enum SpotCheck {
 const N_POINTS: usize = 12;
 /// Values within this distance of zero (relative to the magnitude of the
 /// terms, at least 1) count as zero.
-const TOLERANCE: f64 = 1e-9;
+pub(crate) const TOLERANCE: f64 = 1e-9;
 
 impl Expr {
     /// Evaluates `self` at a dozen pseudo-random points (symbols in

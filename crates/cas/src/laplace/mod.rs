@@ -30,6 +30,7 @@ use crate::expr::{Expr, FunctionKind, View};
 use crate::ops::{cos, dirac, exp, heaviside, sin};
 use crate::sign::{SignOutcome, sign_of};
 use crate::solve::{RootValue, RootsError, roots};
+use crate::verify::{Check, CheckMethod, Mismatch, Verified, residual_vanishes};
 
 use terms::{Oscillation, classify, factors_of, terms_of};
 
@@ -90,10 +91,165 @@ pub enum LaplaceError {
     /// Factoring a denominator failed.
     #[error("ilaplace: {0}")]
     Simplify(#[from] crate::kernels::SimplifyError),
+    /// The result did not pass its check (see [`Check`]): a fault of the engine, reported
+    /// instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, `laplace` or `ilaplace`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }
 
-/// The Laplace transform of `f(t)` as a function of `s`.
+/// The Laplace transform of `f(t)` as a function of `s`, confirmed as
+/// [`laplace_verified`] describes (a result that fails its check is
+/// [`LaplaceError::Unverified`]).
 pub fn laplace(f: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
+    Ok(laplace_verified(f, t, s)?.value)
+}
+
+/// The Laplace transform of `f(t)` with the check it passed: the inverse transform of the
+/// image of the table terms equals those terms (L⁻¹{F} − f reduces to 0, or else is 0 at
+/// sample points); the image of derivatives of an unknown function y(t) is checked by putting
+/// a known function in for y and comparing the rule's image with the table's transform of its
+/// derivatives.
+///
+/// ```
+/// use symlab_cas::{laplace_verified, sym, time};
+/// let t = time();
+/// let image = laplace_verified(t * t, t, sym("s")).unwrap();
+/// assert_eq!(image.value, 2 / sym("s").pow(3));
+/// assert_eq!(image.check.to_string(), "checked: L⁻¹{F} − f simplifies to 0");
+/// ```
+pub fn laplace_verified(f: Expr, t: Expr, s: Expr) -> Result<Verified<Expr>, LaplaceError> {
+    let (mut with_unknowns, mut plain) = (Vec::new(), Vec::new());
+    for term in terms_of(f.expand()?) {
+        if unknown_functions_of(term).is_empty() {
+            plain.push(term);
+        } else {
+            with_unknowns.push(term);
+        }
+    }
+    let plain = crate::ops::try_sum(&plain)?;
+    let with_unknowns = crate::ops::try_sum(&with_unknowns)?;
+    let plain_image = laplace_unverified(plain, t, s)?;
+    let unknowns_image = laplace_unverified(with_unknowns, t, s)?;
+    let value = crate::ops::try_sum(&[plain_image, unknowns_image])?;
+    let mut check = None;
+    if !plain.is_zero() || with_unknowns.is_zero() {
+        check = Some(check_forward_transform(plain, plain_image, t, s)?);
+    }
+    if !with_unknowns.is_zero() {
+        let rule = check_derivative_rule(with_unknowns, unknowns_image, t, s)?;
+        check = Some(match check {
+            Some(earlier) => earlier.and(rule),
+            None => rule,
+        });
+    }
+    let check = check.unwrap_or(Check::Exact {
+        method: CheckMethod::InverseTransform,
+    });
+    Ok(Verified { value, check })
+}
+
+/// The mismatch of a check as the error of `operation`.
+fn unverified(operation: &'static str) -> impl Fn(Mismatch) -> LaplaceError {
+    move |mismatch| LaplaceError::Unverified {
+        operation,
+        detail: mismatch.detail,
+    }
+}
+
+/// Confirms that `image` is the transform of `f` (no unknown functions): L⁻¹{image} − f = 0.
+pub(crate) fn check_forward_transform(
+    f: Expr,
+    image: Expr,
+    t: Expr,
+    s: Expr,
+) -> Result<Check, LaplaceError> {
+    let method = CheckMethod::InverseTransform;
+    let back = ilaplace_unverified(image, s, t).map_err(|error| LaplaceError::Unverified {
+        operation: "laplace",
+        detail: format!("the inverse transform of the result failed ({error})"),
+    })?;
+    let evidence = residual_vanishes(back - f, method).map_err(unverified("laplace"))?;
+    Ok(Check::from_evidence(method, evidence))
+}
+
+/// Confirms the image of c·y⁽ⁿ⁾(t) terms: each unknown function y is replaced by a known
+/// test function g (a different one per name), Y(s) by the table's L{g} and y⁽ᵏ⁾(0) by
+/// g⁽ᵏ⁾(0), and the result must equal the table's transform of the same terms with y = g.
+fn check_derivative_rule(
+    terms: Expr,
+    image: Expr,
+    t: Expr,
+    s: Expr,
+) -> Result<Check, LaplaceError> {
+    let method = CheckMethod::DerivativeRule;
+    let mut in_time = Vec::new();
+    let mut in_image = Vec::new();
+    for (index, (name, highest_order)) in unknown_functions_of(terms).into_iter().enumerate() {
+        // g(t) = (1 + 2t)e^{−(j+1)t} + sin((j + 2)t): a repeated pole and a pair, different for
+        // each function so that two unknowns cannot stand in for each other.
+        let rate = Expr::from(index as i64 + 1);
+        let frequency = Expr::from(index as i64 + 2);
+        let test_function = (1 + 2 * t) * exp(-rate * t) + sin(frequency * t);
+        let mut capitalised = name.clone();
+        if let Some(first) = capitalised.get_mut(0..1) {
+            first.make_ascii_uppercase();
+        }
+        in_image.push((
+            func(&capitalised, s),
+            laplace_unverified(test_function, t, s)?,
+        ));
+        let mut derivative = test_function;
+        for order in 0..=highest_order {
+            if order > 0 {
+                derivative = diff(derivative, t)?;
+            }
+            let (at_t, at_zero) = if order == 0 {
+                (func(&name, t), func(&name, 0))
+            } else {
+                (
+                    func_derivative(&name, order, t),
+                    func_derivative(&name, order, 0),
+                )
+            };
+            in_time.push((at_t, derivative));
+            in_image.push((at_zero, derivative.subs(t, 0)?));
+        }
+    }
+    let direct = laplace_unverified(terms.subs_many(&in_time)?.expand()?, t, s)?;
+    let by_rule = image.subs_many(&in_image)?;
+    let evidence = residual_vanishes(direct - by_rule, method).map_err(unverified("laplace"))?;
+    Ok(Check::from_evidence(method, evidence))
+}
+
+/// The unknown functions y(t) of `value` (by name) with the highest derivative order found.
+fn unknown_functions_of(value: Expr) -> Vec<(String, u32)> {
+    let mut found: Vec<(String, u32)> = Vec::new();
+    let mut stack = vec![value];
+    while let Some(current) = stack.pop() {
+        if let View::Applied {
+            name,
+            derivative_order,
+            ..
+        } = current.view()
+        {
+            match found.iter_mut().find(|(known, _)| known == name) {
+                Some((_, order)) => *order = (*order).max(derivative_order),
+                None => found.push((name.to_string(), derivative_order)),
+            }
+        }
+        stack.extend(current.children());
+    }
+    found.sort();
+    found
+}
+
+/// The Laplace transform by the table, unchecked.
+fn laplace_unverified(f: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
     let mut parts = Vec::new();
     for term in terms_of(f.expand()?) {
         parts.push(laplace_term(term, t, s)?);
@@ -107,7 +263,7 @@ fn laplace_term(term: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
     }
     if let Some((shift, rest)) = split_shifted(term, t, FunctionKind::Heaviside)? {
         let moved = rest.subs(t, t + shift)?.expand()?;
-        return Ok(exp(-shift * s) * laplace(moved, t, s)?);
+        return Ok(exp(-shift * s) * laplace_unverified(moved, t, s)?);
     }
     if let Some((shift, rest)) = split_shifted(term, t, FunctionKind::Dirac)? {
         return Ok(rest.subs(t, shift)? * exp(-shift * s));
@@ -116,7 +272,7 @@ fn laplace_term(term: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
         return Ok(transform);
     }
     if let Some(linear) = linearise_trigonometry(term, t)? {
-        return laplace(linear, t, s);
+        return laplace_unverified(linear, t, s);
     }
     let outside = || LaplaceError::OutsideTable {
         term: term.to_input(),
@@ -329,8 +485,47 @@ fn derivative_transform(term: Expr, t: Expr, s: Expr) -> Result<Option<Expr>, La
     Ok(Some(coefficient * transform))
 }
 
-/// The inverse Laplace transform of `image(s)` as a function of `t`.
+/// The inverse Laplace transform of `image(s)` as a function of `t`, confirmed as
+/// [`ilaplace_verified`] describes (a result that fails its check is
+/// [`LaplaceError::Unverified`]).
 pub fn ilaplace(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
+    Ok(ilaplace_verified(image, s, t)?.value)
+}
+
+/// The inverse Laplace transform of `image(s)` with the check it passed: the forward
+/// transform of the result equals the image, L{f} − F reducing to 0 in the rational normal
+/// form (delays e^{−Ts} as kernels), or else being 0 at sample points.
+///
+/// ```
+/// use symlab_cas::{ilaplace_verified, sym, time};
+/// let (s, t) = (sym("s"), time());
+/// let back = ilaplace_verified(1 / ((s.pow(2) + 1).pow(2) * (s + 1)), s, t).unwrap();
+/// assert_eq!(back.check.to_string(), "checked: L{f} − F simplifies to 0");
+/// ```
+pub fn ilaplace_verified(image: Expr, s: Expr, t: Expr) -> Result<Verified<Expr>, LaplaceError> {
+    let value = ilaplace_unverified(image, s, t)?;
+    let check = check_inverse_transform(image, value, s, t)?;
+    Ok(Verified { value, check })
+}
+
+/// Confirms that `f` is the inverse transform of `image`: L{f} − image = 0.
+pub(crate) fn check_inverse_transform(
+    image: Expr,
+    f: Expr,
+    s: Expr,
+    t: Expr,
+) -> Result<Check, LaplaceError> {
+    let method = CheckMethod::ForwardTransform;
+    let forward = laplace_unverified(f, t, s).map_err(|error| LaplaceError::Unverified {
+        operation: "ilaplace",
+        detail: format!("the forward transform of the result failed ({error})"),
+    })?;
+    let evidence = residual_vanishes(forward - image, method).map_err(unverified("ilaplace"))?;
+    Ok(Check::from_evidence(method, evidence))
+}
+
+/// The inverse transform by partial fractions, unchecked.
+fn ilaplace_unverified(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
     let mut parts = Vec::new();
     for term in terms_of(image) {
         // A numerator that mixes delayed and undelayed parts, (1 − e^{−Ts})/D, is split
@@ -381,13 +576,15 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
         term: term.to_input(),
         variable: s.to_input(),
     };
-    // A delay e^{−Ts}: the inverse of the rest, shifted and switched on at T.
+    // A delay e^{−Ts}: the inverse of the rest, shifted and switched on at T. A factor
+    // e^{c} without s is a constant of the term, not a delay.
     if let View::Mul { .. } = term.view() {
         for factor in term.children() {
             if let View::Function {
                 kind: FunctionKind::Exp,
                 args,
             } = factor.view()
+                && args[0].has(s)
             {
                 let exponent = args[0].expand()?;
                 let shift = (-exponent.coeff(s, 1)?).expand()?;
@@ -395,7 +592,7 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
                     return Err(not_rational());
                 }
                 let rest = (term / factor).expand()?;
-                let shifted = ilaplace(rest, s, t)?.subs(t, t - shift)?;
+                let shifted = ilaplace_unverified(rest, s, t)?.subs(t, t - shift)?;
                 // An impulse δ(t − T) is already zero before T; every other term is switched on
                 // at T.
                 let mut switched = Vec::new();

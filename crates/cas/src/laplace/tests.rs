@@ -267,3 +267,21 @@ fn a_repeated_complex_pair_with_a_real_pole() {
         back.to_plain()
     );
 }
+
+#[test]
+fn a_constant_exponential_factor_is_kept_beside_a_delay() {
+    // Regression: e^{−aT} was taken for a delay of 0 and dropped. L{H(t − T)e^{−at}} =
+    // e^{−Ts}L{e^{−a(t + T)}} = e^{−aT}e^{−Ts}/(s + a), whose inverse is H(t − T)e^{−at};
+    // and L⁻¹{e^{−2}/(s + 1)} = e^{−2}e^{−t}.
+    let t = time();
+    let (a, delay) = (sym("a").assume(positive()), sym("T").assume(positive()));
+    let image = exp(-a * delay) * exp(-delay * s()) / (s() + a);
+    let back = ilaplace(image, s(), t).unwrap();
+    assert!(
+        (back - heaviside(t - delay) * exp(-a * t)).is_zero_numerically(),
+        "{}",
+        back.to_plain()
+    );
+    let back = ilaplace(exp(Expr::from(-2)) / (s() + 1), s(), t).unwrap();
+    assert_eq!(back, exp(Expr::from(-2)) * exp(-t));
+}

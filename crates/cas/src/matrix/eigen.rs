@@ -10,6 +10,17 @@
 
 use crate::matrix::{Matrix, MatrixError};
 use crate::solve::{Root, RootValue, roots_of_coefficients, sort_roots};
+use crate::verify::{
+    Check, CheckMethod, Mismatch, Verified, check_eigenvalues, check_eigenvectors,
+};
+
+/// The mismatch of a check as the error of `operation`.
+pub(crate) fn unverified(operation: &'static str) -> impl Fn(Mismatch) -> MatrixError {
+    move |mismatch| MatrixError::Unverified {
+        operation,
+        detail: mismatch.detail,
+    }
+}
 
 /// An eigenvalue with its algebraic multiplicity: the same type as a polynomial root, so it
 /// says whether it is exact ([`RootValue::Exact`], [`RootValue::ConjugatePair`]) or numeric.
@@ -39,6 +50,29 @@ impl Matrix {
     /// assert_eq!(eigenvalues[1].value, RootValue::Exact(3.into()));
     /// ```
     pub fn eig(&self) -> Result<Vec<Eigenvalue>, MatrixError> {
+        Ok(self.eig_verified()?.value)
+    }
+
+    /// The eigenvalues with the check they passed: each is a root of det(λI − A) (exactly,
+    /// conjugate pairs with i² = −1; numeric values to a relative 10⁻⁸), and their
+    /// multiplicities add up to n. A failure is [`MatrixError::Unverified`].
+    ///
+    /// ```
+    /// use symlab_cas::matrix;
+    /// let eigenvalues = matrix![[0, -2], [2, 0]].eig_verified().unwrap();
+    /// assert_eq!(eigenvalues.check.to_string(), "checked: det(A − λI) = 0 exactly for each eigenvalue");
+    /// ```
+    pub fn eig_verified(&self) -> Result<Verified<Vec<Eigenvalue>>, MatrixError> {
+        let eigenvalues = self.eig_unverified()?;
+        let check = check_eigenvalues(self, &eigenvalues).map_err(unverified("eig"))?;
+        Ok(Verified {
+            value: eigenvalues,
+            check,
+        })
+    }
+
+    /// The eigenvalues, unchecked.
+    fn eig_unverified(&self) -> Result<Vec<Eigenvalue>, MatrixError> {
         self.require_square("eig")?;
         let mut found: Vec<Eigenvalue> = Vec::new();
         for block in self.diagonal_blocks() {
@@ -76,8 +110,34 @@ impl Matrix {
     /// assert_eq!(pairs[1].eigenvectors, vec![Matrix::column([1, 1])]);
     /// ```
     pub fn eigenvectors(&self) -> Result<Vec<Eigenpair>, MatrixError> {
+        Ok(self.eigenvectors_verified()?.value)
+    }
+
+    /// The eigenpairs with the check they passed: the eigenvalues as in
+    /// [`Matrix::eig_verified`], and A·v = λ·v with v ≠ 0 for every eigenvector.
+    pub fn eigenvectors_verified(&self) -> Result<Verified<Vec<Eigenpair>>, MatrixError> {
+        let verified_values = self.eig_verified()?;
+        let pairs = self.eigenvectors_of(verified_values.value)?;
+        let mut check = Check::Exact {
+            method: CheckMethod::EigenvectorEquation,
+        };
+        for pair in &pairs {
+            if let RootValue::Exact(value) = pair.eigenvalue.value {
+                let evidence = check_eigenvectors(self, value, &pair.eigenvectors)
+                    .map_err(unverified("eigenvectors"))?;
+                check = check.weakest(evidence);
+            }
+        }
+        Ok(Verified {
+            value: pairs,
+            check: check.and(verified_values.check),
+        })
+    }
+
+    /// The eigenspaces of the given eigenvalues, unchecked.
+    fn eigenvectors_of(&self, eigenvalues: Vec<Eigenvalue>) -> Result<Vec<Eigenpair>, MatrixError> {
         let mut pairs = Vec::new();
-        for eigenvalue in self.eig()? {
+        for eigenvalue in eigenvalues {
             let eigenvectors = match eigenvalue.value {
                 RootValue::Exact(value) => {
                     let shifted =

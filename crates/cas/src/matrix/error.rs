@@ -73,4 +73,13 @@ pub enum MatrixError {
     /// Arithmetic on the entries failed.
     #[error(transparent)]
     Math(#[from] MathError),
+    /// The result did not pass its check (see [`crate::Check`]): a fault of the engine,
+    /// reported instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, e.g. `eig` or `expm`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }

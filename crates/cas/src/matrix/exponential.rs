@@ -20,10 +20,36 @@ use super::{Matrix, MatrixError};
 use crate::expr::Expr;
 use crate::ops::{cos, exp, sin, sqrt};
 use crate::sign::{SignOutcome, sign_of};
+use crate::verify::Verified;
 
 impl Matrix {
-    /// e^{At} for this square matrix A and the time variable `t`.
+    /// e^{At} for this square matrix A and the time variable `t`, confirmed as
+    /// [`Matrix::expm_verified`] describes.
     pub fn expm(&self, t: Expr) -> Result<Matrix, MatrixError> {
+        Ok(self.expm_verified(t)?.value)
+    }
+
+    /// e^{At} with the check it passed: d/dt e^{At} − A·e^{At} and e^{A·0} − I reduce to 0
+    /// (or, where the rational normal form does not decide it, are 0 at sample points). A
+    /// failure is [`MatrixError::Unverified`].
+    ///
+    /// ```
+    /// use symlab_cas::{matrix, time};
+    /// let exponential = matrix![[0, 1], [-1, 0]].expm_verified(time()).unwrap();
+    /// assert!(exponential.check.to_string().starts_with("checked"));
+    /// ```
+    pub fn expm_verified(&self, t: Expr) -> Result<Verified<Matrix>, MatrixError> {
+        let exponential = self.expm_unverified(t)?;
+        let check = crate::verify::check_matrix_exponential(self, &exponential, t)
+            .map_err(super::eigen::unverified("expm"))?;
+        Ok(Verified {
+            value: exponential,
+            check,
+        })
+    }
+
+    /// e^{At}, unchecked.
+    fn expm_unverified(&self, t: Expr) -> Result<Matrix, MatrixError> {
         if !self.is_square() {
             return Err(MatrixError::NotSquare {
                 operation: "expm",
