@@ -106,8 +106,8 @@ pub use crate::matrix::{
 };
 pub use crate::solve::{
     LinSolution, LinearSystemAnalysis, PolynomialRoots, Root, RootValue, RootsError, SolveError,
-    SolveOutcome, Target, Verification, linear_coefficients, linsolve, roots,
-    roots_of_coefficients, solve,
+    SolveOutcome, Target, Verification, linear_coefficients, linsolve, linsolve_verified, roots,
+    roots_of_coefficients, solve, solve_verified,
 };
 
 // ordinary differential equations

@@ -593,4 +593,26 @@ mod tests {
         let off = Matrix::from_rows(vec![vec![exp(t), t], vec![Expr::zero(), exp(t)]]);
         assert!(check_matrix_exponential(&identity, &off, t).is_err());
     }
+
+    #[test]
+    fn a_failed_substitution_is_no_check() {
+        // x = 2 solves x + 1 = 3; x = 1 leaves the residual −1 in equation 1.
+        let x = sym("x");
+        let equations = [crate::eq(x + 1, 3)];
+        let right = crate::solve(&equations, &[x]).unwrap();
+        assert!(
+            right
+                .verify(&equations)
+                .to_check(CheckMethod::Substitution)
+                .is_ok()
+        );
+        let a = Matrix::from_rows(vec![vec![Expr::one()]]);
+        let b = Matrix::column([3 - 1]);
+        let wrong = crate::LinSolution::Unique(Matrix::column([1]));
+        let detail = wrong
+            .verify(&a, &b)
+            .to_check(CheckMethod::LinearSystem)
+            .unwrap_err();
+        assert!(detail.contains("equation 1"), "{detail}");
+    }
 }

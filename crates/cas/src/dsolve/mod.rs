@@ -42,6 +42,7 @@ use crate::ops::{cos, exp, sin};
 use crate::sign::{SignOutcome, sign_of};
 use crate::solve::{PolynomialRoots, Root, RootValue, SolveError, roots, solve};
 use crate::spot_check::SpotCheck;
+use crate::verify::{Check, CheckMethod};
 
 use classify::{ForcingGroup, forcing_groups, linear_operator};
 
@@ -117,6 +118,15 @@ pub enum DsolveError {
     /// Differentiation failed.
     #[error("dsolve: {0}")]
     Calculus(#[from] crate::calculus::CalculusError),
+    /// The solution did not pass its check by substitution into the equation and the initial
+    /// values: a fault of the engine, reported instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, `dsolve`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }
 
 /// How a solution was checked by substitution into the equation.
@@ -131,9 +141,39 @@ pub enum OdeCheck {
     },
     /// The residual is not zero: a bug, reported rather than hidden.
     Failed {
-        /// The residual, in input form.
+        /// The residual L(y) − g, or y⁽ᵏ⁾(0) − v of an initial value, in input form.
         residual: String,
     },
+}
+
+impl OdeCheck {
+    /// The shared [`Check`] of a check that passed, `None` for [`OdeCheck::Failed`] (which
+    /// the public functions never return: a failed check is [`DsolveError::Unverified`]).
+    pub fn to_check(&self) -> Option<Check> {
+        let method = CheckMethod::Substitution;
+        match self {
+            OdeCheck::Proved => Some(Check::Exact { method }),
+            OdeCheck::NumericallyZero { points } => Some(Check::Numeric {
+                method,
+                points: *points,
+                tolerance: crate::spot_check::TOLERANCE,
+            }),
+            OdeCheck::Failed { .. } => None,
+        }
+    }
+}
+
+/// A solution whose check failed is an error, never a value.
+fn confirmed(solution: &OdeSolution) -> Result<(), DsolveError> {
+    match &solution.check {
+        OdeCheck::Failed { residual } => Err(DsolveError::Unverified {
+            operation: "dsolve",
+            detail: format!(
+                "substituted into the equation or its initial values, the solution leaves the residual {residual}"
+            ),
+        }),
+        _ => Ok(()),
+    }
 }
 
 /// The stability of the homogeneous equation, from the real parts of its characteristic roots.
@@ -224,7 +264,9 @@ pub fn dsolve_with_initial_values(
             undecided_value,
         ));
     }
-    prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)
+    let solution = prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)?;
+    confirmed(&solution)?;
+    Ok(solution)
 }
 
 /// Like [`dsolve_with_initial_values`], but when the sign of the discriminant of the
@@ -252,10 +294,9 @@ pub fn dsolve_cases(
     let prepared = Prepared::new(equation, name, t, initial)?;
     let undecided_roots = prepared.undecided_roots();
     if undecided_roots.is_empty() {
-        return Ok(DsolveOutcome::Solved(prepared.solve_with_roots(
-            prepared.characteristic_roots.clone(),
-            initial,
-        )?));
+        let solution = prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)?;
+        confirmed(&solution)?;
+        return Ok(DsolveOutcome::Solved(solution));
     }
     let Some(quadratic) = prepared.undecided_quadratic(&undecided_roots)? else {
         return Err(undecided(
@@ -319,6 +360,9 @@ pub fn dsolve_cases(
         condition: DiscriminantSign::Negative,
         solution: oscillating,
     });
+    for case in &cases {
+        confirmed(&case.solution)?;
+    }
     Ok(DsolveOutcome::Cases(OdeCases {
         equation: *equation,
         function: prepared.function,
@@ -549,6 +593,7 @@ impl Prepared {
             remaining_constants.retain(|constant| solution.has(*constant));
         }
         let check = check_by_substitution(operator, solution, t)?;
+        let check = check_initial_values(check, solution, t, initial)?;
         let stability = stability_of(&characteristic_roots.roots);
         Ok(OdeSolution {
             equation: self.equation,
@@ -758,6 +803,36 @@ fn particular_solution(
         })
     })?;
     Ok(trial.subs_many(&values)?.expand()?)
+}
+
+/// `check` (of the equation) joined with the check of the initial values y⁽ᵏ⁾(0) = v.
+fn check_initial_values(
+    mut check: OdeCheck,
+    solution: Expr,
+    t: Expr,
+    initial: &[(u32, Expr)],
+) -> Result<OdeCheck, DsolveError> {
+    for (derivative_order, value) in initial {
+        if matches!(check, OdeCheck::Failed { .. }) {
+            break;
+        }
+        let residual =
+            (derivative_n(solution, t, *derivative_order)?.subs(t, 0)? - *value).expand()?;
+        match crate::verify::residual_vanishes(residual, CheckMethod::Substitution) {
+            Ok(crate::verify::Evidence::Exact) => {}
+            Ok(crate::verify::Evidence::Numeric { points }) => {
+                if check == OdeCheck::Proved {
+                    check = OdeCheck::NumericallyZero { points };
+                }
+            }
+            Err(_) => {
+                check = OdeCheck::Failed {
+                    residual: residual.to_input(),
+                }
+            }
+        }
+    }
+    Ok(check)
 }
 
 fn check_by_substitution(

@@ -313,3 +313,32 @@ fn stability_verdicts_read_as_words() {
         "undecided by the assumptions"
     );
 }
+
+#[test]
+fn a_solution_that_misses_an_initial_value_is_refused() {
+    // y = e^{−2t} solves ẏ + 2y = 0 with y(0) = 1, but not with y(0) = 3: the residual of the
+    // initial value, 1 − 3, must fail the check, which the public functions turn into an error.
+    let t = time();
+    let solution = exp(-2 * t);
+    let right = check_initial_values(OdeCheck::Proved, solution, t, &[(0, 1.into())]).unwrap();
+    assert_eq!(right, OdeCheck::Proved);
+    let wrong = check_initial_values(OdeCheck::Proved, solution, t, &[(0, 3.into())]).unwrap();
+    assert_eq!(
+        wrong,
+        OdeCheck::Failed {
+            residual: "-2".to_string()
+        }
+    );
+    let mut refused = dsolve(&eq(dy(t, 1) + 2 * y(t), 0), "y", t).unwrap();
+    refused.check = wrong;
+    assert!(
+        confirmed(&refused)
+            .unwrap_err()
+            .to_string()
+            .starts_with("dsolve: the result could not be confirmed")
+    );
+    assert_eq!(
+        right.to_check().unwrap().to_string(),
+        "checked: the solution satisfies every equation exactly"
+    );
+}

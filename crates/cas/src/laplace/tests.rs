@@ -285,3 +285,47 @@ fn a_constant_exponential_factor_is_kept_beside_a_delay() {
     let back = ilaplace(exp(Expr::from(-2)) / (s() + 1), s(), t).unwrap();
     assert_eq!(back, exp(Expr::from(-2)) * exp(-t));
 }
+
+#[test]
+fn the_checks_reject_a_wrong_transform() {
+    // The wrong inverse that 1/((s² + 1)²(s + 1)) used to get (the residue terms taken as one
+    // fraction): e^{−t}/4 + (2 sin t − cos t − t sin t − t cos t)/4 is right; changing the
+    // t·cos t coefficient to −1/2 is what a wrong residue does, and the check must refuse it.
+    let t = time();
+    let image = 1 / ((s().pow(2) + 1).pow(2) * (s() + 1));
+    let right = exp(-t) / 4 + (2 * sin(t) - cos(t) - t * sin(t) - t * cos(t)) / 4;
+    let check = check_inverse_transform(image, right, s(), t).unwrap();
+    assert!(check.is_exact(), "{check}");
+    let wrong = right - t * cos(t) / 4;
+    let error = check_inverse_transform(image, wrong, s(), t).unwrap_err();
+    assert!(
+        error
+            .to_string()
+            .starts_with("ilaplace: the result could not be confirmed"),
+        "{error}"
+    );
+    // Forward: L{t e^{−2t}} = 1/(s + 2)², not 1/(s + 2).
+    let f = t * exp(-2 * t);
+    assert!(check_forward_transform(f, 1 / (s() + 2).pow(2), t, s()).is_ok());
+    let error = check_forward_transform(f, 1 / (s() + 2), t, s()).unwrap_err();
+    assert!(
+        error
+            .to_string()
+            .starts_with("laplace: the result could not be confirmed"),
+        "{error}"
+    );
+}
+
+#[test]
+fn the_derivative_rule_is_checked_on_a_test_function() {
+    // L{ÿ + 3ẏ} = s²Y − s y(0) − ẏ(0) + 3(sY − y(0)); a sign slip in the initial value of the
+    // rule (+ s y(0)) must be refused.
+    let t = time();
+    let terms = func_derivative("y", 2, t) + 3 * func_derivative("y", 1, t);
+    let verified = laplace_verified(terms, t, s()).unwrap();
+    assert_eq!(verified.check.method(), CheckMethod::DerivativeRule);
+    let y_at_zero = func("y", 0);
+    let slipped = verified.value + 2 * s() * y_at_zero;
+    assert!(check_derivative_rule(terms, verified.value, t, s()).is_ok());
+    assert!(check_derivative_rule(terms, slipped, t, s()).is_err());
+}

@@ -13,8 +13,9 @@ use crate::matrix::Matrix;
 use crate::solve::verify::check_residuals;
 use crate::solve::{
     LinSolution, LinearSystemAnalysis, PolynomialRoots, RootValue, SolveError, Verification,
-    linsolve, roots,
+    linsolve_unverified, roots,
 };
+use crate::verify::{CheckMethod, Verified};
 
 /// What [`solve`] found.
 #[derive(Clone, Debug, PartialEq)]
@@ -54,6 +55,38 @@ pub enum SolveOutcome {
 ///     "solve: equation 1 is not linear in the unknowns: term x1*x2");
 /// ```
 pub fn solve(equations: &[Equation], unknowns: &[Expr]) -> Result<SolveOutcome, SolveError> {
+    Ok(solve_verified(equations, unknowns)?.value)
+}
+
+/// [`solve`] with the check the outcome passed ([`SolveOutcome::verify`], substitution into
+/// every equation). A failure is [`SolveError::Unverified`].
+///
+/// ```
+/// use symlab_cas::{eq, solve_verified, syms};
+/// let [x1, x2] = syms!(x1, x2);
+/// let outcome = solve_verified(&[eq(x1 + x2, 3), eq(x1 - x2, 1)], &[x1, x2]).unwrap();
+/// assert_eq!(outcome.check.to_string(), "checked: the solution satisfies every equation exactly");
+/// ```
+pub fn solve_verified(
+    equations: &[Equation],
+    unknowns: &[Expr],
+) -> Result<Verified<SolveOutcome>, SolveError> {
+    let outcome = solve_unverified(equations, unknowns)?;
+    let check = outcome
+        .verify(equations)
+        .to_check(CheckMethod::Substitution)
+        .map_err(|detail| SolveError::Unverified {
+            operation: "solve",
+            detail,
+        })?;
+    Ok(Verified {
+        value: outcome,
+        check,
+    })
+}
+
+/// The outcome of `solve`, unchecked.
+fn solve_unverified(equations: &[Equation], unknowns: &[Expr]) -> Result<SolveOutcome, SolveError> {
     for &unknown in unknowns {
         if !matches!(unknown.node(), Node::Symbol(_) | Node::Applied(_)) {
             return Err(SolveError::NotAnUnknown {
@@ -74,7 +107,7 @@ pub fn solve(equations: &[Equation], unknowns: &[Expr]) -> Result<SolveOutcome, 
         }
     }
     let (coefficients, right_hand_side) = linear_coefficients(equations, unknowns)?;
-    let analysis = linsolve(&coefficients, &right_hand_side)?;
+    let analysis = linsolve_unverified(&coefficients, &right_hand_side)?;
     Ok(SolveOutcome::Linear {
         unknowns: unknowns.to_vec(),
         coefficients,

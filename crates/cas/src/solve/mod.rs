@@ -19,8 +19,9 @@ use crate::error::MathError;
 use crate::expr::Expr;
 use crate::matrix::elimination::{incremental_pivots, solve_with_block};
 use crate::matrix::{Matrix, MatrixError, PivotStructure};
+use crate::verify::{CheckMethod, Verified};
 
-pub use self::equations::{SolveOutcome, linear_coefficients, solve};
+pub use self::equations::{SolveOutcome, linear_coefficients, solve, solve_verified};
 pub use self::print::Target;
 pub(crate) use self::roots::sort_roots;
 pub use self::roots::{PolynomialRoots, Root, RootValue, RootsError, roots, roots_of_coefficients};
@@ -105,6 +106,15 @@ pub enum SolveError {
     /// Arithmetic failed.
     #[error(transparent)]
     Math(#[from] MathError),
+    /// The solution did not pass its check by substitution: a fault of the engine, reported
+    /// instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, `solve` or `linsolve`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }
 
 /// Solves `A·x = b` exactly (MATLAB's `linsolve`, without its warnings: the outcome says what
@@ -124,6 +134,41 @@ pub enum SolveError {
 /// assert!(analysis.verify(&a, &b).holds_exactly());
 /// ```
 pub fn linsolve(a: &Matrix, b: &Matrix) -> Result<LinearSystemAnalysis, SolveError> {
+    Ok(linsolve_verified(a, b)?.value)
+}
+
+/// [`linsolve`] with the check the analysis passed ([`LinearSystemAnalysis::verify`]: A·x = b,
+/// A·v = 0 for the nullspace, or the certificate of no solution). A failure is
+/// [`SolveError::Unverified`].
+///
+/// ```
+/// use symlab_cas::{linsolve_verified, matrix, Matrix};
+/// let analysis = linsolve_verified(&matrix![[1, 1], [1, -1]], &Matrix::column([3, 1])).unwrap();
+/// assert_eq!(analysis.check.to_string(), "checked: A·x = b exactly");
+/// ```
+pub fn linsolve_verified(
+    a: &Matrix,
+    b: &Matrix,
+) -> Result<Verified<LinearSystemAnalysis>, SolveError> {
+    let analysis = linsolve_unverified(a, b)?;
+    let check = analysis
+        .verify(a, b)
+        .to_check(CheckMethod::LinearSystem)
+        .map_err(|detail| SolveError::Unverified {
+            operation: "linsolve",
+            detail,
+        })?;
+    Ok(Verified {
+        value: analysis,
+        check,
+    })
+}
+
+/// The analysis of `A·x = b`, unchecked.
+pub(crate) fn linsolve_unverified(
+    a: &Matrix,
+    b: &Matrix,
+) -> Result<LinearSystemAnalysis, SolveError> {
     if b.n_cols() != 1 || b.n_rows() != a.n_rows() {
         return Err(SolveError::RightHandSideShape {
             a_shape: a.shape(),

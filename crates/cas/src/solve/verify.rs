@@ -9,6 +9,7 @@ use crate::expr::Expr;
 use crate::matrix::Matrix;
 use crate::solve::{LinSolution, LinearSystemAnalysis};
 use crate::spot_check::SpotCheck;
+use crate::verify::{Check, CheckMethod};
 
 /// The result of substituting a solution back into its equations.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,6 +40,24 @@ impl Verification {
     /// True if every equation holds exactly.
     pub fn holds_exactly(&self) -> bool {
         matches!(self, Verification::HoldsExactly)
+    }
+
+    /// The shared [`Check`] of a verification that holds (with `method`, what was compared),
+    /// or for a failure a sentence naming the equation and its residual.
+    pub fn to_check(&self, method: CheckMethod) -> Result<Check, String> {
+        match self {
+            Verification::HoldsExactly => Ok(Check::Exact { method }),
+            Verification::HoldsNumerically { points } => Ok(Check::Numeric {
+                method,
+                points: *points,
+                tolerance: crate::spot_check::TOLERANCE,
+            }),
+            Verification::Fails { equation, residual } => Err(format!(
+                "substituted back, equation {} leaves the residual {}",
+                equation + 1,
+                residual.to_input()
+            )),
+        }
     }
 
     /// The weaker of two verifications (a failure wins, then a numeric check).
