@@ -208,12 +208,17 @@ impl Evidence {
 pub(crate) struct Mismatch {
     /// What was found, as a sentence fragment ("L{f} − F is 0.024 at s = 7.3").
     pub(crate) detail: String,
+    /// False when the residual was neither reduced to a number nor evaluated at any sample
+    /// point (e.g. it holds √(−4ω²) for an unrestricted ω): nothing is known to be wrong, the
+    /// check just could not decide.
+    pub(crate) decided: bool,
 }
 
 impl Mismatch {
     pub(crate) fn new(detail: impl Into<String>) -> Mismatch {
         Mismatch {
             detail: detail.into(),
+            decided: true,
         }
     }
 }
@@ -256,10 +261,13 @@ pub(crate) fn residual_vanishes(residual: Expr, method: CheckMethod) -> Result<E
                 .collect();
             Err(failed(format!("it is {value:.6e} at {}", at.join(", "))))
         }
-        SpotCheck::Undecided => Err(failed(
-            "it reduced to neither 0 nor a number, and could not be evaluated at any sample point"
-                .to_string(),
-        )),
+        SpotCheck::Undecided => Err(Mismatch {
+            decided: false,
+            ..failed(
+                "it reduced to neither 0 nor a number, and could not be evaluated at any sample point"
+                    .to_string(),
+            )
+        }),
     }
 }
 

@@ -61,6 +61,11 @@ pub mod prelude {
         IntegrationError, SimplifyError, ZeroTest, cancel, factor, integrate, integrate_definite,
         is_zero, prove_equal, simplify, together,
     };
+    // Results with the check they passed (`checked: …` for prose).
+    pub use symlab_cas::{
+        Check, CheckMethod, Verified, ilaplace_verified, integrate_definite_verified,
+        integrate_verified, laplace_verified, linsolve_verified, solve_verified,
+    };
     pub use symlab_numeric::{
         CompiledFunction, DMatrix, LinearSystem, MassMatrixModel, NumericError, NumericMethod,
         NumericSolution, OdeMethod, OdeOptions, Trajectory, condition_number, eigenvalues_numeric,

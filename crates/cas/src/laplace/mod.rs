@@ -169,12 +169,82 @@ pub(crate) fn check_forward_transform(
     s: Expr,
 ) -> Result<Check, LaplaceError> {
     let method = CheckMethod::InverseTransform;
-    let back = ilaplace_unverified(image, s, t).map_err(|error| LaplaceError::Unverified {
+    match ilaplace_unverified(image, s, t) {
+        Ok(back) => match residual_vanishes(back - f, method) {
+            Ok(evidence) => Ok(Check::from_evidence(method, evidence)),
+            // An inverse in complex form (e^{±t√(−4ω²)/2} for an unrestricted ω) cannot be
+            // evaluated at real points: the instances below decide.
+            Err(mismatch) if !mismatch.decided => {
+                let reason = LaplaceError::Unverified {
+                    operation: "laplace",
+                    detail: mismatch.detail,
+                };
+                check_forward_transform_at_instances(f, image, t, s, &reason)
+            }
+            Err(mismatch) => Err(unverified("laplace")(mismatch)),
+        },
+        // The inverse may need signs that the assumptions do not give; then the check runs on
+        // instances of the pair with the parameters replaced by numbers.
+        Err(error) => check_forward_transform_at_instances(f, image, t, s, &error),
+    }
+}
+
+/// How many instances [`check_forward_transform_at_instances`] checks.
+const N_PARAMETER_INSTANCES: usize = 3;
+
+/// The check of a transform pair at [`N_PARAMETER_INSTANCES`] instances: each parameter j is
+/// given the value (7 + 3j + 5i)/(4 + i) in instance i (no two parameters equal, none 0), and
+/// L⁻¹{F} − f of the instance must vanish.
+fn check_forward_transform_at_instances(
+    f: Expr,
+    image: Expr,
+    t: Expr,
+    s: Expr,
+    inverse_error: &LaplaceError,
+) -> Result<Check, LaplaceError> {
+    let method = CheckMethod::InverseTransform;
+    let failed = |detail: String| LaplaceError::Unverified {
         operation: "laplace",
-        detail: format!("the inverse transform of the result failed ({error})"),
-    })?;
-    let evidence = residual_vanishes(back - f, method).map_err(unverified("laplace"))?;
-    Ok(Check::from_evidence(method, evidence))
+        detail,
+    };
+    let mut parameters: Vec<Expr> = f.free_symbols();
+    parameters.extend(image.free_symbols());
+    parameters.sort();
+    parameters.dedup();
+    parameters.retain(|symbol| *symbol != t && *symbol != s);
+    if parameters.is_empty() {
+        return Err(failed(format!(
+            "the symbolic check failed ({inverse_error})"
+        )));
+    }
+    for instance in 0..N_PARAMETER_INSTANCES as i64 {
+        let values: Vec<(Expr, Expr)> = parameters
+            .iter()
+            .enumerate()
+            .map(|(index, symbol)| {
+                let numerator = 7 + 3 * index as i64 + 5 * instance;
+                (*symbol, crate::ops::rat(numerator, 4 + instance))
+            })
+            .collect();
+        let f_instance = f.subs_many(&values)?.expand()?;
+        let image_instance = image.subs_many(&values)?;
+        let back = ilaplace_unverified(image_instance, s, t).map_err(|error| {
+            failed(format!(
+                "the symbolic check failed ({inverse_error}), and so did the inverse transform of an instance with numbers for the parameters ({error})"
+            ))
+        })?;
+        residual_vanishes(back - f_instance, method).map_err(|mismatch| {
+            failed(format!(
+                "with numbers for the parameters, {}",
+                mismatch.detail
+            ))
+        })?;
+    }
+    Ok(Check::Numeric {
+        method,
+        points: N_PARAMETER_INSTANCES,
+        tolerance: crate::spot_check::TOLERANCE,
+    })
 }
 
 /// Confirms the image of c·y⁽ⁿ⁾(t) terms: each unknown function y is replaced by a known

@@ -329,3 +329,21 @@ fn the_derivative_rule_is_checked_on_a_test_function() {
     assert!(check_derivative_rule(terms, verified.value, t, s()).is_ok());
     assert!(check_derivative_rule(terms, slipped, t, s()).is_err());
 }
+
+#[test]
+fn a_frequency_without_assumptions_is_checked_at_numeric_instances() {
+    // L{cos(wt)} = s/(s² + w²) for any w; the inverse of s/(s² + w²) without knowing w² > 0
+    // is in complex form, (e^{t√(−4w²)/2} + e^{−t√(−4w²)/2})/2, which cannot be evaluated at
+    // real points, so the check runs with numbers for w (cos(7t/4) for w = 7/4, …).
+    let t = time();
+    let w = sym("w");
+    let verified = laplace_verified(cos(w * t), t, s()).unwrap();
+    assert_eq!(verified.value, s() / (s().pow(2) + w.pow(2)));
+    assert_eq!(
+        verified.check.to_string(),
+        "checked numerically: L⁻¹{F} − f is 0 to 1e-9 at 3 sample points"
+    );
+    // The instances refuse a wrong image: L⁻¹{1/(s² + w²)} is sin(wt)/w, not cos(wt).
+    let error = check_forward_transform(cos(w * t), 1 / (s().pow(2) + w.pow(2)), t, s());
+    assert!(error.is_err(), "{error:?}");
+}
