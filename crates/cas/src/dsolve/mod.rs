@@ -25,9 +25,10 @@
 //!    (checked by showing that D divides the residual's numerator), D < 0 in real
 //!    oscillating form.
 //!
-//! **Invariant:** a returned solution has been substituted back into the equation; the
-//! [`OdeCheck`] says whether the residual was proved zero by normal form or only found zero
-//! numerically at sample points.
+//! **Invariant:** a returned solution has been substituted back into the equation and its
+//! initial values; the [`OdeCheck`] says whether the residuals were proved zero by normal form
+//! or only found zero numerically at sample points, and a solution that fails is
+//! [`DsolveError::Unverified`], never returned.
 
 pub(crate) mod classify;
 #[cfg(test)]
@@ -129,7 +130,9 @@ pub enum DsolveError {
     },
 }
 
-/// How a solution was checked by substitution into the equation.
+/// How a solution was checked by substitution into the equation and its initial values
+/// ([`OdeCheck::to_check`] gives the shared [`Check`]). A solution returned by the public
+/// functions never carries `Failed`: that is [`DsolveError::Unverified`] instead.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum OdeCheck {
     /// The residual L(y) − g expands to exactly zero.

@@ -16,7 +16,11 @@
 //! and its real and imaginary parts taken with i² = −1. Results are real.
 //!
 //! **Invariant:** linearity is term by term: a term outside the table is an error naming it,
-//! never an unevaluated transform that swallows the rest of the sum.
+//! never an unevaluated transform that swallows the rest of the sum. Both public directions
+//! check their result before returning it (`ilaplace`: L{f} − F = 0; `laplace`: L⁻¹{F} − f = 0,
+//! and the derivative rule on a test function); a result that fails is
+//! [`LaplaceError::Unverified`]. Internal recursion calls the unchecked `*_unverified`
+//! functions, which the outer check covers.
 
 mod denominator;
 pub(crate) mod terms;

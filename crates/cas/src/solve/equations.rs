@@ -43,7 +43,7 @@ pub enum SolveOutcome {
 /// Solves `equations` for `unknowns` (MATLAB's `solve`).
 ///
 /// Linear equations (coefficients may be symbolic) give [`SolveOutcome::Linear`] with the same
-/// analysis as [`linsolve`]; one polynomial equation of degree ≥ 2 in one unknown gives
+/// analysis as [`linsolve`](crate::linsolve); one polynomial equation of degree ≥ 2 in one unknown gives
 /// [`SolveOutcome::Polynomial`] with its roots.
 ///
 /// ```
