@@ -347,3 +347,74 @@ fn a_frequency_without_assumptions_is_checked_at_numeric_instances() {
     let error = check_forward_transform(cos(w * t), 1 / (s().pow(2) + w.pow(2)), t, s());
     assert!(error.is_err(), "{error:?}");
 }
+
+/// ∫₀^∞ e^{−st} f(t) dt by composite Simpson's rule on [0, 6] with 2400 intervals, for an
+/// f growing at most like t²e^{2t} and s = 8: the tail beyond 6 is below 36·e^{−36} ≈ 10⁻¹⁴,
+/// and Simpson's error h⁴/180·∫|d⁴/dt⁴ (e^{−st}f)| with h = 1/400 and a fourth derivative of
+/// about 8⁴ times the integrand is about 10⁻⁹ relative.
+fn numeric_laplace(f: Expr, t: Expr, s_value: f64) -> f64 {
+    let (upper, intervals) = (6.0, 2400);
+    let step = upper / intervals as f64;
+    let mut values = std::collections::HashMap::new();
+    let mut sum = 0.0;
+    for index in 0..=intervals {
+        let time_value = index as f64 * step;
+        values.insert(t, time_value);
+        let integrand = (-s_value * time_value).exp() * f.eval_f64(&values).unwrap();
+        let weight = if index == 0 || index == intervals {
+            1.0
+        } else if index % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        sum += weight * integrand;
+    }
+    sum * step / 3.0
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config {
+        cases: 16,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x11A7_1ACE),
+        failure_persistence: None,
+        ..proptest::test_runner::Config::default()
+    })]
+
+    /// (A·s + B)/((s + a)² + b²)^k times a real pole (s + c)^−m or a second quadratic
+    /// 1/(s² + d²): the inverse passes its own check, and its transform computed numerically
+    /// (the integral, not the table) equals the image at s = 8.
+    #[test]
+    fn quadratic_factors_of_any_power_invert_correctly(
+        numerator_s in -3i32..=3,
+        numerator_constant in 1i32..=3,
+        shift in -2i32..=2,
+        frequency in 1i32..=3,
+        power in 1i32..=3,
+        other in 0usize..=2,
+        pole in -2i32..=2,
+        pole_power in 1i32..=2,
+        second_frequency in 1i32..=4,
+    ) {
+        let t = time();
+        let quadratic = (s() + shift).pow(2) + frequency * frequency;
+        let mut image = (numerator_s * s() + numerator_constant) / quadratic.pow(power);
+        match other {
+            1 => image = image / (s() + pole).pow(pole_power),
+            2 if second_frequency != frequency || shift != 0 => {
+                image = image / (s().pow(2) + second_frequency * second_frequency);
+            }
+            _ => {}
+        }
+        let verified = ilaplace_verified(image, s(), t).unwrap();
+        let at = std::collections::HashMap::from([(s(), 8.0)]);
+        let expected = image.eval_f64(&at).unwrap();
+        let numeric = numeric_laplace(verified.value, t, 8.0);
+        proptest::prop_assert!(
+            (numeric - expected).abs() <= 1e-7 * expected.abs().max(1e-3),
+            "{}: ∫ e^(−8t) f dt = {numeric}, F(8) = {expected}, f = {}",
+            image.to_plain(),
+            verified.value.to_plain()
+        );
+    }
+}
