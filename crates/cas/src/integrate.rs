@@ -33,6 +33,16 @@
 //!    two `log`s for a quadratic whose `4ac − b²` is known to be negative,
 //!    the reduction formula for powers of quadratics), all computed exactly
 //!    over Q(parameters): see `partial_fractions.rs`.
+//! 3. **Polynomial times a power of a logarithm**: `c · xⁿ · log(a·x + b)^k` with
+//!    `k ≥ 1`, `a`, `b`, `c` free of `x`, and `n ≥ 0` an integer (any integer when
+//!    `b = 0`). With `u = a·x + b`, `xⁿ = ((u − b)/a)ⁿ` is expanded by the binomial theorem
+//!    and each `∫ uʲ log(u)^k du` is the reduction formula of repeated integration by parts,
+//!    `∫ uʲ log(u)^k du = u^{j+1} Σᵢ₌₀ᵏ (−1)ⁱ k!/(k−i)! · log(u)^{k−i} / (j+1)^{i+1}`
+//!    for `j ≠ −1` and `log(u)^{k+1}/(k+1)` for `j = −1` (Gradshteyn and Ryzhik, 2.722).
+//!    The polynomial multiplying each power of the logarithm is expanded in `x`, and the
+//!    constant term of the one without logarithm is dropped (a constant of integration).
+//!    `xⁿ log(a·x + b)` with `n < 0` and `b ≠ 0` is a dilogarithm, not elementary, and is
+//!    declined.
 //!
 //! Definite integrals are `F(b) − F(a)` with `log|f|` in place of `log f`,
 //! after checking (when both limits are numbers) that no real root of a
@@ -69,6 +79,14 @@ pub enum IntegrationError {
         term: String,
         /// Why it is not supported.
         reason: String,
+    },
+    /// A definite integral whose interval contains the zero of a logarithm's argument.
+    #[error(
+        "integrate_definite: the argument `{argument}` of a logarithm in the integrand vanishes in the interval, so the integral is improper"
+    )]
+    LogarithmSingularInInterval {
+        /// The logarithm's argument, in input form.
+        argument: String,
     },
     /// A definite integral whose interval contains a pole of the integrand.
     #[error(
@@ -193,6 +211,8 @@ impl Integrator {
                 results.push(canonical::mul(&[term, self.variable])?);
             } else if let Some(parsed) = self.exponential_term(term)? {
                 results.push(self.integrate_exponential_term(parsed)?);
+            } else if let Some(parsed) = self.logarithmic_term(term)? {
+                results.push(self.integrate_logarithmic_term(term, parsed)?);
             } else if self.is_rational_in_variable(term)? {
                 rational_terms.push(term);
             } else {
@@ -462,8 +482,166 @@ impl Integrator {
     }
 }
 
+/// One term `coefficient · xⁿ · log(slope·x + intercept)^k` of class 3.
+struct LogarithmicTerm {
+    coefficient: Expr,
+    power: i64,
+    argument: Expr,
+    slope: Expr,
+    intercept: Expr,
+    log_power: u32,
+}
+
+impl Integrator {
+    /// Parses a term of class 3, or `None` if it is not of that form.
+    fn logarithmic_term(&self, term: Expr) -> Result<Option<LogarithmicTerm>, IntegrationError> {
+        let mut constant_factors = Vec::new();
+        let mut power = 0i64;
+        let mut logarithm: Option<(Expr, u32)> = None;
+        for (base, exponent) in product_factors(term) {
+            if !base.has(self.variable) && !exponent.has(self.variable) {
+                constant_factors.push(canonical::pow(base, exponent)?);
+                continue;
+            }
+            let Some(integer_exponent) = exponent.as_i64() else {
+                return Ok(None);
+            };
+            if base == self.variable {
+                power = match power.checked_add(integer_exponent) {
+                    Some(sum) if sum.abs() <= 64 => sum,
+                    _ => return Ok(None),
+                };
+                continue;
+            }
+            let Node::Function(FunctionKind::Log, args) = base.node() else {
+                return Ok(None);
+            };
+            let Ok(log_power) = u32::try_from(integer_exponent) else {
+                return Ok(None);
+            };
+            logarithm = match logarithm {
+                None => Some((args[0], log_power)),
+                Some((argument, earlier)) if argument == args[0] => {
+                    Some((argument, earlier + log_power))
+                }
+                Some(_) => return Ok(None),
+            };
+        }
+        let Some((argument, log_power)) = logarithm else {
+            return Ok(None);
+        };
+        if !(1..=64).contains(&log_power) {
+            return Ok(None);
+        }
+        let Some((slope, intercept)) = self.linear(argument)? else {
+            return Ok(None);
+        };
+        Ok(Some(LogarithmicTerm {
+            coefficient: canonical::mul(&constant_factors)?,
+            power,
+            argument,
+            slope,
+            intercept,
+            log_power,
+        }))
+    }
+
+    /// Integrates one class-3 term by the reduction formula (see the module documentation).
+    fn integrate_logarithmic_term(
+        &self,
+        term: Expr,
+        parsed: LogarithmicTerm,
+    ) -> Result<Expr, IntegrationError> {
+        let LogarithmicTerm {
+            coefficient,
+            power,
+            argument,
+            slope,
+            intercept,
+            log_power,
+        } = parsed;
+        if let (Some((low, high)), Some(a), Some(b)) =
+            (self.interval, slope.as_number(), intercept.as_number())
+        {
+            let root = -b.to_f64() / a.to_f64();
+            if (low..=high).contains(&root) {
+                return Err(IntegrationError::LogarithmSingularInInterval {
+                    argument: crate::print::print_input(argument),
+                });
+            }
+        }
+        // xⁿ = Σⱼ weightⱼ · uʲ with u = a·x + b.
+        let scale = canonical::pow(slope, Expr::integer(-(power + 1)))?;
+        let mut pieces: Vec<(i64, Expr)> = Vec::new();
+        if intercept.is_zero() {
+            pieces.push((power, scale));
+        } else if power < 0 {
+            return Err(self.unsupported(
+                term,
+                "a negative power of the variable times the logarithm of a shifted argument has \
+                 no elementary antiderivative (it is a dilogarithm)",
+            ));
+        } else {
+            let negated_intercept = canonical::neg(intercept)?;
+            let mut binomial = Rational::one();
+            for j in (0..=power).rev() {
+                let shift = canonical::pow(negated_intercept, Expr::integer(power - j))?;
+                pieces.push((
+                    j,
+                    canonical::mul(&[Expr::rational(binomial.clone()), shift, scale])?,
+                ));
+                // binomial(n, j − 1) = binomial(n, j) · j / (n − j + 1).
+                binomial = &(&binomial * &Rational::from(j))
+                    * &Rational::new(1, power - j + 1).unwrap_or_else(Rational::one);
+            }
+        }
+        let log_power = i64::from(log_power);
+        let logarithm = canonical::function(FunctionKind::Log, &[argument])?;
+        let mut results = Vec::new();
+        for m in 0..=log_power + 1 {
+            let mut polynomial = Vec::new();
+            for (j, weight) in &pieces {
+                let numeric = if *j == -1 {
+                    if m != log_power + 1 {
+                        continue;
+                    }
+                    Rational::new(1, log_power + 1).unwrap_or_else(Rational::one)
+                } else {
+                    if m > log_power {
+                        continue;
+                    }
+                    // (−1)ⁱ k!/m! / (j+1)^{i+1} with i = k − m.
+                    let i = log_power - m;
+                    let mut value = Rational::new(1, j + 1)
+                        .and_then(|reciprocal| reciprocal.pow(i + 1))
+                        .unwrap_or_else(Rational::one);
+                    for factor in m + 1..=log_power {
+                        value = &value * &Rational::from(factor);
+                    }
+                    if i % 2 == 1 {
+                        value = -value;
+                    }
+                    value
+                };
+                let raised = canonical::pow(argument, Expr::integer(j + 1))?;
+                polynomial.push(canonical::mul(&[Expr::rational(numeric), *weight, raised])?);
+            }
+            let mut polynomial = canonical::add(&polynomial)?.expand()?;
+            if m == 0 && !intercept.is_zero() {
+                polynomial = canonical::sub(polynomial, polynomial.coeff(self.variable, 0)?)?;
+            }
+            let log_factor = canonical::pow(logarithm, Expr::integer(m))?;
+            results.push(canonical::mul(&[polynomial, log_factor])?);
+        }
+        Ok(canonical::mul(&[coefficient, canonical::add(&results)?])?)
+    }
+}
+
 /// `(a + ib)(c + id)` for expressions, expanded.
-fn complex_multiply(left: (Expr, Expr), right: (Expr, Expr)) -> Result<(Expr, Expr), MathError> {
+pub(crate) fn complex_multiply(
+    left: (Expr, Expr),
+    right: (Expr, Expr),
+) -> Result<(Expr, Expr), MathError> {
     let real = canonical::sub(
         canonical::mul(&[left.0, right.0])?,
         canonical::mul(&[left.1, right.1])?,

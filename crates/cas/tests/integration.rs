@@ -79,6 +79,84 @@ fn antiderivatives_differentiate_back() {
 }
 
 #[test]
+fn polynomials_times_powers_of_logarithms_differentiate_back() {
+    let [x, a, b] = [sym("x"), sym("a"), sym("b")];
+    let cases = [
+        ("logarithm", log(x)),
+        ("x_log", x * log(x)),
+        ("polynomial_log", (3 * x.pow(2) - x + 5) * log(x)),
+        ("log_squared", log(x).pow(2)),
+        ("x_cubed_log_cubed", x.pow(3) * log(x).pow(3)),
+        ("log_over_x", log(x) / x),
+        ("log_squared_over_x", log(x).pow(2) / x),
+        ("log_over_x_cubed", log(x) / x.pow(3)),
+        ("scaled_argument", x * log(2 * x)),
+        ("shifted_argument", log(x + 1)),
+        (
+            "polynomial_shifted_log_squared",
+            (x.pow(2) + 1) * log(2 * x - 3).pow(2),
+        ),
+        ("symbolic_argument", x * log(a * x + b)),
+        ("symbolic_coefficient", b * x.pow(2) * log(a * x).pow(2)),
+        ("log_with_other_classes", log(x) + x * exp(x) + 1 / (x + 1)),
+    ];
+    for (name, integrand) in cases {
+        check_antiderivative(name, integrand);
+    }
+}
+
+#[test]
+fn logarithm_closed_forms_by_hand() {
+    let x = sym("x");
+    // By parts with u = log x, dv = dx: x·log x − x.
+    assert_eq!(
+        integrate(log(x), x).unwrap(),
+        (x * log(x) - x).expand().unwrap()
+    );
+    // u = log x, dv = x dx: x²/2·log x − ∫ x/2 dx = x²/2·log x − x²/4.
+    assert_eq!(
+        integrate(x * log(x), x).unwrap(),
+        (x.pow(2) * log(x) / 2 - x.pow(2) / 4).expand().unwrap()
+    );
+    // Twice by parts: x³/3·log²x − 2x³/9·log x + 2x³/27.
+    assert_eq!(
+        integrate(x.pow(2) * log(x).pow(2), x).unwrap(),
+        (x.pow(3) * log(x).pow(2) / 3 - 2 * x.pow(3) * log(x) / 9 + 2 * x.pow(3) / 27)
+            .expand()
+            .unwrap()
+    );
+    // The substitution u = log x: log²x / 2.
+    assert_eq!(integrate(log(x) / x, x).unwrap(), log(x).pow(2) / 2);
+    // u = log x, dv = dx/x²: −log(x)/x − 1/x.
+    assert_eq!(
+        integrate(log(x) / x.pow(2), x).unwrap(),
+        (-log(x) / x - 1 / x).expand().unwrap()
+    );
+    // (2x + 1)·log(2x + 1)/2 − (2x + 1)/2, without the constant −1/2.
+    assert_eq!(
+        integrate(log(2 * x + 1), x).unwrap(),
+        (x + rat(1, 2)) * log(2 * x + 1) - x
+    );
+}
+
+#[test]
+fn definite_integrals_of_logarithms() {
+    let x = sym("x");
+    // ∫₁ᵉ log x dx = [x log x − x]₁ᵉ = 1, ∫₁² x log x dx = 2 log 2 − 3/4 (by hand).
+    let e = exp(Expr::one());
+    let value = numeric(integrate_definite(log(x), x, Expr::one(), e).unwrap());
+    assert!((value - 1.0).abs() < 1e-14, "{value} vs 1");
+    let value = numeric(integrate_definite(x * log(x), x, Expr::one(), Expr::integer(2)).unwrap());
+    let expected = 2.0 * 2f64.ln() - 0.75;
+    assert!((value - expected).abs() < 1e-14, "{value} vs {expected}");
+    // The logarithm's argument vanishes at 0: an improper integral is declined.
+    assert!(matches!(
+        integrate_definite(log(x), x, Expr::zero(), Expr::one()),
+        Err(IntegrationError::LogarithmSingularInInterval { .. })
+    ));
+}
+
+#[test]
 fn closed_forms() {
     let x = sym("x");
     assert_eq!(integrate(x.pow(2), x).unwrap(), x.pow(3) / 3);
@@ -176,7 +254,11 @@ fn unsupported_integrands_are_errors_naming_the_term() {
         ("exp_over_x", exp(x) / x, "exp(x)"),
         ("cubic_denominator", 1 / (x.pow(3) + x + 1), "x^3 + x + 1"),
         ("cubic_with_parameter", 1 / (x.pow(3) + sym("a")), "x^3 + a"),
-        ("logarithm", log(x), "log(x)"),
+        ("dilogarithm", log(x + 1) / x, "log(x + 1)"),
+        ("logarithm_over_shifted_pole", log(x) / (x + 1), "log(x)"),
+        ("exponential_integral", exp(x) * log(x), "log(x)"),
+        ("two_logarithms", log(x) * log(x + 1), "log(x)"),
+        ("logarithm_of_quadratic", log(x.pow(2) + 1), "log(x^2 + 1)"),
         ("absolute_value", abs(x), "abs(x)"),
     ];
     for (name, integrand, named) in cases {

@@ -7,6 +7,7 @@ use thiserror::Error;
 
 use crate::calculus::CalculusError;
 use crate::error::MathError;
+use crate::kernels::SimplifyError;
 use crate::solve::RootsError;
 
 /// Why a matrix operation has no result.
@@ -73,4 +74,7 @@ pub enum MatrixError {
     /// Arithmetic on the entries failed.
     #[error(transparent)]
     Math(#[from] MathError),
+    /// An entry could not be brought to rational normal form.
+    #[error(transparent)]
+    Simplify(#[from] SimplifyError),
 }

@@ -10,16 +10,72 @@
 //! * Δ > 0, ν = √Δ:    e^{At} = e^{μt} (cosh(νt) I + sinh(νt)/ν · (A − μI)), with cosh and
 //!   sinh written through exponentials.
 //!
-//! The sign of Δ comes from the symbols' assumptions. Larger matrices are exponentiated by
-//! diagonalisation, V e^{Λt} V⁻¹, when every eigenvalue is exact and real and the eigenvectors
-//! span the space.
+//! Larger matrices use the fundamental solutions of the characteristic polynomial p
+//! (Moler & Van Loan, method 11, in real form): every entry of X(t) = e^{At} solves the scalar
+//! equation p(d/dt) x = 0 (Cayley–Hamilton: p(d/dt) e^{At} = p(A) e^{At} = 0), so
+//! X(t) = Σₗ φₗ(t) Cₗ with constant matrices Cₗ over the real fundamental system
+//! φₗ ∈ {tᵏ e^{λt}} for a real eigenvalue λ of multiplicity m (k < m) and
+//! {tᵏ e^{μt} cos νt, tᵏ e^{μt} sin νt} for a pair μ ± iν. The initial values
+//! X⁽ⁱ⁾(0) = Aⁱ (i < n) give W·C = (I, A, …, A^{n−1}) with the confluent Vandermonde matrix
+//! Wᵢₗ = φₗ⁽ⁱ⁾(0), which is invertible because the eigenvalues are proved distinct. Repeated
+//! eigenvalues and Jordan blocks need no eigenvectors. Eigenvalues without a closed form
+//! (an irreducible factor of degree ≥ 3), or whose distinctness or realness the assumptions
+//! do not decide, are an error saying so.
+//!
+//! The sign of Δ, and the distinctness of eigenvalues, come from the symbols' assumptions.
 //!
 //! **Invariant:** the result is real: complex eigenvalues only ever appear as cos and sin.
 
 use super::{Matrix, MatrixError};
 use crate::expr::Expr;
+use crate::integrate::complex_multiply;
 use crate::ops::{cos, exp, sin, sqrt};
-use crate::sign::{SignOutcome, sign_of};
+use crate::sign::{SignOutcome, is_real, sign_of};
+use crate::simplify::simplify;
+use crate::solve::RootValue;
+
+/// One function tᵏ e^{μt}·f(νt) of the real fundamental system, f = cos, sin or 1.
+struct FundamentalSolution {
+    power: u32,
+    rate: Expr,
+    /// `None` for a real eigenvalue; `Some((ν, is_sine))` for a conjugate pair μ ± iν.
+    oscillation: Option<(Expr, bool)>,
+}
+
+impl FundamentalSolution {
+    /// φ⁽ⁱ⁾(0) = i!/(i−k)! · Re or Im of (μ + iν)^{i−k} (zero for i < k).
+    fn derivative_at_zero(&self, order: u32) -> Result<Expr, MatrixError> {
+        if order < self.power {
+            return Ok(Expr::zero());
+        }
+        let falling_factorial: i64 = (order - self.power + 1..=order).map(i64::from).product();
+        let frequency = self
+            .oscillation
+            .as_ref()
+            .map_or(Expr::zero(), |(nu, _)| *nu);
+        let mut power = (Expr::one(), Expr::zero());
+        for _ in 0..order - self.power {
+            power = complex_multiply(power, (self.rate, frequency))?;
+        }
+        let part = match self.oscillation {
+            Some((_, true)) => power.1,
+            _ => power.0,
+        };
+        Ok(Expr::integer(falling_factorial).try_mul(part)?)
+    }
+
+    fn value(&self, t: Expr) -> Result<Expr, MatrixError> {
+        let mut factors = vec![
+            t.try_pow(Expr::integer(i64::from(self.power)))?,
+            exp(self.rate.try_mul(t)?),
+        ];
+        if let Some((nu, is_sine)) = self.oscillation {
+            let angle = nu.try_mul(t)?;
+            factors.push(if is_sine { sin(angle) } else { cos(angle) });
+        }
+        Ok(crate::ops::try_product(&factors)?)
+    }
+}
 
 impl Matrix {
     /// e^{At} for this square matrix A and the time variable `t`.
@@ -33,7 +89,7 @@ impl Matrix {
         match self.n_rows() {
             1 => Ok(Matrix::from_rows(vec![vec![exp(self[(0, 0)] * t)]])),
             2 => self.expm_2x2(t),
-            _ => self.expm_by_diagonalisation(t),
+            _ => self.expm_by_fundamental_solutions(t),
         }
     }
 
@@ -67,44 +123,135 @@ impl Matrix {
         Ok(result)
     }
 
-    fn expm_by_diagonalisation(&self, t: Expr) -> Result<Matrix, MatrixError> {
-        let pairs = self.eigenvectors()?;
-        let mut columns = Vec::new();
-        let mut exponentials = Vec::new();
-        for pair in &pairs {
-            let value = match &pair.eigenvalue.value {
-                crate::solve::RootValue::Exact(value) if crate::sign::is_real(*value) => {
-                    Some(*value)
+    fn expm_by_fundamental_solutions(&self, t: Expr) -> Result<Matrix, MatrixError> {
+        let no_closed_form = |reason: String| MatrixError::NoClosedForm {
+            operation: "expm",
+            reason,
+        };
+        let n = self.n_rows();
+        let eigenvalues = self.eig()?;
+        // (real part, imaginary part or None) of each distinct eigenvalue, checked distinct.
+        let mut nodes: Vec<(Expr, Option<Expr>)> = Vec::new();
+        let mut basis = Vec::new();
+        for eigenvalue in &eigenvalues {
+            let node = match &eigenvalue.value {
+                RootValue::Exact(value) if is_real(*value) => (*value, None),
+                RootValue::Exact(value) => {
+                    return Err(no_closed_form(format!(
+                        "whether the eigenvalue {} is real or complex is not decided by the assumptions; add assumptions or substitute values",
+                        value.to_plain()
+                    )));
                 }
-                _ => None,
+                RootValue::ConjugatePair {
+                    real_part,
+                    imaginary_part,
+                } => (*real_part, Some(*imaginary_part)),
+                RootValue::Numeric { .. } => {
+                    return Err(no_closed_form(
+                        "the characteristic polynomial has a factor of degree 3 or more whose roots have no closed form here, so e^{At} has none; substitute numbers and use a numeric method".to_string(),
+                    ));
+                }
             };
-            let Some(value) = value else {
-                return Err(MatrixError::NoClosedForm {
-                    operation: "expm",
-                    reason: "a matrix larger than 2×2 is exponentiated by diagonalisation, which needs exact real eigenvalues".to_string(),
-                });
-            };
-            for vector in &pair.eigenvectors {
-                columns.push(vector.clone());
-                exponentials.push(exp(value * t));
+            for earlier in &nodes {
+                if !provably_distinct(earlier, &node)? {
+                    return Err(no_closed_form(format!(
+                        "whether the eigenvalues {} and {} are equal depends on values the assumptions do not decide; add assumptions or substitute values",
+                        describe(earlier),
+                        describe(&node)
+                    )));
+                }
             }
+            for power in 0..eigenvalue.multiplicity {
+                match node.1 {
+                    None => basis.push(FundamentalSolution {
+                        power,
+                        rate: node.0,
+                        oscillation: None,
+                    }),
+                    Some(nu) => {
+                        for is_sine in [false, true] {
+                            basis.push(FundamentalSolution {
+                                power,
+                                rate: node.0,
+                                oscillation: Some((nu, is_sine)),
+                            });
+                        }
+                    }
+                }
+            }
+            nodes.push(node);
         }
-        if columns.len() != self.n_rows() {
-            return Err(MatrixError::NoClosedForm {
-                operation: "expm",
-                reason: "the matrix is not diagonalisable (too few eigenvectors); only 2×2 defective matrices are supported".to_string(),
-            });
+        if basis.len() != n {
+            return Err(no_closed_form(format!(
+                "the eigenvalues found account for {} of the {n} dimensions",
+                basis.len()
+            )));
         }
-        let column_refs: Vec<&Matrix> = columns.iter().collect();
-        let vectors = Matrix::hstack(&column_refs)?;
-        let inverse = vectors.inv()?;
-        Ok((vectors * Matrix::diagonal(&exponentials) * inverse).expand()?)
+        let mut rows = Vec::with_capacity(n);
+        for order in 0..n {
+            let order = u32::try_from(order).unwrap_or(u32::MAX);
+            let row = basis
+                .iter()
+                .map(|solution| solution.derivative_at_zero(order))
+                .collect::<Result<Vec<_>, _>>()?;
+            rows.push(row);
+        }
+        let initial_values = Matrix::try_from_rows(rows)?.inv()?;
+        let mut powers = vec![Matrix::identity(n)];
+        for _ in 1..n {
+            let next = powers[powers.len() - 1].try_mul(self)?.expand()?;
+            powers.push(next);
+        }
+        let mut result = Matrix::zeros(n, n);
+        for (index, solution) in basis.iter().enumerate() {
+            let mut coefficient = Matrix::zeros(n, n);
+            for (order, power) in powers.iter().enumerate() {
+                let weight = initial_values[(index, order)];
+                if !weight.is_zero() {
+                    coefficient = coefficient.try_add(&power.try_scale(weight)?)?;
+                }
+            }
+            let coefficient = coefficient.map(simplify)?;
+            if coefficient.is_zero() {
+                continue;
+            }
+            result = result.try_add(&coefficient.try_scale(solution.value(t)?)?)?;
+        }
+        Ok(result.expand()?)
+    }
+}
+
+/// True if the two eigenvalues (real part, imaginary part) differ for all allowed values.
+fn provably_distinct(
+    left: &(Expr, Option<Expr>),
+    right: &(Expr, Option<Expr>),
+) -> Result<bool, MatrixError> {
+    let nonzero = |value: Expr| -> Result<bool, MatrixError> {
+        Ok(matches!(
+            sign_of(value.expand()?),
+            SignOutcome::Positive | SignOutcome::Negative
+        ))
+    };
+    match (left.1, right.1) {
+        (None, None) => nonzero(left.0.try_sub(right.0)?),
+        (Some(left_nu), Some(right_nu)) => {
+            Ok(nonzero(left.0.try_sub(right.0)?)? || nonzero(left_nu.try_sub(right_nu)?)?)
+        }
+        // A real eigenvalue never equals a member of a pair (whose imaginary part is positive).
+        _ => Ok(true),
+    }
+}
+
+fn describe(node: &(Expr, Option<Expr>)) -> String {
+    match node.1 {
+        None => node.0.to_plain(),
+        Some(nu) => format!("{} ± i·{}", node.0.to_plain(), nu.to_plain()),
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use crate::{Matrix, coord, cos, diff, exp, in_open, matrix, rat, sin, sym, time};
+    use crate::{Matrix, cos, diff, exp, in_open, matrix, positive, rat, sin, sym, time};
 
     /// d/dt e^{At} = A e^{At} and e^{A·0} = I: the defining properties, checked entrywise.
     fn assert_is_exponential(a: &Matrix, exponential: &Matrix) {
@@ -123,7 +270,6 @@ mod tests {
         }
         let at_zero = exponential.subs(t, 0).unwrap().expand().unwrap();
         assert_eq!(at_zero, Matrix::identity(n));
-        let _ = coord;
     }
 
     #[test]
@@ -166,7 +312,84 @@ mod tests {
         // Diagonalisable 3×3 with eigenvalues 1, 2, 3.
         let triangular = matrix![[1, 1, 0], [0, 2, 1], [0, 0, 3]];
         assert_is_exponential(&triangular, &triangular.expm(t).unwrap());
-        let _ = rat;
+    }
+
+    #[test]
+    fn larger_matrices_with_complex_and_repeated_eigenvalues() {
+        let t = time();
+        let cases = [
+            // Characteristic polynomial (s + 1)(s² + 2s + 5): −1 and −1 ± 2i.
+            matrix![[0, 1, 0], [0, 0, 1], [-5, -7, -3]],
+            // (s + 1)²(s + 2), defective: one Jordan block of size 2.
+            matrix![[0, 1, 0], [0, 0, 1], [-2, -5, -4]],
+            // (s² + 1)²: a repeated complex pair.
+            matrix![[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [-1, 0, -2, 0]],
+            // Two coupled oscillators: ±i and ±i√3.
+            matrix![[0, 1, 0, 0], [-2, 0, 1, 0], [0, 0, 0, 1], [1, 0, -2, 0]],
+            // 0, 0, 3 with a two-dimensional eigenspace for 0.
+            matrix![[1, 1, 1], [1, 1, 1], [1, 1, 1]],
+        ];
+        for a in cases {
+            assert_is_exponential(&a, &a.expm(t).unwrap());
+        }
+        // A damped rotation with a positive rate a and frequency w, driving a decay at rate b.
+        let (a, w, b) = (
+            sym("a").assume(positive()),
+            sym("w").assume(positive()),
+            sym("b").assume(positive()),
+        );
+        let coupled = matrix![[-a, w, 0], [-w, -a, 0], [1, 0, -b]];
+        assert_is_exponential(&coupled, &coupled.expm(t).unwrap());
+    }
+
+    #[test]
+    fn jordan_blocks_and_block_rotations_by_hand() {
+        let t = time();
+        // e^{Jt} for a 3×3 Jordan block with eigenvalue λ: e^{λt}[[1, t, t²/2], [0, 1, t], [0, 0, 1]].
+        let lambda = sym("lambda").assume(positive());
+        let jordan = matrix![[lambda, 1, 0], [0, lambda, 1], [0, 0, lambda]];
+        let envelope = exp(lambda * t);
+        let expected = matrix![
+            [envelope, t * envelope, t.pow(2) * envelope * rat(1, 2)],
+            [0, envelope, t * envelope],
+            [0, 0, envelope]
+        ];
+        assert_eq!(
+            jordan.expm(t).unwrap().expand().unwrap(),
+            expected.expand().unwrap()
+        );
+        // The nilpotent 4×4 shift: I + Nt + N²t²/2 + N³t³/6.
+        let shift = matrix![[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [0, 0, 0, 0]];
+        let expected = matrix![
+            [1, t, t.pow(2) * rat(1, 2), t.pow(3) * rat(1, 6)],
+            [0, 1, t, t.pow(2) * rat(1, 2)],
+            [0, 0, 1, t],
+            [0, 0, 0, 1]
+        ];
+        assert_eq!(shift.expm(t).unwrap(), expected);
+        // Two independent rotation generators: rotations by t and by 2t.
+        let rotations = matrix![[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 2], [0, 0, -2, 0]];
+        let expected = matrix![
+            [cos(t), sin(t), 0, 0],
+            [-sin(t), cos(t), 0, 0],
+            [0, 0, cos(2 * t), sin(2 * t)],
+            [0, 0, -sin(2 * t), cos(2 * t)]
+        ];
+        assert_eq!(rotations.expm(t).unwrap(), expected);
+    }
+
+    #[test]
+    fn eigenvalues_without_a_closed_form_or_undecided_are_errors() {
+        let t = time();
+        // s³ + s + 1 is irreducible over Q: its roots come out numeric.
+        let cubic = matrix![[0, 1, 0], [0, 0, 1], [-1, -1, 0]];
+        let error = cubic.expm(t).unwrap_err().to_string();
+        assert!(error.contains("no closed form"), "{error}");
+        // Whether a = b is not decided by a, b > 0.
+        let (a, b) = (sym("a").assume(positive()), sym("b").assume(positive()));
+        let diagonal = matrix![[a, 0, 0], [0, b, 0], [0, 0, 1]];
+        let error = diagonal.expm(t).unwrap_err().to_string();
+        assert!(error.contains("are equal depends"), "{error}");
     }
 
     #[test]
