@@ -35,7 +35,8 @@
 //!    over Q(parameters): see `partial_fractions.rs`.
 //! 3. **Polynomial times a power of a logarithm**: `c · xⁿ · log(a·x + b)^k` with
 //!    `k ≥ 1`, `a`, `b`, `c` free of `x`, and `n ≥ 0` an integer (any integer when
-//!    `b = 0`). With `u = a·x + b`, `xⁿ = ((u − b)/a)ⁿ` is expanded by the binomial theorem
+//!    `b = 0`), or `c · (a·x + b)ʲ · log(a·x + b)^k` with any integer `j`.
+//!    With `u = a·x + b`, `xⁿ = ((u − b)/a)ⁿ` is expanded by the binomial theorem
 //!    and each `∫ uʲ log(u)^k du` is the reduction formula of repeated integration by parts,
 //!    `∫ uʲ log(u)^k du = u^{j+1} Σᵢ₌₀ᵏ (−1)ⁱ k!/(k−i)! · log(u)^{k−i} / (j+1)^{i+1}`
 //!    for `j ≠ −1` and `log(u)^{k+1}/(k+1)` for `j = −1` (Gradshteyn and Ryzhik, 2.722).
@@ -482,10 +483,12 @@ impl Integrator {
     }
 }
 
-/// One term `coefficient · xⁿ · log(slope·x + intercept)^k` of class 3.
+/// One term `coefficient · xⁿ · uʲ · log(u)^k` of class 3, `u = slope·x + intercept`,
+/// with `n = 0` or `j = 0`.
 struct LogarithmicTerm {
     coefficient: Expr,
     power: i64,
+    argument_power: i64,
     argument: Expr,
     slope: Expr,
     intercept: Expr,
@@ -498,6 +501,8 @@ impl Integrator {
         let mut constant_factors = Vec::new();
         let mut power = 0i64;
         let mut logarithm: Option<(Expr, u32)> = None;
+        // Powers of other bases, allowed only when the base is the logarithm's argument.
+        let mut argument_powers: Vec<(Expr, i64)> = Vec::new();
         for (base, exponent) in product_factors(term) {
             if !base.has(self.variable) && !exponent.has(self.variable) {
                 constant_factors.push(canonical::pow(base, exponent)?);
@@ -514,7 +519,11 @@ impl Integrator {
                 continue;
             }
             let Node::Function(FunctionKind::Log, args) = base.node() else {
-                return Ok(None);
+                if !(-64..=64).contains(&integer_exponent) {
+                    return Ok(None);
+                }
+                argument_powers.push((base, integer_exponent));
+                continue;
             };
             let Ok(log_power) = u32::try_from(integer_exponent) else {
                 return Ok(None);
@@ -533,12 +542,20 @@ impl Integrator {
         if !(1..=64).contains(&log_power) {
             return Ok(None);
         }
+        let mut argument_power = 0i64;
+        for (base, exponent) in argument_powers {
+            if base != argument {
+                return Ok(None);
+            }
+            argument_power += exponent;
+        }
         let Some((slope, intercept)) = self.linear(argument)? else {
             return Ok(None);
         };
         Ok(Some(LogarithmicTerm {
             coefficient: canonical::mul(&constant_factors)?,
             power,
+            argument_power,
             argument,
             slope,
             intercept,
@@ -555,6 +572,7 @@ impl Integrator {
         let LogarithmicTerm {
             coefficient,
             power,
+            argument_power,
             argument,
             slope,
             intercept,
@@ -570,10 +588,18 @@ impl Integrator {
                 });
             }
         }
-        // xⁿ = Σⱼ weightⱼ · uʲ with u = a·x + b.
+        // xⁿ = Σⱼ weightⱼ · uʲ with u = a·x + b (and dx = du/a).
         let scale = canonical::pow(slope, Expr::integer(-(power + 1)))?;
         let mut pieces: Vec<(i64, Expr)> = Vec::new();
-        if intercept.is_zero() {
+        if argument_power != 0 {
+            if power != 0 {
+                return Err(self.unsupported(
+                    term,
+                    "a power of the variable times a power of the logarithm's argument is not supported",
+                ));
+            }
+            pieces.push((argument_power, scale));
+        } else if intercept.is_zero() {
             pieces.push((power, scale));
         } else if power < 0 {
             return Err(self.unsupported(

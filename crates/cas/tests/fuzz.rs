@@ -7,7 +7,8 @@
 //! - `parse` never panics, and whatever parses prints back (input form) to text that parses
 //!   to the same expression;
 //! - `simplify`, `expand`, `together` and `diff` never panic on what parses, and a
-//!   simplified expression has the value of the original wherever both are finite.
+//!   simplified, expanded or combined expression has the value of the original wherever both
+//!   are finite.
 //!
 //! CI runs `FUZZ_CASES_DEFAULT` cases per property; a long run sets `PROPTEST_CASES`
 //! (RELIABILITY.md records the runs). Failures found by a run are kept by proptest in
@@ -168,18 +169,23 @@ proptest! {
         let Ok(Parsed::Expr(value)) = parse(&text) else {
             return Ok(());
         };
-        let _ = value.expand();
-        let _ = together(value);
+        // diff is checked for panics only; its values are checked by the calculus tests.
         let _ = diff(value, sym("x"));
-        if let Ok(simplified) = simplify(value) {
-            let values = values();
-            if let (Ok(before), Ok(after)) = (value.eval_f64(&values), simplified.eval_f64(&values))
+        let values = values();
+        let rewritten = [
+            ("expand", value.expand().ok()),
+            ("together", together(value).ok()),
+            ("simplify", simplify(value).ok()),
+        ];
+        for (operation, result) in rewritten {
+            let Some(result) = result else { continue };
+            if let (Ok(before), Ok(after)) = (value.eval_f64(&values), result.eval_f64(&values))
                 && before.abs() < 1e6
             {
                 prop_assert!(
                     (before - after).abs() <= 1e-6 * (1.0 + before.abs()),
-                    "{:?}: simplify gave {:?}; at the test point {} became {}",
-                    text, simplified, before, after
+                    "{:?}: {} gave {:?}; at the test point {} became {}",
+                    text, operation, result, before, after
                 );
             }
         }

@@ -98,6 +98,15 @@ fn polynomials_times_powers_of_logarithms_differentiate_back() {
         ),
         ("symbolic_argument", x * log(a * x + b)),
         ("symbolic_coefficient", b * x.pow(2) * log(a * x).pow(2)),
+        ("log_over_its_argument", log(x + 1) / (x + 1)),
+        (
+            "log_squared_over_argument_squared",
+            log(2 * x + 3).pow(2) / (2 * x + 3).pow(2),
+        ),
+        (
+            "symbolic_argument_power",
+            (a * x + b).pow(2) * log(a * x + b),
+        ),
         ("log_with_other_classes", log(x) + x * exp(x) + 1 / (x + 1)),
     ];
     for (name, integrand) in cases {
@@ -258,6 +267,7 @@ fn unsupported_integrands_are_errors_naming_the_term() {
         ("logarithm_over_shifted_pole", log(x) / (x + 1), "log(x)"),
         ("exponential_integral", exp(x) * log(x), "log(x)"),
         ("two_logarithms", log(x) * log(x + 1), "log(x)"),
+        ("mixed_powers", x * log(x + 1) / (x + 1), "log(x + 1)"),
         ("logarithm_of_quadratic", log(x.pow(2) + 1), "log(x^2 + 1)"),
         ("absolute_value", abs(x), "abs(x)"),
     ];

@@ -192,7 +192,14 @@ proptest! {
     }
 
     #[test]
-    fn parser_never_panics(text in "[-+*/^()xy0-9.,= sinco'_e]{0,40}") {
-        let _ = symlab_cas::parse(&text);
+    fn parser_never_panics_and_round_trips(text in "[-+*/^()xy0-9.,= sinco'_e]{0,40}") {
+        if let Ok(symlab_cas::Parsed::Expr(value)) = symlab_cas::parse(&text) {
+            let printed = value.to_input();
+            prop_assert_eq!(
+                symlab_cas::parse(&printed),
+                Ok(symlab_cas::Parsed::Expr(value)),
+                "{:?} printed as {:?}", text, printed
+            );
+        }
     }
 }

@@ -403,12 +403,22 @@ proptest! {
     fn no_operation_panics(tree in wide_tree()) {
         let Some(value) = tree.build() else { return Ok(()) };
         let x = sym("x");
-        let _ = together(value);
-        let _ = factor(value);
+        // numer_denom, is_zero and integrate_definite are checked for panics only here.
         let _ = symlab_cas::numer_denom(value);
         let _ = is_zero(value);
-        let _ = integrate(value, x);
         let _ = symlab_cas::integrate_definite(value, x, Expr::zero(), Expr::one());
+        for (operation, result) in [("together", together(value)), ("factor", factor(value))] {
+            if let Ok(result) = result {
+                prop_assert!(!matches!(is_zero(value - result), ZeroTest::NumericallyNonzero { .. } | ZeroTest::Proved(false)),
+                    "{:?}: {} gave {:?}", value, operation, result);
+            }
+        }
+        if let Ok(antiderivative) = integrate(value, x)
+            && let Ok(derivative) = symlab_cas::diff(antiderivative, x)
+        {
+            prop_assert!(!matches!(is_zero(derivative - value), ZeroTest::NumericallyNonzero { .. } | ZeroTest::Proved(false)),
+                "{:?}: integrate gave {:?}", value, antiderivative);
+        }
         if let Ok(simplified) = simplify(value) {
             prop_assert!(!matches!(is_zero(value - simplified), ZeroTest::NumericallyNonzero { .. } | ZeroTest::Proved(false)),
                 "{:?} simplified to {:?}", value, simplified);

@@ -441,9 +441,15 @@ fn is_zero_cases() {
 #[test]
 fn huge_exponents_are_errors_or_left_alone_never_panics() {
     let [x, y] = [sym("x"), sym("y")];
-    let huge = x.pow(3_000_000_000i64 as i32 / 2 * 2);
-    let product = (huge + 1) * (huge + y);
-    assert!(together(product).is_ok() || together(product).is_err());
+    // An exponent that fits the polynomial layer (N < 2^32), also when doubled:
+    // (x^−N + 1)(x^−N + y) = (y·x^{2N} + y·x^N + x^N + 1)/x^{2N}.
+    let n = Expr::integer(1_294_967_296);
+    let double = Expr::integer(2_589_934_592);
+    let product = (x.pow(-n) + 1) * (x.pow(-n) + y);
+    assert_eq!(
+        together(product).unwrap(),
+        (y * x.pow(double) + y * x.pow(n) + x.pow(n) + 1) / x.pow(double)
+    );
     let very_huge = x.pow(Expr::integer(6_000_000_000));
     assert!(matches!(
         together(very_huge + 1),
@@ -459,7 +465,7 @@ fn huge_exponents_are_errors_or_left_alone_never_panics() {
     assert_eq!(simplify(overflowing).unwrap(), overflowing);
     assert!(!matches!(is_zero(overflowing), ZeroTest::Proved(_)));
     let tall = cos(x).pow(Expr::integer(1_000_000)) + sin(x).pow(2);
-    assert!(simplify(tall).is_ok());
+    assert_eq!(simplify(tall).unwrap(), tall);
 }
 
 #[test]

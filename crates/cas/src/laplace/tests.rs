@@ -96,7 +96,8 @@ fn table_entries_both_ways() {
         "{}",
         back.to_plain()
     );
-    let _ = rat;
+    // A rational frequency: L{sin(t/2)} = (1/2)/(s² + 1/4) = 2/(4s² + 1).
+    check_pair(sin(rat(1, 2) * t), 2 / (4 * s().pow(2) + 1));
 }
 
 #[test]

@@ -142,7 +142,13 @@ fn powers_and_entry_assignment() {
     );
     m[(1, 0)] = Expr::one();
     assert_eq!(m.det().unwrap(), a.pow(2) - 1);
-    assert!(matrix![[1, 2]].pow(2).is_err());
+    assert!(matches!(
+        matrix![[1, 2]].pow(2),
+        Err(MatrixError::NotSquare {
+            operation: "pow",
+            shape: (1, 2)
+        })
+    ));
 }
 
 #[test]

@@ -133,6 +133,8 @@ INTEGRAL_CASES = [
     integral("polynomial_shifted_log_squared", (x**2 + 1) * sp.log(2 * x - 3) ** 2),
     integral("symbolic_argument", x * sp.log(a * x + b)),
     integral("symbolic_coefficient", b * x**2 * sp.log(a * x) ** 2),
+    integral("log_over_its_argument", sp.log(x + 1) / (x + 1)),
+    integral("log_squared_over_argument_squared", sp.log(2 * x + 3) ** 2 / (2 * x + 3) ** 2),
     integral("rational_coefficients", (R(1, 2) * x - R(2, 3)) * sp.log(3 * x + R(1, 2))),
 ]
 
