@@ -35,7 +35,7 @@
 //!    over Q(parameters): see `partial_fractions.rs`.
 //! 3. **Polynomial times a power of a logarithm**: `c · xⁿ · log(a·x + b)^k` with
 //!    `k ≥ 1`, `a`, `b`, `c` free of `x`, and `n ≥ 0` an integer (any integer when
-//!    `b = 0`), or `c · (a·x + b)ʲ · log(a·x + b)^k` with any integer `j`.
+//!    `b = 0`), times `(a·x + b)ʲ` for any integer `j`.
 //!    With `u = a·x + b`, `xⁿ = ((u − b)/a)ⁿ` is expanded by the binomial theorem
 //!    and each `∫ uʲ log(u)^k du` is the reduction formula of repeated integration by parts,
 //!    `∫ uʲ log(u)^k du = u^{j+1} Σᵢ₌₀ᵏ (−1)ⁱ k!/(k−i)! · log(u)^{k−i} / (j+1)^{i+1}`
@@ -72,8 +72,9 @@ pub enum IntegrationError {
     /// A term of the integrand is outside what `integrate` supports.
     #[error(
         "integrate: the term `{term}` is outside what is supported ({reason}); supported are sums of \
-         products of polynomials, exp and sin/cos of linear arguments, and rational functions whose \
-         denominators factor over Q into factors of degree 1 and 2 in the variable"
+         products of polynomials, exp and sin/cos of linear arguments, rational functions whose \
+         denominators factor over Q into factors of degree 1 and 2 in the variable, and polynomials \
+         times powers of log(a*x + b)"
     )]
     Unsupported {
         /// The term, in input form.
@@ -207,18 +208,22 @@ impl Integrator {
         let expanded = value.expand()?;
         let mut results = Vec::new();
         let mut rational_terms = Vec::new();
+        let mut logarithmic_terms = Vec::new();
         for term in sum_terms(expanded)? {
             if !term.has(self.variable) {
                 results.push(canonical::mul(&[term, self.variable])?);
             } else if let Some(parsed) = self.exponential_term(term)? {
                 results.push(self.integrate_exponential_term(parsed)?);
             } else if let Some(parsed) = self.logarithmic_term(term)? {
-                results.push(self.integrate_logarithmic_term(term, parsed)?);
+                logarithmic_terms.push((term, parsed));
             } else if self.is_rational_in_variable(term)? {
                 rational_terms.push(term);
             } else {
                 return Err(self.unsupported(term, self.reason_for(term)));
             }
+        }
+        if !logarithmic_terms.is_empty() {
+            results.push(self.integrate_logarithmic_terms(logarithmic_terms)?);
         }
         if !rational_terms.is_empty() {
             results.push(self.integrate_rational(canonical::add(&rational_terms)?)?);
@@ -247,6 +252,11 @@ impl Integrator {
                 );
             }
             if let Node::Function(kind, args) = base.node() {
+                if *kind == FunctionKind::Log {
+                    return "a logarithm is supported only as a power of log(a*x + b) times a \
+                            polynomial and a power of a*x + b"
+                        .to_string();
+                }
                 if matches!(
                     kind,
                     FunctionKind::Sin | FunctionKind::Cos | FunctionKind::Exp
@@ -483,8 +493,7 @@ impl Integrator {
     }
 }
 
-/// One term `coefficient · xⁿ · uʲ · log(u)^k` of class 3, `u = slope·x + intercept`,
-/// with `n = 0` or `j = 0`.
+/// One term `coefficient · xⁿ · uʲ · log(u)^k` of class 3, `u = slope·x + intercept`.
 struct LogarithmicTerm {
     coefficient: Expr,
     power: i64,
@@ -563,12 +572,54 @@ impl Integrator {
         }))
     }
 
-    /// Integrates one class-3 term by the reduction formula (see the module documentation).
+    /// Integrates class-3 terms, collecting those with the same logarithm: one polynomial
+    /// in the variable for each power of each logarithm.
+    fn integrate_logarithmic_terms(
+        &self,
+        terms: Vec<(Expr, LogarithmicTerm)>,
+    ) -> Result<Expr, IntegrationError> {
+        // (argument, intercept, the parts multiplying log(argument)^m indexed by m).
+        let mut groups: Vec<(Expr, Expr, Vec<Vec<Expr>>)> = Vec::new();
+        for (term, parsed) in terms {
+            let (argument, intercept) = (parsed.argument, parsed.intercept);
+            let parts = self.integrate_logarithmic_term(term, parsed)?;
+            let index = match groups.iter().position(|group| group.0 == argument) {
+                Some(index) => index,
+                None => {
+                    groups.push((argument, intercept, Vec::new()));
+                    groups.len() - 1
+                }
+            };
+            let group = &mut groups[index].2;
+            if group.len() < parts.len() {
+                group.resize(parts.len(), Vec::new());
+            }
+            for (m, part) in parts.into_iter().enumerate() {
+                group[m].push(part);
+            }
+        }
+        let mut results = Vec::new();
+        for (argument, intercept, parts) in groups {
+            let logarithm = canonical::function(FunctionKind::Log, &[argument])?;
+            for (m, part) in parts.into_iter().enumerate() {
+                let mut polynomial = canonical::add(&part)?.expand()?;
+                if m == 0 && !intercept.is_zero() {
+                    polynomial = canonical::sub(polynomial, polynomial.coeff(self.variable, 0)?)?;
+                }
+                let log_factor = canonical::pow(logarithm, Expr::integer(m as i64))?;
+                results.push(canonical::mul(&[polynomial, log_factor])?);
+            }
+        }
+        Ok(canonical::add(&results)?)
+    }
+
+    /// Integrates one class-3 term by the reduction formula (see the module documentation):
+    /// the parts multiplying `log(u)^m`, indexed by `m`, before expansion.
     fn integrate_logarithmic_term(
         &self,
         term: Expr,
         parsed: LogarithmicTerm,
-    ) -> Result<Expr, IntegrationError> {
+    ) -> Result<Vec<Expr>, IntegrationError> {
         let LogarithmicTerm {
             coefficient,
             power,
@@ -591,15 +642,7 @@ impl Integrator {
         // xⁿ = Σⱼ weightⱼ · uʲ with u = a·x + b (and dx = du/a).
         let scale = canonical::pow(slope, Expr::integer(-(power + 1)))?;
         let mut pieces: Vec<(i64, Expr)> = Vec::new();
-        if argument_power != 0 {
-            if power != 0 {
-                return Err(self.unsupported(
-                    term,
-                    "a power of the variable times a power of the logarithm's argument is not supported",
-                ));
-            }
-            pieces.push((argument_power, scale));
-        } else if intercept.is_zero() {
+        if intercept.is_zero() {
             pieces.push((power, scale));
         } else if power < 0 {
             return Err(self.unsupported(
@@ -621,8 +664,11 @@ impl Integrator {
                     * &Rational::new(1, power - j + 1).unwrap_or_else(Rational::one);
             }
         }
+        // The factor u^{argument_power} shifts every power of u.
+        for piece in &mut pieces {
+            piece.0 += argument_power;
+        }
         let log_power = i64::from(log_power);
-        let logarithm = canonical::function(FunctionKind::Log, &[argument])?;
         let mut results = Vec::new();
         for m in 0..=log_power + 1 {
             let mut polynomial = Vec::new();
@@ -652,14 +698,12 @@ impl Integrator {
                 let raised = canonical::pow(argument, Expr::integer(j + 1))?;
                 polynomial.push(canonical::mul(&[Expr::rational(numeric), *weight, raised])?);
             }
-            let mut polynomial = canonical::add(&polynomial)?.expand()?;
-            if m == 0 && !intercept.is_zero() {
-                polynomial = canonical::sub(polynomial, polynomial.coeff(self.variable, 0)?)?;
-            }
-            let log_factor = canonical::pow(logarithm, Expr::integer(m))?;
-            results.push(canonical::mul(&[polynomial, log_factor])?);
+            results.push(canonical::mul(&[
+                coefficient,
+                canonical::add(&polynomial)?,
+            ])?);
         }
-        Ok(canonical::mul(&[coefficient, canonical::add(&results)?])?)
+        Ok(results)
     }
 }
 

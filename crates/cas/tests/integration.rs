@@ -264,10 +264,14 @@ fn unsupported_integrands_are_errors_naming_the_term() {
         ("cubic_denominator", 1 / (x.pow(3) + x + 1), "x^3 + x + 1"),
         ("cubic_with_parameter", 1 / (x.pow(3) + sym("a")), "x^3 + a"),
         ("dilogarithm", log(x + 1) / x, "log(x + 1)"),
+        (
+            "dilogarithm_times_the_argument",
+            (x + 1) * log(x + 1) / x,
+            "log(x + 1)",
+        ),
         ("logarithm_over_shifted_pole", log(x) / (x + 1), "log(x)"),
         ("exponential_integral", exp(x) * log(x), "log(x)"),
         ("two_logarithms", log(x) * log(x + 1), "log(x)"),
-        ("mixed_powers", x * log(x + 1) / (x + 1), "log(x + 1)"),
         ("logarithm_of_quadratic", log(x.pow(2) + 1), "log(x^2 + 1)"),
         ("absolute_value", abs(x), "abs(x)"),
     ];

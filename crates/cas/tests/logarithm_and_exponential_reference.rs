@@ -22,7 +22,7 @@ const MATRIX_EXPONENTIALS: &str = include_str!("reference/matrix_exponentials.js
 #[test]
 fn antiderivatives_of_polynomials_times_logarithms_agree_with_sympy() {
     let x = sym("x");
-    let problems = run(LOG_INTEGRALS, 15, |case, symbols| {
+    let problems = run(LOG_INTEGRALS, 16, |case, symbols| {
         let integrand = parse(text_field(case, "integrand"), symbols)?;
         let expected = parse(text_field(case, "sympy"), symbols)?;
         let ours = integrate(integrand, x).map_err(|error| error.to_string())?;

@@ -217,7 +217,8 @@ impl Matrix {
             }
             result = result.try_add(&coefficient.try_scale(solution.value(t)?)?)?;
         }
-        Ok(result.expand()?)
+        // Not expanded: each entry stays a sum of coefficient × fundamental solution.
+        Ok(result)
     }
 }
 
@@ -366,7 +367,7 @@ mod tests {
             [0, 0, 1, t],
             [0, 0, 0, 1]
         ];
-        assert_eq!(shift.expm(t).unwrap(), expected);
+        assert_eq!(shift.expm(t).unwrap().expand().unwrap(), expected);
         // Two independent rotation generators: rotations by t and by 2t.
         let rotations = matrix![[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 2], [0, 0, -2, 0]];
         let expected = matrix![
@@ -375,7 +376,7 @@ mod tests {
             [0, 0, cos(2 * t), sin(2 * t)],
             [0, 0, -sin(2 * t), cos(2 * t)]
         ];
-        assert_eq!(rotations.expm(t).unwrap(), expected);
+        assert_eq!(rotations.expm(t).unwrap().expand().unwrap(), expected);
     }
 
     #[test]

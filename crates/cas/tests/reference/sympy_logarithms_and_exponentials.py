@@ -135,6 +135,7 @@ INTEGRAL_CASES = [
     integral("symbolic_coefficient", b * x**2 * sp.log(a * x) ** 2),
     integral("log_over_its_argument", sp.log(x + 1) / (x + 1)),
     integral("log_squared_over_argument_squared", sp.log(2 * x + 3) ** 2 / (2 * x + 3) ** 2),
+    integral("polynomial_over_the_argument", x**2 * sp.log(x + 1) / (x + 1)),
     integral("rational_coefficients", (R(1, 2) * x - R(2, 3)) * sp.log(3 * x + R(1, 2))),
 ]
 
