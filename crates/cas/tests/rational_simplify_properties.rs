@@ -403,10 +403,19 @@ proptest! {
     fn no_operation_panics(tree in wide_tree()) {
         let Some(value) = tree.build() else { return Ok(()) };
         let x = sym("x");
-        // numer_denom, is_zero and integrate_definite are checked for panics only here.
-        let _ = symlab_cas::numer_denom(value);
-        let _ = is_zero(value);
+        // integrate_definite is checked for panics only here (its values by tests/integration.rs).
         let _ = symlab_cas::integrate_definite(value, x, Expr::zero(), Expr::one());
+        if let Ok((numerator, denominator)) = symlab_cas::numer_denom(value) {
+            prop_assert!(!denominator.is_zero(), "{:?}: a zero denominator", value);
+            prop_assert!(!matches!(is_zero(value - numerator / denominator), ZeroTest::NumericallyNonzero { .. } | ZeroTest::Proved(false)),
+                "{:?}: numer_denom gave {:?} / {:?}", value, numerator, denominator);
+        }
+        // A value proved zero is zero wherever it can be evaluated.
+        if is_zero(value) == ZeroTest::Proved(true)
+            && let Some((at_point, _)) = comparable(value, Expr::zero(), [0.731, 1.37, -0.59])
+        {
+            prop_assert!(close(at_point, 0.0), "{:?} is proved zero but is {} at a point", value, at_point);
+        }
         for (operation, result) in [("together", together(value)), ("factor", factor(value))] {
             if let Ok(result) = result {
                 prop_assert!(!matches!(is_zero(value - result), ZeroTest::NumericallyNonzero { .. } | ZeroTest::Proved(false)),

@@ -341,6 +341,37 @@ mod tests {
         );
         let coupled = matrix![[-a, w, 0], [-w, -a, 0], [1, 0, -b]];
         assert_is_exponential(&coupled, &coupled.expm(t).unwrap());
+        // The lab's damped oscillator driving a first-order lag: −2α ± 2i√(2 − α²) and −1.
+        let alpha = sym("alpha").assume(in_open(0, 1));
+        let driven = matrix![[0, 1, 0], [-8, -4 * alpha, 0], [1, 0, -1]];
+        let exponential = driven.expm(t).unwrap();
+        assert_is_exponential(&driven, &exponential);
+        // By hand, the lag's response to the first state: x₃ = ∫₀ᵗ e^{−(t−τ)} x₁(τ) dτ with
+        // x₁ = e^{At}₁₁, so at α = 1/2, t = 1 it is a convolution computed here by Simpson's rule.
+        let (alpha_value, time_value) = (0.5f64, 1.0f64);
+        let nu = 2.0 * (2.0 - alpha_value * alpha_value).sqrt();
+        let first = |tau: f64| {
+            (-2.0 * alpha_value * tau).exp()
+                * ((nu * tau).cos() + 2.0 * alpha_value / nu * (nu * tau).sin())
+        };
+        let steps = 2000;
+        let h = time_value / f64::from(steps);
+        let mut simpson = 0.0;
+        for k in 0..=steps {
+            let tau = f64::from(k) * h;
+            let weight = if k == 0 || k == steps {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            simpson += weight * (-(time_value - tau)).exp() * first(tau);
+        }
+        simpson *= h / 3.0;
+        let values = std::collections::HashMap::from([(alpha, alpha_value), (t, time_value)]);
+        let got = exponential[(2, 0)].eval_f64(&values).unwrap();
+        assert!((got - simpson).abs() < 1e-10, "{got} vs {simpson}");
     }
 
     #[test]
