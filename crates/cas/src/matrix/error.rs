@@ -68,13 +68,13 @@ pub enum MatrixError {
     /// The eigenvalues could not be found (see [`RootsError`]).
     #[error("eig: {0}")]
     Roots(#[from] RootsError),
+    /// An entry could not be brought to rational normal form.
+    #[error(transparent)]
+    Simplify(#[from] SimplifyError),
     /// An entry could not be differentiated.
     #[error(transparent)]
     Calculus(#[from] CalculusError),
     /// Arithmetic on the entries failed.
     #[error(transparent)]
     Math(#[from] MathError),
-    /// An entry could not be brought to rational normal form.
-    #[error(transparent)]
-    Simplify(#[from] SimplifyError),
 }

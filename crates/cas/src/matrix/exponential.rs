@@ -30,52 +30,7 @@ use super::{Matrix, MatrixError};
 use crate::expr::Expr;
 use crate::integrate::complex_multiply;
 use crate::ops::{cos, exp, sin, sqrt};
-use crate::sign::{SignOutcome, is_real, sign_of};
-use crate::simplify::simplify;
-use crate::solve::RootValue;
-
-/// One function tᵏ e^{μt}·f(νt) of the real fundamental system, f = cos, sin or 1.
-struct FundamentalSolution {
-    power: u32,
-    rate: Expr,
-    /// `None` for a real eigenvalue; `Some((ν, is_sine))` for a conjugate pair μ ± iν.
-    oscillation: Option<(Expr, bool)>,
-}
-
-impl FundamentalSolution {
-    /// φ⁽ⁱ⁾(0) = i!/(i−k)! · Re or Im of (μ + iν)^{i−k} (zero for i < k).
-    fn derivative_at_zero(&self, order: u32) -> Result<Expr, MatrixError> {
-        if order < self.power {
-            return Ok(Expr::zero());
-        }
-        let falling_factorial: i64 = (order - self.power + 1..=order).map(i64::from).product();
-        let frequency = self
-            .oscillation
-            .as_ref()
-            .map_or(Expr::zero(), |(nu, _)| *nu);
-        let mut power = (Expr::one(), Expr::zero());
-        for _ in 0..order - self.power {
-            power = complex_multiply(power, (self.rate, frequency))?;
-        }
-        let part = match self.oscillation {
-            Some((_, true)) => power.1,
-            _ => power.0,
-        };
-        Ok(Expr::integer(falling_factorial).try_mul(part)?)
-    }
-
-    fn value(&self, t: Expr) -> Result<Expr, MatrixError> {
-        let mut factors = vec![
-            t.try_pow(Expr::integer(i64::from(self.power)))?,
-            exp(self.rate.try_mul(t)?),
-        ];
-        if let Some((nu, is_sine)) = self.oscillation {
-            let angle = nu.try_mul(t)?;
-            factors.push(if is_sine { sin(angle) } else { cos(angle) });
-        }
-        Ok(crate::ops::try_product(&factors)?)
-    }
-}
+use crate::sign::{SignOutcome, sign_of};
 
 impl Matrix {
     /// e^{At} for this square matrix A and the time variable `t`.
@@ -124,6 +79,7 @@ impl Matrix {
     }
 
     fn expm_by_fundamental_solutions(&self, t: Expr) -> Result<Matrix, MatrixError> {
+        use crate::solve::RootValue;
         let no_closed_form = |reason: String| MatrixError::NoClosedForm {
             operation: "expm",
             reason,
@@ -135,7 +91,7 @@ impl Matrix {
         let mut basis = Vec::new();
         for eigenvalue in &eigenvalues {
             let node = match &eigenvalue.value {
-                RootValue::Exact(value) if is_real(*value) => (*value, None),
+                RootValue::Exact(value) if crate::sign::is_real(*value) => (*value, None),
                 RootValue::Exact(value) => {
                     return Err(no_closed_form(format!(
                         "whether the eigenvalue {} is real or complex is not decided by the assumptions; add assumptions or substitute values",
@@ -211,7 +167,7 @@ impl Matrix {
                     coefficient = coefficient.try_add(&power.try_scale(weight)?)?;
                 }
             }
-            let coefficient = coefficient.map(simplify)?;
+            let coefficient = coefficient.map(crate::simplify::simplify)?;
             if coefficient.is_zero() {
                 continue;
             }
@@ -219,6 +175,49 @@ impl Matrix {
         }
         // Not expanded: each entry stays a sum of coefficient × fundamental solution.
         Ok(result)
+    }
+}
+
+/// One function tᵏ e^{μt}·f(νt) of the real fundamental system, f = cos, sin or 1.
+struct FundamentalSolution {
+    power: u32,
+    rate: Expr,
+    /// `None` for a real eigenvalue; `Some((ν, is_sine))` for a conjugate pair μ ± iν.
+    oscillation: Option<(Expr, bool)>,
+}
+
+impl FundamentalSolution {
+    /// φ⁽ⁱ⁾(0) = i!/(i−k)! · Re or Im of (μ + iν)^{i−k} (zero for i < k).
+    fn derivative_at_zero(&self, order: u32) -> Result<Expr, MatrixError> {
+        if order < self.power {
+            return Ok(Expr::zero());
+        }
+        let falling_factorial: i64 = (order - self.power + 1..=order).map(i64::from).product();
+        let frequency = self
+            .oscillation
+            .as_ref()
+            .map_or(Expr::zero(), |(nu, _)| *nu);
+        let mut power = (Expr::one(), Expr::zero());
+        for _ in 0..order - self.power {
+            power = complex_multiply(power, (self.rate, frequency))?;
+        }
+        let part = match self.oscillation {
+            Some((_, true)) => power.1,
+            _ => power.0,
+        };
+        Ok(Expr::integer(falling_factorial).try_mul(part)?)
+    }
+
+    fn value(&self, t: Expr) -> Result<Expr, MatrixError> {
+        let mut factors = vec![
+            t.try_pow(Expr::integer(i64::from(self.power)))?,
+            exp(self.rate.try_mul(t)?),
+        ];
+        if let Some((nu, is_sine)) = self.oscillation {
+            let angle = nu.try_mul(t)?;
+            factors.push(if is_sine { sin(angle) } else { cos(angle) });
+        }
+        Ok(crate::ops::try_product(&factors)?)
     }
 }
 
