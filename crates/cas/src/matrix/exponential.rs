@@ -86,9 +86,9 @@ impl Matrix {
         };
         let n = self.n_rows();
         let eigenvalues = self.eig()?;
-        // (real part, imaginary part or None) of each distinct eigenvalue, checked distinct.
-        let mut nodes: Vec<(Expr, Option<Expr>)> = Vec::new();
-        let mut basis = Vec::new();
+        // (real part, imaginary part or None) of each distinct eigenvalue, checked distinct,
+        // with its multiplicity.
+        let mut nodes: Vec<((Expr, Option<Expr>), u32)> = Vec::new();
         for eigenvalue in &eigenvalues {
             let node = match &eigenvalue.value {
                 RootValue::Exact(value) if crate::sign::is_real(*value) => (*value, None),
@@ -108,16 +108,32 @@ impl Matrix {
                     ));
                 }
             };
-            for earlier in &nodes {
-                if !provably_distinct(earlier, &node)? {
-                    return Err(no_closed_form(format!(
-                        "whether the eigenvalues {} and {} are equal depends on values the assumptions do not decide; add assumptions or substitute values",
-                        describe(earlier),
-                        describe(&node)
-                    )));
+            let mut merged = false;
+            for (earlier, multiplicity) in &mut nodes {
+                match compare_eigenvalues(earlier, &node)? {
+                    Some(true) => {}
+                    Some(false) => {
+                        // The same eigenvalue written twice (from two diagonal blocks).
+                        *multiplicity += eigenvalue.multiplicity;
+                        merged = true;
+                        break;
+                    }
+                    None => {
+                        return Err(no_closed_form(format!(
+                            "whether the eigenvalues {} and {} are equal depends on values the assumptions do not decide; add assumptions or substitute values",
+                            describe(earlier),
+                            describe(&node)
+                        )));
+                    }
                 }
             }
-            for power in 0..eigenvalue.multiplicity {
+            if !merged {
+                nodes.push((node, eigenvalue.multiplicity));
+            }
+        }
+        let mut basis = Vec::new();
+        for (node, multiplicity) in nodes {
+            for power in 0..multiplicity {
                 match node.1 {
                     None => basis.push(FundamentalSolution {
                         power,
@@ -135,7 +151,6 @@ impl Matrix {
                     }
                 }
             }
-            nodes.push(node);
         }
         if basis.len() != n {
             return Err(no_closed_form(format!(
@@ -221,24 +236,33 @@ impl FundamentalSolution {
     }
 }
 
-/// True if the two eigenvalues (real part, imaginary part) differ for all allowed values.
-fn provably_distinct(
+/// Whether the two eigenvalues (real part, imaginary part) differ: `Some(true)` if they differ
+/// for all allowed values, `Some(false)` if they are equal, `None` if the assumptions do not
+/// decide it.
+fn compare_eigenvalues(
     left: &(Expr, Option<Expr>),
     right: &(Expr, Option<Expr>),
-) -> Result<bool, MatrixError> {
-    let nonzero = |value: Expr| -> Result<bool, MatrixError> {
-        Ok(matches!(
-            sign_of(value.expand()?),
-            SignOutcome::Positive | SignOutcome::Negative
-        ))
+) -> Result<Option<bool>, MatrixError> {
+    let differ = |left: Expr, right: Expr| -> Result<Option<bool>, MatrixError> {
+        Ok(
+            match sign_of(crate::simplify::simplify(left.try_sub(right)?)?) {
+                SignOutcome::Positive | SignOutcome::Negative => Some(true),
+                SignOutcome::Zero => Some(false),
+                _ => None,
+            },
+        )
     };
     match (left.1, right.1) {
-        (None, None) => nonzero(left.0.try_sub(right.0)?),
+        (None, None) => differ(left.0, right.0),
         (Some(left_nu), Some(right_nu)) => {
-            Ok(nonzero(left.0.try_sub(right.0)?)? || nonzero(left_nu.try_sub(right_nu)?)?)
+            match (differ(left.0, right.0)?, differ(left_nu, right_nu)?) {
+                (Some(true), _) | (_, Some(true)) => Ok(Some(true)),
+                (Some(false), Some(false)) => Ok(Some(false)),
+                _ => Ok(None),
+            }
         }
         // A real eigenvalue never equals a member of a pair (whose imaginary part is positive).
-        _ => Ok(true),
+        _ => Ok(Some(true)),
     }
 }
 
@@ -398,6 +422,22 @@ mod tests {
             [0, 0, 0, 1]
         ];
         assert_eq!(shift.expm(t).unwrap().expand().unwrap(), expected);
+        // Two copies of one rotation generator: a repeated pair ±i without Jordan block.
+        let twice = matrix![[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1], [0, 0, -1, 0]];
+        let expected = matrix![
+            [cos(t), sin(t), 0, 0],
+            [-sin(t), cos(t), 0, 0],
+            [0, 0, cos(t), sin(t)],
+            [0, 0, -sin(t), cos(t)]
+        ];
+        assert_eq!(twice.expm(t).unwrap().expand().unwrap(), expected);
+        // The same eigenvalue λ written differently in two blocks: λ and (λ² + λ)/(λ + 1).
+        let written_twice = matrix![
+            [lambda, 0, 0],
+            [0, (lambda.pow(2) + lambda) / (lambda + 1), 1],
+            [0, 0, 2 * lambda]
+        ];
+        assert_is_exponential(&written_twice, &written_twice.expm(t).unwrap());
         // Two independent rotation generators: rotations by t and by 2t.
         let rotations = matrix![[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 2], [0, 0, -2, 0]];
         let expected = matrix![
