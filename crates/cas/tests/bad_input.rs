@@ -98,6 +98,41 @@ fn a_singular_matrix_has_no_inverse_and_says_its_rank() {
 }
 
 #[test]
+fn a_matrix_exponential_without_a_closed_form_says_why() {
+    let t = time();
+    // s³ − 3s + 1 has no rational root (±1 are not roots), so it is irreducible over Q; its
+    // real roots 2cos(2π/9), 2cos(4π/9), 2cos(8π/9) have no real radical form (the casus
+    // irreducibilis).
+    let companion = matrix![[0, 1, 0], [0, 0, 1], [-1, 3, 0]];
+    let error = companion.expm(t).unwrap_err();
+    assert!(
+        matches!(
+            error,
+            MatrixError::NoClosedForm {
+                operation: "expm",
+                ..
+            }
+        ),
+        "{error:?}"
+    );
+    assert!(
+        error
+            .to_string()
+            .starts_with("expm: the characteristic polynomial has a factor of degree 3"),
+        "{error}"
+    );
+    // With k unknown, k and 1 may be equal (a Jordan block) or not: the form of e^{At} differs.
+    let k = sym("k").assume(symlab_cas::positive());
+    let error = matrix![[k, 0, 0], [0, 1, 0], [0, 0, 2]]
+        .expm(t)
+        .unwrap_err();
+    assert!(
+        error.to_string().contains("are equal depends on values"),
+        "{error}"
+    );
+}
+
+#[test]
 fn an_inconsistent_system_is_an_outcome_with_its_proof() {
     // x + y = 1 and 2x + 2y = 3: twice the first equation reads 2 = 3.
     let a = matrix![[1, 1], [2, 2]];
