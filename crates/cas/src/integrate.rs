@@ -44,6 +44,9 @@
 //!    constant term of the one without logarithm is dropped (a constant of integration).
 //!    `xⁿ log(a·x + b)` with `n < 0` and `b ≠ 0` is a dilogarithm, not elementary, and is
 //!    declined.
+//! 4. **Polynomial times an arctangent**: `c · xⁿ · atan(a·x + b)` with `n ≥ 0`, by parts once:
+//!    with `Q = c·x^{n+1}/(n+1)`, `∫ c·xⁿ atan(u) dx = Q·atan(u) − ∫ Q·a/(1 + u²) dx`, and the
+//!    remaining integrand is rational (class 2).
 //!
 //! Definite integrals are `F(b) − F(a)` with `log|f|` in place of `log f`,
 //! after checking (when both limits are numbers) that no real root of a
@@ -74,7 +77,7 @@ pub enum IntegrationError {
         "integrate: the term `{term}` is outside what is supported ({reason}); supported are sums of \
          products of polynomials, exp and sin/cos of linear arguments, rational functions whose \
          denominators factor over Q into factors of degree 1 and 2 in the variable, and polynomials \
-         times powers of log(a*x + b)"
+         times powers of log(a*x + b) or times atan(a*x + b)"
     )]
     Unsupported {
         /// The term, in input form.
@@ -216,6 +219,11 @@ impl Integrator {
                 results.push(self.integrate_exponential_term(parsed)?);
             } else if let Some(parsed) = self.logarithmic_term(term)? {
                 logarithmic_terms.push((term, parsed));
+            } else if let Some((integrated_part, remaining_integrand)) =
+                self.arctangent_term(term)?
+            {
+                results.push(integrated_part);
+                rational_terms.push(remaining_integrand);
             } else if self.is_rational_in_variable(term)? {
                 rational_terms.push(term);
             } else {
@@ -252,6 +260,10 @@ impl Integrator {
                 );
             }
             if let Node::Function(kind, args) = base.node() {
+                if *kind == FunctionKind::Atan {
+                    return "an arctangent is supported only as atan(a*x + b) times a polynomial"
+                        .to_string();
+                }
                 if *kind == FunctionKind::Log {
                     return "a logarithm is supported only as a power of log(a*x + b) times a \
                             polynomial and a power of a*x + b"
@@ -570,6 +582,64 @@ impl Integrator {
             intercept,
             log_power,
         }))
+    }
+
+    /// A class-4 term `c · xⁿ · atan(a·x + b)` integrated by parts: `Q·atan(u)` and the
+    /// rational integrand `−Q·a/(1 + u²)` still to integrate, or `None` if the term is not of
+    /// that form.
+    fn arctangent_term(&self, term: Expr) -> Result<Option<(Expr, Expr)>, IntegrationError> {
+        let mut constant_factors = Vec::new();
+        let mut power = 0i64;
+        let mut arctangent = None;
+        for (base, exponent) in product_factors(term) {
+            if !base.has(self.variable) && !exponent.has(self.variable) {
+                constant_factors.push(canonical::pow(base, exponent)?);
+                continue;
+            }
+            let Some(integer_exponent) = exponent.as_i64() else {
+                return Ok(None);
+            };
+            if base == self.variable && (0..=64).contains(&integer_exponent) {
+                power += integer_exponent;
+                continue;
+            }
+            match base.node() {
+                Node::Function(FunctionKind::Atan, args)
+                    if integer_exponent == 1 && arctangent.is_none() =>
+                {
+                    arctangent = Some((base, args[0]));
+                }
+                _ => return Ok(None),
+            }
+        }
+        let Some((arctangent, argument)) = arctangent else {
+            return Ok(None);
+        };
+        if power > 64 {
+            return Ok(None);
+        }
+        let Some((slope, _)) = self.linear(argument)? else {
+            return Ok(None);
+        };
+        let antiderivative_of_polynomial = canonical::mul(&[
+            canonical::mul(&constant_factors)?,
+            canonical::pow(self.variable, Expr::integer(power + 1))?,
+            Expr::rational(Rational::new(1, power + 1).unwrap_or_else(Rational::one)),
+        ])?;
+        let derivative_of_arctangent = canonical::mul(&[
+            slope,
+            canonical::pow(
+                canonical::add(&[Expr::one(), canonical::pow(argument, Expr::integer(2))?])?,
+                Expr::integer(-1),
+            )?,
+        ])?;
+        Ok(Some((
+            canonical::mul(&[antiderivative_of_polynomial, arctangent])?,
+            canonical::neg(canonical::mul(&[
+                antiderivative_of_polynomial,
+                derivative_of_arctangent,
+            ])?)?,
+        )))
     }
 
     /// Integrates class-3 terms, collecting those with the same logarithm: one polynomial

@@ -108,6 +108,14 @@ fn polynomials_times_powers_of_logarithms_differentiate_back() {
             (a * x + b).pow(2) * log(a * x + b),
         ),
         ("log_with_other_classes", log(x) + x * exp(x) + 1 / (x + 1)),
+        ("arctangent", atan(x)),
+        ("polynomial_arctangent", (x.pow(2) - 3 * x + 2) * atan(x)),
+        ("shifted_arctangent", x * atan(2 * x - 1)),
+        ("symbolic_arctangent", b * x.pow(2) * atan(a * x + b)),
+        (
+            "arctangent_with_rational_terms",
+            atan(x) + 1 / (x.pow(2) + 1),
+        ),
     ];
     for (name, integrand) in cases {
         check_antiderivative(name, integrand);
@@ -140,6 +148,11 @@ fn logarithm_closed_forms_by_hand() {
     assert_eq!(
         integrate(log(x) / x.pow(2), x).unwrap(),
         (-log(x) / x - 1 / x).expand().unwrap()
+    );
+    // By parts with u = atan x, dv = dx: x·atan x − ∫ x/(1 + x²) dx = x·atan x − log(x² + 1)/2.
+    assert_eq!(
+        integrate(atan(x), x).unwrap(),
+        x * atan(x) - log(x.pow(2) + 1) / 2
     );
     // (2x + 1)·log(2x + 1)/2 − (2x + 1)/2, without the constant −1/2.
     assert_eq!(
@@ -273,6 +286,8 @@ fn unsupported_integrands_are_errors_naming_the_term() {
         ("exponential_integral", exp(x) * log(x), "log(x)"),
         ("two_logarithms", log(x) * log(x + 1), "log(x)"),
         ("logarithm_of_quadratic", log(x.pow(2) + 1), "log(x^2 + 1)"),
+        ("arctangent_squared", atan(x).pow(2), "atan(x)"),
+        ("arctangent_over_x", atan(x) / x, "atan(x)"),
         ("absolute_value", abs(x), "abs(x)"),
     ];
     for (name, integrand, named) in cases {

@@ -1,5 +1,6 @@
-//! symlab against SymPy: `integrate` of polynomials times powers of logarithms and `expm` of
-//! 3×3 to 5×5 matrices, compared with reference results computed by an independent engine.
+//! symlab against SymPy: `integrate` of polynomials times powers of logarithms (or times an
+//! arctangent) and `expm` of 3×3 to 5×5 matrices, compared with reference results computed by
+//! an independent engine.
 //!
 //! The cases and SymPy's answers are in `tests/reference/log_integrals.json` and
 //! `tests/reference/matrix_exponentials.json`, written by
@@ -22,7 +23,7 @@ const MATRIX_EXPONENTIALS: &str = include_str!("reference/matrix_exponentials.js
 #[test]
 fn antiderivatives_of_polynomials_times_logarithms_agree_with_sympy() {
     let x = sym("x");
-    let problems = run(LOG_INTEGRALS, 16, |case, symbols| {
+    let problems = run(LOG_INTEGRALS, 19, |case, symbols| {
         let integrand = parse(text_field(case, "integrand"), symbols)?;
         let expected = parse(text_field(case, "sympy"), symbols)?;
         let ours = integrate(integrand, x).map_err(|error| error.to_string())?;

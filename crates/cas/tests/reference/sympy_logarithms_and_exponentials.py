@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Reference results for `tests/logarithm_and_exponential_reference.rs`, computed by SymPy.
 
-Writes `log_integrals.json` (antiderivatives of polynomials times powers of logarithms) and
+Writes `log_integrals.json` (antiderivatives of polynomials times powers of logarithms or times
+an arctangent) and
 `matrix_exponentials.json` (e^{At} for 3×3 to 5×5 matrices with complex pairs, repeated
 eigenvalues, Jordan blocks and positive parameters) next to this script. Expressions are in
 symlab's ASCII input form (`parse_expr`). Each case carries deterministic sample points at which
@@ -54,7 +55,7 @@ class InputFormPrinter(StrPrinter):
 def to_input(expr):
     expr = sp.sympify(expr)
     for function in expr.atoms(sp.Function):
-        if not isinstance(function, (sp.exp, sp.sin, sp.cos, sp.log)):
+        if not isinstance(function, (sp.exp, sp.sin, sp.cos, sp.log, sp.atan)):
             raise ValueError("unsupported function %s in %s" % (function.func, expr))
     return InputFormPrinter().doprint(expr)
 
@@ -136,6 +137,9 @@ INTEGRAL_CASES = [
     integral("log_over_its_argument", sp.log(x + 1) / (x + 1)),
     integral("log_squared_over_argument_squared", sp.log(2 * x + 3) ** 2 / (2 * x + 3) ** 2),
     integral("polynomial_over_the_argument", x**2 * sp.log(x + 1) / (x + 1)),
+    integral("arctangent", sp.atan(x)),
+    integral("polynomial_arctangent", (x**2 - 3 * x + 2) * sp.atan(x)),
+    integral("symbolic_arctangent", b * x**2 * sp.atan(a * x + b)),
     integral("rational_coefficients", (R(1, 2) * x - R(2, 3)) * sp.log(3 * x + R(1, 2))),
 ]
 
