@@ -7,6 +7,7 @@ use thiserror::Error;
 
 use crate::calculus::CalculusError;
 use crate::error::MathError;
+use crate::kernels::SimplifyError;
 use crate::solve::RootsError;
 
 /// Why a matrix operation has no result.
@@ -67,6 +68,9 @@ pub enum MatrixError {
     /// The eigenvalues could not be found (see [`RootsError`]).
     #[error("eig: {0}")]
     Roots(#[from] RootsError),
+    /// An entry could not be brought to rational normal form.
+    #[error(transparent)]
+    Simplify(#[from] SimplifyError),
     /// An entry could not be differentiated.
     #[error(transparent)]
     Calculus(#[from] CalculusError),
