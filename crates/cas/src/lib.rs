@@ -139,3 +139,19 @@ pub use crate::simplify::{
     MAX_AUTOMATIC_FACTOR_DEGREE, MAX_EXPANSION_GROWTH, MAX_GROWTH_RATIO, SIMPLIFY_TERM_BUDGET,
     ZeroTest, expression_size, is_zero, prove_equal, simplify,
 };
+
+// series and limits
+mod series;
+pub use crate::series::{
+    MAX_ORDER, SeriesCheck, SeriesError, SeriesExpansion, series, series_at_infinity, taylor,
+};
+mod limit;
+pub use crate::limit::{Approach, Limit, LimitError, limit, limit_directed};
+
+// vector calculus, coefficients and rewriting
+mod polynomial_parts;
+mod rewrite;
+mod vector_calculus;
+pub use crate::polynomial_parts::{CoefficientsError, coeffs, coeffs_with_terms, numden};
+pub use crate::rewrite::{RewriteError, RewriteTarget, rewrite};
+pub use crate::vector_calculus::{curl, divergence, gradient, hessian};

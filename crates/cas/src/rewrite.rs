@@ -1,0 +1,114 @@
+//! MATLAB's `rewrite` for the conversions the engine's expression model can hold: tangents
+//! as sines over cosines, and sines and cosines as tangents of the half angle.
+//!
+//! The other conversions a student meets are absent on purpose: exp ↔ sin/cos needs the
+//! imaginary unit, which the engine does not have (its expressions are real), and sinh/cosh
+//! have no nodes of their own (`sinh` and `cosh` build exponentials, so `exp` is already
+//! their rewritten form).
+//!
+//! Invariant: the result equals the input wherever both are defined; it is checked with
+//! `is_zero` before it is returned.
+
+use thiserror::Error;
+
+use crate::error::MathError;
+use crate::expr::{Expr, FunctionKind, View};
+use crate::ops::{cos, sin, tan};
+use crate::simplify::{ZeroTest, is_zero};
+
+/// The form `rewrite` converts to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RewriteTarget {
+    /// `tan(u) → sin(u)/cos(u)` (MATLAB's `rewrite(f, 'sincos')`).
+    SinCos,
+    /// `sin(u) → 2 tan(u/2)/(1 + tan²(u/2))`, `cos(u) → (1 − tan²(u/2))/(1 + tan²(u/2))`
+    /// (MATLAB's `rewrite(f, 'tan')`).
+    Tan,
+}
+
+/// Why `rewrite` failed.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum RewriteError {
+    /// Building the rewritten expression failed.
+    #[error("rewrite: {0}")]
+    Math(#[from] MathError),
+    /// The rewritten expression did not check out equal to the input (an engine bug, reported).
+    #[error("rewrite: the rewritten form of `{expression}` is not equal to it")]
+    CheckFailed {
+        /// The expression, in input form.
+        expression: String,
+    },
+}
+
+/// `f` with its trigonometric functions rewritten in the `target` form (MATLAB's
+/// `rewrite(f, target)`).
+///
+/// ```
+/// use symlab_cas::{cos, rewrite, sin, sym, tan, RewriteTarget};
+/// let x = sym("x");
+/// assert_eq!(rewrite(tan(x), RewriteTarget::SinCos).unwrap(), sin(x) / cos(x));
+/// let half = tan(x / 2);
+/// assert_eq!(rewrite(sin(x), RewriteTarget::Tan).unwrap(), 2 * half / (1 + half.pow(2)));
+/// ```
+pub fn rewrite(f: Expr, target: RewriteTarget) -> Result<Expr, RewriteError> {
+    let rewritten = rewrite_node(f, target)?;
+    if rewritten != f {
+        match is_zero(f - rewritten) {
+            ZeroTest::Proved(true) | ZeroTest::NumericallyZero { .. } => {}
+            _ => {
+                return Err(RewriteError::CheckFailed {
+                    expression: f.to_input(),
+                });
+            }
+        }
+    }
+    Ok(rewritten)
+}
+
+fn rewrite_node(f: Expr, target: RewriteTarget) -> Result<Expr, MathError> {
+    let inner = crate::stack::deep(|| f.map_children(|child| rewrite_node(child, target)))?;
+    let View::Function { kind, args } = inner.view() else {
+        return Ok(inner);
+    };
+    let [argument] = args else {
+        return Ok(inner);
+    };
+    let argument = *argument;
+    Ok(match (target, kind) {
+        (RewriteTarget::SinCos, FunctionKind::Tan) => sin(argument).try_div(cos(argument))?,
+        (RewriteTarget::Tan, FunctionKind::Sin | FunctionKind::Cos) => {
+            let half = tan(argument.try_div(Expr::integer(2))?);
+            let square = half.try_pow(Expr::integer(2))?;
+            let denominator = Expr::one().try_add(square)?;
+            let numerator = if kind == FunctionKind::Sin {
+                Expr::integer(2).try_mul(half)?
+            } else {
+                Expr::one().try_sub(square)?
+            };
+            numerator.try_div(denominator)?
+        }
+        _ => inner,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assume::sym;
+    use crate::ops::exp;
+
+    #[test]
+    fn rewrites_reach_inside_other_expressions() {
+        let x = sym("x");
+        assert_eq!(
+            rewrite(exp(tan(x)) + tan(2 * x), RewriteTarget::SinCos).unwrap(),
+            exp(sin(x) / cos(x)) + sin(2 * x) / cos(2 * x)
+        );
+        let half = tan(x / 2);
+        assert_eq!(
+            rewrite(cos(x), RewriteTarget::Tan).unwrap(),
+            (1 - half.pow(2)) / (1 + half.pow(2))
+        );
+        assert_eq!(rewrite(x.pow(2), RewriteTarget::Tan).unwrap(), x.pow(2));
+    }
+}
