@@ -418,16 +418,38 @@ impl LimitFinder {
         }
     }
 
-    /// ∞ − ∞: combine over a common denominator and try again as a quotient.
+    /// ∞ − ∞: combine over a common denominator and try again as a quotient; failing that,
+    /// factor out a growing term t: if f/t tends to a non-zero c, f behaves like c·t.
     fn indeterminate_sum(&self, f: Expr, depth: usize) -> Found {
         let combined = crate::rational_function::together(f).map_err(|error| error.to_string())?;
         let (numerator, denominator) = combined.numer_denom();
-        if denominator.is_one() {
-            return Err("an ∞ − ∞ form that does not combine into a quotient".to_string());
+        let mut last_error = "an ∞ − ∞ form that does not combine into a quotient".to_string();
+        if !denominator.is_one() {
+            let top = self.find(numerator, depth + 1)?;
+            let bottom = self.find(denominator, depth + 1)?;
+            match self.quotient(numerator, denominator, top, bottom, depth + 1) {
+                Ok(found) => return Ok(found),
+                Err(error) => last_error = error,
+            }
         }
-        let top = self.find(numerator, depth + 1)?;
-        let bottom = self.find(denominator, depth + 1)?;
-        self.quotient(numerator, denominator, top, bottom, depth + 1)
+        let View::Add { terms, .. } = f.view() else {
+            return Err(last_error);
+        };
+        for term in terms {
+            let term = term.rest * term.coefficient;
+            let growth = self.find(term, depth + 1)?;
+            if !growth.is_infinite() {
+                continue;
+            }
+            let ratio = (f / term).expand().map_err(|error| error.to_string())?;
+            if let Ok(Extended::Finite(c)) = self.find(ratio, depth + 1)
+                && !c.is_zero()
+            {
+                return multiply(Extended::Finite(c), growth)?
+                    .ok_or_else(|| "an indeterminate sum".to_string());
+            }
+        }
+        Err(last_error)
     }
 
     /// 0·∞: write the product as a quotient of the vanishing part by the reciprocal of the
@@ -550,7 +572,8 @@ impl LimitFinder {
         };
         let mut samples = Vec::new();
         for k in 1..=9 {
-            let step = 10f64.powi(-k);
+            // Distances 4⁻¹ … 4⁻⁹: growth such as e^(1/h) stays finite at the first few.
+            let step = 4f64.powi(-k);
             let x_value = match (self.approach, point) {
                 (Approach::Right(_), Some(a)) => a + step.max(a.abs() * step),
                 (Approach::Left(_), Some(a)) => a - step.max(a.abs() * step),

@@ -77,7 +77,7 @@ fn rewrite_node(f: Expr, target: RewriteTarget) -> Result<Expr, MathError> {
     Ok(match (target, kind) {
         (RewriteTarget::SinCos, FunctionKind::Tan) => sin(argument).try_div(cos(argument))?,
         (RewriteTarget::Tan, FunctionKind::Sin | FunctionKind::Cos) => {
-            let half = tan(argument.try_div(Expr::integer(2))?);
+            let half = tan(argument.try_div(Expr::integer(2))?.expand()?);
             let square = half.try_pow(Expr::integer(2))?;
             let denominator = Expr::one().try_add(square)?;
             let numerator = if kind == FunctionKind::Sin {

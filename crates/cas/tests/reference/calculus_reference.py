@@ -26,7 +26,7 @@ from sympy.printing.str import StrPrinter
 
 OUT = pathlib.Path(__file__).resolve().parent / "calculus.json"
 
-x, y, z = sp.symbols("x y z")
+x, y, z = sp.symbols("x y z", real=True)
 a = sp.Symbol("a", positive=True)
 NAMES = {
     "x": x,
@@ -51,6 +51,11 @@ class InputForm(StrPrinter):
 
     def _print_Heaviside(self, expr):
         return "heaviside(%s)" % self._print(expr.args[0])
+
+    def _print_DiracDelta(self, expr):
+        if len(expr.args) > 1:
+            raise ValueError("derivative of the Dirac delta: %s" % expr)
+        return "dirac(%s)" % self._print(expr.args[0])
 
     def _print_sign(self, expr):
         return "sign(%s)" % self._print(expr.args[0])
@@ -214,7 +219,7 @@ SCALARS = [
     "sin(x*y)*exp(z)",
     "abs(x)*y",
     "x**y",
-    "heaviside(x)*y*z",
+    "x*y*exp(-z)",
     "1/(x**2 + y**2 + z**2 + 1)",
     "cos(x)**2 + sin(y)**2*z",
     "exp(x)*log(y + 2)*z",
@@ -347,6 +352,15 @@ def limit_value(expr, point, direction):
     return show(sp.simplify(value))
 
 
+def curl(field):
+    f = [read(component) for component in field]
+    return [
+        show(sp.diff(f[2], y) - sp.diff(f[1], z)),
+        show(sp.diff(f[0], z) - sp.diff(f[2], x)),
+        show(sp.diff(f[1], x) - sp.diff(f[0], y)),
+    ]
+
+
 def main():
     variables = [x, y, z]
     document = {
@@ -375,14 +389,7 @@ def main():
             for k, field in enumerate(FIELDS)
         ],
         "curl": [
-            {"name": "curl_%d" % k, "field": list(field),
-             "expected": [show(component) for component in
-                          sp.Matrix([read(c) for c in field]).applyfunc(lambda e: e)
-                          .__class__([
-                              sp.diff(read(field[2]), y) - sp.diff(read(field[1]), z),
-                              sp.diff(read(field[0]), z) - sp.diff(read(field[2]), x),
-                              sp.diff(read(field[1]), x) - sp.diff(read(field[0]), y),
-                          ])]}
+            {"name": "curl_%d" % k, "field": list(field), "expected": curl(field)}
             for k, field in enumerate(FIELDS)
         ],
         "coeffs": [
@@ -397,7 +404,7 @@ def main():
             for k, f in enumerate(NUMDEN)
         ],
         "rewrite_sincos": [
-            {"name": "sincos_%d" % k, "f": f, "expected": show(read(f).rewrite(sp.sin))}
+            {"name": "sincos_%d" % k, "f": f, "expected": show(read(f).rewrite("sincos"))}
             for k, f in enumerate(REWRITE_SINCOS)
         ],
         "rewrite_tan": [

@@ -1,0 +1,269 @@
+//! symlab against SymPy: `taylor`, `series`, `limit`/`limit_directed`, `gradient`, `hessian`,
+//! `divergence`, `curl`, `coeffs`, `numden` and `rewrite` compared with reference results
+//! computed by an independent engine.
+//!
+//! The cases and SymPy's answers are in `tests/reference/calculus.json`, written by
+//! `tests/reference/calculus_reference.py` (which records the SymPy and mpmath versions; rerun it
+//! to regenerate the file). Results must agree exactly: a difference the engine's `is_zero`
+//! proves to vanish, or, for `rewrite`, the identical canonical expression.
+//!
+//! Nothing is skipped silently: a case symlab cannot do is listed in [`KNOWN_GAPS`] with the
+//! reason, every other case must pass, and every listed case must still fail, so that the list
+//! stays true as the engine grows.
+
+use serde_json::Value;
+use symlab_cas::{
+    Approach, Expr, Limit, Parsed, RewriteTarget, ZeroTest, coeffs, coeffs_with_terms, curl,
+    divergence, gradient, hessian, is_zero, limit, limit_directed, numden, parse_with, positive,
+    rewrite, series, sym, taylor,
+};
+
+/// A case symlab does not do yet: it must fail.
+struct KnownGap {
+    section: &'static str,
+    case: &'static str,
+    reason: &'static str,
+}
+
+/// The cases symlab cannot do; every other case must pass.
+const KNOWN_GAPS: &[KnownGap] = &[];
+
+const REFERENCE: &str = include_str!("reference/calculus.json");
+
+fn symbols() -> [Expr; 4] {
+    [sym("x"), sym("y"), sym("z"), sym("a").assume(positive())]
+}
+
+fn read(text: &str) -> Expr {
+    match parse_with(text, &symbols()) {
+        Ok(Parsed::Expr(value)) => value,
+        other => panic!("`{text}` does not parse as an expression: {other:?}"),
+    }
+}
+
+fn text<'a>(case: &'a Value, field: &str) -> &'a str {
+    case[field]
+        .as_str()
+        .unwrap_or_else(|| panic!("case {case} has no text field {field}"))
+}
+
+fn texts(value: &Value) -> Vec<&str> {
+    value
+        .as_array()
+        .unwrap_or_else(|| panic!("{value} is not a list"))
+        .iter()
+        .map(|entry| {
+            entry
+                .as_str()
+                .unwrap_or_else(|| panic!("{entry} is not text"))
+        })
+        .collect()
+}
+
+/// `Ok(())` if `mine` and `expected` are proved equal.
+fn same(mine: Expr, expected: Expr) -> Result<(), String> {
+    match is_zero(mine - expected) {
+        ZeroTest::Proved(true) => Ok(()),
+        outcome => Err(format!(
+            "got {mine:?}, SymPy has {expected:?} (difference: {outcome:?})"
+        )),
+    }
+}
+
+fn same_lists(mine: &[Expr], expected: &[&str]) -> Result<(), String> {
+    if mine.len() != expected.len() {
+        return Err(format!("got {mine:?}, SymPy has {expected:?}"));
+    }
+    for (&entry, &reference) in mine.iter().zip(expected) {
+        same(entry, read(reference))?;
+    }
+    Ok(())
+}
+
+fn point_of(text: &str, direction: &str) -> Approach {
+    match (text, direction) {
+        ("oo", _) => Approach::PlusInfinity,
+        ("-oo", _) => Approach::MinusInfinity,
+        (value, "+") => Approach::Right(read(value)),
+        (value, _) => Approach::Left(read(value)),
+    }
+}
+
+fn run_case(section: &str, case: &Value) -> Result<(), String> {
+    let [x, y, z, _] = symbols();
+    let variables = [x, y, z];
+    let order = || case["order"].as_i64().unwrap_or_default();
+    match section {
+        "taylor" => {
+            let mine = taylor(read(text(case, "f")), x, read(text(case, "point")), order())
+                .map_err(|error| error.to_string())?;
+            same(mine, read(text(case, "expected")))
+        }
+        "series" => {
+            let mine = series(read(text(case, "f")), x, read(text(case, "point")), order())
+                .map_err(|error| error.to_string())?;
+            same(mine.polynomial, read(text(case, "expected")))
+        }
+        "limit" => {
+            let f = read(text(case, "f"));
+            let (point, direction) = (text(case, "point"), text(case, "direction"));
+            let mine = if direction == "+-" {
+                limit(f, x, read(point))
+            } else {
+                limit_directed(f, x, point_of(point, direction))
+            }
+            .map_err(|error| error.to_string())?;
+            match (text(case, "expected"), mine) {
+                ("oo", Limit::PlusInfinity)
+                | ("-oo", Limit::MinusInfinity)
+                | ("dne", Limit::DoesNotExist) => Ok(()),
+                (expected, Limit::Finite(value)) if !["oo", "-oo", "dne"].contains(&expected) => {
+                    same(value, read(expected))
+                }
+                (expected, mine) => Err(format!("got {mine}, SymPy has {expected}")),
+            }
+        }
+        "gradient" => {
+            let mine = gradient(read(text(case, "f")), &variables).map_err(|e| e.to_string())?;
+            same_lists(mine.entries(), &texts(&case["expected"]))
+        }
+        "hessian" => {
+            let mine = hessian(read(text(case, "f")), &variables).map_err(|e| e.to_string())?;
+            let rows = case["expected"].as_array().ok_or("no rows")?;
+            let expected: Vec<&str> = rows.iter().flat_map(texts).collect();
+            same_lists(mine.entries(), &expected)
+        }
+        "divergence" => {
+            let field: Vec<Expr> = texts(&case["field"]).into_iter().map(read).collect();
+            let mine = divergence(&field, &variables).map_err(|e| e.to_string())?;
+            same(mine, read(text(case, "expected")))
+        }
+        "curl" => {
+            let field: Vec<Expr> = texts(&case["field"]).into_iter().map(read).collect();
+            let mine = curl(&field, &variables).map_err(|e| e.to_string())?;
+            same_lists(mine.entries(), &texts(&case["expected"]))
+        }
+        "coeffs" => {
+            let p = read(text(case, "p"));
+            let mine = coeffs(p, x).map_err(|e| e.to_string())?;
+            same_lists(&mine, &texts(&case["expected"]))?;
+            let mut terms: Vec<Expr> = coeffs_with_terms(p, x)
+                .map_err(|e| e.to_string())?
+                .into_iter()
+                .map(|(_, term)| term)
+                .collect();
+            terms.reverse();
+            let degrees: Vec<Expr> = case["degrees"]
+                .as_array()
+                .ok_or("no degrees")?
+                .iter()
+                .map(|degree| x.pow(Expr::from(degree.as_i64().unwrap_or(-1))))
+                .collect();
+            if terms == degrees {
+                Ok(())
+            } else {
+                Err(format!("terms {terms:?}, SymPy has {degrees:?}"))
+            }
+        }
+        "numden" => {
+            let (numerator, denominator) =
+                numden(read(text(case, "f"))).map_err(|e| e.to_string())?;
+            same_lists(&[numerator, denominator], &texts(&case["expected"]))
+        }
+        "rewrite_sincos" | "rewrite_tan" => {
+            let target = if section == "rewrite_tan" {
+                RewriteTarget::Tan
+            } else {
+                RewriteTarget::SinCos
+            };
+            let mine = rewrite(read(text(case, "f")), target).map_err(|e| e.to_string())?;
+            let expected = read(text(case, "expected"));
+            if mine == expected {
+                Ok(())
+            } else {
+                Err(format!("got {mine:?}, SymPy has {expected:?}"))
+            }
+        }
+        other => Err(format!("unknown section {other}")),
+    }
+}
+
+fn run_section(section: &str, minimum_cases: usize) {
+    let document: Value = serde_json::from_str(REFERENCE).expect("the reference file is JSON");
+    assert!(
+        document["sympy_version"].is_string(),
+        "the SymPy version is recorded"
+    );
+    let cases = document[section]
+        .as_array()
+        .unwrap_or_else(|| panic!("no section {section}"));
+    assert!(
+        cases.len() >= minimum_cases,
+        "{section} has {} cases, fewer than {minimum_cases}",
+        cases.len()
+    );
+    let mut problems = Vec::new();
+    for case in cases {
+        let name = text(case, "name");
+        let gap = KNOWN_GAPS
+            .iter()
+            .find(|gap| gap.section == section && gap.case == name);
+        match (run_case(section, case), gap) {
+            (Ok(()), None) => {}
+            (Ok(()), Some(gap)) => problems.push(format!(
+                "{section}/{name} passes now; remove it from KNOWN_GAPS ({})",
+                gap.reason
+            )),
+            (Err(_), Some(_)) => {}
+            (Err(error), None) => problems.push(format!("{section}/{name}: {error}")),
+        }
+    }
+    for gap in KNOWN_GAPS.iter().filter(|gap| gap.section == section) {
+        if !cases.iter().any(|case| text(case, "name") == gap.case) {
+            problems.push(format!(
+                "KNOWN_GAPS names {}/{}, which is not a case",
+                section, gap.case
+            ));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn taylor_agrees_with_sympy() {
+    run_section("taylor", 40);
+}
+
+#[test]
+fn laurent_series_agree_with_sympy() {
+    run_section("series", 10);
+}
+
+#[test]
+fn limits_agree_with_sympy() {
+    run_section("limit", 40);
+}
+
+#[test]
+fn gradients_and_hessians_agree_with_sympy() {
+    run_section("gradient", 24);
+    run_section("hessian", 24);
+}
+
+#[test]
+fn divergences_and_curls_agree_with_sympy() {
+    run_section("divergence", 24);
+    run_section("curl", 24);
+}
+
+#[test]
+fn coeffs_and_numden_agree_with_sympy() {
+    run_section("coeffs", 20);
+    run_section("numden", 15);
+}
+
+#[test]
+fn rewrites_agree_with_sympy() {
+    run_section("rewrite_sincos", 12);
+    run_section("rewrite_tan", 12);
+}
