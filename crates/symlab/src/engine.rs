@@ -350,3 +350,16 @@ mod linear_algebra_tests {
         );
     }
 }
+
+// Series and limits print through the engine's printers (`O(…)` and ±∞ added by the engine).
+macro_rules! typeset_through_plain_printers {
+    ($($printable:ty),*) => {$(
+        impl Typeset for $printable {
+            fn typeset(&self) -> Formula {
+                Formula { latex: self.to_latex(), typst: self.to_typst(), text: self.to_plain() }
+            }
+        }
+    )*};
+}
+
+typeset_through_plain_printers!(symlab_cas::SeriesExpansion, symlab_cas::Limit);
