@@ -155,3 +155,7 @@ mod vector_calculus;
 pub use crate::polynomial_parts::{CoefficientsError, coeffs, coeffs_with_terms, numden};
 pub use crate::rewrite::{RewriteError, RewriteTarget, rewrite};
 pub use crate::vector_calculus::{curl, divergence, gradient, hessian};
+
+// arbitrary-precision numbers
+mod vpa;
+pub use crate::vpa::{MAX_VPA_DIGITS, VpaError, VpaValue, vpa};

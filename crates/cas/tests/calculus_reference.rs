@@ -1,6 +1,6 @@
 //! symlab against SymPy: `taylor`, `series`, `limit`/`limit_directed`, `gradient`, `hessian`,
 //! `divergence`, `curl`, `coeffs`, `numden` and `rewrite` compared with reference results
-//! computed by an independent engine.
+//! computed by an independent engine, and `vpa` digit for digit against mpmath.
 //!
 //! The cases and SymPy's answers are in `tests/reference/calculus.json`, written by
 //! `tests/reference/calculus_reference.py` (which records the SymPy and mpmath versions; rerun it
@@ -15,7 +15,7 @@ use serde_json::Value;
 use symlab_cas::{
     Approach, Expr, Limit, Parsed, RewriteTarget, ZeroTest, coeffs, coeffs_with_terms, curl,
     divergence, gradient, hessian, is_zero, limit, limit_directed, numden, parse_with, positive,
-    rewrite, series, sym, taylor,
+    rewrite, series, sym, taylor, vpa,
 };
 
 /// A case symlab does not do yet: it must fail.
@@ -184,6 +184,19 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
                 Err(format!("got {mine:?}, SymPy has {expected:?}"))
             }
         }
+        "vpa" => {
+            let digits = case["digits"].as_u64().unwrap_or_default() as usize;
+            let mine = vpa(read(text(case, "f")), digits).map_err(|e| e.to_string())?;
+            let expected = text(case, "expected");
+            if mine.to_scientific() == expected {
+                Ok(())
+            } else {
+                Err(format!(
+                    "got {}, mpmath has {expected}",
+                    mine.to_scientific()
+                ))
+            }
+        }
         other => Err(format!("unknown section {other}")),
     }
 }
@@ -266,4 +279,9 @@ fn coeffs_and_numden_agree_with_sympy() {
 fn rewrites_agree_with_sympy() {
     run_section("rewrite_sincos", 12);
     run_section("rewrite_tan", 12);
+}
+
+#[test]
+fn vpa_digits_agree_with_mpmath() {
+    run_section("vpa", 30);
 }

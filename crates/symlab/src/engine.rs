@@ -362,4 +362,8 @@ macro_rules! typeset_through_plain_printers {
     )*};
 }
 
-typeset_through_plain_printers!(symlab_cas::SeriesExpansion, symlab_cas::Limit);
+typeset_through_plain_printers!(
+    symlab_cas::SeriesExpansion,
+    symlab_cas::Limit,
+    symlab_cas::VpaValue
+);

@@ -63,9 +63,9 @@ pub mod prelude {
     };
     // Series, limits, vector calculus, coefficients and rewriting.
     pub use symlab_cas::{
-        Approach, Limit, LimitError, RewriteTarget, SeriesError, SeriesExpansion, coeffs,
-        coeffs_with_terms, curl, divergence, gradient, hessian, limit, limit_directed, numden,
-        rewrite, series, series_at_infinity, taylor,
+        Approach, Limit, LimitError, RewriteTarget, SeriesError, SeriesExpansion, VpaError,
+        VpaValue, coeffs, coeffs_with_terms, curl, divergence, gradient, hessian, limit,
+        limit_directed, numden, rewrite, series, series_at_infinity, taylor, vpa,
     };
     pub use symlab_numeric::{
         CompiledFunction, DMatrix, LinearSystem, MassMatrixModel, NumericError, NumericMethod,

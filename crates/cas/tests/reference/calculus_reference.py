@@ -325,6 +325,57 @@ REWRITE_TAN = [
 ]
 
 
+# ---- vpa: (name, expression, digits), evaluated by mpmath with 40 guard digits ----
+VPA = [
+    ("pi_30", "pi", 30),
+    ("pi_100", "pi", 100),
+    ("e_50", "exp(1)", 50),
+    ("sqrt2_40", "sqrt(2)", 40),
+    ("sqrt3_over_2", "sqrt(3)/2", 25),
+    ("log2_30", "log(2)", 30),
+    ("log10_20", "log(10)", 20),
+    ("sin1_35", "sin(1)", 35),
+    ("cos1_35", "cos(1)", 35),
+    ("tan1_20", "tan(1)", 20),
+    ("atan_half", "atan(1/2)", 30),
+    ("golden", "(1 + sqrt(5))/2", 40),
+    ("two_thirds", "2/3", 12),
+    ("minus_seven_ninths", "-7/9", 15),
+    ("exp_minus_100", "exp(-100)", 20),
+    ("exp_100", "exp(100)", 20),
+    ("pi_power_e", "pi**exp(1)", 30),
+    ("e_power_pi", "exp(pi)", 30),
+    ("root_cube_2", "2**(1/3)", 30),
+    ("sin_pi_over_7", "sin(pi/7)", 30),
+    ("gelfond_difference", "exp(pi) - pi", 25),
+    ("ramanujan", "exp(pi*sqrt(163))", 40),
+    ("small_difference", "sqrt(10001) - 100", 20),
+    ("abs_negative", "abs(sin(4))", 20),
+    ("sign_product", "sign(cos(2))*log(3)", 20),
+    ("atan_sum", "atan(2) + atan(3)", 30),
+    ("nested", "exp(sin(cos(1)))", 30),
+    ("big_integer_ratio", "123456789012345678901/987654321", 25),
+    ("power_fraction", "(3/7)**(5/2)", 30),
+    ("log_ratio", "log(3)/log(2)", 30),
+]
+
+
+def vpa_case(name, text, digits):
+    mpmath.mp.dps = digits + 40
+    value = mpmath.mpmathify(sp.N(read(text), digits + 40))
+    sign = "-" if value < 0 else ""
+    value = abs(value)
+    exponent = int(mpmath.floor(mpmath.log10(value)))
+    mantissa = value / mpmath.mpf(10) ** exponent
+    scaled = int(mpmath.nint(mantissa * mpmath.mpf(10) ** (digits - 1)))
+    if scaled >= 10**digits:
+        scaled //= 10
+        exponent += 1
+    text_digits = str(scaled)
+    body = text_digits[0] + ("." + text_digits[1:] if digits > 1 else "")
+    return {"name": name, "f": text, "digits": digits, "expected": "%s%se%d" % (sign, body, exponent)}
+
+
 def taylor_case(name, f, point, order):
     expr, a0 = read(f), read(point)
     result = sp.series(expr, x, a0, order).removeO()
@@ -407,6 +458,7 @@ def main():
             {"name": "sincos_%d" % k, "f": f, "expected": show(read(f).rewrite("sincos"))}
             for k, f in enumerate(REWRITE_SINCOS)
         ],
+        "vpa": [vpa_case(*case) for case in VPA],
         "rewrite_tan": [
             {"name": "tan_%d" % k, "f": f, "expected": show(read(f).rewrite(sp.tan))}
             for k, f in enumerate(REWRITE_TAN)
