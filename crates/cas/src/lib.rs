@@ -159,3 +159,7 @@ pub use crate::vector_calculus::{curl, divergence, gradient, hessian};
 // arbitrary-precision numbers
 mod vpa;
 pub use crate::vpa::{MAX_VPA_DIGITS, VpaError, VpaValue, vpa};
+
+// z-transforms
+mod ztransform;
+pub use crate::ztransform::{ZTransformError, iztrans, ztrans};

@@ -1,6 +1,7 @@
 //! symlab against SymPy: `taylor`, `series`, `limit`/`limit_directed`, `gradient`, `hessian`,
 //! `divergence`, `curl`, `coeffs`, `numden` and `rewrite` compared with reference results
-//! computed by an independent engine, and `vpa` digit for digit against mpmath.
+//! computed by an independent engine, `vpa` digit for digit against mpmath, and `ztrans` against
+//! SymPy's sums Σ f(n)·z⁻ⁿ with `iztrans` of each image against the sequence's first values.
 //!
 //! The cases and SymPy's answers are in `tests/reference/calculus.json`, written by
 //! `tests/reference/calculus_reference.py` (which records the SymPy and mpmath versions; rerun it
@@ -14,8 +15,8 @@
 use serde_json::Value;
 use symlab_cas::{
     Approach, Expr, Limit, Parsed, RewriteTarget, ZeroTest, coeffs, coeffs_with_terms, curl,
-    divergence, gradient, hessian, is_zero, limit, limit_directed, numden, parse_with, positive,
-    rewrite, series, sym, taylor, vpa,
+    divergence, gradient, hessian, is_zero, iztrans, limit, limit_directed, numden, parse_with,
+    positive, rewrite, series, sym, taylor, vpa, ztrans,
 };
 
 /// A case symlab does not do yet: it must fail.
@@ -26,7 +27,36 @@ struct KnownGap {
 }
 
 /// The cases symlab cannot do; every other case must pass.
-const KNOWN_GAPS: &[KnownGap] = &[];
+const KNOWN_GAPS: &[KnownGap] = &[
+    KnownGap {
+        section: "ztrans",
+        case: "exp_decay",
+        reason: "iztrans declines: ilaplace(e²/(s·e² − 1)) gives exp(t/e²)/e² instead of exp(t/e²), \
+                 so the series check of the inverse fails",
+    },
+    KnownGap {
+        section: "ztrans",
+        case: "ramp_exp",
+        reason: "iztrans declines: ilaplace(e/(s − e)²) gives t·exp(e·t) instead of e·t·exp(e·t), \
+                 so the series check of the inverse fails",
+    },
+    KnownGap {
+        section: "ztrans",
+        case: "cos_2",
+        reason: "iztrans declines: ilaplace cannot tell the sign of cos(2)² − 1, so the poles come \
+                 out as cos 2 ± √−1·|sin 2| and the values cannot be proved equal",
+    },
+    KnownGap {
+        section: "ztrans",
+        case: "damped_cos",
+        reason: "iztrans declines: as for cos_2, the sign of cos(1)² − 1 is not known to ilaplace",
+    },
+    KnownGap {
+        section: "ztrans",
+        case: "damped_sin",
+        reason: "iztrans declines: as for cos_2, the sign of cos(2)² − 1 is not known to ilaplace",
+    },
+];
 
 const REFERENCE: &str = include_str!("reference/calculus.json");
 
@@ -197,6 +227,22 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
                 ))
             }
         }
+        "ztrans" => {
+            let [n, z] = [sym("n"), sym("z")];
+            let f = read(text(case, "f"));
+            let image = read(text(case, "expected"));
+            let mine = ztrans(f, n, z).map_err(|e| format!("ztrans: {e}"))?;
+            same(mine, image).map_err(|e| format!("ztrans: {e}"))?;
+            // The inverse, compared with SymPy's values f(0), …, f(11).
+            let back = iztrans(image, z, n).map_err(|e| format!("iztrans: {e}"))?;
+            for (k, value) in texts(&case["values"]).into_iter().enumerate() {
+                let at = back
+                    .subs(n, Expr::integer(k as i64))
+                    .map_err(|e| e.to_string())?;
+                same(at, read(value)).map_err(|e| format!("iztrans at n = {k}: {e}"))?;
+            }
+            Ok(())
+        }
         other => Err(format!("unknown section {other}")),
     }
 }
@@ -284,4 +330,9 @@ fn rewrites_agree_with_sympy() {
 #[test]
 fn vpa_digits_agree_with_mpmath() {
     run_section("vpa", 30);
+}
+
+#[test]
+fn z_transforms_agree_with_sympy() {
+    run_section("ztrans", 24);
 }

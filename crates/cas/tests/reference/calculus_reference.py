@@ -376,6 +376,70 @@ def vpa_case(name, text, digits):
     return {"name": name, "f": text, "digits": digits, "expected": "%s%se%d" % (sign, body, exponent)}
 
 
+# ---- z-transforms: (name, sequence f(n)); F(z) = Σ f(n) z^-n by SymPy's summation, and for a
+# sequence r^n·cos(ωn) or r^n·sin(ωn) as the real or imaginary part of the geometric sum
+# z/(z − r·e^(iω)) ----
+ZTRANS = [
+    ("one", "1"),
+    ("ramp", "n"),
+    ("square", "n**2"),
+    ("cube", "n**3"),
+    ("geometric_3", "3**n"),
+    ("geometric_half", "(1/2)**n"),
+    ("alternating", "(-1)**n"),
+    ("ramp_geometric", "n*(1/2)**n"),
+    ("exp_decay", "exp(-2*n)"),
+    ("ramp_exp", "n*exp(n)"),
+    ("sum_of_geometric", "2**n + 3**n"),
+    ("affine", "5 - n"),
+    ("square_geometric", "n**2*2**n"),
+    ("scaled_geometric", "4*(-1/3)**n"),
+    ("combination", "1 + n + (1/2)**n"),
+    ("geometric_minus_2", "(-2)**n*n"),
+]
+ZTRANS_TRIG = [
+    ("sin_1", "1", "sin", "1"),
+    ("cos_2", "1", "cos", "2"),
+    ("damped_cos", "1/2", "cos", "1"),
+    ("damped_sin", "1/3", "sin", "2"),
+    ("sin_half_pi", "1", "sin", "pi/2"),
+    ("cos_third_pi", "1", "cos", "pi/3"),
+    ("growing_cos", "2", "cos", "pi/4"),
+    ("sin_third_pi_half", "1/2", "sin", "pi/3"),
+]
+
+n_index = sp.Symbol("n", integer=True, nonnegative=True)
+z_real = sp.Symbol("z", positive=True)
+
+
+def ztrans_case(name, text):
+    f = sp.sympify(text, locals={"n": n_index})
+    image = 0
+    for term in sp.Add.make_args(sp.expand(f)):
+        coefficient, rest = term.as_coeff_Mul()
+        part = sp.summation(rest * z_real ** (-n_index), (n_index, 0, sp.oo))
+        if isinstance(part, sp.Piecewise):
+            part = part.args[0][0]
+        part = coefficient * part
+        if part.has(sp.Sum):
+            raise ValueError("SymPy did not sum %s" % text)
+        image += part
+    image = sp.factor(sp.simplify(image))
+    values = [show(f.subs(n_index, k)) for k in range(12)]
+    return {"name": name, "f": text, "expected": show(image), "values": values}
+
+
+def ztrans_trig_case(name, radius, kind, omega):
+    r, w = sp.sympify(radius), read(omega)
+    geometric = z_real / (z_real - r * sp.exp(sp.I * w))
+    part = sp.re if kind == "cos" else sp.im
+    image = sp.factor(sp.simplify(part(sp.expand_complex(geometric))))
+    text = "(%s)**n*%s(%s*n)" % (radius, kind, omega)
+    f = sp.sympify(text, locals={"n": n_index, "pi": sp.pi})
+    values = [show(sp.simplify(f.subs(n_index, k))) for k in range(12)]
+    return {"name": name, "f": text, "expected": show(image), "values": values}
+
+
 def taylor_case(name, f, point, order):
     expr, a0 = read(f), read(point)
     result = sp.series(expr, x, a0, order).removeO()
@@ -459,6 +523,8 @@ def main():
             for k, f in enumerate(REWRITE_SINCOS)
         ],
         "vpa": [vpa_case(*case) for case in VPA],
+        "ztrans": [ztrans_case(*case) for case in ZTRANS]
+        + [ztrans_trig_case(*case) for case in ZTRANS_TRIG],
         "rewrite_tan": [
             {"name": "tan_%d" % k, "f": f, "expected": show(read(f).rewrite(sp.tan))}
             for k, f in enumerate(REWRITE_TAN)
