@@ -61,12 +61,13 @@ pub mod prelude {
         IntegrationError, SimplifyError, ZeroTest, cancel, factor, integrate, integrate_definite,
         is_zero, prove_equal, simplify, together,
     };
-    // Series, limits, vector calculus, coefficients and rewriting.
+    // Series, limits, vector calculus, coefficients, rewriting, vpa and z-transforms.
     pub use symlab_cas::{
         Approach, Limit, LimitError, RewriteTarget, SeriesError, SeriesExpansion, VpaError,
         VpaValue, coeffs, coeffs_with_terms, curl, divergence, gradient, hessian, limit,
         limit_directed, numden, rewrite, series, series_at_infinity, taylor, vpa,
     };
+    pub use symlab_cas::{ZTransformError, iztrans, ztrans};
     pub use symlab_numeric::{
         CompiledFunction, DMatrix, LinearSystem, MassMatrixModel, NumericError, NumericMethod,
         NumericSolution, OdeMethod, OdeOptions, Trajectory, condition_number, eigenvalues_numeric,
