@@ -3,7 +3,9 @@
 
 Writes `calculus.json` next to this script: Taylor polynomials and Laurent series (`series(f, x,
 a, n).removeO()`, whose `n` is MATLAB's `order`: the terms of degree below `n`), limits (two-sided,
-one-sided and at ±oo), gradients, Hessians, divergences, curls, `coeffs`, `numden` and `rewrite`.
+one-sided and at ±oo), gradients, Hessians, divergences, curls, `coeffs`, `numden`, `rewrite`,
+`vpa` digits (mpmath with 40 guard digits, rounded to nearest) and z-transforms (SymPy's sums
+Σ f(n)·z⁻ⁿ, with the first twelve values of each sequence for the inverse).
 Every input and result is written in symlab's ASCII input form (`parse_expr`): `**` powers,
 `exp(1)` for e, `pi`, lower-case `heaviside`/`sign`/`abs`. A limit is written as `oo`, `-oo`,
 `dne` (the one-sided limits differ, or the expression oscillates), or its value.
