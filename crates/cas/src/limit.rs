@@ -228,7 +228,7 @@ impl Extended {
 }
 
 /// How many times L'Hôpital's rule (or a structural rewrite) may recurse.
-const MAX_DEPTH: usize = 8;
+const MAX_DEPTH: usize = 24;
 
 struct LimitFinder {
     x: Expr,
@@ -301,7 +301,25 @@ impl LimitFinder {
                 }
                 Ok(total)
             }
-            View::Mul { .. } => {
+            View::Mul { factors, .. } => {
+                // A bounded oscillating factor times a vanishing rest vanishes
+                // (x²·sin(1/x)/sin x → 0), whatever L'Hôpital's rule says of the whole.
+                let mut oscillating = Vec::new();
+                for factor in factors {
+                    let power = factor.rest.pow(factor.coefficient);
+                    if let Ok(Extended::Oscillating) = self.find(power, depth + 1) {
+                        oscillating.push(power);
+                    }
+                }
+                if !oscillating.is_empty() {
+                    let bounded: Expr = oscillating.into_iter().product();
+                    let rest = f / bounded;
+                    if let Ok(value) = self.find(rest, depth + 1)
+                        && value.is_zero()
+                    {
+                        return Ok(Extended::Finite(Expr::zero()));
+                    }
+                }
                 let (numerator, denominator) = f.numer_denom();
                 if !denominator.is_one() {
                     let top = self.find(numerator, depth)?;
@@ -345,6 +363,14 @@ impl LimitFinder {
 
     /// The sign of `g` near the point (from the assumptions, else its series' leading term).
     fn sign_near(&self, g: Expr) -> SignOutcome {
+        // Exponentials of the real variable are positive.
+        if let View::Function {
+            kind: FunctionKind::Exp,
+            ..
+        } = g.view()
+        {
+            return SignOutcome::Positive;
+        }
         let known = sign_of(g);
         if matches!(known, SignOutcome::Positive | SignOutcome::Negative) {
             return known;
@@ -513,7 +539,14 @@ impl LimitFinder {
                 .try_div(derivative_bottom)
                 .map_err(|error| error.to_string())?;
             let ratio = simplify(ratio).unwrap_or(ratio);
-            return self.find(ratio, depth + 1);
+            // The rule says nothing when f'/g' has no limit (x²·sin(1/x)/sin x → 0 although
+            // its f'/g' oscillates).
+            return match self.find(ratio, depth + 1)? {
+                Extended::Oscillating => {
+                    Err("L'Hôpital's rule gives a quotient without a limit".to_string())
+                }
+                found => Ok(found),
+            };
         }
         match (top, bottom) {
             (_, Extended::Oscillating) | (Extended::Oscillating, Extended::Finite(_)) => {
@@ -571,15 +604,16 @@ impl LimitFinder {
             _ => None,
         };
         let mut samples = Vec::new();
-        for k in 1..=9 {
-            // Distances 4⁻¹ … 4⁻⁹: growth such as e^(1/h) stays finite at the first few.
-            let step = 4f64.powi(-k);
+        for k in 1..=20 {
+            // Distances 2⁻¹ … 2⁻²⁰ (about 10⁻⁶): growth such as e^(1/h) stays finite at the
+            // first few, and the last ones are still above rounding for most expressions.
+            let step = 2f64.powi(-k);
             let x_value = match (self.approach, point) {
                 (Approach::Right(_), Some(a)) => a + step.max(a.abs() * step),
                 (Approach::Left(_), Some(a)) => a - step.max(a.abs() * step),
-                // 4, 16, …, 4⁹: growth such as eˣ/x⁵ stays finite at the first few points.
-                (Approach::PlusInfinity, _) => 4f64.powi(k),
-                (Approach::MinusInfinity, _) => -(4f64.powi(k)),
+                // 2, 4, …, 2²⁰: growth such as eˣ/x⁵ stays finite at the first few points.
+                (Approach::PlusInfinity, _) => 2f64.powi(k),
+                (Approach::MinusInfinity, _) => -(2f64.powi(k)),
                 _ => return false,
             };
             values.insert(self.x, x_value);
@@ -613,16 +647,26 @@ impl LimitFinder {
                 } else {
                     -1.0
                 };
-                let leading: Vec<f64> = samples.iter().take(5).map(|value| value * sign).collect();
-                leading.iter().all(|value| *value > 0.0)
-                    && leading.windows(2).all(|pair| pair[1] >= pair[0])
-                    && leading.last().is_some_and(|value| *value > leading[0])
+                // The last four values that could be evaluated have the sign, grow, and their
+                // increments do not die out (a value creeping up to a finite limit has
+                // increments shrinking like the distance).
+                let closest: Vec<f64> = samples[samples.len().saturating_sub(4)..]
+                    .iter()
+                    .map(|value| value * sign)
+                    .collect();
+                let increments: Vec<f64> =
+                    closest.windows(2).map(|pair| pair[1] - pair[0]).collect();
+                closest.len() == 4
+                    && closest.iter().all(|value| *value > 0.0)
+                    && increments.iter().all(|increment| *increment > 0.0)
+                    && increments[2] >= 0.5 * increments[1]
             }
             Limit::DoesNotExist => {
-                // Oscillation: the values keep changing by a fixed amount far out.
-                let spread = samples.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-                    - samples.iter().copied().fold(f64::INFINITY, f64::min);
-                spread > 1e-3
+                // Oscillation: the values closest to the point still spread by a fixed amount.
+                let closest = &samples[samples.len().saturating_sub(5)..];
+                let spread = closest.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                    - closest.iter().copied().fold(f64::INFINITY, f64::min);
+                closest.len() >= 3 && spread > 1e-2
             }
         }
     }
@@ -664,6 +708,8 @@ fn add(left: Extended, right: Extended) -> Option<Extended> {
         (PlusInfinity, MinusInfinity) | (MinusInfinity, PlusInfinity) => None,
         (PlusInfinity, _) | (_, PlusInfinity) => Some(PlusInfinity),
         (MinusInfinity, _) | (_, MinusInfinity) => Some(MinusInfinity),
+        // Two oscillating parts may cancel (sin x − sin(x + 1/x) → 0).
+        (Oscillating, Oscillating) => None,
         (Oscillating, _) | (_, Oscillating) => Some(Oscillating),
     }
 }
@@ -809,6 +855,30 @@ mod tests {
         assert_eq!(
             limit_directed(crate::ops::heaviside(x), x, Approach::Left(0.into())).unwrap(),
             Limit::Finite(0.into())
+        );
+    }
+
+    #[test]
+    fn lhopital_without_a_limit_proves_nothing() {
+        let x = sym("x");
+        // f'/g' = (2x·sin(1/x) − cos(1/x))/cos x oscillates, but x²·sin(1/x)/sin x → 0.
+        assert_eq!(
+            limit(x * x * sin(1 / x) / sin(x), x, 0).unwrap(),
+            Limit::Finite(0.into())
+        );
+        assert_eq!(
+            limit_directed(exp(x) - x.pow(10), x, Approach::PlusInfinity).unwrap(),
+            Limit::PlusInfinity
+        );
+        assert_eq!(
+            limit_directed(x / exp(x), x, Approach::MinusInfinity).unwrap(),
+            Limit::MinusInfinity
+        );
+        // Oscillating parts that cancel are not called oscillating.
+        let cancelling = limit_directed(sin(x) - sin(x + 1 / x), x, Approach::PlusInfinity);
+        assert!(
+            !matches!(cancelling, Ok(Limit::DoesNotExist)),
+            "{cancelling:?}"
         );
     }
 

@@ -199,6 +199,14 @@ LIMITS = [
     ("sin_ax_over_x", "sin(a*x)/x", "0", "+-"),
     ("expm1_ax", "(exp(a*x) - 1)/x", "0", "+-"),
     ("x_minus_log", "x - log(x)", "oo", "-"),
+    ("bounded_times_vanishing", "x**2*sin(1/x)/sin(x)", "0", "+-"),
+    ("exp_minus_power_at_oo", "exp(x) - x**10", "oo", "-"),
+    ("x_over_exp_at_minus_oo", "x/exp(x)", "-oo", "+"),
+    ("x_minus_sqrt_at_oo", "x - sqrt(x)", "oo", "-"),
+    ("sin_inverse_two_sided", "sin(1/x)", "0", "+-"),
+    ("tan_two_sided_at_half_pi", "tan(x)", "pi/2", "+-"),
+    ("reciprocal_difference", "1/x - 1/sin(x)", "0", "+-"),
+    ("power_base_b", "(2**x - 1)/x", "0", "+-"),
 ]
 
 SCALARS = [
