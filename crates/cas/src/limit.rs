@@ -321,6 +321,16 @@ impl LimitFinder {
                     }
                 }
                 let (numerator, denominator) = f.numer_denom();
+                // (x + sin x)/x: the expanded sum 1 + sin(x)/x has a limit where L'Hôpital's
+                // rule on the quotient says nothing.
+                if !denominator.is_one()
+                    && matches!(numerator.view(), View::Add { .. })
+                    && let Ok(expanded) = f.expand()
+                    && matches!(expanded.view(), View::Add { .. })
+                    && let Ok(found) = self.find(expanded, depth + 1)
+                {
+                    return Ok(found);
+                }
                 if !denominator.is_one() {
                     let top = self.find(numerator, depth)?;
                     let bottom = self.find(denominator, depth)?;
@@ -635,10 +645,12 @@ impl LimitFinder {
                     .map(|sample| (sample - target).abs() / scale)
                     .collect();
                 let best = errors.iter().copied().fold(f64::INFINITY, f64::min);
-                let decreasing = errors.windows(2).take(4).all(|pair| pair[1] <= pair[0])
-                    && errors.len() >= 5
-                    && errors[4] <= 0.5 * errors[0]
-                    && errors[4] < 0.2;
+                // Slow convergence (log(x)²/√x → 0): the last five errors fall steadily.
+                let tail = &errors[errors.len().saturating_sub(5)..];
+                let decreasing = tail.len() == 5
+                    && tail.windows(2).all(|pair| pair[1] <= pair[0])
+                    && tail[4] <= 0.5 * tail[0]
+                    && tail[4] < 0.2;
                 best <= 1e-4 || decreasing
             }
             Limit::PlusInfinity | Limit::MinusInfinity => {
@@ -873,6 +885,14 @@ mod tests {
         assert_eq!(
             limit_directed(x / exp(x), x, Approach::MinusInfinity).unwrap(),
             Limit::MinusInfinity
+        );
+        assert_eq!(
+            limit_directed((x + sin(x)) / x, x, Approach::PlusInfinity).unwrap(),
+            Limit::Finite(1.into())
+        );
+        assert_eq!(
+            limit_directed(log(x).pow(2) / sqrt(x), x, Approach::PlusInfinity).unwrap(),
+            Limit::Finite(0.into())
         );
         // Oscillating parts that cancel are not called oscillating.
         let cancelling = limit_directed(sin(x) - sin(x + 1 / x), x, Approach::PlusInfinity);

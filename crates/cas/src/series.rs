@@ -605,7 +605,15 @@ impl Expander {
             return self.expand(rewritten, order, memo);
         }
         if let Some(n) = exponent.as_i64() {
-            let base_series = self.trim(self.expand(base, order, memo)?)?;
+            let mut base_series = self.trim(self.expand(base, order, memo)?)?;
+            // A base whose leading terms cancel (x − sin x) needs more terms to show one.
+            for extra in [4, 8, 16, 24] {
+                if !base_series.coefficients.is_empty() {
+                    break;
+                }
+                let mut fresh = HashMap::new();
+                base_series = self.trim(self.expand(base, order + extra, &mut fresh)?)?;
+            }
             if base_series.coefficients.is_empty() {
                 return Err(self.no_expansion(base, "every computed coefficient vanishes"));
             }
@@ -613,9 +621,16 @@ impl Expander {
             let relative = base_series.order - base_series.valuation;
             let target_valuation = base_series.valuation * n;
             let base_series = if target_valuation + relative < order {
+                // Ask for the missing relative terms beyond the order already reached.
                 let extra = order - (target_valuation + relative);
                 let mut fresh = HashMap::new();
-                self.trim(self.expand(base, order + extra.max(0), &mut fresh)?)?
+                let finer =
+                    self.trim(self.expand(base, base_series.order + extra, &mut fresh)?)?;
+                if finer.coefficients.is_empty() {
+                    base_series
+                } else {
+                    finer
+                }
             } else {
                 base_series
             };
@@ -1317,6 +1332,16 @@ mod tests {
             "\\frac{1}{x} + \\frac{1}{6} x + O\\left(x^{3}\\right)"
         );
         assert!(taylor(1 / sin(x), x, 0, 3).is_err());
+    }
+
+    #[test]
+    fn bases_whose_leading_terms_cancel_get_more_terms() {
+        let x = sym("x");
+        // x³/(x − sin x) = 6 + 3x²/10 + …
+        assert_eq!(
+            taylor(x.pow(3) / (x - sin(x)), x, 0, 3).unwrap(),
+            6 + rat(3, 10) * x.pow(2)
+        );
     }
 
     #[test]
