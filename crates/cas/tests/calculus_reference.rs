@@ -336,3 +336,21 @@ fn vpa_digits_agree_with_mpmath() {
 fn z_transforms_agree_with_sympy() {
     run_section("ztrans", 24);
 }
+
+/// The forward transform of every z-transform case, including those whose inverse is a known
+/// gap, must agree with SymPy.
+#[test]
+fn every_forward_z_transform_agrees_with_sympy() {
+    let document: Value = serde_json::from_str(REFERENCE).expect("the reference file is JSON");
+    let [n, z] = [sym("n"), sym("z")];
+    let mut problems = Vec::new();
+    for case in document["ztrans"].as_array().expect("a ztrans section") {
+        let outcome = ztrans(read(text(case, "f")), n, z)
+            .map_err(|error| error.to_string())
+            .and_then(|mine| same(mine, read(text(case, "expected"))));
+        if let Err(error) = outcome {
+            problems.push(format!("ztrans/{}: {error}", text(case, "name")));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
