@@ -577,34 +577,37 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
         variable: s.to_input(),
     };
     // A delay e^{−Ts}: the inverse of the rest, shifted and switched on at T. A factor
-    // e^{c} without s is a constant of the term, not a delay.
-    if let View::Mul { .. } = term.view() {
-        for factor in term.children() {
-            if let View::Function {
-                kind: FunctionKind::Exp,
-                args,
-            } = factor.view()
-                && args[0].has(s)
-            {
-                let exponent = args[0].expand()?;
-                let shift = (-exponent.coeff(s, 1)?).expand()?;
-                if (exponent + shift * s).expand()?.has(s) || shift.has(s) {
-                    return Err(not_rational());
-                }
-                let rest = (term / factor).expand()?;
-                let shifted = ilaplace_unverified(rest, s, t)?.subs(t, t - shift)?;
-                // An impulse δ(t − T) is already zero before T; every other term is switched on
-                // at T.
-                let mut switched = Vec::new();
-                for part in terms_of(shifted.expand()?) {
-                    switched.push(if has_dirac(part) {
-                        part
-                    } else {
-                        part * heaviside(t - shift)
-                    });
-                }
-                return Ok(crate::ops::try_sum(&switched)?);
+    // e^{c} without s is a constant of the term, not a delay. A bare e^{−Ts} is a delay of
+    // the constant 1, whose inverse is δ(t − T).
+    let factors = match term.view() {
+        View::Mul { .. } => term.children(),
+        _ => vec![term],
+    };
+    for factor in factors {
+        if let View::Function {
+            kind: FunctionKind::Exp,
+            args,
+        } = factor.view()
+            && args[0].has(s)
+        {
+            let exponent = args[0].expand()?;
+            let shift = (-exponent.coeff(s, 1)?).expand()?;
+            if (exponent + shift * s).expand()?.has(s) || shift.has(s) {
+                return Err(not_rational());
             }
+            let rest = (term / factor).expand()?;
+            let shifted = ilaplace_unverified(rest, s, t)?.subs(t, t - shift)?;
+            // An impulse δ(t − T) is already zero before T; every other term is switched on
+            // at T.
+            let mut switched = Vec::new();
+            for part in terms_of(shifted.expand()?) {
+                switched.push(if has_dirac(part) {
+                    part
+                } else {
+                    part * heaviside(t - shift)
+                });
+            }
+            return Ok(crate::ops::try_sum(&switched)?);
         }
     }
     if !term.has(s) {

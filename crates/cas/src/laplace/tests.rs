@@ -155,6 +155,11 @@ fn a_delayed_impulse_transforms_both_ways() {
         ilaplace(4 * exp(-delay * s()), s(), t).unwrap(),
         4 * dirac(t - delay)
     );
+    // Regression: a bare e^{−Ts}, coefficient 1, is a delay too (it was "not rational").
+    assert_eq!(
+        ilaplace(exp(-delay * s()), s(), t).unwrap(),
+        dirac(t - delay)
+    );
     // (1 − e^{−Ts})/(s(s + 1)): the undelayed and the delayed part separately.
     let back = ilaplace((1 - exp(-delay * s())) / (s() * (s() + 1)), s(), t).unwrap();
     let undelayed = 1 - exp(-t);

@@ -1,0 +1,622 @@
+//! The differential suite: symlab against SymPy and mpmath on hundreds of random problems per
+//! class (laplace, ilaplace, dsolve, integrate, linsolve, eig).
+//!
+//! The problems and their reference values are in `tests/differential/<class>.json`, written by
+//! `tests/differential/generate.py` (seeded; it records the SymPy and mpmath versions). Every
+//! reference value is a number at a sample point computed numerically by an independent route
+//! (see the script), so a case checks symlab's answer, not its form.
+//!
+//! Each case ends in one of four ways:
+//! - **ok**: the answer agrees with the reference at every sample point to
+//!   |symlab − reference| ≤ [`RELATIVE_TOLERANCE`]·max(1, |reference|), or a problem that must be
+//!   refused (a non-elementary integral) was refused with an error;
+//! - **declined**: symlab returned an error on a problem that has an answer;
+//! - **wrong**: an answer that disagrees with the reference, or an answer where there is none;
+//! - **panic**: caught per case, so one panic does not hide the others.
+//!
+//! A class fails on any wrong answer or panic, or when an input does not parse; the counts per
+//! class and every decline are printed (`cargo test -p symlab-cas --test differential --
+//! --nocapture` shows them) and recorded in RELIABILITY.md.
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::time::Instant;
+
+use serde_json::Value;
+use symlab_cas::{
+    Expr, LinSolution, Matrix, Parsed, RootValue, diff, dsolve_with_initial_values, ilaplace,
+    integrate, integrate_definite, laplace, linsolve, parse_with, sym, time,
+};
+
+/// The largest accepted |symlab − reference| / max(1, |reference|) at a sample point. The
+/// reference values are accurate to far better than this (30-digit mpmath, rounded to f64);
+/// the bound leaves room for symlab's own f64 evaluation of its exact answer.
+const RELATIVE_TOLERANCE: f64 = 1e-8;
+
+/// The fewest cases a class file must hold.
+const MINIMUM_CASES: usize = 300;
+
+/// How one case ended.
+enum Outcome {
+    Ok,
+    Declined(String),
+    Wrong(String),
+}
+
+/// The per-class counts and the messages behind them.
+#[derive(Default)]
+struct Tally {
+    ok: usize,
+    declined: Vec<String>,
+    wrong: Vec<String>,
+    panicked: Vec<String>,
+}
+
+#[test]
+fn laplace_agrees_with_the_reference() {
+    run_class(
+        "laplace",
+        include_str!("differential/laplace.json"),
+        laplace_case,
+    );
+}
+
+#[test]
+fn ilaplace_agrees_with_the_reference() {
+    run_class(
+        "ilaplace",
+        include_str!("differential/ilaplace.json"),
+        ilaplace_case,
+    );
+}
+
+#[test]
+fn dsolve_agrees_with_the_reference() {
+    run_class(
+        "dsolve",
+        include_str!("differential/dsolve.json"),
+        dsolve_case,
+    );
+}
+
+#[test]
+fn integrate_agrees_with_the_reference() {
+    run_class(
+        "integrate",
+        include_str!("differential/integrate.json"),
+        integrate_case,
+    );
+}
+
+#[test]
+fn linsolve_agrees_with_the_reference() {
+    run_class(
+        "linsolve",
+        include_str!("differential/linsolve.json"),
+        linsolve_case,
+    );
+}
+
+#[test]
+fn eig_agrees_with_the_reference() {
+    run_class("eig", include_str!("differential/eig.json"), eig_case);
+}
+
+/// Runs every case of one class file, prints the tally and fails on a wrong answer or a panic.
+fn run_class(class: &str, text: &str, check: fn(&Value) -> Result<Outcome, String>) {
+    let document: Value = serde_json::from_str(text).expect("the class file is JSON");
+    assert!(
+        document["sympy_version"].is_string() && document["mpmath_version"].is_string(),
+        "{class}.json records the SymPy and mpmath versions"
+    );
+    let cases = document["cases"].as_array().expect("a `cases` array");
+    assert!(
+        cases.len() >= MINIMUM_CASES,
+        "{class}.json has {} cases, fewer than {MINIMUM_CASES}",
+        cases.len()
+    );
+    let started = Instant::now();
+    let mut tally = Tally::default();
+    let mut broken = Vec::new();
+    for case in cases {
+        let name = case["name"].as_str().unwrap_or("(unnamed)");
+        match catch_unwind(AssertUnwindSafe(|| check(case))) {
+            Ok(Ok(Outcome::Ok)) => tally.ok += 1,
+            Ok(Ok(Outcome::Declined(message))) => tally.declined.push(format!("{name}: {message}")),
+            Ok(Ok(Outcome::Wrong(message))) => tally.wrong.push(format!("{name}: {message}")),
+            Ok(Err(problem)) => broken.push(format!("{name}: {problem}")),
+            Err(payload) => {
+                let message = payload
+                    .downcast_ref::<String>()
+                    .cloned()
+                    .or_else(|| payload.downcast_ref::<&str>().map(|text| text.to_string()))
+                    .unwrap_or_else(|| "a panic without a message".into());
+                tally.panicked.push(format!("{name}: {message}"));
+            }
+        }
+    }
+    let mut report = format!(
+        "{class}: {} cases: {} ok, {} declined, {} wrong, {} panics ({:.1} s)",
+        cases.len(),
+        tally.ok,
+        tally.declined.len(),
+        tally.wrong.len(),
+        tally.panicked.len(),
+        started.elapsed().as_secs_f64()
+    );
+    for (label, list) in [
+        ("declined", &tally.declined),
+        ("wrong", &tally.wrong),
+        ("panic", &tally.panicked),
+        ("broken case", &broken),
+    ] {
+        for line in list {
+            let _ = write!(report, "\n  {label}: {line}");
+        }
+    }
+    println!("{report}");
+    assert!(
+        tally.wrong.is_empty() && tally.panicked.is_empty() && broken.is_empty(),
+        "{report}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// The classes.
+
+fn laplace_case(case: &Value) -> Result<Outcome, String> {
+    let (t, s) = (time(), sym("s"));
+    let input = expression(text(case, "input")?, &[])?;
+    let image = match laplace(input, t, s) {
+        Ok(image) => image,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    Ok(compare_at_points(image, s, points(case)?))
+}
+
+fn ilaplace_case(case: &Value) -> Result<Outcome, String> {
+    let (t, s) = (time(), sym("s"));
+    let input = expression(text(case, "input")?, &[])?;
+    let function = match ilaplace(input, s, t) {
+        Ok(function) => function,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    Ok(compare_at_points(function, t, points(case)?))
+}
+
+fn dsolve_case(case: &Value) -> Result<Outcome, String> {
+    let t = time();
+    let Parsed::Equation(equation) = parse_with(text(case, "equation")?, &[])
+        .map_err(|error| format!("the equation does not parse: {error}"))?
+    else {
+        return Err("the equation has no `=`".into());
+    };
+    let initial = case["initial"]
+        .as_array()
+        .ok_or("no `initial` array")?
+        .iter()
+        .map(|pair| {
+            let order = pair[0].as_u64().ok_or("an initial order is not a number")?;
+            let value = expression(pair[1].as_str().ok_or("an initial value is not text")?, &[])?;
+            Ok((
+                u32::try_from(order).map_err(|error| error.to_string())?,
+                value,
+            ))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let solution = match dsolve_with_initial_values(&equation, "y", t, &initial) {
+        Ok(solution) => solution,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    Ok(compare_at_points(solution.solution, t, points(case)?))
+}
+
+fn integrate_case(case: &Value) -> Result<Outcome, String> {
+    let x = sym("x");
+    let integrand = expression(text(case, "integrand")?, &[])?;
+    let must_decline = match text(case, "kind")? {
+        "elementary" => false,
+        "nonelementary" => true,
+        other => return Err(format!("unknown kind {other}")),
+    };
+    let antiderivative = match integrate(integrand, x) {
+        Ok(antiderivative) => antiderivative,
+        Err(_) if must_decline => return Ok(Outcome::Ok),
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    if must_decline {
+        return Ok(Outcome::Wrong(format!(
+            "an antiderivative {} of an integrand that has no elementary one",
+            antiderivative.to_input()
+        )));
+    }
+    // The derivative of the answer must be the integrand at the sample points.
+    let derivative = match diff(antiderivative, x) {
+        Ok(derivative) => derivative,
+        Err(error) => {
+            return Ok(Outcome::Wrong(format!(
+                "the answer {} cannot be differentiated: {error}",
+                antiderivative.to_input()
+            )));
+        }
+    };
+    if let Outcome::Wrong(message) = compare_at_points(derivative, x, points(case)?) {
+        return Ok(Outcome::Wrong(format!(
+            "the derivative of {}: {message}",
+            antiderivative.to_input()
+        )));
+    }
+    // The definite integral over the interval must be the quadrature's.
+    let interval = case["interval"].as_array().ok_or("no `interval`")?;
+    let bound = |index: usize| {
+        expression(
+            interval
+                .get(index)
+                .and_then(Value::as_str)
+                .ok_or("an interval bound is not text")?,
+            &[],
+        )
+    };
+    let (low, high) = (bound(0)?, bound(1)?);
+    let definite = match integrate_definite(integrand, x, low, high) {
+        Ok(definite) => definite,
+        Err(error) => {
+            return Ok(Outcome::Declined(format!(
+                "the indefinite integral was found, the definite one declined: {error}"
+            )));
+        }
+    };
+    let reference = case["definite"].as_f64().ok_or("no `definite` number")?;
+    Ok(compare(
+        definite,
+        &HashMap::new(),
+        reference,
+        "the definite integral",
+    ))
+}
+
+fn linsolve_case(case: &Value) -> Result<Outcome, String> {
+    let k = sym("k");
+    let rows = case["a"]
+        .as_array()
+        .ok_or("no `a` rows")?
+        .iter()
+        .map(|row| {
+            row.as_array()
+                .ok_or("a row is not an array")?
+                .iter()
+                .map(|entry| expression(entry.as_str().ok_or("an entry is not text")?, &[k]))
+                .collect::<Result<Vec<_>, String>>()
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let a = Matrix::try_from_rows(rows).map_err(|error| error.to_string())?;
+    let b = Matrix::column(
+        case["b"]
+            .as_array()
+            .ok_or("no `b`")?
+            .iter()
+            .map(|entry| expression(entry.as_str().ok_or("an entry is not text")?, &[k]))
+            .collect::<Result<Vec<_>, String>>()?,
+    );
+    let analysis = match linsolve(&a, &b) {
+        Ok(analysis) => analysis,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    let expected_ranks = (
+        case["rank_a"].as_u64().ok_or("no `rank_a`")? as usize,
+        case["rank_augmented"]
+            .as_u64()
+            .ok_or("no `rank_augmented`")? as usize,
+    );
+    if (analysis.rank_a, analysis.rank_augmented) != expected_ranks {
+        return Ok(Outcome::Wrong(format!(
+            "ranks (A, [A | b]) = {:?}, expected {expected_ranks:?}",
+            (analysis.rank_a, analysis.rank_augmented)
+        )));
+    }
+    let kind = text(case, "kind")?;
+    let found = match &analysis.solution {
+        LinSolution::Unique(_) => "unique",
+        LinSolution::Infinite { .. } => "infinite",
+        LinSolution::None { .. } => "none",
+    };
+    if found != kind {
+        return Ok(Outcome::Wrong(format!(
+            "a {found} solution, expected {kind}"
+        )));
+    }
+    let samples = case["points"].as_array().ok_or("no `points`")?;
+    for sample in samples {
+        let mut values = HashMap::new();
+        if let Some(k_value) = sample.get("k").and_then(Value::as_f64) {
+            values.insert(k, k_value);
+        }
+        let residual_of = |x: &Matrix, values: &HashMap<Expr, f64>| -> Result<Vec<f64>, String> {
+            let residual = a
+                .try_mul(x)
+                .and_then(|product| product.try_sub(&b))
+                .map_err(|error| error.to_string())?;
+            residual
+                .entries()
+                .iter()
+                .map(|entry| entry.eval_f64(values).map_err(|error| error.to_string()))
+                .collect()
+        };
+        let scale = matrix_scale(&a, &values)?.max(matrix_scale(&b, &values)?);
+        match &analysis.solution {
+            LinSolution::Unique(x) => {
+                let expected = sample["x"].as_array().ok_or("no `x` for a unique system")?;
+                for (entry, reference) in x.entries().iter().zip(expected) {
+                    let reference = reference.as_f64().ok_or("an `x` entry is not a number")?;
+                    if let Outcome::Wrong(message) =
+                        compare(*entry, &values, reference, "a solution entry")
+                    {
+                        return Ok(Outcome::Wrong(message));
+                    }
+                }
+            }
+            LinSolution::Infinite { .. } => {
+                let solution = analysis.solution.parametric().ok_or("no parametric form")?;
+                for (index, parameter) in analysis.solution.parameters().into_iter().enumerate() {
+                    values.insert(parameter, 0.37 + 0.61 * index as f64);
+                }
+                let residual = match residual_of(&solution, &values) {
+                    Ok(residual) => residual,
+                    Err(error) => return Ok(Outcome::Wrong(format!("A·x − b: {error}"))),
+                };
+                if residual
+                    .iter()
+                    .any(|entry| entry.abs() > RELATIVE_TOLERANCE * scale)
+                {
+                    return Ok(Outcome::Wrong(format!(
+                        "A·x − b = {residual:?} for x = {} at {values:?}",
+                        solution.to_input()
+                    )));
+                }
+            }
+            LinSolution::None { certificate, .. } => {
+                // y·A = 0 and y·b ≠ 0 at the sample point.
+                let y_a = certificate.try_mul(&a).map_err(|error| error.to_string())?;
+                let y_b = certificate.try_mul(&b).map_err(|error| error.to_string())?;
+                let evaluate = |entries: &[Expr]| -> Result<Vec<f64>, String> {
+                    entries
+                        .iter()
+                        .map(|entry| entry.eval_f64(&values).map_err(|error| error.to_string()))
+                        .collect()
+                };
+                let (y_a, y_b) = match (evaluate(y_a.entries()), evaluate(y_b.entries())) {
+                    (Ok(y_a), Ok(y_b)) => (y_a, y_b),
+                    (Err(error), _) | (_, Err(error)) => {
+                        return Ok(Outcome::Wrong(format!("the certificate: {error}")));
+                    }
+                };
+                let certificate_scale = matrix_scale(certificate, &values)?.max(1.0) * scale;
+                if y_a
+                    .iter()
+                    .any(|entry| entry.abs() > RELATIVE_TOLERANCE * certificate_scale)
+                    || y_b[0].abs() <= RELATIVE_TOLERANCE * certificate_scale
+                {
+                    return Ok(Outcome::Wrong(format!(
+                        "the certificate {} gives y·A = {y_a:?}, y·b = {y_b:?}",
+                        certificate.to_input()
+                    )));
+                }
+            }
+        }
+    }
+    Ok(Outcome::Ok)
+}
+
+fn eig_case(case: &Value) -> Result<Outcome, String> {
+    let rows = case["matrix"]
+        .as_array()
+        .ok_or("no `matrix`")?
+        .iter()
+        .map(|row| {
+            row.as_array()
+                .ok_or("a row is not an array")?
+                .iter()
+                .map(|entry| expression(entry.as_str().ok_or("an entry is not text")?, &[]))
+                .collect::<Result<Vec<_>, String>>()
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let a = Matrix::try_from_rows(rows).map_err(|error| error.to_string())?;
+    let pairs = match a.eigenvectors() {
+        Ok(pairs) => pairs,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    let no_values = HashMap::new();
+    // Every eigenvalue symlab found, as (re, im, multiplicity, eigenvectors, exact).
+    let mut found = Vec::new();
+    for pair in &pairs {
+        let multiplicity = pair.eigenvalue.multiplicity;
+        match &pair.eigenvalue.value {
+            RootValue::Exact(value) => match value.eval_f64(&no_values) {
+                Ok(real) => found.push((real, 0.0, multiplicity, Some(pair), true)),
+                Err(error) => {
+                    return Ok(Outcome::Wrong(format!(
+                        "the eigenvalue {} has no real value: {error}",
+                        value.to_input()
+                    )));
+                }
+            },
+            RootValue::ConjugatePair {
+                real_part,
+                imaginary_part,
+            } => match (
+                real_part.eval_f64(&no_values),
+                imaginary_part.eval_f64(&no_values),
+            ) {
+                (Ok(re), Ok(im)) => {
+                    found.push((re, im, multiplicity, None, true));
+                    found.push((re, -im, multiplicity, None, true));
+                }
+                _ => {
+                    return Ok(Outcome::Wrong(format!(
+                        "the pair {} ± i·{} does not evaluate",
+                        real_part.to_input(),
+                        imaginary_part.to_input()
+                    )));
+                }
+            },
+            RootValue::Numeric { real, imaginary } => {
+                found.push((*real, *imaginary, multiplicity, None, false));
+            }
+        }
+    }
+    let expected = case["eigenvalues"].as_array().ok_or("no `eigenvalues`")?;
+    if found.len() != expected.len() {
+        return Ok(Outcome::Wrong(format!(
+            "{} distinct eigenvalues, expected {}: {:?}",
+            found.len(),
+            expected.len(),
+            found
+                .iter()
+                .map(|(re, im, m, _, _)| (re, im, m))
+                .collect::<Vec<_>>()
+        )));
+    }
+    let mut used = vec![false; found.len()];
+    let mut numeric_where_exact = false;
+    for reference in expected {
+        let re = reference["re"].as_f64().ok_or("no `re`")?;
+        let im = reference["im"].as_f64().ok_or("no `im`")?;
+        let multiplicity = reference["multiplicity"]
+            .as_u64()
+            .ok_or("no `multiplicity`")? as u32;
+        let tolerance = RELATIVE_TOLERANCE * re.hypot(im).max(1.0);
+        let Some(index) = (0..found.len()).find(|&index| {
+            !used[index]
+                && (found[index].0 - re).hypot(found[index].1 - im) <= tolerance
+                && found[index].2 == multiplicity
+        }) else {
+            return Ok(Outcome::Wrong(format!(
+                "no eigenvalue {re} + {im}i of multiplicity {multiplicity} among {:?}",
+                found
+                    .iter()
+                    .map(|(re, im, m, _, _)| (re, im, m))
+                    .collect::<Vec<_>>()
+            )));
+        };
+        used[index] = true;
+        let (value, _, _, pair, exact) = found[index];
+        numeric_where_exact |= !exact;
+        let Some(pair) = pair else { continue };
+        // Exact real eigenvalues come with eigenvectors: A·v = λ·v, as many as the geometric
+        // multiplicity where the reference knows it.
+        if let Some(geometric) = reference["geometric"].as_u64()
+            && pair.eigenvectors.len() as u64 != geometric
+        {
+            return Ok(Outcome::Wrong(format!(
+                "{} eigenvectors for {value}, expected {geometric}",
+                pair.eigenvectors.len()
+            )));
+        }
+        if pair.eigenvectors.is_empty() {
+            return Ok(Outcome::Wrong(format!("no eigenvector for {value}")));
+        }
+        let RootValue::Exact(lambda) = pair.eigenvalue.value else {
+            continue;
+        };
+        for vector in &pair.eigenvectors {
+            let residual = a
+                .try_mul(vector)
+                .and_then(|product| product.try_sub(&vector.try_scale(lambda)?))
+                .map_err(|error| error.to_string())?;
+            let size = matrix_scale(vector, &no_values)?;
+            for entry in residual.entries() {
+                let entry_value = entry
+                    .eval_f64(&no_values)
+                    .map_err(|error| error.to_string())?;
+                if entry_value.abs() > RELATIVE_TOLERANCE * size.max(1.0) * value.abs().max(1.0)
+                    || size == 0.0
+                {
+                    return Ok(Outcome::Wrong(format!(
+                        "the eigenvector {} of {} gives A·v − λ·v = {}",
+                        vector.to_input(),
+                        lambda.to_input(),
+                        residual.to_input()
+                    )));
+                }
+            }
+        }
+    }
+    if numeric_where_exact && case["exact"].as_bool() == Some(true) {
+        return Ok(Outcome::Declined(
+            "right values, but some only numeric where every factor of the characteristic polynomial has degree ≤ 2"
+                .into(),
+        ));
+    }
+    Ok(Outcome::Ok)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Helpers.
+
+/// Compares `value(variable = point)` with the reference at every `[point, reference]` pair.
+fn compare_at_points(value: Expr, variable: Expr, points: &[Value]) -> Outcome {
+    for point in points {
+        let (Some(at), Some(reference)) = (point[0].as_f64(), point[1].as_f64()) else {
+            return Outcome::Wrong(format!("a malformed point {point}"));
+        };
+        let values = HashMap::from([(variable, at)]);
+        if let Outcome::Wrong(message) = compare(value, &values, reference, "the answer") {
+            return Outcome::Wrong(format!("at {} = {at}: {message}", variable.to_input()));
+        }
+    }
+    Outcome::Ok
+}
+
+/// Compares one value with its reference to [`RELATIVE_TOLERANCE`].
+fn compare(value: Expr, values: &HashMap<Expr, f64>, reference: f64, what: &str) -> Outcome {
+    match value.eval_f64(values) {
+        Ok(number)
+            if (number - reference).abs() <= RELATIVE_TOLERANCE * reference.abs().max(1.0) =>
+        {
+            Outcome::Ok
+        }
+        Ok(number) => Outcome::Wrong(format!(
+            "{what} {} = {number}, the reference {reference}",
+            value.to_input()
+        )),
+        Err(error) => Outcome::Wrong(format!(
+            "{what} {} does not evaluate: {error}",
+            value.to_input()
+        )),
+    }
+}
+
+/// The largest absolute value of a matrix's entries at the given values.
+fn matrix_scale(matrix: &Matrix, values: &HashMap<Expr, f64>) -> Result<f64, String> {
+    matrix.entries().iter().try_fold(0.0_f64, |largest, entry| {
+        Ok(largest.max(
+            entry
+                .eval_f64(values)
+                .map_err(|error| error.to_string())?
+                .abs(),
+        ))
+    })
+}
+
+fn points(case: &Value) -> Result<&[Value], String> {
+    match case["points"].as_array() {
+        Some(points) if !points.is_empty() => Ok(points),
+        _ => Err("no sample points".into()),
+    }
+}
+
+/// Parses an expression of the input; a text that does not parse is a broken case.
+fn expression(input: &str, symbols: &[Expr]) -> Result<Expr, String> {
+    match parse_with(input, symbols) {
+        Ok(Parsed::Expr(value)) => Ok(value),
+        Ok(Parsed::Equation(_)) => Err(format!("{input} is an equation, not an expression")),
+        Err(error) => Err(format!("{input} does not parse: {error}")),
+    }
+}
+
+fn text<'a>(case: &'a Value, field: &str) -> Result<&'a str, String> {
+    case[field]
+        .as_str()
+        .ok_or_else(|| format!("no text field `{field}`"))
+}
