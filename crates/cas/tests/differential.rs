@@ -1,5 +1,5 @@
 //! The differential suite: symlab against SymPy and mpmath on hundreds of random problems per
-//! class (laplace, ilaplace, dsolve, integrate, linsolve, eig).
+//! class (laplace, ilaplace, dsolve, integrate, linsolve, eig, limit, taylor).
 //!
 //! The problems and their reference values are in `tests/differential/<class>.json`, written by
 //! `tests/differential/generate.py` (seeded; it records the SymPy and mpmath versions). Every
@@ -25,8 +25,9 @@ use std::time::Instant;
 
 use serde_json::Value;
 use symlab_cas::{
-    Expr, LinSolution, Matrix, Parsed, RootValue, diff, dsolve_with_initial_values, ilaplace,
-    integrate, integrate_definite, laplace, linsolve, parse_with, sym, time,
+    Approach, Expr, Limit, LinSolution, Matrix, Parsed, RootValue, diff,
+    dsolve_with_initial_values, ilaplace, integrate, integrate_definite, laplace, limit,
+    limit_directed, linsolve, parse_with, sym, taylor, time,
 };
 
 /// The largest accepted |symlab − reference| / max(1, |reference|) at a sample point. The
@@ -101,6 +102,20 @@ fn linsolve_agrees_with_the_reference() {
 #[test]
 fn eig_agrees_with_the_reference() {
     run_class("eig", include_str!("differential/eig.json"), eig_case);
+}
+
+#[test]
+fn limit_agrees_with_the_reference() {
+    run_class("limit", include_str!("differential/limit.json"), limit_case);
+}
+
+#[test]
+fn taylor_agrees_with_the_reference() {
+    run_class(
+        "taylor",
+        include_str!("differential/taylor.json"),
+        taylor_case,
+    );
 }
 
 /// Runs every case of one class file, prints the tally and fails on a wrong answer or a panic.
@@ -549,6 +564,68 @@ fn eig_case(case: &Value) -> Result<Outcome, String> {
         ));
     }
     Ok(Outcome::Ok)
+}
+
+fn limit_case(case: &Value) -> Result<Outcome, String> {
+    let x = sym("x");
+    let input = expression(text(case, "input")?, &[])?;
+    let point = text(case, "point")?;
+    let found = match text(case, "approach")? {
+        "infinity" => {
+            let approach = match point {
+                "oo" => Approach::PlusInfinity,
+                "-oo" => Approach::MinusInfinity,
+                other => return Err(format!("a limit at infinity with the point {other}")),
+            };
+            limit_directed(input, x, approach)
+        }
+        approach => {
+            let at = expression(point, &[])?;
+            match approach {
+                "both" => limit(input, x, at),
+                "right" => limit_directed(input, x, Approach::Right(at)),
+                "left" => limit_directed(input, x, Approach::Left(at)),
+                other => return Err(format!("unknown approach {other}")),
+            }
+        }
+    };
+    let found = match found {
+        Ok(found) => found,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    let expected = &case["limit"];
+    let matches = match (&found, expected.as_str()) {
+        (Limit::PlusInfinity, Some("oo"))
+        | (Limit::MinusInfinity, Some("-oo"))
+        | (Limit::DoesNotExist, Some("dne")) => true,
+        (Limit::Finite(value), None) => {
+            let reference = expected
+                .as_f64()
+                .ok_or("`limit` is neither a word nor a number")?;
+            return Ok(compare(*value, &HashMap::new(), reference, "the limit"));
+        }
+        _ => false,
+    };
+    Ok(if matches {
+        Outcome::Ok
+    } else {
+        Outcome::Wrong(format!(
+            "the limit {}, expected {expected}",
+            found.to_latex()
+        ))
+    })
+}
+
+fn taylor_case(case: &Value) -> Result<Outcome, String> {
+    let x = sym("x");
+    let input = expression(text(case, "input")?, &[])?;
+    let point = expression(text(case, "point")?, &[])?;
+    let order = case["order"].as_i64().ok_or("no `order`")?;
+    let polynomial = match taylor(input, x, point, order) {
+        Ok(polynomial) => polynomial,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    Ok(compare_at_points(polynomial, x, points(case)?))
 }
 
 // ---------------------------------------------------------------------------------------------

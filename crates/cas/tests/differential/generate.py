@@ -18,6 +18,10 @@ numbers at sample points, computed independently of any symbolic answer:
   at sample parameter values by mpmath's LU solver.
 - eig: the eigenvalues with multiplicities (roots of SymPy's exact characteristic polynomial,
   to 30 digits) and the geometric multiplicities of the rational ones.
+- limit: SymPy's limit (two-sided as the agreement of both one-sided ones, or at ±∞),
+  checked where it is finite by mpmath at 10^-30 from the point (or at ±10^30).
+- taylor: the Taylor polynomial's values at order + 1 points, from mpmath's numeric
+  derivatives checked against SymPy's exact ones.
 
 Each class has its own generator function and its own seed, so adding a class leaves the data
 of the others unchanged. Run from the repository root (about two minutes):
@@ -699,6 +703,153 @@ def eig_case(rng, index):
 
 
 # ---------------------------------------------------------------------------------------------
+# limit
+
+
+def random_limit_problem(rng):
+    """One summand with a known kind of limit, as (expr, point, approach)."""
+    a = rng.choice([1, 2, 3, -1, -2, R(1, 2)])
+    b = rng.choice([1, 2, 3, R(1, 3)])
+    c = small_rational(rng)
+    draw = rng.randrange(12)
+    if draw == 0:
+        return c * sp.sin(a * x) / (b * x), 0, "both"
+    if draw == 1:
+        return c * (1 - sp.cos(a * x)) / x**2, 0, "both"
+    if draw == 2:
+        return c * (sp.exp(a * x) - 1) / x, 0, "both"
+    if draw == 3:
+        return c * (sp.exp(a * x) - 1 - a * x) / x**2, 0, "both"
+    if draw == 4:
+        return c * sp.log(1 + a * x) / x, 0, "both"
+    if draw == 5:
+        return c * sp.tan(a * x) / sp.sin(b * x), 0, "both"
+    if draw == 6:
+        # A removable singularity of a rational function at a root r of both parts.
+        r = rng.choice([0, 1, -1, 2, R(1, 2)])
+        numerator = (x - r) * sum(rng.randint(-3, 3) * x**j for j in range(rng.randint(1, 3)))
+        denominator = (x - r) * (x - r - rng.choice([1, 2, -1]))
+        if sp.expand(numerator) == 0:
+            numerator = x - r
+        return c * sp.expand(numerator) / sp.expand(denominator), r, "both"
+    if draw == 7:
+        # A ratio of polynomials at +∞ or −∞: leading coefficients, 0 or ±∞.
+        p_degree, q_degree = rng.randint(0, 3), rng.randint(1, 3)
+        numerator = sum(rng.randint(-3, 3) * x**j for j in range(p_degree)) + rng.choice([1, -2, 3]) * x**p_degree
+        denominator = sum(rng.randint(-3, 3) * x**j for j in range(q_degree)) + rng.choice([1, 2, -1]) * x**q_degree
+        return c * numerator / denominator, rng.choice([sp.oo, -sp.oo]), None
+    if draw == 8:
+        return c * x ** rng.randint(1, 3) * sp.exp(-abs(a) * x), sp.oo, None
+    if draw == 9:
+        return c * x * sp.log(x), 0, "right"
+    if draw == 10:
+        return c / (x - a), a, rng.choice(["right", "left", "both"])
+    return c * (sp.cos(a * x) - 1) / sp.sin(b * x), 0, "both"
+
+
+def sympy_limit(expr, point, approach):
+    if approach is None:
+        return sp.limit(expr, x, point)
+    if approach == "both":
+        right = sp.limit(expr, x, point, "+")
+        left = sp.limit(expr, x, point, "-")
+        return right if right == left else None
+    return sp.limit(expr, x, point, "+" if approach == "right" else "-")
+
+
+def numeric_limit(expr, point, approach):
+    """f at 10^-30 from the point on the approach's side (or at ±10^30), in 120-digit
+    arithmetic: close enough for the limits drawn here, whose approach is at worst like
+    x·log(x)."""
+    function = sp.lambdify(x, expr, "mpmath")
+    with mp.workdps(120):
+        if approach is None:
+            return +function(mp.mpf(10) ** 30 * (1 if point == sp.oo else -1))
+        step = mp.mpf(10) ** -30 * (1 if approach == "right" else -1)
+        return +function(mp.mpf(point) + step)
+
+
+def limit_case(rng, index):
+    expr, point, approach = random_limit_problem(rng)
+    if approach in ("both", "right", "left") and rng.random() < 0.4:
+        # A second summand, continuous at the point, adds its value.
+        expr = expr + small_rational(rng) * rng.choice([sp.exp(x), sp.cos(x), x**2 + 1])
+    value = sympy_limit(expr, point, approach)
+    if value is None:
+        expected = "dne"
+    elif value == sp.oo:
+        expected = "oo"
+    elif value == -sp.oo:
+        expected = "-oo"
+    elif value.is_finite and value.is_real:
+        expected = number(mp.mpf(sp.N(value, 30)))
+        # mpmath's evaluation near the point checks SymPy's value (both sides for "both").
+        for side in (["right", "left"] if approach == "both" else [approach]):
+            numeric = numeric_limit(expr, point, side)
+            if relative_difference(numeric, mp.mpf(sp.N(value, 30))) > 1e-8:
+                raise AssertionError("SymPy %s and mpmath %s disagree for %s" % (value, numeric, expr))
+    else:
+        raise ValueError("unexpected limit %s of %s" % (value, expr))
+    return {
+        "name": "limit-%03d" % index,
+        "input": to_input(expr),
+        "point": "oo" if point == sp.oo else ("-oo" if point == -sp.oo else to_input(point)),
+        "approach": approach or "infinity",
+        "limit": expected,
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# taylor
+
+
+def random_analytic_factor(rng, point):
+    a = rng.choice([1, 2, -1, 3, R(1, 2), -2])
+    choices = [sp.exp(a * x), sp.sin(a * x), sp.cos(a * x), 1 / (1 - a * x), x**2 + a * x, sp.exp(a * x) - 1]
+    if point == 0:
+        choices.append(sp.log(1 + a * x / 3))
+        choices.append(sp.sqrt(1 + a * x / 3))
+    else:
+        choices.append(sp.log(x))
+    return rng.choice(choices)
+
+
+def taylor_case(rng, index):
+    point = rng.choice([0, 0, 0, 1, 2, R(1, 2)])
+    while True:
+        expr = 0
+        for _ in range(rng.randint(1, 2)):
+            term = small_rational(rng) * random_analytic_factor(rng, point)
+            if rng.random() < 0.5:
+                term *= random_analytic_factor(rng, point)
+            expr += term
+        function = sp.lambdify(x, expr, "mpmath")
+        try:
+            if all(abs(function(mp.mpf(point) + h)) < 1e6 for h in (R(-1, 4), 0, R(1, 4))):
+                break
+        except (ValueError, ZeroDivisionError):
+            pass
+    order = rng.randint(2, 7)
+    coefficients = mp.taylor(function, mp.mpf(point), order - 1)
+    # SymPy's exact derivatives check mpmath's numeric ones.
+    derivative = expr
+    for k, coefficient in enumerate(coefficients):
+        if k > 0:
+            derivative = sp.diff(derivative, x)
+        reference = sp.lambdify(x, derivative, "mpmath")(mp.mpf(point)) / mp.factorial(k)
+        if abs(coefficient - reference) > mp.mpf(10) ** -15 * max(1, abs(reference)):
+            raise AssertionError("taylor coefficient %d of %s: %s vs %s" % (k, expr, coefficient, reference))
+    offsets = [mp.mpf(h) for h in ("-0.3", "0.2", "0.45", "-0.15", "0.6", "-0.55", "0.35", "0.1")][: order + 1]
+    return {
+        "name": "taylor-%03d" % index,
+        "input": to_input(expr),
+        "point": to_input(point),
+        "order": order,
+        "points": [[number(mp.mpf(point) + h), number(mp.polyval(coefficients[::-1], h))] for h in offsets],
+    }
+
+
+# ---------------------------------------------------------------------------------------------
 
 
 CLASSES = {
@@ -743,6 +894,20 @@ CLASSES = {
         "eig: an integer 'matrix'; 'exact' says whether every factor of the characteristic "
         "polynomial over Q has degree <= 2 (closed-form eigenvalues); 'eigenvalues' are "
         "re, im, algebraic multiplicity and, for rational ones, the geometric multiplicity.",
+    ),
+    "limit": (
+        limit_case,
+        1407,
+        "limit: 'input' in x, 'point' (or oo, -oo), 'approach' both / right / left / infinity; "
+        "'limit' is SymPy's value as a number (checked by mpmath near the point), or oo, -oo, "
+        "or dne (the one-sided limits differ).",
+    ),
+    "taylor": (
+        taylor_case,
+        1408,
+        "taylor: 'input' in x, 'point' a, 'order' n (the terms of degree below n, MATLAB's "
+        "meaning); 'points' are [x, the Taylor polynomial at x] from mpmath's numeric "
+        "derivatives (checked against SymPy's exact derivatives), order + 1 of them.",
     ),
 }
 
