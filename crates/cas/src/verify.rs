@@ -208,12 +208,17 @@ impl Evidence {
 pub(crate) struct Mismatch {
     /// What was found, as a sentence fragment ("L{f} − F is 0.024 at s = 7.3").
     pub(crate) detail: String,
+    /// False when the residual was neither reduced to a number nor evaluated at any sample
+    /// point (e.g. it holds √(−4ω²) for an unrestricted ω): nothing is known to be wrong, the
+    /// check just could not decide.
+    pub(crate) decided: bool,
 }
 
 impl Mismatch {
     pub(crate) fn new(detail: impl Into<String>) -> Mismatch {
         Mismatch {
             detail: detail.into(),
+            decided: true,
         }
     }
 }
@@ -256,10 +261,13 @@ pub(crate) fn residual_vanishes(residual: Expr, method: CheckMethod) -> Result<E
                 .collect();
             Err(failed(format!("it is {value:.6e} at {}", at.join(", "))))
         }
-        SpotCheck::Undecided => Err(failed(
-            "it reduced to neither 0 nor a number, and could not be evaluated at any sample point"
-                .to_string(),
-        )),
+        SpotCheck::Undecided => Err(Mismatch {
+            decided: false,
+            ..failed(
+                "it reduced to neither 0 nor a number, and could not be evaluated at any sample point"
+                    .to_string(),
+            )
+        }),
     }
 }
 
@@ -592,5 +600,27 @@ mod tests {
         let identity = Matrix::identity(2);
         let off = Matrix::from_rows(vec![vec![exp(t), t], vec![Expr::zero(), exp(t)]]);
         assert!(check_matrix_exponential(&identity, &off, t).is_err());
+    }
+
+    #[test]
+    fn a_failed_substitution_is_no_check() {
+        // x = 2 solves x + 1 = 3; x = 1 leaves the residual −1 in equation 1.
+        let x = sym("x");
+        let equations = [crate::eq(x + 1, 3)];
+        let right = crate::solve(&equations, &[x]).unwrap();
+        assert!(
+            right
+                .verify(&equations)
+                .to_check(CheckMethod::Substitution)
+                .is_ok()
+        );
+        let a = Matrix::from_rows(vec![vec![Expr::one()]]);
+        let b = Matrix::column([3 - 1]);
+        let wrong = crate::LinSolution::Unique(Matrix::column([1]));
+        let detail = wrong
+            .verify(&a, &b)
+            .to_check(CheckMethod::LinearSystem)
+            .unwrap_err();
+        assert!(detail.contains("equation 1"), "{detail}");
     }
 }
