@@ -1,5 +1,5 @@
 //! The differential suite: symlab against SymPy and mpmath on hundreds of random problems per
-//! class (laplace, ilaplace, dsolve, integrate, linsolve, eig, limit, taylor).
+//! class (laplace, ilaplace, dsolve, integrate, linsolve, eig, expm, limit, taylor).
 //!
 //! The problems and their reference values are in `tests/differential/<class>.json`, written by
 //! `tests/differential/generate.py` (seeded; it records the SymPy and mpmath versions). Every
@@ -102,6 +102,11 @@ fn linsolve_agrees_with_the_reference() {
 #[test]
 fn eig_agrees_with_the_reference() {
     run_class("eig", include_str!("differential/eig.json"), eig_case);
+}
+
+#[test]
+fn expm_agrees_with_the_reference() {
+    run_class("expm", include_str!("differential/expm.json"), expm_case);
 }
 
 #[test]
@@ -469,7 +474,8 @@ fn linsolve_case(case: &Value) -> Result<Outcome, String> {
     Ok(Outcome::Ok)
 }
 
-fn eig_case(case: &Value) -> Result<Outcome, String> {
+/// The case's `matrix`, rows of entries in input form.
+fn integer_matrix(case: &Value) -> Result<Matrix, String> {
     let rows = case["matrix"]
         .as_array()
         .ok_or("no `matrix`")?
@@ -482,7 +488,11 @@ fn eig_case(case: &Value) -> Result<Outcome, String> {
                 .collect::<Result<Vec<_>, String>>()
         })
         .collect::<Result<Vec<_>, String>>()?;
-    let a = Matrix::try_from_rows(rows).map_err(|error| error.to_string())?;
+    Matrix::try_from_rows(rows).map_err(|error| error.to_string())
+}
+
+fn eig_case(case: &Value) -> Result<Outcome, String> {
+    let a = integer_matrix(case)?;
     let pairs = match a.eigenvectors() {
         Ok(pairs) => pairs,
         Err(error) => return Ok(Outcome::Declined(error.to_string())),
@@ -608,6 +618,39 @@ fn eig_case(case: &Value) -> Result<Outcome, String> {
             "right values, but some only numeric where every factor of the characteristic polynomial has degree ≤ 2"
                 .into(),
         ));
+    }
+    Ok(Outcome::Ok)
+}
+
+fn expm_case(case: &Value) -> Result<Outcome, String> {
+    let t = time();
+    let a = integer_matrix(case)?;
+    let exponential = match a.expm(t) {
+        Ok(exponential) => exponential,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    for point in points(case)? {
+        let at = point[0].as_f64().ok_or("a time is not a number")?;
+        let rows = point[1].as_array().ok_or("no matrix of values")?;
+        let values = HashMap::from([(t, at)]);
+        for (row_index, row) in rows.iter().enumerate() {
+            for (col_index, reference) in row
+                .as_array()
+                .ok_or("a row is not an array")?
+                .iter()
+                .enumerate()
+            {
+                let reference = reference.as_f64().ok_or("an entry is not a number")?;
+                let entry = exponential
+                    .get(row_index, col_index)
+                    .ok_or("the result has the wrong shape")?;
+                if let Outcome::Wrong(message) = compare(entry, &values, reference, "an entry") {
+                    return Ok(Outcome::Wrong(format!(
+                        "at t = {at}, entry ({row_index}, {col_index}): {message}"
+                    )));
+                }
+            }
+        }
     }
     Ok(Outcome::Ok)
 }

@@ -18,6 +18,7 @@ numbers at sample points, computed independently of any symbolic answer:
   at sample parameter values by mpmath's LU solver.
 - eig: the eigenvalues with multiplicities (roots of SymPy's exact characteristic polynomial,
   to 30 digits) and the geometric multiplicities of the rational ones.
+- expm: e^(At) at two times by mpmath's Padé approximant, checked by its Taylor series.
 - limit: SymPy's limit (two-sided as the agreement of both one-sided ones, or at ±∞),
   checked where it is finite by mpmath at 10^-30 from the point (or at ±10^30).
 - taylor: the Taylor polynomial's values at order + 1 points, from mpmath's numeric
@@ -648,7 +649,9 @@ def random_unimodular(rng, n):
     return p
 
 
-def eig_case(rng, index):
+def random_eigen_matrix(rng):
+    """An integer matrix P·J·P⁻¹ (P unimodular, J of 1×1 blocks, companion blocks of
+    quadratics and 2×2 Jordan blocks), or now and then a plain random integer matrix."""
     while True:
         n = rng.choice([2, 2, 3, 3, 4])
         if rng.random() < 0.15:
@@ -672,7 +675,12 @@ def eig_case(rng, index):
             p_matrix = random_unimodular(rng, n)
             a = p_matrix * sp.diag(*blocks) * p_matrix.inv()
         if max(abs(e) for e in a) <= 40:
-            break
+            return a
+
+
+def eig_case(rng, index):
+    a = random_eigen_matrix(rng)
+    n = a.rows
     lam = sp.Symbol("lambda")
     charpoly = a.charpoly(lam)
     factors = sp.factor_list(charpoly.as_expr())[1]
@@ -699,6 +707,29 @@ def eig_case(rng, index):
         "matrix": [[str(e) for e in a.row(i)] for i in range(n)],
         "exact": exact,
         "eigenvalues": eigenvalues,
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# expm
+
+
+def expm_case(rng, index):
+    a = random_eigen_matrix(rng)
+    # Keep e^{At} moderate at the sample times: the spectral radius bounds the growth.
+    times = [mp.mpf("0.3"), mp.mpf("0.85")]
+    values = []
+    for time_value in times:
+        exponential = mp.expm(mp.matrix(a.tolist()) * time_value)
+        # The series for e^{At} checks the default Padé route.
+        check = mp.expm(mp.matrix(a.tolist()) * time_value, method="taylor")
+        if mp.mnorm(exponential - check, 1) > mp.mpf(10) ** -20 * max(1, mp.mnorm(exponential, 1)):
+            raise AssertionError("Padé and Taylor disagree for %s" % a)
+        values.append([number(time_value), [[number(exponential[i, j]) for j in range(a.cols)] for i in range(a.rows)]])
+    return {
+        "name": "expm-%03d" % index,
+        "matrix": [[str(e) for e in a.row(i)] for i in range(a.rows)],
+        "points": values,
     }
 
 
@@ -894,6 +925,12 @@ CLASSES = {
         "eig: an integer 'matrix'; 'exact' says whether every factor of the characteristic "
         "polynomial over Q has degree <= 2 (closed-form eigenvalues); 'eigenvalues' are "
         "re, im, algebraic multiplicity and, for rational ones, the geometric multiplicity.",
+    ),
+    "expm": (
+        expm_case,
+        1409,
+        "expm: an integer 'matrix' A (drawn as for eig); 'points' are [t, e^(At) row by row] "
+        "from mpmath's Pade approximant, checked by its Taylor series.",
     ),
     "limit": (
         limit_case,
