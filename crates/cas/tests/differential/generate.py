@@ -25,7 +25,7 @@ numbers at sample points, computed independently of any symbolic answer:
   derivatives checked against SymPy's exact ones.
 
 Each class has its own generator function and its own seed, so adding a class leaves the data
-of the others unchanged. Run from the repository root (about two minutes):
+of the others unchanged. Run from the repository root (about three minutes of CPU):
 
     python3 -m venv venv && venv/bin/pip install sympy==1.14.0 mpmath==1.3.0
     venv/bin/python crates/cas/tests/differential/generate.py
@@ -35,7 +35,6 @@ file): no clock, no unseeded randomness.
 """
 
 import json
-import math
 import pathlib
 import random
 import sys
