@@ -113,6 +113,9 @@ pub use crate::solve::{
 // ordinary differential equations
 mod dsolve;
 pub use crate::dsolve::{
+    ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, dsolve_classified,
+};
+pub use crate::dsolve::{
     DiscriminantSign, DsolveError, DsolveOutcome, OdeCase, OdeCases, OdeCheck, OdeSolution,
     Stability, dsolve, dsolve_cases, dsolve_with_initial_values,
 };

@@ -12,7 +12,7 @@ use crate::laplace::terms::terms_of;
 use super::{DsolveError, derivative_of_unknown};
 
 /// The highest derivative order looked for.
-const MAX_ORDER: u32 = 64;
+pub(crate) const MAX_ORDER: u32 = 64;
 
 /// L = Σ aₖ dᵏ/dtᵏ and the forcing g of L(y) = g.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,6 +60,17 @@ pub(crate) fn linear_operator(
     name: &str,
     t: Expr,
 ) -> Result<LinearOperator, DsolveError> {
+    read_operator(equation, name, t, false)
+}
+
+/// Reads `equation` as L(y) = g; with `allow_variable`, the coefficients may depend on t
+/// (still not on the unknown).
+pub(crate) fn read_operator(
+    equation: &Equation,
+    name: &str,
+    t: Expr,
+    allow_variable: bool,
+) -> Result<LinearOperator, DsolveError> {
     let function_text = format!("{name}({})", t.to_input());
     let difference = equation.difference()?.expand()?;
     let kernels: Vec<Expr> = (0..=MAX_ORDER)
@@ -88,7 +99,7 @@ pub(crate) fn linear_operator(
                 term: (*kernel * *other).to_input(),
             });
         }
-        if coefficient.has(t) {
+        if !allow_variable && coefficient.has(t) {
             return Err(DsolveError::VariableCoefficient {
                 derivative: kernel.to_plain(),
                 coefficient: coefficient.to_input(),

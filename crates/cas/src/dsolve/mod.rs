@@ -29,6 +29,9 @@
 //! [`OdeCheck`] says whether the residual was proved zero by normal form or only found zero
 //! numerically at sample points.
 
+mod classified;
+#[cfg(test)]
+mod classified_tests;
 pub(crate) mod classify;
 #[cfg(test)]
 mod tests;
@@ -44,6 +47,10 @@ use crate::solve::{PolynomialRoots, Root, RootValue, SolveError, roots, solve};
 use crate::spot_check::SpotCheck;
 
 use classify::{ForcingGroup, forcing_groups, linear_operator};
+
+pub use classified::{
+    ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, dsolve_classified,
+};
 
 /// Why an equation could not be solved.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -64,7 +71,7 @@ pub enum DsolveError {
     },
     /// A coefficient depends on t (or on the unknown).
     #[error(
-        "dsolve: the coefficient of {derivative} is {coefficient}, which depends on {variable}; only constant coefficients are supported"
+        "dsolve: the coefficient of {derivative} is {coefficient}, which depends on {variable}; only constant coefficients are supported here (`dsolve_classified` solves first-order and Euler–Cauchy equations)"
     )]
     VariableCoefficient {
         /// The derivative whose coefficient it is.
@@ -108,6 +115,47 @@ pub enum DsolveError {
         /// The equation's order.
         equation_order: u32,
     },
+    /// The equation is outside every class `dsolve_classified` solves.
+    #[error("dsolve: {equation} is not solved: {reason}")]
+    Unclassified {
+        /// The equation, in input form.
+        equation: String,
+        /// Why no class applies.
+        reason: String,
+    },
+    /// An integral the method needs is not found by `integrate`.
+    #[error(
+        "dsolve: the method needs the integral of {integrand} with respect to {variable}, which has no closed form here ({reason})"
+    )]
+    Integral {
+        /// The integrand, in input form.
+        integrand: String,
+        /// The variable of integration.
+        variable: String,
+        /// Why `integrate` declined it.
+        reason: String,
+    },
+    /// The initial values are given where the solution is not defined.
+    #[error("dsolve: initial values cannot be given at t = {point}: {reason}")]
+    SingularInitialPoint {
+        /// The point, in input form.
+        point: String,
+        /// Why.
+        reason: String,
+    },
+    /// No branch of the solution passes through the initial value.
+    #[error("dsolve: none of the solutions {branches} takes the value {value} at t = {point}")]
+    NoBranchThroughInitialValue {
+        /// The point t₀.
+        point: String,
+        /// The value y(t₀).
+        value: String,
+        /// The branches tried, in input form.
+        branches: String,
+    },
+    /// A rational normal form failed.
+    #[error("dsolve: {0}")]
+    Simplify(#[from] crate::kernels::SimplifyError),
     /// Solving for coefficients or constants failed.
     #[error("dsolve: {0}")]
     Solve(#[from] SolveError),
