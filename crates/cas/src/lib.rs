@@ -109,6 +109,7 @@ pub use crate::solve::{
     SolveOutcome, Target, Verification, linear_coefficients, linsolve, roots,
     roots_of_coefficients, solve,
 };
+pub use crate::solve::{PolynomialSystem, SystemSolution};
 
 // ordinary differential equations
 mod dsolve;

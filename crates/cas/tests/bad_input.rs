@@ -122,9 +122,9 @@ fn an_inconsistent_system_is_an_outcome_with_its_proof() {
     let error = linsolve(&a, &Matrix::column([1, 2, 3])).unwrap_err();
     assert!(matches!(error, SolveError::RightHandSideShape { .. }));
     assert!(error.to_string().starts_with("linsolve:"), "{error}");
-    // A nonlinear system is an error naming the term.
+    // A system that is neither linear nor polynomial is an error naming the term.
     let [x, y] = [sym("x"), sym("y")];
-    let error = solve(&[eq(x * y, 1), eq(x + y, 2)], &[x, y]).unwrap_err();
+    let error = solve(&[eq(x * y, symlab_cas::sin(x)), eq(x + y, 2)], &[x, y]).unwrap_err();
     assert_eq!(
         error.to_string(),
         "solve: equation 1 is not linear in the unknowns: term x*y"

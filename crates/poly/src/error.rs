@@ -34,4 +34,10 @@ pub enum PolyError {
         /// The number of variables available.
         n_vars: usize,
     },
+    /// A Gröbner basis computation went past its bounds.
+    #[error("the Gröbner basis computation went past its bound of {limit}")]
+    GroebnerTooLarge {
+        /// The bound that was reached, in words.
+        limit: String,
+    },
 }

@@ -17,7 +17,8 @@
 //! 3. **Algorithms.** [`gcd`], [`cofactors`] and [`lcm`] (Brown's modular
 //!    gcd over word-size primes first, then the heuristic gcd and an exact
 //!    subresultant fallback; always verified);
-//!    [`square_free`], [`factor`] and [`rational_roots`].
+//!    [`square_free`], [`factor`] and [`rational_roots`]; [`groebner_basis`]
+//!    (lexicographic, Buchberger with his criteria, bounded by [`GroebnerLimits`]).
 //!
 //! # Conventions
 //!
@@ -63,6 +64,7 @@ mod division;
 mod error;
 mod factor;
 mod gcd;
+mod groebner;
 mod integer;
 mod modular;
 mod poly;
@@ -71,6 +73,7 @@ mod rational;
 pub use error::PolyError;
 pub use factor::{Factorisation, factor, rational_roots, square_free};
 pub use gcd::{cofactors, gcd, lcm};
+pub use groebner::{GroebnerLimits, groebner_basis};
 pub use num_bigint::BigInt;
 pub use poly::Poly;
 pub use rational::{ParseRationalError, Rational};

@@ -10,10 +10,11 @@ use std::borrow::Borrow;
 use crate::equation::Equation;
 use crate::expr::{Expr, Node};
 use crate::matrix::Matrix;
+use crate::solve::polynomial_system::solve_polynomial_system;
 use crate::solve::verify::check_residuals;
 use crate::solve::{
-    LinSolution, LinearSystemAnalysis, PolynomialRoots, RootValue, SolveError, Verification,
-    linsolve, roots,
+    LinSolution, LinearSystemAnalysis, PolynomialRoots, PolynomialSystem, RootValue, SolveError,
+    Verification, linsolve, roots,
 };
 
 /// What [`solve`] found.
@@ -37,21 +38,33 @@ pub enum SolveOutcome {
         /// Its roots.
         roots: PolynomialRoots,
     },
+    /// Polynomial equations in several unknowns with finitely many solutions (boxed: it is
+    /// larger than the other variants).
+    PolynomialSystem(Box<PolynomialSystem>),
 }
 
 /// Solves `equations` for `unknowns` (MATLAB's `solve`).
 ///
 /// Linear equations (coefficients may be symbolic) give [`SolveOutcome::Linear`] with the same
 /// analysis as [`linsolve`]; one polynomial equation of degree ≥ 2 in one unknown gives
-/// [`SolveOutcome::Polynomial`] with its roots.
+/// [`SolveOutcome::Polynomial`] with its roots; several polynomial equations with rational
+/// coefficients and finitely many solutions give [`SolveOutcome::PolynomialSystem`] with every
+/// real solution (by a lexicographic Gröbner basis), each checked by substitution.
 ///
 /// ```
-/// use symlab_cas::{eq, rat, solve, syms};
+/// use symlab_cas::{eq, rat, solve, syms, SolveOutcome};
 /// let [x1, x2] = syms!(x1, x2);
 /// let outcome = solve(&[eq(x1 + x2, 3), eq(x1 - x2, 1)], &[x1, x2]).unwrap();
 /// assert_eq!(outcome.unique_values(), Some(vec![(x1, 2.into()), (x2, 1.into())]));
-/// assert_eq!(solve(&[eq(x1 * x2, 1)], &[x1, x2]).unwrap_err().to_string(),
-///     "solve: equation 1 is not linear in the unknowns: term x1*x2");
+/// // x1² + x2² = 5 and x1 − x2 = 1: x2² + x2 − 2 = 0, so (2, 1) and (−1, −2).
+/// let SolveOutcome::PolynomialSystem(system) =
+///     solve(&[eq(x1.pow(2) + x2.pow(2), 5), eq(x1 - x2, 1)], &[x1, x2]).unwrap() else { panic!() };
+/// assert_eq!(system.solutions[0].values, vec![(x1, (-1).into()), (x2, (-2).into())]);
+/// assert_eq!(system.solutions[1].values, vec![(x1, 2.into()), (x2, 1.into())]);
+/// assert!(system.solutions.iter().all(|solution| solution.exact && solution.verification.holds_exactly()));
+/// assert!(solve(&[eq(x1 * x2, 1)], &[x1, x2]).unwrap_err().to_string().contains("infinitely many"));
+/// assert_eq!(solve(&[eq(x1 * symlab_cas::sin(x2), 1), eq(x1, x2)], &[x1, x2]).unwrap_err().to_string(),
+///     "solve: equation 1 is not linear in the unknowns: term x1*sin(x2)");
 /// ```
 pub fn solve(equations: &[Equation], unknowns: &[Expr]) -> Result<SolveOutcome, SolveError> {
     for &unknown in unknowns {
@@ -73,7 +86,16 @@ pub fn solve(equations: &[Equation], unknowns: &[Expr]) -> Result<SolveOutcome, 
             });
         }
     }
-    let (coefficients, right_hand_side) = linear_coefficients(equations, unknowns)?;
+    let (coefficients, right_hand_side) = match linear_coefficients(equations, unknowns) {
+        Ok(extracted) => extracted,
+        Err(nonlinear @ SolveError::Nonlinear { .. }) => {
+            return match solve_polynomial_system(equations, unknowns)? {
+                Some(system) => Ok(SolveOutcome::PolynomialSystem(Box::new(system))),
+                None => Err(nonlinear),
+            };
+        }
+        Err(other) => return Err(other),
+    };
     let analysis = linsolve(&coefficients, &right_hand_side)?;
     Ok(SolveOutcome::Linear {
         unknowns: unknowns.to_vec(),
@@ -146,7 +168,7 @@ impl SolveOutcome {
     pub fn linear(&self) -> Option<&LinearSystemAnalysis> {
         match self {
             SolveOutcome::Linear { analysis, .. } => Some(analysis),
-            SolveOutcome::Polynomial { .. } => None,
+            SolveOutcome::Polynomial { .. } | SolveOutcome::PolynomialSystem(_) => None,
         }
     }
 
@@ -177,7 +199,7 @@ impl SolveOutcome {
                     .zip(x.borrow().entries().iter().copied())
                     .collect()
             }),
-            SolveOutcome::Polynomial { .. } => None,
+            SolveOutcome::Polynomial { .. } | SolveOutcome::PolynomialSystem(_) => None,
         }
     }
 
@@ -228,6 +250,19 @@ impl SolveOutcome {
                         .collect::<Result<Vec<_>, SolveError>>()?;
                     let checked = check_residuals(&residuals, &[value])?;
                     result = result.and(checked);
+                }
+                Ok(result)
+            }
+            SolveOutcome::PolynomialSystem(system) => {
+                let mut result = Verification::HoldsExactly;
+                for solution in &system.solutions {
+                    let residuals = equations
+                        .iter()
+                        .map(|equation| Ok(equation.difference()?.subs_many(&solution.values)?))
+                        .collect::<Result<Vec<_>, SolveError>>()?;
+                    let entries: Vec<Expr> =
+                        solution.values.iter().map(|(_, value)| *value).collect();
+                    result = result.and(check_residuals(&residuals, &entries)?);
                 }
                 Ok(result)
             }

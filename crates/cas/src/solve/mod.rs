@@ -9,6 +9,7 @@
 //! solving never divides by an entry that merely happened to be a pivot.
 
 mod equations;
+mod polynomial_system;
 mod print;
 mod roots;
 mod verify;
@@ -21,6 +22,7 @@ use crate::matrix::elimination::{incremental_pivots, solve_with_block};
 use crate::matrix::{Matrix, MatrixError, PivotStructure};
 
 pub use self::equations::{SolveOutcome, linear_coefficients, solve};
+pub use self::polynomial_system::{PolynomialSystem, SystemSolution};
 pub use self::print::Target;
 pub(crate) use self::roots::sort_roots;
 pub use self::roots::{PolynomialRoots, Root, RootValue, RootsError, roots, roots_of_coefficients};
@@ -96,6 +98,17 @@ pub enum SolveError {
         /// The unknown, in input form.
         unknown: String,
     },
+    /// A polynomial system has infinitely many solutions.
+    #[error(
+        "solve: the polynomial system has infinitely many solutions (no equation of its Gröbner basis fixes {unknown} given the unknowns after it); add equations or solve for fewer unknowns"
+    )]
+    PositiveDimensional {
+        /// An unknown the basis leaves free, in input form.
+        unknown: String,
+    },
+    /// The Gröbner basis of a polynomial system is beyond the engine's bounds.
+    #[error("solve: the polynomial system is too large to solve exactly: {0}; try vpasolve")]
+    PolynomialSystemTooLarge(String),
     /// The polynomial equation's roots could not be found.
     #[error("solve: {0}")]
     Roots(#[from] RootsError),

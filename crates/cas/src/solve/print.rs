@@ -261,12 +261,43 @@ impl PolynomialRoots {
     }
 }
 
+impl crate::solve::PolynomialSystem {
+    /// Each real solution as `x₁ = …, x₂ = …` (a numeric one marked "numeric"), separated by
+    /// "or", or "no real solution".
+    pub fn render(&self, target: Target) -> String {
+        let parts: Vec<String> = self
+            .solutions
+            .iter()
+            .map(|solution| {
+                let values: Vec<String> = solution
+                    .values
+                    .iter()
+                    .map(|&(unknown, value)| {
+                        format!("{} = {}", target.expr(unknown), target.expr(value))
+                    })
+                    .collect();
+                let mut text = values.join(", ");
+                if !solution.exact {
+                    text.push_str(&format!(" {}", target.text("(numeric)")));
+                }
+                text
+            })
+            .collect();
+        if parts.is_empty() {
+            target.text("no real solution")
+        } else {
+            parts.join(&format!(" {} ", target.text("or")))
+        }
+    }
+}
+
 impl SolveOutcome {
     /// The solution as equations `x₁ = …, x₂ = …` (parametric in `t₁, …` for a family), the
     /// roots of a polynomial equation, or "no solution".
     pub fn render(&self, target: Target) -> String {
         match self {
             SolveOutcome::Polynomial { unknown, roots } => roots.render(*unknown, target),
+            SolveOutcome::PolynomialSystem(system) => system.render(target),
             SolveOutcome::Linear { .. } => match self.parametric_values() {
                 None => target.text("no solution"),
                 Some(pairs) => {

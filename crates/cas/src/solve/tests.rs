@@ -152,16 +152,16 @@ fn nonlinear_terms_are_named() {
     let [x, y] = [sym("x"), sym("y")];
     let cases = vec![
         (
-            vec![eq(x * y, 1), eq(x, 2)],
-            "solve: equation 1 is not linear in the unknowns: term x*y",
+            vec![eq(x * sin(y), 1), eq(x, 2)],
+            "solve: equation 1 is not linear in the unknowns: term x*sin(y)",
         ),
         (
             vec![eq(x, 1), eq(sin(y) + x, 2)],
             "solve: equation 2 is not linear in the unknowns: term sin(y)",
         ),
         (
-            vec![eq(x.pow(2) + y, 1), eq(y, 0)],
-            "solve: equation 1 is not linear in the unknowns: term x^2",
+            vec![eq(x.pow(2) + y, sin(x)), eq(y, 0)],
+            "solve: equation 1 is not linear in the unknowns: term -sin(x)",
         ),
     ];
     for (equations, message) in cases {
@@ -171,6 +171,35 @@ fn nonlinear_terms_are_named() {
         solve(&[eq(x, 1)], &[x + 1]).unwrap_err().to_string(),
         "solve: the unknown `x + 1` is not a symbol or a function value such as q(t)"
     );
+}
+
+#[test]
+fn polynomial_equations_in_several_unknowns_are_solved_not_refused() {
+    // x·y = 1 with x = 2 gives y = 1/2; x² + y = 1 with y = 0 gives x = ±1.
+    let [x, y] = [sym("x"), sym("y")];
+    let cases = [
+        (
+            vec![eq(x * y, 1), eq(x, 2)],
+            vec![vec![2.into(), rat(1, 2)]],
+        ),
+        (
+            vec![eq(x.pow(2) + y, 1), eq(y, 0)],
+            vec![vec![(-1).into(), 0.into()], vec![1.into(), 0.into()]],
+        ),
+    ];
+    for (equations, expected) in cases {
+        let outcome = solve(&equations, &[x, y]).unwrap();
+        let SolveOutcome::PolynomialSystem(system) = &outcome else {
+            panic!("a polynomial system")
+        };
+        let values: Vec<Vec<Expr>> = system
+            .solutions
+            .iter()
+            .map(|solution| solution.values.iter().map(|(_, value)| *value).collect())
+            .collect();
+        assert_eq!(values, expected);
+        assert!(outcome.verify(&equations).holds_exactly());
+    }
 }
 
 #[test]
