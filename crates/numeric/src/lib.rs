@@ -15,6 +15,8 @@
 //! * [`integrate_ode`], [`ode45`], [`ode23s`] — initial value problems with adaptive steps:
 //!   Dormand–Prince 5(4) (through the `ode_solvers` crate) and MATLAB's `ode23s` Rosenbrock
 //!   method for stiff systems;
+//! * [`vpasolve`] — a root of a square nonlinear system from a start point: damped Newton
+//!   with the engine's exact Jacobian, verified by the residual;
 //! * [`MassMatrixModel`], [`LinearSystem`] — simulation of mechanical models
 //!   `M(q)·q̈ = f(q, q̇, u)` (compiled, `M(q)` factorised by LU at every step) and of linear
 //!   models `ẋ = A·x + B·u`.
@@ -43,6 +45,7 @@
 mod compiled;
 mod mass_matrix;
 mod ode;
+mod vpasolve;
 
 pub use compiled::{CompiledFunction, Evaluator};
 pub use mass_matrix::{LinearSystem, MassMatrixModel};
@@ -51,6 +54,7 @@ pub use nalgebra::{Complex, DMatrix};
 pub use ode::{OdeMethod, OdeOptions, Trajectory, integrate_ode, ode23s, ode45};
 use symlab_cas::{Expr, Matrix};
 use thiserror::Error;
+pub use vpasolve::{NumericRoot, VpasolveOptions, vpasolve, vpasolve_with};
 
 /// Why a numeric operation has no result.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -132,6 +136,22 @@ pub enum NumericError {
         outputs: usize,
         /// Outputs the function has.
         expected_outputs: usize,
+    },
+    /// A nonlinear system given to `vpasolve` is malformed (not square, no start value per
+    /// unknown, or its Jacobian cannot be formed).
+    #[error("vpasolve: {0}")]
+    NewtonProblem(String),
+    /// Newton's method did not reach a root.
+    #[error(
+        "vpasolve: no root found after {iterations} Newton steps (largest residual {residual:e}): {reason}"
+    )]
+    NewtonFailed {
+        /// The steps taken.
+        iterations: usize,
+        /// The largest |lhs − rhs| at the last point.
+        residual: f64,
+        /// Why it stopped.
+        reason: String,
     },
     /// The ODE problem is malformed (empty state, bad interval, bad tolerances).
     #[error("ode: {0}")]
