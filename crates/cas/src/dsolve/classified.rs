@@ -591,6 +591,14 @@ impl Context {
         let mut time_part = Vec::new();
         let mut unknown_part = Vec::new();
         for factor in factors {
+            if factor.has(t)
+                && factor.has(y)
+                && let Some((time_factor, unknown_factor)) = split_exponential(factor, t, y)?
+            {
+                time_part.push(time_factor);
+                unknown_part.push(unknown_factor);
+                continue;
+            }
             match (factor.has(t), factor.has(y)) {
                 (true, true) => return Ok(None),
                 (false, true) => unknown_part.push(factor),
@@ -792,6 +800,31 @@ impl Context {
             general.constants.clone(),
         )
     }
+}
+
+/// e^{a(t) + b(y)} as the factors e^{a(t)} and e^{b(y)} (which construction joins into one
+/// exponential); `None` for any other factor.
+fn split_exponential(factor: Expr, t: Expr, y: Expr) -> Result<Option<(Expr, Expr)>, DsolveError> {
+    let View::Function {
+        kind: FunctionKind::Exp,
+        args,
+    } = factor.view()
+    else {
+        return Ok(None);
+    };
+    let mut time_terms = Vec::new();
+    let mut unknown_terms = Vec::new();
+    for term in terms_of(args[0].expand()?) {
+        match (term.has(t), term.has(y)) {
+            (true, true) => return Ok(None),
+            (false, true) => unknown_terms.push(term),
+            _ => time_terms.push(term),
+        }
+    }
+    Ok(Some((
+        exp(try_sum(&time_terms)?),
+        exp(try_sum(&unknown_terms)?),
+    )))
 }
 
 /// The weaker of two checks (a failure over a numeric check over a proof).
