@@ -66,6 +66,12 @@ pub mod prelude {
         NumericSolution, OdeMethod, OdeOptions, Trajectory, condition_number, eigenvalues_numeric,
         from_nalgebra, integrate_ode, ode23s, ode45, solve_by_inverse, solve_numeric, to_nalgebra,
     };
+    // ODEs by class, polynomial systems and numeric roots of nonlinear systems.
+    pub use symlab_cas::{
+        ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, PolynomialSystem,
+        SystemSolution, dsolve_classified,
+    };
+    pub use symlab_numeric::{NumericRoot, VpasolveOptions, vpasolve, vpasolve_with};
     // Rigid-body mechanics (Sections 1.5 and 1.6 of the lab sheet).
     pub use symlab_mechanics::{
         Accelerations, Axis, CartDrive, EquationsOfMotion, Frame, HoldingInput, JointFriction,
