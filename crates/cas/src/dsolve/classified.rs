@@ -848,8 +848,9 @@ fn zero_check(value: Expr) -> OdeCheck {
     }
 }
 
-/// An antiderivative from [`crate::integrate`], or, for an integrand c·u'(t)·e^{u(t)} it
-/// declines, c·e^{u(t)} (the substitution w = u(t)); anything else is a clear error.
+/// An antiderivative from [`crate::integrate`], or, for an integrand it declines, the power
+/// rule for c·xʳ (r rational, r ≠ −1) or c·e^{u(t)} for c·u'(t)·e^{u(t)} (the substitution
+/// w = u(t)); anything else is a clear error.
 fn antiderivative(integrand: Expr, variable: Expr) -> Result<Expr, DsolveError> {
     if integrand.is_zero() {
         return Ok(Expr::zero());
@@ -857,6 +858,15 @@ fn antiderivative(integrand: Expr, variable: Expr) -> Result<Expr, DsolveError> 
     match crate::integrate::integrate(integrand, variable) {
         Ok(value) => Ok(value),
         Err(error) => {
+            // The power rule for c·xʳ with a rational r ≠ −1, which `integrate` leaves to
+            // the caller.
+            if let Some((power, coefficient)) = power_of(integrand, variable)?
+                && !coefficient.has(variable)
+                && power.is_number()
+                && !(power + 1).is_zero()
+            {
+                return Ok(coefficient * variable.pow(power + 1) / (power + 1));
+            }
             for argument in exponential_arguments(integrand, variable) {
                 let derivative = diff(argument, variable)?;
                 if derivative.is_zero() {
