@@ -206,6 +206,26 @@ fn exact_equations_explicit_and_implicit() {
         OdeSolutionForm::Implicit(eq(t.pow(2) * y() + y().pow(3), 2))
     );
     assert_eq!(solved.check, OdeCheck::Proved);
+    // (y·cos t + 2t·e^y) + (sin t + t²·e^y − 1)·y' = 0: ∂M/∂y = cos t + 2t·e^y = ∂N/∂t,
+    // F = ∫M dt = y·sin t + t²·e^y, plus ∫(N − ∂F/∂y) dy = ∫−1 dy = −y; F(0, 0) = 0.
+    let solved = dsolve_classified(
+        &eq(
+            y() * cos(t) + 2 * t * exp(y()) + (sin(t) + t.pow(2) * exp(y()) - 1) * dy(1),
+            0,
+        ),
+        "y",
+        t,
+        &InitialValues::at(0, &[(0, 0.into())]),
+    )
+    .unwrap();
+    assert_eq!(solved.class, OdeClass::Exact);
+    let OdeSolutionForm::Implicit(relation) = solved.form else {
+        panic!("implicit expected, got {:?}", solved.form)
+    };
+    let expected = y() * sin(t) + t.pow(2) * exp(y()) - y();
+    assert!((relation.lhs - expected).expand().unwrap().is_zero());
+    assert!(relation.rhs.is_zero());
+    assert_eq!(solved.check, OdeCheck::Proved);
 }
 
 #[test]
