@@ -333,6 +333,10 @@ mod tests {
         assert_eq!(exact_rows(&found), ints(&[&[-1, -2], &[2, 1]]));
         assert_eq!(found.groebner_basis, vec![y.pow(2) + y - 2, x - y - 1]);
         assert_eq!(found.complex_solutions, 0);
+        assert_eq!(
+            found.render(crate::solve::Target::Latex),
+            "x = -1, y = -2\\text{ or }x = 2, y = 1"
+        );
     }
 
     #[test]
@@ -412,6 +416,11 @@ mod tests {
             assert!((number - 1.324_717_957_244_746).abs() < 1e-12, "{number}");
         }
         assert_eq!(found.complex_solutions, 2);
+        assert!(
+            found
+                .render(crate::solve::Target::Plain)
+                .ends_with(" (numeric)")
+        );
     }
 
     #[test]

@@ -278,7 +278,7 @@ impl crate::solve::PolynomialSystem {
                     .collect();
                 let mut text = values.join(", ");
                 if !solution.exact {
-                    text.push_str(&format!(" {}", target.text("(numeric)")));
+                    text.push_str(&target.text(" (numeric)"));
                 }
                 text
             })
@@ -286,7 +286,7 @@ impl crate::solve::PolynomialSystem {
         if parts.is_empty() {
             target.text("no real solution")
         } else {
-            parts.join(&format!(" {} ", target.text("or")))
+            parts.join(&target.text(" or "))
         }
     }
 }
