@@ -407,17 +407,29 @@ impl Context {
     /// The first-order classes, in the order of the module documentation.
     fn first_order(&self, difference: Expr) -> Result<ClassifiedOdeSolution, DsolveError> {
         let parts = self.first_order_parts(difference)?;
-        if let Some(solution) = self.linear(&parts)? {
-            return Ok(solution);
+        // A class whose method fails (an integral it cannot do, an initial value its
+        // substitution cannot take, like y(0) = 0 for v = 1/y) leaves the equation to the next
+        // class; the first such error is reported if no class succeeds.
+        type Route =
+            fn(&Context, &FirstOrderParts) -> Result<Option<ClassifiedOdeSolution>, DsolveError>;
+        let routes: [Route; 4] = [
+            Context::linear,
+            Context::bernoulli,
+            Context::separable,
+            Context::exact,
+        ];
+        let mut first_error = None;
+        for route in routes {
+            match route(self, &parts) {
+                Ok(Some(solution)) => return Ok(solution),
+                Ok(None) => {}
+                Err(error) => {
+                    first_error.get_or_insert(error);
+                }
+            }
         }
-        if let Some(solution) = self.bernoulli(&parts)? {
-            return Ok(solution);
-        }
-        if let Some(solution) = self.separable(&parts)? {
-            return Ok(solution);
-        }
-        if let Some(solution) = self.exact(&parts)? {
-            return Ok(solution);
+        if let Some(error) = first_error {
+            return Err(error);
         }
         Err(DsolveError::Unclassified {
             equation: equation_text(&self.equation),
@@ -548,11 +560,14 @@ impl Context {
         let one_minus_n = Expr::one() - n;
         let p = (-one_minus_n * a).expand()?;
         let q = (one_minus_n * b).expand()?;
-        let initial_v = self.initial_value().map(|value| value.pow(one_minus_n));
+        let initial_v = self
+            .initial_value()
+            .map(|value| value.try_pow(one_minus_n))
+            .transpose()?;
         let constant = sym("C_1");
         let v = self.linear_solution(p, q, initial_v, constant)?;
         let power = Expr::one().try_div(one_minus_n)?;
-        let root = v.pow(power);
+        let root = v.try_pow(power)?;
         let even_root = power.as_rational().is_some_and(|value| {
             value
                 .denom()
@@ -624,21 +639,42 @@ impl Context {
                     .unwrap_or(1);
                 num_integer::lcm(lcm, denominator)
             }));
-            let product: Vec<Expr> = logs
-                .iter()
-                .map(|(coefficient, argument)| argument.pow(*coefficient * multiplier))
-                .collect();
-            let product = try_product(&product)?;
-            let exponential = exp((multiplier * (right - rest)).expand()?);
-            let scale = match initial_value {
-                Some(value) => {
-                    let left_at = product.subs(y, value)?;
-                    let right_at = self.at_point(exponential, self.initial.point)?;
-                    cancel(left_at.try_div(right_at)?)?
+            // Powers with negative exponents go to the other side: P(y) = K·e^{m(H − r)}·Q(y),
+            // and with y(t₀) = y₀ the constant K = P(y₀)/(Q(y₀)·e^{…}(t₀)) is multiplied out
+            // (no division, so y₀ may be a zero of P or of Q).
+            let mut numerator_factors = Vec::new();
+            let mut denominator_factors = Vec::new();
+            for (coefficient, argument) in &logs {
+                let power = (*coefficient * multiplier).expand()?;
+                if power.as_number().is_some_and(|number| number.is_negative()) {
+                    denominator_factors.push(argument.try_pow(-power)?);
+                } else {
+                    numerator_factors.push(argument.try_pow(power)?);
                 }
-                None => constant,
+            }
+            let numerator_side = try_product(&numerator_factors)?;
+            let denominator_side = try_product(&denominator_factors)?;
+            let exponential = exp((multiplier * (right - rest)).expand()?);
+            let relation = match initial_value {
+                Some(value) => {
+                    let numerator_at = numerator_side.subs(y, value)?;
+                    let other_at = (denominator_side.subs(y, value)?
+                        * self.at_point(exponential, self.initial.point)?)
+                    .expand()?;
+                    if numerator_at.is_zero() && other_at.is_zero() {
+                        None
+                    } else {
+                        Some(
+                            numerator_side * other_at
+                                - numerator_at * exponential * denominator_side,
+                        )
+                    }
+                }
+                None => Some(numerator_side - constant * exponential * denominator_side),
             };
-            if let Some(branches) = algebraic_branches(product - scale * exponential, y)? {
+            if let Some(relation) = relation
+                && let Some(branches) = algebraic_branches(relation, y)?
+            {
                 let branches = self.through_initial_value(branches)?;
                 return Ok(Some(self.explicit(
                     OdeClass::Separable,
@@ -920,7 +956,7 @@ pub(crate) fn collapse_exp_log(value: Expr) -> Result<Expr, crate::error::MathEr
             let mut rest = Vec::new();
             for term in terms_of(argument) {
                 match logarithm_multiple(term) {
-                    Some((coefficient, inner)) => powers.push(inner.pow(coefficient)),
+                    Some((coefficient, inner)) => powers.push(inner.try_pow(coefficient)?),
                     None => rest.push(term),
                 }
             }
@@ -1083,7 +1119,7 @@ fn isolate(left: Expr, y: Expr, right: Expr) -> Result<Option<Vec<Expr>>, Dsolve
             }
         }
         View::Pow { base, exponent } if !exponent.has(y) => {
-            let root = right.expand()?.pow(Expr::one().try_div(exponent)?);
+            let root = right.expand()?.try_pow(Expr::one().try_div(exponent)?)?;
             if exponent.as_i64().is_some_and(|value| value % 2 == 0) {
                 let (Some(first), Some(second)) =
                     (isolate(base, y, root)?, isolate(base, y, -root)?)

@@ -128,6 +128,15 @@ fn bernoulli_through_v_equal_to_a_power_of_y() {
 #[test]
 fn separable_equations_solved_for_y() {
     let t = time();
+    // The logistic y' = y − y² with y(0) = 0: v = 1/y has no initial value, so Bernoulli
+    // gives way to separation, y/(y − 1) = K·eᵗ with K = 0: the equilibrium y = 0.
+    check(
+        eq(dy(1), y() - y().pow(2)),
+        0,
+        &[0.into()],
+        OdeClass::Separable,
+        Expr::zero(),
+    );
     // y' = t·y²: −1/y = t²/2 − 1 with y(0) = 1.
     check(
         eq(dy(1), t * y().pow(2)),
