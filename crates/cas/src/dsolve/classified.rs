@@ -173,7 +173,12 @@ pub fn dsolve_classified(
     initial: &InitialValues,
 ) -> Result<ClassifiedOdeSolution, DsolveError> {
     match classify::linear_operator(equation, name, t) {
-        Ok(_) => return constant_coefficients(equation, name, t, initial),
+        Ok(operator) => match constant_coefficients(equation, name, t, initial) {
+            // A first-order right-hand side outside undetermined coefficients (1/t, tan t)
+            // is left to the integrating factor.
+            Err(DsolveError::UnsupportedForcing { .. }) if operator.order() == 1 => {}
+            outcome => return outcome,
+        },
         Err(DsolveError::VariableCoefficient { .. } | DsolveError::Nonlinear { .. }) => {}
         Err(other) => return Err(other),
     }
@@ -502,7 +507,7 @@ impl Context {
     ) -> Result<Expr, DsolveError> {
         let t = self.t;
         let integrating_factor = collapse_exp_log(exp(antiderivative(p, t)?))?;
-        let integral = antiderivative((integrating_factor * q).expand()?, t)?;
+        let integral = antiderivative(collapse_exp_log((integrating_factor * q).expand()?)?, t)?;
         let constant = match initial_value {
             Some(value) => {
                 let point = self.initial.point;
@@ -941,9 +946,9 @@ fn exponential_arguments(value: Expr, variable: Expr) -> Vec<Expr> {
     found
 }
 
-/// e^{c·log u + r} → u^c·e^r (c a number), and log(e^u) → u, everywhere in `value`: the
-/// forms an integrating factor or the substitution t = eˣ leaves (valid for u > 0, the
-/// domain on which the logarithm was real).
+/// e^{c·log u + r} → u^c·e^r (c a number), e^a·e^b → e^{a+b}, and log(e^u) → u, everywhere
+/// in `value`: the forms an integrating factor or the substitution t = eˣ leaves (valid for
+/// u > 0, the domain on which the logarithm was real).
 pub(crate) fn collapse_exp_log(value: Expr) -> Result<Expr, crate::error::MathError> {
     let rebuilt = value.map_children(collapse_exp_log)?;
     match rebuilt.view() {
@@ -965,6 +970,30 @@ pub(crate) fn collapse_exp_log(value: Expr) -> Result<Expr, crate::error::MathEr
             }
             powers.push(exp(try_sum(&rest)?));
             try_product(&powers)
+        }
+        View::Mul {
+            coefficient,
+            factors,
+        } => {
+            // e^a·e^b → e^{a+b}: construction keeps exponentials of different arguments apart.
+            let mut exponent_terms = Vec::new();
+            let mut others = vec![Expr::number(coefficient.clone())];
+            for pair in factors {
+                match pair.rest.view() {
+                    View::Function {
+                        kind: FunctionKind::Exp,
+                        args,
+                    } if pair.coefficient.is_number() => {
+                        exponent_terms.push(pair.coefficient.try_mul(args[0])?)
+                    }
+                    _ => others.push(pair.rest.try_pow(pair.coefficient)?),
+                }
+            }
+            if exponent_terms.len() < 2 {
+                return Ok(rebuilt);
+            }
+            others.push(exp(try_sum(&exponent_terms)?.expand()?));
+            try_product(&others)
         }
         View::Function {
             kind: FunctionKind::Log,

@@ -85,6 +85,20 @@ fn linear_with_variable_coefficients_by_the_integrating_factor() {
 }
 
 #[test]
+fn constant_coefficients_with_a_forcing_outside_the_table_use_the_integrating_factor() {
+    let t = time();
+    // y' − 2y = e^{2t}/t is outside undetermined coefficients; with y(1) = 0: μ = e^{−2t},
+    // (e^{−2t}y)' = 1/t, e^{−2t}y = log t, y = e^{2t}·log t.
+    check(
+        eq(dy(1) - 2 * y(), exp(2 * t) / t),
+        1,
+        &[0.into()],
+        OdeClass::Linear,
+        exp(2 * t) * log(t),
+    );
+}
+
+#[test]
 fn the_general_solution_keeps_its_constant() {
     let t = time();
     let solved =
