@@ -109,9 +109,13 @@ pub use crate::solve::{
     SolveOutcome, Target, Verification, linear_coefficients, linsolve, linsolve_verified, roots,
     roots_of_coefficients, solve, solve_verified,
 };
+pub use crate::solve::{PolynomialSystem, SystemSolution};
 
 // ordinary differential equations
 mod dsolve;
+pub use crate::dsolve::{
+    ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, dsolve_classified,
+};
 pub use crate::dsolve::{
     DiscriminantSign, DsolveError, DsolveOutcome, OdeCase, OdeCases, OdeCheck, OdeSolution,
     Stability, dsolve, dsolve_cases, dsolve_with_initial_values,
