@@ -229,3 +229,53 @@ pub(crate) fn format_float(value: f64) -> String {
         format!("{text}.0")
     }
 }
+
+/// The falling factorial n·(n − 1)·…·(n − count + 1) as an exact integer of any size (1 for
+/// `count` = 0); `count` must not exceed `top`.
+pub(crate) fn falling_factorial(top: u32, count: u32) -> Rational {
+    let mut product = num_bigint::BigInt::from(1);
+    for factor in top - count.min(top) + 1..=top {
+        product *= factor;
+    }
+    Rational::from_bigint(product)
+}
+
+/// n! as an exact integer of any size.
+pub(crate) fn factorial(n: u32) -> Rational {
+    falling_factorial(n, n)
+}
+
+/// The binomial coefficient C(n, k) as an exact integer of any size (0 for k > n).
+pub(crate) fn binomial(n: u32, k: u32) -> Rational {
+    if k > n {
+        return Rational::zero();
+    }
+    let numerator = falling_factorial(n, k);
+    let denominator = factorial(k);
+    numerator
+        .checked_div(&denominator)
+        .unwrap_or_else(Rational::zero)
+}
+
+#[cfg(test)]
+mod exact_integer_tests {
+    use super::*;
+
+    #[test]
+    fn factorials_and_binomials_beyond_i64_are_exact() {
+        // 21! = 21 · 20! = 21 · 2432902008176640000 = 51090942171709440000 > 2⁶³.
+        assert_eq!(
+            factorial(21),
+            Rational::parse("51090942171709440000").unwrap()
+        );
+        assert_eq!(factorial(0), Rational::one());
+        // C(70, 35) = 112186277816662845432 (70!/(35!)², beyond 2⁶³ ≈ 9.22·10¹⁸).
+        assert_eq!(
+            binomial(70, 35),
+            Rational::parse("112186277816662845432").unwrap()
+        );
+        assert_eq!(binomial(5, 2), Rational::from_i64(10));
+        assert_eq!(falling_factorial(5, 2), Rational::from_i64(20));
+        assert_eq!(falling_factorial(5, 0), Rational::one());
+    }
+}

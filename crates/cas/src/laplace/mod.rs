@@ -31,6 +31,7 @@ use crate::assume::sym;
 use crate::calculus::{diff, func, func_derivative};
 use crate::error::MathError;
 use crate::expr::{Expr, FunctionKind, View};
+use crate::number::{binomial, factorial};
 use crate::ops::{cos, dirac, exp, heaviside, sin};
 use crate::sign::{SignOutcome, sign_of};
 use crate::solve::{RootValue, RootsError, roots};
@@ -355,9 +356,10 @@ fn laplace_term(term: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
     let shifted = s - classified.rate;
     let base = match classified.oscillation {
         Oscillation::None => {
-            let factorial: i64 = (1..=i64::from(classified.power)).product();
-            return Ok(classified.coefficient * Expr::from(factorial)
-                / shifted.pow(classified.power as i32 + 1));
+            let factorial = Expr::from(factorial(classified.power));
+            return Ok(
+                classified.coefficient * factorial / shifted.pow(classified.power as i32 + 1)
+            );
         }
         Oscillation::Cos(frequency) => shifted / (shifted.pow(2) + frequency.pow(2)),
         Oscillation::Sin(frequency) => frequency / (shifted.pow(2) + frequency.pow(2)),
@@ -733,12 +735,11 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
                     if order > 0 {
                         derivative = diff(derivative, s)?;
                     }
-                    let binomial = binomial(multiplicity - 1, order);
+                    let binomial = Expr::from(binomial(multiplicity - 1, order));
                     let at_root = derivative.subs(s, *value)?;
-                    let factorial: i64 = (1..=i64::from(multiplicity - 1)).product();
+                    let factorial = Expr::from(factorial(multiplicity - 1));
                     sum.push(
-                        at_root * Expr::from(binomial) / Expr::from(factorial)
-                            * t.pow((multiplicity - 1 - order) as i32),
+                        at_root * binomial / factorial * t.pow((multiplicity - 1 - order) as i32),
                     );
                 }
                 parts.push(crate::ops::try_sum(&sum)? * exp(*value * t));
@@ -756,7 +757,7 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
                     (s - *real_part + unit * *imaginary_part).pow(root.multiplicity as i32);
                 let multiplicity = root.multiplicity;
                 let mut derivative = cofactor / conjugate_factor;
-                let factorial: i64 = (1..=i64::from(multiplicity - 1)).product();
+                let factorial = Expr::from(factorial(multiplicity - 1));
                 let envelope = exp(*real_part * t);
                 let mut sum = Vec::new();
                 for order in 0..multiplicity {
@@ -771,8 +772,7 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
                     let top = complex_parts(top.subs(s, point)?, unit)?;
                     let bottom = complex_parts(bottom.subs(s, point)?, unit)?;
                     let (real, imaginary) = complex_divide(top, bottom)?;
-                    let weight =
-                        Expr::from(2 * binomial(multiplicity - 1, order)) / Expr::from(factorial);
+                    let weight = 2 * Expr::from(binomial(multiplicity - 1, order)) / factorial;
                     let oscillation =
                         real * cos(*imaginary_part * t) - imaginary * sin(*imaginary_part * t);
                     sum.push(weight * t.pow((multiplicity - 1 - order) as i32) * oscillation);
@@ -826,12 +826,6 @@ fn denominator_roots(
         }
     }
     Ok((leading, found))
-}
-
-fn binomial(n: u32, k: u32) -> i64 {
-    (0..k).fold(1i64, |product, index| {
-        product * i64::from(n - index) / i64::from(index + 1)
-    })
 }
 
 /// Real and imaginary parts of a polynomial in the imaginary unit `unit` (i² = −1).

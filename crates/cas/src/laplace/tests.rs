@@ -419,3 +419,25 @@ proptest::proptest! {
         );
     }
 }
+
+#[test]
+fn factorials_beyond_i64_are_exact_in_both_directions() {
+    let t = time();
+    // 21! = 21 · 20! = 21 · 2432902008176640000 = 51090942171709440000, above 2⁶³ − 1
+    // ≈ 9.22·10¹⁸, so an i64 factorial would wrap.
+    let factorial_21 = Expr::from(symlab_poly::Rational::parse("51090942171709440000").unwrap());
+    // L{t²¹} = 21!/s²².
+    let image = laplace_verified(t.pow(21), t, s()).unwrap();
+    assert_eq!(image.value, factorial_21 / s().pow(22));
+    // L⁻¹{1/s²²} = t²¹/21!, and L⁻¹{1/(s + 1)²²} = t²¹e^{−t}/21! (the residue at a pole of
+    // order 22).
+    let back = ilaplace_verified(1 / s().pow(22), s(), t).unwrap();
+    assert_eq!(back.value.expand().unwrap(), t.pow(21) / factorial_21);
+    let back = ilaplace(1 / (s() + 1).pow(22), s(), t).unwrap();
+    let expected = t.pow(21) * exp(-t) / factorial_21;
+    assert!(
+        (back - expected).expand().unwrap().is_zero(),
+        "{}",
+        back.to_plain()
+    );
+}

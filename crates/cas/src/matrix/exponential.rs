@@ -233,7 +233,7 @@ impl FundamentalSolution {
         if order < self.power {
             return Ok(Expr::zero());
         }
-        let falling_factorial: i64 = (order - self.power + 1..=order).map(i64::from).product();
+        let falling_factorial = Expr::from(crate::number::falling_factorial(order, self.power));
         let frequency = self
             .oscillation
             .as_ref()
@@ -246,7 +246,7 @@ impl FundamentalSolution {
             Some((_, true)) => power.1,
             _ => power.0,
         };
-        Ok(Expr::integer(falling_factorial).try_mul(part)?)
+        Ok(falling_factorial.try_mul(part)?)
     }
 
     fn value(&self, t: Expr) -> Result<Expr, MatrixError> {
