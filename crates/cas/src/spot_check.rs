@@ -8,7 +8,7 @@
 
 use std::collections::HashMap;
 
-use crate::expr::{Expr, Node};
+use crate::expr::{Expr, FunctionKind, Node};
 
 /// The outcome of [`Expr::spot_check_zero`]. `NumericallyZero` is evidence
 /// from sampling only, never a proof.
@@ -42,7 +42,9 @@ impl Expr {
     /// are typically respected) and reports whether it looked like zero.
     ///
     /// This is a numeric spot check, labelled as such: a `NumericallyZero`
-    /// answer is strong evidence but not a proof.
+    /// answer is strong evidence but not a proof. An expression holding a
+    /// Dirac delta is `Undecided`: δ(x − c) evaluates to 0 at every point but
+    /// its support, so sampling can never see it.
     ///
     /// ```
     /// use symlab_cas::{cos, sin, sym, SpotCheck};
@@ -51,6 +53,9 @@ impl Expr {
     /// assert!(matches!((sin(x) - x).spot_check_zero(), SpotCheck::Nonzero { .. }));
     /// ```
     pub fn spot_check_zero(self) -> SpotCheck {
+        if self.has_dirac() {
+            return SpotCheck::Undecided;
+        }
         let mut leaves = Vec::new();
         collect_leaves(self, &mut leaves);
         let mut state = 0x5EED_5EED_u64;
@@ -83,6 +88,20 @@ impl Expr {
     /// every sample point. This is a numeric spot check, not a proof.
     pub fn is_zero_numerically(self) -> bool {
         matches!(self.spot_check_zero(), SpotCheck::NumericallyZero { .. })
+    }
+}
+
+impl Expr {
+    /// True if a Dirac delta occurs in `self`.
+    fn has_dirac(self) -> bool {
+        let mut stack = vec![self];
+        while let Some(current) = stack.pop() {
+            if matches!(current.node(), Node::Function(FunctionKind::Dirac, _)) {
+                return true;
+            }
+            stack.extend(current.children());
+        }
+        false
     }
 }
 

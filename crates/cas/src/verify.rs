@@ -12,7 +12,7 @@
 
 use std::fmt;
 
-use crate::expr::Expr;
+use crate::expr::{Expr, FunctionKind, View};
 use crate::matrix::Matrix;
 use crate::solve::{Root, RootValue};
 use crate::spot_check::SpotCheck;
@@ -252,6 +252,9 @@ pub(crate) fn residual_vanishes(residual: Expr, method: CheckMethod) -> Result<E
             return Err(failed(format!("it is the number {value}")));
         }
     }
+    if let Some(kernel) = first_step_kernel(expanded) {
+        return step_coefficients_vanish(expanded, kernel, method);
+    }
     match expanded.spot_check_zero() {
         SpotCheck::NumericallyZero { points } => Ok(Evidence::Numeric { points }),
         SpotCheck::Nonzero { value, point } => {
@@ -269,6 +272,105 @@ pub(crate) fn residual_vanishes(residual: Expr, method: CheckMethod) -> Result<E
             )
         }),
     }
+}
+
+/// The first Dirac delta in `value`, or else the first Heaviside step (outermost ones).
+fn first_step_kernel(value: Expr) -> Option<Expr> {
+    let mut heaviside = None;
+    let mut stack = vec![value];
+    while let Some(current) = stack.pop() {
+        match current.view() {
+            View::Function {
+                kind: FunctionKind::Dirac,
+                ..
+            } => return Some(current),
+            View::Function {
+                kind: FunctionKind::Heaviside,
+                ..
+            } => {
+                heaviside.get_or_insert(current);
+            }
+            _ => stack.extend(current.children()),
+        }
+    }
+    heaviside
+}
+
+/// Decides a residual that holds the Dirac delta or Heaviside step `kernel` coefficient by
+/// coefficient: sample points see δ(t − T) only as 0 and H(t − T) only on one side of T
+/// (they lie in [0.1, 1.1]), so neither may be sampled. The residual is a polynomial
+/// Σ cₙ·kernelⁿ; it vanishes if every cₙ does (each decided by [`residual_vanishes`], which
+/// splits the next kernel). In the coefficient of δ(a·v + b) itself, v is first set to its
+/// support −b/a (g(v)·δ(a·v + b) = g(−b/a)·δ(a·v + b) for a continuous g). A residual that is
+/// not a polynomial in the kernel is undecided.
+fn step_coefficients_vanish(
+    residual: Expr,
+    kernel: Expr,
+    method: CheckMethod,
+) -> Result<Evidence, Mismatch> {
+    let failed =
+        |reason: String| Mismatch::new(format!("{} is not 0: {reason}", method.relation()));
+    let degree = residual
+        .degree(kernel)
+        .map_err(|error| failed(error.to_string()))?;
+    let Some(degree) = degree else {
+        return Err(Mismatch {
+            decided: false,
+            ..failed(format!(
+                "it holds {} other than as a polynomial factor, and steps and impulses cannot be sampled",
+                kernel.to_input()
+            ))
+        });
+    };
+    let mut evidence = Evidence::Exact;
+    for power in 0..=degree {
+        let mut coefficient = residual
+            .coeff(kernel, power)
+            .map_err(|error| failed(error.to_string()))?;
+        if power == 1
+            && first_step_kernel(coefficient).is_none()
+            && let Some((variable, support)) = dirac_support(kernel)
+        {
+            coefficient = coefficient
+                .subs(variable, support)
+                .map_err(|error| failed(error.to_string()))?;
+        }
+        evidence =
+            evidence.and(
+                residual_vanishes(coefficient, method).map_err(|mismatch| Mismatch {
+                    detail: format!(
+                        "in the coefficient of {}^{power}: {}",
+                        kernel.to_input(),
+                        mismatch.detail
+                    ),
+                    decided: mismatch.decided,
+                })?,
+            );
+    }
+    Ok(evidence)
+}
+
+/// For δ(a·v + b) with a number a ≠ 0 and b free of v: (v, −b/a).
+fn dirac_support(kernel: Expr) -> Option<(Expr, Expr)> {
+    let View::Function {
+        kind: FunctionKind::Dirac,
+        args,
+    } = kernel.view()
+    else {
+        return None;
+    };
+    let argument = args[0].expand().ok()?;
+    argument.free_symbols().into_iter().find_map(|variable| {
+        if argument.degree(variable).ok()?? != 1 {
+            return None;
+        }
+        let slope = argument.coeff(variable, 1).ok()?;
+        if slope.as_rational().is_none_or(|value| value.is_zero()) {
+            return None;
+        }
+        let offset = argument.coeff(variable, 0).ok()?;
+        Some((variable, (-offset / slope).expand().ok()?))
+    })
 }
 
 /// Checks every residual of `method`; the evidence is the weakest found.

@@ -653,9 +653,14 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
         variable: s.to_input(),
     };
     // A delay e^{−Ts}: the inverse of the rest, shifted and switched on at T. A factor
-    // e^{c} without s is a constant of the term, not a delay.
-    if let View::Mul { .. } = term.view() {
-        for factor in term.children() {
+    // e^{c} without s is a constant of the term, not a delay; a bare e^{−Ts} is its own
+    // only factor.
+    {
+        let factors = match term.view() {
+            View::Mul { .. } => term.children(),
+            _ => vec![term],
+        };
+        for factor in factors {
             if let View::Function {
                 kind: FunctionKind::Exp,
                 args,

@@ -441,3 +441,39 @@ fn factorials_beyond_i64_are_exact_in_both_directions() {
         back.to_plain()
     );
 }
+
+#[test]
+fn impulses_and_late_steps_are_checked_by_their_coefficients() {
+    let t = time();
+    // L{δ(t − 2)} = e^{−2s}; the candidate 2e^{−2s} leaves the residual
+    // L⁻¹{2e^{−2s}} − δ(t − 2) = δ(t − 2), which is 0 at every sample point but t = 2.
+    let right = check_forward_transform(dirac(t - 2), exp(-2 * s()), t, s());
+    assert!(right.is_ok(), "{right:?}");
+    let wrong = check_forward_transform(dirac(t - 2), 2 * exp(-2 * s()), t, s());
+    assert!(
+        matches!(wrong, Err(LaplaceError::Unverified { .. })),
+        "{wrong:?}"
+    );
+    // L{H(t − 5)} = e^{−5s}/s; 2e^{−5s}/s leaves H(t − 5), which is 0 for t < 5.
+    assert!(check_forward_transform(heaviside(t - 5), exp(-5 * s()) / s(), t, s()).is_ok());
+    let wrong = check_forward_transform(heaviside(t - 5), 2 * exp(-5 * s()) / s(), t, s());
+    assert!(
+        matches!(wrong, Err(LaplaceError::Unverified { .. })),
+        "{wrong:?}"
+    );
+    // t·δ(t − 2) = 2·δ(t − 2), so L{t·δ(t − 2)} = 2e^{−2s}: the coefficient t of the residual
+    // 2δ(t − 2) − t·δ(t − 2) is taken at the support t = 2; 3e^{−2s} is wrong.
+    assert!(check_forward_transform(t * dirac(t - 2), 2 * exp(-2 * s()), t, s()).is_ok());
+    assert!(check_forward_transform(t * dirac(t - 2), 3 * exp(-2 * s()), t, s()).is_err());
+    // The public operations still give the right images.
+    assert_eq!(laplace(dirac(t - 2), t, s()).unwrap(), exp(-2 * s()));
+    assert_eq!(
+        laplace(heaviside(t - 5), t, s()).unwrap(),
+        exp(-5 * s()) / s()
+    );
+    // A delta is never "numerically zero".
+    assert_eq!(
+        dirac(t - 2).spot_check_zero(),
+        crate::spot_check::SpotCheck::Undecided
+    );
+}
