@@ -398,9 +398,11 @@ pub(crate) fn check_antiderivative(
     Ok(Check::from_evidence(method, evidence))
 }
 
-/// Confirms the eigenvalues of `matrix`: each is a root of det(A − λI) (conjugate pairs with
-/// i² = −1; numeric values to a relative 10⁻⁸ of the polynomial's terms), and the algebraic
-/// multiplicities add up to n.
+/// Confirms the eigenvalues of `matrix`: each is a root of p = det(λI − A) of at least its
+/// claimed multiplicity m (p⁽ʲ⁾(λ) = 0 for j < m; conjugate pairs with i² = −1; numeric
+/// values to a relative 10⁻⁸ of the polynomial's terms), distinct claimed values are shown to
+/// differ, and the multiplicities add up to n. Together these make p = Π (λ − λₖ)^{mₖ}: no
+/// eigenvalue is missing and none is counted twice.
 pub(crate) fn check_eigenvalues(matrix: &Matrix, eigenvalues: &[Root]) -> Result<Check, Mismatch> {
     let method = CheckMethod::CharacteristicPolynomial;
     let coefficients = matrix.charpoly_coefficients().map_err(|error| {
@@ -430,50 +432,248 @@ pub(crate) fn check_eigenvalues(matrix: &Matrix, eigenvalues: &[Root]) -> Result
     }
     let polynomial = crate::ops::try_sum(&terms)
         .map_err(|error| Mismatch::new(format!("building det(λI − A) failed ({error})")))?;
+    let of_order = |order: u32| {
+        if order == 0 {
+            "det(λI − A)".to_string()
+        } else {
+            format!("the derivative of order {order} of det(λI − A)")
+        }
+    };
     let mut evidence = Evidence::Exact;
     for root in eigenvalues {
-        match &root.value {
-            RootValue::Exact(value) => {
-                let at = polynomial
-                    .subs(lambda, *value)
+        let multiplicity = root.multiplicity;
+        let mut derivative = polynomial;
+        let mut derivative_coefficients = coefficients.clone();
+        for order in 0..multiplicity {
+            if order > 0 {
+                derivative = crate::calculus::diff(derivative, lambda)
                     .map_err(|error| Mismatch::new(error.to_string()))?;
-                evidence = evidence.and(residual_vanishes(at, method).map_err(|mismatch| {
-                    Mismatch::new(format!(
-                        "at the eigenvalue {}: {}",
-                        value.to_input(),
-                        mismatch.detail
-                    ))
-                })?);
+                derivative_coefficients = differentiate_coefficients(&derivative_coefficients);
             }
-            RootValue::ConjugatePair {
-                real_part,
-                imaginary_part,
-            } => {
-                let unit = crate::assume::sym("verify_imaginary_unit_i");
-                let point = *real_part + unit * *imaginary_part;
-                let at = polynomial
-                    .subs(lambda, point)
-                    .map_err(|error| Mismatch::new(error.to_string()))?;
-                let (real, imaginary) = complex_parts(at, unit)?;
-                for part in [real, imaginary] {
-                    evidence =
-                        evidence.and(residual_vanishes(part, method).map_err(|mismatch| {
-                            Mismatch::new(format!(
-                                "at the eigenvalues {} ± i·{}: {}",
-                                real_part.to_input(),
-                                imaginary_part.to_input(),
-                                mismatch.detail
-                            ))
-                        })?);
+            let at_the = |what: String, mismatch: Mismatch| {
+                Mismatch::new(format!(
+                    "at {what} (multiplicity {multiplicity}), {}: {}",
+                    of_order(order),
+                    mismatch.detail
+                ))
+            };
+            match &root.value {
+                RootValue::Exact(value) => {
+                    let at = derivative
+                        .subs(lambda, *value)
+                        .map_err(|error| Mismatch::new(error.to_string()))?;
+                    let what = format!("the eigenvalue {}", value.to_input());
+                    evidence = evidence.and(
+                        residual_vanishes(at, method).map_err(|mismatch| at_the(what, mismatch))?,
+                    );
                 }
-            }
-            RootValue::Numeric { real, imaginary } => {
-                check_numeric_root(&coefficients, *real, *imaginary)?;
-                evidence = evidence.and(Evidence::Numeric { points: 1 });
+                RootValue::ConjugatePair {
+                    real_part,
+                    imaginary_part,
+                } => {
+                    let unit = crate::assume::sym("verify_imaginary_unit_i");
+                    let point = *real_part + unit * *imaginary_part;
+                    let at = derivative
+                        .subs(lambda, point)
+                        .map_err(|error| Mismatch::new(error.to_string()))?;
+                    let (real, imaginary) = complex_parts(at, unit)?;
+                    let what = format!(
+                        "the eigenvalues {} ± i·{}",
+                        real_part.to_input(),
+                        imaginary_part.to_input()
+                    );
+                    for part in [real, imaginary] {
+                        evidence = evidence.and(
+                            residual_vanishes(part, method)
+                                .map_err(|mismatch| at_the(what.clone(), mismatch))?,
+                        );
+                    }
+                }
+                RootValue::Numeric { real, imaginary } => {
+                    check_numeric_root(&derivative_coefficients, *real, *imaginary).map_err(
+                        |mismatch| {
+                            at_the(format!("the eigenvalue {real} + {imaginary}i"), mismatch)
+                        },
+                    )?;
+                    evidence = evidence.and(Evidence::Numeric { points: 1 });
+                }
             }
         }
     }
+    check_distinct_eigenvalues(eigenvalues)?;
     Ok(Check::from_evidence(method, evidence))
+}
+
+/// The coefficients of p′ from those of p = Σ cₖ λⁿ⁻ᵏ (highest power first).
+fn differentiate_coefficients(coefficients: &[Expr]) -> Vec<Expr> {
+    let degree = coefficients.len().saturating_sub(1);
+    coefficients
+        .iter()
+        .take(degree)
+        .enumerate()
+        .map(|(index, coefficient)| *coefficient * Expr::from((degree - index) as i64))
+        .collect()
+}
+
+/// Whether an expression is zero, as far as can be shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Zeroness {
+    /// It reduced to 0, or was 0 at every sample point.
+    Zero,
+    /// It reduced to a non-zero number, or was clearly non-zero at a sample point.
+    Nonzero,
+    /// Neither could be shown.
+    Undecided,
+}
+
+/// Decides whether `value` is zero: by expansion and the rational normal form, else by
+/// sampling (a clearly non-zero value at one point shows that it is not identically 0).
+fn zeroness(value: Expr) -> Zeroness {
+    let Ok(expanded) = value.expand() else {
+        return Zeroness::Undecided;
+    };
+    let reduced = crate::rational_function::cancel(expanded).unwrap_or(expanded);
+    if reduced.is_zero() || expanded.is_zero() {
+        return Zeroness::Zero;
+    }
+    if reduced.as_rational().is_some() {
+        return Zeroness::Nonzero;
+    }
+    match reduced.spot_check_zero() {
+        SpotCheck::NumericallyZero { .. } => Zeroness::Zero,
+        SpotCheck::Nonzero { .. } => Zeroness::Nonzero,
+        SpotCheck::Undecided => Zeroness::Undecided,
+    }
+}
+
+/// Shows that no two of the claimed eigenvalues are equal (a value counted twice would let
+/// the multiplicities add up to n with an eigenvalue missing), and that the imaginary part of
+/// each conjugate pair is not 0.
+fn check_distinct_eigenvalues(eigenvalues: &[Root]) -> Result<(), Mismatch> {
+    let describe = |value: &RootValue| match value {
+        RootValue::Exact(value) => value.to_input(),
+        RootValue::ConjugatePair {
+            real_part,
+            imaginary_part,
+        } => format!("{} ± i·{}", real_part.to_input(), imaginary_part.to_input()),
+        RootValue::Numeric { real, imaginary } => format!("{real} + {imaginary}i"),
+    };
+    for root in eigenvalues {
+        if let RootValue::ConjugatePair { imaginary_part, .. } = &root.value
+            && zeroness(*imaginary_part) != Zeroness::Nonzero
+        {
+            return Err(Mismatch::new(format!(
+                "the imaginary part of the pair {} is not shown to be non-zero",
+                describe(&root.value)
+            )));
+        }
+    }
+    for (index, left) in eigenvalues.iter().enumerate() {
+        for right in &eigenvalues[index + 1..] {
+            let differ = eigenvalues_differ(&left.value, &right.value);
+            if differ != Zeroness::Nonzero {
+                return Err(Mismatch {
+                    detail: format!(
+                        "the eigenvalues {} and {} are given separately but {}",
+                        describe(&left.value),
+                        describe(&right.value),
+                        if differ == Zeroness::Zero {
+                            "are equal"
+                        } else {
+                            "are not shown to differ"
+                        }
+                    ),
+                    decided: differ == Zeroness::Zero,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Whether two claimed eigenvalues differ (`Nonzero`), are equal (`Zero`) or neither is shown.
+fn eigenvalues_differ(left: &RootValue, right: &RootValue) -> Zeroness {
+    let empty = std::collections::HashMap::new();
+    // Two numeric values differ if they are apart by more than 10⁻⁸ of their size.
+    let apart = |(a_re, a_im): (f64, f64), (b_re, b_im): (f64, f64)| {
+        let scale = a_re.hypot(a_im).max(b_re.hypot(b_im)).max(1.0);
+        if (a_re - b_re).hypot(a_im - b_im) > 1e-8 * scale {
+            Zeroness::Nonzero
+        } else {
+            Zeroness::Zero
+        }
+    };
+    // A numeric value against an exact one: a constant is evaluated, a value with symbols
+    // is not constant and so differs.
+    let numeric_against = |point: (f64, f64), exact: (Expr, Expr)| {
+        if exact.0.free_symbols().is_empty() && exact.1.free_symbols().is_empty() {
+            match (exact.0.eval_f64(&empty), exact.1.eval_f64(&empty)) {
+                (Ok(re), Ok(im)) => apart(point, (re, im.abs())),
+                _ => Zeroness::Undecided,
+            }
+        } else {
+            Zeroness::Nonzero
+        }
+    };
+    let either = |first: Zeroness, second: Zeroness| match (first, second) {
+        (Zeroness::Nonzero, _) | (_, Zeroness::Nonzero) => Zeroness::Nonzero,
+        (Zeroness::Zero, Zeroness::Zero) => Zeroness::Zero,
+        _ => Zeroness::Undecided,
+    };
+    match (left, right) {
+        (RootValue::Exact(left), RootValue::Exact(right)) => zeroness(*left - *right),
+        (
+            RootValue::ConjugatePair {
+                real_part: left_real,
+                imaginary_part: left_imaginary,
+            },
+            RootValue::ConjugatePair {
+                real_part: right_real,
+                imaginary_part: right_imaginary,
+            },
+        ) => either(
+            zeroness(*left_real - *right_real),
+            zeroness(*left_imaginary - *right_imaginary),
+        ),
+        // A member of a pair has a non-zero imaginary part (shown separately), so it differs
+        // from a real value.
+        (RootValue::Exact(value), RootValue::ConjugatePair { .. })
+        | (RootValue::ConjugatePair { .. }, RootValue::Exact(value)) => {
+            if crate::sign::is_real(*value) {
+                Zeroness::Nonzero
+            } else {
+                Zeroness::Undecided
+            }
+        }
+        (
+            RootValue::Numeric {
+                real: a_re,
+                imaginary: a_im,
+            },
+            RootValue::Numeric {
+                real: b_re,
+                imaginary: b_im,
+            },
+        ) => apart((*a_re, *a_im), (*b_re, *b_im)),
+        (RootValue::Numeric { real, imaginary }, RootValue::Exact(value))
+        | (RootValue::Exact(value), RootValue::Numeric { real, imaginary }) => {
+            numeric_against((*real, *imaginary), (*value, Expr::zero()))
+        }
+        (
+            RootValue::Numeric { real, imaginary },
+            RootValue::ConjugatePair {
+                real_part,
+                imaginary_part,
+            },
+        )
+        | (
+            RootValue::ConjugatePair {
+                real_part,
+                imaginary_part,
+            },
+            RootValue::Numeric { real, imaginary },
+        ) => numeric_against((*real, imaginary.abs()), (*real_part, *imaginary_part)),
+    }
 }
 
 /// The relative size of p(z) for the numeric root z = re + i·im of p = Σ cₖ zⁿ⁻ᵏ, against
@@ -677,6 +877,50 @@ mod tests {
         let good = [numeric(2f64.sqrt()), numeric(-(2f64.sqrt()))];
         assert!(!check_eigenvalues(&root_two, &good).unwrap().is_exact());
         assert!(check_eigenvalues(&root_two, &[numeric(1.5), numeric(-1.5)]).is_err());
+    }
+
+    #[test]
+    fn a_missing_or_repeated_eigenvalue_is_rejected() {
+        let exact = |value: Expr, multiplicity| Root {
+            value: RootValue::Exact(value),
+            multiplicity,
+        };
+        // [[2, 1], [1, 2]]: p(λ) = (λ − 1)(λ − 3) = λ² − 4λ + 3. Claiming 1 twice makes the
+        // multiplicities add up to 2, but p′(1) = 2·1 − 4 = −2 ≠ 0, so 1 is a simple root.
+        let a = matrix![[2, 1], [1, 2]];
+        let twice = check_eigenvalues(&a, &[exact(1.into(), 2)]).unwrap_err();
+        assert!(
+            twice.detail.contains("derivative of order 1"),
+            "{}",
+            twice.detail
+        );
+        // Listing 1 as two simple eigenvalues is caught as a repetition.
+        let repeated = check_eigenvalues(&a, &[exact(1.into(), 1), exact(1.into(), 1)]);
+        assert!(repeated.is_err());
+        // [[1, 1], [0, e]] with e = (x² − 1)/(x − 1) − x = 1 is a Jordan block: p(λ) =
+        // (λ − 1)(λ − e) = (λ − 1)², so 1 has multiplicity 2 (p(1) = 0, p′(1) = 1 − e = 0),
+        // and 1 and e are not two eigenvalues.
+        let x = sym("x");
+        let e = (x.pow(2) - 1) / (x - 1) - x;
+        let jordan = Matrix::from_rows(vec![vec![Expr::one(), Expr::one()], vec![Expr::zero(), e]]);
+        assert!(check_eigenvalues(&jordan, &[exact(1.into(), 2)]).is_ok());
+        let split = check_eigenvalues(&jordan, &[exact(1.into(), 1), exact(e, 1)]).unwrap_err();
+        assert!(split.detail.contains("are equal"), "{}", split.detail);
+        // A pair of multiplicity 2 needs (λ² + 1)² | p: [[0, −1], [1, 0]] ⊕ [[0, −1], [1, 0]]
+        // has p = (λ² + 1)², while [[0, −1], [1, 0]] ⊕ [[0, −2], [2, 0]] has
+        // (λ² + 1)(λ² + 4), where ±i is a simple pair.
+        let pair = |imaginary: i64, multiplicity| Root {
+            value: RootValue::ConjugatePair {
+                real_part: Expr::zero(),
+                imaginary_part: imaginary.into(),
+            },
+            multiplicity,
+        };
+        let doubled = matrix![[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 0, -1], [0, 0, 1, 0]];
+        assert!(check_eigenvalues(&doubled, &[pair(1, 2)]).is_ok());
+        let different = matrix![[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 0, -2], [0, 0, 2, 0]];
+        assert!(check_eigenvalues(&different, &[pair(1, 1), pair(2, 1)]).is_ok());
+        assert!(check_eigenvalues(&different, &[pair(1, 2)]).is_err());
     }
 
     #[test]

@@ -37,6 +37,34 @@ pub struct Eigenpair {
     pub eigenvectors: Vec<Matrix>,
 }
 
+/// True if the two exact values are equal: structurally, or because their difference cancels
+/// to 0 in the rational normal form (eigenvalues of different blocks may be written
+/// differently, 1 and (x² − 1)/(x − 1) − x). Numeric values are never merged.
+fn same_exact_value(left: &RootValue, right: &RootValue) -> bool {
+    let cancels = |left: crate::expr::Expr, right: crate::expr::Expr| {
+        left == right
+            || (left - right)
+                .expand()
+                .ok()
+                .and_then(|difference| crate::rational_function::cancel(difference).ok())
+                .is_some_and(|difference| difference.is_zero())
+    };
+    match (left, right) {
+        (RootValue::Exact(left), RootValue::Exact(right)) => cancels(*left, *right),
+        (
+            RootValue::ConjugatePair {
+                real_part: left_real,
+                imaginary_part: left_imaginary,
+            },
+            RootValue::ConjugatePair {
+                real_part: right_real,
+                imaginary_part: right_imaginary,
+            },
+        ) => cancels(*left_real, *right_real) && cancels(*left_imaginary, *right_imaginary),
+        _ => false,
+    }
+}
+
 impl Matrix {
     /// The eigenvalues with their algebraic multiplicities (MATLAB's `eig`): exact where the
     /// characteristic polynomial has rational roots, factors over Q into pieces of degree ≤ 2,
@@ -53,9 +81,10 @@ impl Matrix {
         Ok(self.eig_verified()?.value)
     }
 
-    /// The eigenvalues with the check they passed: each is a root of det(λI − A) (exactly,
-    /// conjugate pairs with i² = −1; numeric values to a relative 10⁻⁸), and their
-    /// multiplicities add up to n. A failure is [`MatrixError::Unverified`].
+    /// The eigenvalues with the check they passed: each is a root of det(λI − A) of at least
+    /// its claimed multiplicity (exactly, conjugate pairs with i² = −1; numeric values to a
+    /// relative 10⁻⁸), distinct values are shown to differ, and the multiplicities add up to
+    /// n. A failure is [`MatrixError::Unverified`].
     ///
     /// ```
     /// use symlab_cas::matrix;
@@ -89,7 +118,7 @@ impl Matrix {
             for root in block_values {
                 match found
                     .iter_mut()
-                    .find(|earlier| earlier.value.is_exact() && earlier.value == root.value)
+                    .find(|earlier| same_exact_value(&earlier.value, &root.value))
                 {
                     Some(earlier) => earlier.multiplicity += root.multiplicity,
                     None => found.push(root),

@@ -248,6 +248,30 @@ fn eigenvectors_satisfy_a_v_equals_lambda_v() {
 }
 
 #[test]
+fn equal_eigenvalues_of_different_blocks_are_merged() {
+    // [[1, 1], [0, e]] with e = (x² − 1)/(x − 1) − x = (x + 1) − x = 1 is the Jordan block
+    // J₂(1): the eigenvalue 1 has multiplicity 2 and a one-dimensional eigenspace spanned by
+    // (1, 0), since A − I = [[0, 1], [0, 0]].
+    let x = sym("x");
+    let e = (x.pow(2) - 1) / (x - 1) - x;
+    let jordan = Matrix::from_rows(vec![vec![Expr::one(), Expr::one()], vec![Expr::zero(), e]]);
+    let eigenvalues = jordan.eig().unwrap();
+    assert_eq!(eigenvalues.len(), 1, "{eigenvalues:?}");
+    assert_eq!(eigenvalues[0].multiplicity, 2);
+    let RootValue::Exact(value) = eigenvalues[0].value else {
+        panic!("{eigenvalues:?}");
+    };
+    assert!(
+        crate::rational_function::cancel(value - 1)
+            .unwrap()
+            .is_zero()
+    );
+    let pairs = jordan.eigenvectors().unwrap();
+    assert_eq!(pairs.len(), 1);
+    assert_eq!(pairs[0].eigenvectors, vec![Matrix::column([1, 0])]);
+}
+
+#[test]
 fn symbolic_quadratic_eigenvalues_use_assumptions() {
     let k = sym("k").assume(positive());
     // The undamped oscillator x'' = -k x: eigenvalues ±i√k.
