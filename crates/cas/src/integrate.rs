@@ -49,7 +49,7 @@
 //!    remaining integrand is rational (class 2).
 //!
 //! Definite integrals are `F(b) − F(a)` with `log|f|` in place of `log f`,
-//! after checking (when both limits are numbers) that no real root of a
+//! after checking (when neither limit has a free symbol) that no real root of a
 //! denominator factor lies in the closed interval.
 
 use symlab_poly::Rational;
@@ -101,6 +101,15 @@ pub enum IntegrationError {
     PoleInInterval {
         /// The factor of the denominator, in input form.
         factor: String,
+    },
+    /// A limit of a definite integral is a constant without a finite real value, so whether
+    /// the interval holds a pole cannot be decided.
+    #[error(
+        "integrate_definite: the limit `{limit}` has no finite real value, so the interval cannot be checked for poles"
+    )]
+    LimitNotReal {
+        /// The limit, in input form.
+        limit: String,
     },
     /// The rational normal form could not be computed.
     #[error(transparent)]
@@ -168,9 +177,10 @@ fn integrate_unverified(value: Expr, variable: Expr) -> Result<Expr, Integration
 
 /// The definite integral of `value` for `variable` from `lower` to `upper`,
 /// `F(upper) − F(lower)` simplified, with `log|f|` for the logarithms of an
-/// antiderivative `F`. When both limits are numbers, an interval containing a
-/// real root of a denominator factor is [`IntegrationError::PoleInInterval`];
-/// with symbolic limits the interval is assumed to contain no pole.
+/// antiderivative `F`. When neither limit has a free symbol (numbers, e, π, …), an
+/// interval containing a real root of a denominator factor is
+/// [`IntegrationError::PoleInInterval`]; with symbolic limits the interval is assumed to
+/// contain no pole.
 ///
 /// ```
 /// use symlab_cas::{exp, integrate_definite, sym, Expr};
@@ -188,45 +198,61 @@ pub fn integrate_definite(
 }
 
 /// The definite integral with the check it passed: the antiderivative it is built from
-/// (the same construction with `log f` for `log|f|`) differentiates back to the integrand.
+/// (with `log|f|`) differentiates back to the integrand.
 pub fn integrate_definite_verified(
     value: Expr,
     variable: Expr,
     lower: Expr,
     upper: Expr,
 ) -> Result<Verified<Expr>, IntegrationError> {
-    let definite = integrate_definite_unverified(value, variable, lower, upper)?;
-    let check = integrate_verified(value, variable)
-        .map_err(|error| match error {
-            IntegrationError::Unverified { detail, .. } => IntegrationError::Unverified {
-                operation: "integrate_definite",
-                detail,
-            },
-            other => other,
-        })?
-        .check;
+    let (antiderivative, definite) = integrate_definite_unverified(value, variable, lower, upper)?;
+    let check = crate::verify::check_antiderivative(value, antiderivative, variable).map_err(
+        |mismatch| IntegrationError::Unverified {
+            operation: "integrate_definite",
+            detail: mismatch.detail,
+        },
+    )?;
     Ok(Verified {
         value: definite,
         check,
     })
 }
 
-/// The definite integral, unchecked.
+/// The antiderivative (with `log|f|`) and the definite integral built from it, unchecked.
 fn integrate_definite_unverified(
     value: Expr,
     variable: Expr,
     lower: Expr,
     upper: Expr,
-) -> Result<Expr, IntegrationError> {
+) -> Result<(Expr, Expr), IntegrationError> {
     let mut integrator = Integrator::new(variable, LogStyle::Absolute)?;
-    integrator.interval = match (lower.as_number(), upper.as_number()) {
-        (Some(a), Some(b)) => Some((a.to_f64().min(b.to_f64()), a.to_f64().max(b.to_f64()))),
-        _ => None,
-    };
+    integrator.interval = numeric_interval(lower, upper)?;
     let antiderivative = integrator.integrate(value)?;
     let at_upper = antiderivative.subs(variable, upper)?;
     let at_lower = antiderivative.subs(variable, lower)?;
-    Ok(simplify(canonical::sub(at_upper, at_lower)?)?)
+    let definite = simplify(canonical::sub(at_upper, at_lower)?)?;
+    Ok((antiderivative, definite))
+}
+
+/// The interval between two limits without free symbols (numbers, or constants such as e
+/// and π, evaluated in f64), to be checked for poles; `None` when a limit has a free symbol.
+/// A constant limit without a real value is [`IntegrationError::LimitNotReal`].
+fn numeric_interval(lower: Expr, upper: Expr) -> Result<Option<(f64, f64)>, IntegrationError> {
+    if !lower.free_symbols().is_empty() || !upper.free_symbols().is_empty() {
+        return Ok(None);
+    }
+    let empty = std::collections::HashMap::new();
+    let value_of = |limit: Expr| {
+        limit
+            .eval_f64(&empty)
+            .ok()
+            .filter(|value| value.is_finite())
+            .ok_or_else(|| IntegrationError::LimitNotReal {
+                limit: crate::print::print_input(limit),
+            })
+    };
+    let (a, b) = (value_of(lower)?, value_of(upper)?);
+    Ok(Some((a.min(b), a.max(b))))
 }
 
 /// How logarithms are written in an antiderivative.

@@ -179,6 +179,49 @@ fn definite_integrals_of_logarithms() {
 }
 
 #[test]
+fn constant_limits_are_checked_for_poles() {
+    let x = sym("x");
+    let e = exp(Expr::one());
+    // 1/x has its pole at 0, inside [−1, e] (e ≈ 2.718): the integral diverges.
+    assert!(matches!(
+        integrate_definite(1 / x, x, Expr::integer(-1), e),
+        Err(IntegrationError::PoleInInterval { .. })
+    ));
+    // log x is singular at 0, inside [−π, 1].
+    assert!(matches!(
+        integrate_definite(log(x), x, -symlab_cas::pi(), Expr::one()),
+        Err(IntegrationError::LogarithmSingularInInterval { .. })
+    ));
+    // On [1, e] there is no pole: ∫₁ᵉ dx/x = log e − log 1 = 1.
+    let value = numeric(integrate_definite(1 / x, x, Expr::one(), e).unwrap());
+    assert!((value - 1.0).abs() < 1e-15, "{value} vs 1");
+    // A constant limit without a real value cannot be placed relative to the pole.
+    assert!(matches!(
+        integrate_definite(1 / x, x, Expr::one(), log(Expr::integer(-1))),
+        Err(IntegrationError::LimitNotReal { .. })
+    ));
+}
+
+#[test]
+fn the_definite_check_is_of_the_antiderivative_used() {
+    // ∫₋₂⁻¹ dx/x = log|−1| − log|−2| = −log 2 comes from F = log|x|, whose derivative is
+    // sign(x)/|x|: equal to 1/x for every real x ≠ 0, but not by rational simplification, so
+    // the check of F is numeric (the plain log x of the indefinite integral checks exactly).
+    let x = sym("x");
+    let verified =
+        symlab_cas::integrate_definite_verified(1 / x, x, Expr::integer(-2), Expr::integer(-1))
+            .unwrap();
+    assert_eq!(numeric(verified.value), -std::f64::consts::LN_2);
+    assert!(!verified.check.is_exact(), "{}", verified.check);
+    assert!(
+        symlab_cas::integrate_verified(1 / x, x)
+            .unwrap()
+            .check
+            .is_exact()
+    );
+}
+
+#[test]
 fn closed_forms() {
     let x = sym("x");
     assert_eq!(integrate(x.pow(2), x).unwrap(), x.pow(3) / 3);
