@@ -93,11 +93,23 @@ impl Check {
         matches!(self, Check::Exact { .. })
     }
 
-    /// The weaker of two checks of one result: numeric wins over exact, and the method is
-    /// `self`'s.
+    /// The weaker of two checks of one result: numeric wins over exact (two numeric ones give
+    /// the smaller number of points), and the method is `self`'s.
     pub(crate) fn weakest(self, other: Evidence) -> Check {
         match (self, other) {
-            (numeric @ Check::Numeric { .. }, _) => numeric,
+            (
+                Check::Numeric {
+                    method,
+                    points,
+                    tolerance,
+                },
+                Evidence::Numeric { points: other },
+            ) => Check::Numeric {
+                method,
+                points: points.min(other),
+                tolerance,
+            },
+            (numeric @ Check::Numeric { .. }, Evidence::Exact) => numeric,
             (Check::Exact { method }, Evidence::Numeric { points }) => Check::Numeric {
                 method,
                 points,
@@ -192,9 +204,15 @@ pub(crate) enum Evidence {
 }
 
 impl Evidence {
-    /// The weaker of two pieces of evidence.
+    /// The weaker of two pieces of evidence (of two numeric ones, the smaller number of
+    /// points).
     pub(crate) fn and(self, other: Evidence) -> Evidence {
         match (self, other) {
+            (Evidence::Numeric { points: first }, Evidence::Numeric { points: second }) => {
+                Evidence::Numeric {
+                    points: first.min(second),
+                }
+            }
             (Evidence::Numeric { points }, _) | (_, Evidence::Numeric { points }) => {
                 Evidence::Numeric { points }
             }
@@ -297,8 +315,8 @@ fn first_step_kernel(value: Expr) -> Option<Expr> {
 }
 
 /// Decides a residual that holds the Dirac delta or Heaviside step `kernel` coefficient by
-/// coefficient: sample points see δ(t − T) only as 0 and H(t − T) only on one side of T
-/// (they lie in [0.1, 1.1]), so neither may be sampled. The residual is a polynomial
+/// coefficient: sample points see δ(t − T) only as 0 and H(t − T) perhaps only on one side
+/// of T (a time lies in [0.1, 1.1]), so neither may be sampled. The residual is a polynomial
 /// Σ cₙ·kernelⁿ; it vanishes if every cₙ does (each decided by [`residual_vanishes`], which
 /// splits the next kernel). In the coefficient of δ(a·v + b) itself, v is first set to its
 /// support −b/a (g(v)·δ(a·v + b) = g(−b/a)·δ(a·v + b) for a continuous g). A residual that is
@@ -828,6 +846,26 @@ mod tests {
             }
             .to_string(),
             "checked numerically: L⁻¹{F} − f is 0 to 1e-9 at 12 sample points"
+        );
+    }
+
+    #[test]
+    fn combined_numeric_checks_report_the_fewest_points() {
+        // A result checked at 12 points and at 9 points is backed by 9 in each of them.
+        let twelve = Evidence::Numeric { points: 12 };
+        let nine = Evidence::Numeric { points: 9 };
+        assert_eq!(twelve.and(nine), nine);
+        assert_eq!(nine.and(twelve), nine);
+        assert_eq!(Evidence::Exact.and(nine), nine);
+        let method = CheckMethod::Derivative;
+        let checked = Check::from_evidence(method, twelve).and(Check::from_evidence(method, nine));
+        assert_eq!(
+            checked,
+            Check::Numeric {
+                method,
+                points: 9,
+                tolerance: crate::spot_check::TOLERANCE
+            }
         );
     }
 

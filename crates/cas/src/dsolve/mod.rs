@@ -42,7 +42,6 @@ use crate::expr::Expr;
 use crate::ops::{cos, exp, sin};
 use crate::sign::{SignOutcome, sign_of};
 use crate::solve::{PolynomialRoots, Root, RootValue, SolveError, roots, solve};
-use crate::spot_check::SpotCheck;
 use crate::verify::{Check, CheckMethod};
 
 use classify::{ForcingGroup, forcing_groups, linear_operator};
@@ -844,15 +843,18 @@ fn check_by_substitution(
     t: Expr,
 ) -> Result<OdeCheck, DsolveError> {
     let residual = (operator.apply(solution, t)? - operator.forcing).expand()?;
-    if residual.is_zero() {
-        return Ok(OdeCheck::Proved);
-    }
-    Ok(match residual.spot_check_zero() {
-        SpotCheck::NumericallyZero { points } => OdeCheck::NumericallyZero { points },
-        _ => OdeCheck::Failed {
-            residual: residual.to_input(),
+    // The shared zero test: expansion, then the rational normal form (which sees the
+    // coefficient of each exponential cancel, where a square root such as √(α² − 1) is
+    // defined at too few sample points), then sampling.
+    Ok(
+        match crate::verify::residual_vanishes(residual, CheckMethod::Substitution) {
+            Ok(crate::verify::Evidence::Exact) => OdeCheck::Proved,
+            Ok(crate::verify::Evidence::Numeric { points }) => OdeCheck::NumericallyZero { points },
+            Err(_) => OdeCheck::Failed {
+                residual: residual.to_input(),
+            },
         },
-    })
+    )
 }
 
 /// The stability verdict from characteristic roots (or eigenvalues): the signs of their real
