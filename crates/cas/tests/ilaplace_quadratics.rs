@@ -11,7 +11,9 @@
 use std::collections::HashMap;
 
 use serde_json::Value;
-use symlab_cas::{Expr, Parsed, ilaplace_verified, parse_with, positive, sym, time};
+use symlab_cas::{
+    Check, CheckMethod, Expr, Parsed, ilaplace_verified, parse_with, positive, sym, time,
+};
 
 /// The largest accepted |symlab − reference| / max(1, |reference|) at a sample point.
 const RELATIVE_TOLERANCE: f64 = 1e-9;
@@ -55,7 +57,12 @@ fn check(case: &Value) -> Result<(), String> {
         None => None,
     };
     let ours = ilaplace_verified(input, s, t).map_err(|error| error.to_string())?;
-    if !ours.check.to_string().starts_with("checked") {
+    // The inverse is confirmed by transforming it forward again, and the residual L{f} − F
+    // of a rational image reduces to 0 in the rational normal form, without sampling.
+    let exact = Check::Exact {
+        method: CheckMethod::ForwardTransform,
+    };
+    if ours.check != exact {
         return Err(format!("the check reads {}", ours.check));
     }
     for point in case["points"].as_array().ok_or("no `points` array")? {

@@ -47,7 +47,10 @@ impl Matrix {
     /// ```
     /// use symlab_cas::{matrix, time};
     /// let exponential = matrix![[0, 1], [-1, 0]].expm_verified(time()).unwrap();
-    /// assert!(exponential.check.to_string().starts_with("checked"));
+    /// assert_eq!(
+    ///     exponential.check.to_string(),
+    ///     "checked: d/dt e^{At} = A·e^{At} and e^{A·0} = I exactly"
+    /// );
     /// ```
     pub fn expm_verified(&self, t: Expr) -> Result<Verified<Matrix>, MatrixError> {
         let exponential = self.expm_unverified(t)?;
@@ -364,32 +367,172 @@ mod tests {
         assert_is_exponential(&triangular, &triangular.expm(t).unwrap());
     }
 
+    /// Compares `ours` with the hand-derived `expected` entry by entry at a few times (and the
+    /// given parameter values), to a relative 10⁻¹⁰.
+    fn assert_entries_match(
+        ours: &Matrix,
+        expected: &Matrix,
+        parameters: &[(crate::Expr, f64)],
+        name: &str,
+    ) {
+        let t = time();
+        for time_value in [0.35, 1.2, 2.75] {
+            let mut values: std::collections::HashMap<crate::Expr, f64> =
+                parameters.iter().copied().collect();
+            values.insert(t, time_value);
+            for row in 0..ours.n_rows() {
+                for col in 0..ours.n_cols() {
+                    let got = ours[(row, col)].eval_f64(&values).unwrap();
+                    let want = expected[(row, col)].eval_f64(&values).unwrap();
+                    assert!(
+                        (got - want).abs() <= 1e-10 * want.abs().max(1.0),
+                        "{name}: entry ({row}, {col}) at t = {time_value} is {got}, by hand {want}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// e^{At} of the companion matrix of p from its first row: row k + 1 of e^{At} is the
+    /// derivative of row k (row k of A is the unit row e_{k+1}, and d/dt e^{At} = A·e^{At}).
+    fn companion_exponential(first_row: Vec<crate::Expr>) -> Matrix {
+        let t = time();
+        let mut rows = vec![first_row];
+        while rows.len() < rows[0].len() {
+            let next = rows
+                .last()
+                .unwrap()
+                .iter()
+                .map(|entry| diff(*entry, t).unwrap())
+                .collect();
+            rows.push(next);
+        }
+        Matrix::from_rows(rows)
+    }
+
     #[test]
     fn larger_matrices_with_complex_and_repeated_eigenvalues() {
         let t = time();
-        let cases = [
-            // Characteristic polynomial (s + 1)(s² + 2s + 5): −1 and −1 ± 2i.
-            matrix![[0, 1, 0], [0, 0, 1], [-5, -7, -3]],
-            // (s + 1)²(s + 2), defective: one Jordan block of size 2.
-            matrix![[0, 1, 0], [0, 0, 1], [-2, -5, -4]],
-            // (s² + 1)²: a repeated complex pair.
-            matrix![[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [-1, 0, -2, 0]],
-            // Two coupled oscillators: ±i and ±i√3.
-            matrix![[0, 1, 0, 0], [-2, 0, 1, 0], [0, 0, 0, 1], [1, 0, -2, 0]],
-            // 0, 0, 3 with a two-dimensional eigenspace for 0.
-            matrix![[1, 1, 1], [1, 1, 1], [1, 1, 1]],
+        // For a companion matrix with p(s) = s³ + a₂s² + a₁s + a₀ the first row of
+        // (sI − A)⁻¹ is (s² + a₂s + a₁, s + a₂, 1)/p(s); its inverse transforms, by partial
+        // fractions, give the first row of e^{At}.
+        //
+        // p = (s + 1)(s² + 2s + 5), −1 and −1 ± 2i:
+        // 1/p = (1/4)/(s + 1) − (1/4)(s + 1)/((s + 1)² + 4) → e^{−t}(1 − cos 2t)/4;
+        // (s + 3)/p = (1/2)/(s + 1) + (−(s + 1)/2 + 1)/((s + 1)² + 4)
+        //   → e^{−t}(1 − cos 2t + sin 2t)/2;
+        // (s² + 3s + 7)/p = (5/4)/(s + 1) + (−(s + 1)/4 + 1)/((s + 1)² + 4)
+        //   → e^{−t}(5 − cos 2t + 2 sin 2t)/4.
+        let pair = matrix![[0, 1, 0], [0, 0, 1], [-5, -7, -3]];
+        let decay = exp(-t);
+        let expected = companion_exponential(vec![
+            decay * (5 - cos(2 * t) + 2 * sin(2 * t)) / 4,
+            decay * (1 - cos(2 * t) + sin(2 * t)) / 2,
+            decay * (1 - cos(2 * t)) / 4,
+        ]);
+        assert_entries_match(&pair.expm(t).unwrap(), &expected, &[], "pole and pair");
+        // p = (s + 1)²(s + 2), defective: with A/(s + 2) + B/(s + 1) + C/(s + 1)²,
+        // 1/p: A = 1, C = 1, B = −1; (s + 4)/p: A = 2, C = 3, B = −2;
+        // (s² + 4s + 5)/p: A = 1, C = 2, B = 0.
+        let defective = matrix![[0, 1, 0], [0, 0, 1], [-2, -5, -4]];
+        let expected = companion_exponential(vec![
+            exp(-2 * t) + 2 * t * exp(-t),
+            2 * exp(-2 * t) - 2 * exp(-t) + 3 * t * exp(-t),
+            exp(-2 * t) - exp(-t) + t * exp(-t),
+        ]);
+        assert_entries_match(&defective.expm(t).unwrap(), &expected, &[], "defective");
+        // p = (s² + 1)² = s⁴ + 2s² + 1, first row of the resolvent (s³ + 2s, s² + 2, s, 1)/p:
+        // L⁻¹{1/(s² + 1)²} = (sin t − t cos t)/2, L⁻¹{s/(s² + 1)²} = t sin t/2, so
+        // (s² + 2)/p = 1/(s² + 1) + 1/p → (3 sin t − t cos t)/2 and
+        // (s³ + 2s)/p = s/(s² + 1) + s/p → cos t + t sin t/2.
+        let repeated_pair = matrix![[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [-1, 0, -2, 0]];
+        let expected = companion_exponential(vec![
+            cos(t) + t * sin(t) / 2,
+            (3 * sin(t) - t * cos(t)) / 2,
+            t * sin(t) / 2,
+            (sin(t) - t * cos(t)) / 2,
+        ]);
+        assert_entries_match(
+            &repeated_pair.expm(t).unwrap(),
+            &expected,
+            &[],
+            "repeated pair",
+        );
+        // Two coupled oscillators x₁″ = −2x₁ + x₃, x₃″ = x₁ − 2x₃ (state x₁, x₁′, x₃, x₃′):
+        // u = x₁ + x₃ has u″ = −u and v = x₁ − x₃ has v″ = −3v. Column j is the state from
+        // the j-th unit initial state: x₁ = (u + v)/2, x₃ = (u − v)/2 with u, v = cos or
+        // sin/ω of their frequency.
+        let oscillators = matrix![[0, 1, 0, 0], [-2, 0, 1, 0], [0, 0, 0, 1], [1, 0, -2, 0]];
+        let root_three = crate::ops::sqrt(3);
+        let (c1, s1) = (cos(t), sin(t));
+        let (c3, s3) = (cos(root_three * t), sin(root_three * t));
+        let half = rat(1, 2);
+        let expected = Matrix::from_rows(vec![
+            vec![
+                half * (c1 + c3),
+                half * (s1 + s3 / root_three),
+                half * (c1 - c3),
+                half * (s1 - s3 / root_three),
+            ],
+            vec![
+                half * (-s1 - root_three * s3),
+                half * (c1 + c3),
+                half * (-s1 + root_three * s3),
+                half * (c1 - c3),
+            ],
+            vec![
+                half * (c1 - c3),
+                half * (s1 - s3 / root_three),
+                half * (c1 + c3),
+                half * (s1 + s3 / root_three),
+            ],
+            vec![
+                half * (-s1 + root_three * s3),
+                half * (c1 - c3),
+                half * (-s1 - root_three * s3),
+                half * (c1 + c3),
+            ],
+        ]);
+        assert_entries_match(&oscillators.expm(t).unwrap(), &expected, &[], "oscillators");
+        // The all-ones J has J² = 3J, so e^{Jt} = I + J(e^{3t} − 1)/3: eigenvalues 0, 0, 3
+        // with a two-dimensional eigenspace for 0.
+        let ones = matrix![[1, 1, 1], [1, 1, 1], [1, 1, 1]];
+        let grow = (exp(3 * t) - 1) / 3;
+        let expected = matrix![
+            [1 + grow, grow, grow],
+            [grow, 1 + grow, grow],
+            [grow, grow, 1 + grow]
         ];
-        for a in cases {
-            assert_is_exponential(&a, &a.expm(t).unwrap());
-        }
-        // A damped rotation with a positive rate a and frequency w, driving a decay at rate b.
+        assert_entries_match(&ones.expm(t).unwrap(), &expected, &[], "ones");
+        // A damped rotation with a positive rate a and frequency w, driving a decay at rate b:
+        // the top-left block is e^{−at}[[cos wt, sin wt], [−sin wt, cos wt]], and
+        // x₃ = ∫₀ᵗ e^{−b(t−τ)} x₁(τ) dτ; with c = b − a, ∫₀ᵗ e^{cτ}cos wτ dτ =
+        // (e^{ct}(c cos wt + w sin wt) − c)/(c² + w²) and ∫₀ᵗ e^{cτ}sin wτ dτ =
+        // (e^{ct}(c sin wt − w cos wt) + w)/(c² + w²).
         let (a, w, b) = (
             sym("a").assume(positive()),
             sym("w").assume(positive()),
             sym("b").assume(positive()),
         );
         let coupled = matrix![[-a, w, 0], [-w, -a, 0], [1, 0, -b]];
-        assert_is_exponential(&coupled, &coupled.expm(t).unwrap());
+        let (c, envelope) = (b - a, exp(-a * t));
+        let (cosine, sine) = (cos(w * t), sin(w * t));
+        let norm = c.pow(2) + w.pow(2);
+        let expected = Matrix::from_rows(vec![
+            vec![envelope * cosine, envelope * sine, 0.into()],
+            vec![-envelope * sine, envelope * cosine, 0.into()],
+            vec![
+                (envelope * (c * cosine + w * sine) - c * exp(-b * t)) / norm,
+                (envelope * (c * sine - w * cosine) + w * exp(-b * t)) / norm,
+                exp(-b * t),
+            ],
+        ]);
+        assert_entries_match(
+            &coupled.expm(t).unwrap(),
+            &expected,
+            &[(a, 0.7), (w, 1.3), (b, 0.4)],
+            "rotation and decay",
+        );
         // The lab's damped oscillator driving a first-order lag: −2α ± 2i√(2 − α²) and −1.
         let alpha = sym("alpha").assume(in_open(0, 1));
         let driven = matrix![[0, 1, 0], [-8, -4 * alpha, 0], [1, 0, -1]];
