@@ -33,7 +33,8 @@ pub enum CheckMethod {
     Substitution,
     /// `linsolve`: A·x − b (and A·v = 0 for the nullspace, y·A = 0 with y·b ≠ 0 for none).
     LinearSystem,
-    /// `eig`: det(A − λI) = 0 at each eigenvalue, its multiplicities adding up to n.
+    /// `eig`: det(A − λI) vanishes at each eigenvalue to its multiplicity, the eigenvalues are
+    /// distinct and their multiplicities add up to n.
     CharacteristicPolynomial,
     /// `eigenvectors`: A·v − λ·v = 0 for each eigenvector, besides the eigenvalue check.
     EigenvectorEquation,
