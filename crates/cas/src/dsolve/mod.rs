@@ -823,9 +823,12 @@ fn check_initial_values(
         match crate::verify::residual_vanishes(residual, CheckMethod::Substitution) {
             Ok(crate::verify::Evidence::Exact) => {}
             Ok(crate::verify::Evidence::Numeric { points }) => {
-                if check == OdeCheck::Proved {
-                    check = OdeCheck::NumericallyZero { points };
-                }
+                check = match check {
+                    OdeCheck::NumericallyZero { points: earlier } => OdeCheck::NumericallyZero {
+                        points: earlier.min(points),
+                    },
+                    _ => OdeCheck::NumericallyZero { points },
+                };
             }
             Err(_) => {
                 check = OdeCheck::Failed {

@@ -65,6 +65,12 @@ impl Verification {
         match (self, other) {
             (failure @ Verification::Fails { .. }, _)
             | (_, failure @ Verification::Fails { .. }) => failure,
+            (
+                Verification::HoldsNumerically { points: first },
+                Verification::HoldsNumerically { points: second },
+            ) => Verification::HoldsNumerically {
+                points: first.min(second),
+            },
             (Verification::HoldsNumerically { points }, _)
             | (_, Verification::HoldsNumerically { points }) => {
                 Verification::HoldsNumerically { points }
@@ -199,5 +205,20 @@ impl LinSolution {
                 Ok(result)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Verification;
+
+    #[test]
+    fn two_numeric_verifications_report_the_fewest_points() {
+        // Equations checked at 12 and at 9 points are backed by 9 points each.
+        let twelve = Verification::HoldsNumerically { points: 12 };
+        let nine = Verification::HoldsNumerically { points: 9 };
+        assert_eq!(twelve.clone().and(nine.clone()), nine);
+        assert_eq!(nine.clone().and(twelve), nine);
+        assert_eq!(Verification::HoldsExactly.and(nine.clone()), nine);
     }
 }
