@@ -1,4 +1,5 @@
-//! Numeric leaves of expressions: exact rationals and IEEE floats, kept apart.
+//! Numeric leaves of expressions: exact rationals and IEEE floats, kept apart; and exact
+//! factorials and binomials of any size for the formulas that need them.
 //!
 //! Invariant: a [`Float`] is finite (never NaN or infinite) and never negative
 //! zero, so floats can be hashed and ordered by their bit pattern, two equal
