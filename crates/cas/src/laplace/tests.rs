@@ -424,3 +424,61 @@ proptest::proptest! {
         );
     }
 }
+
+#[test]
+fn factorials_beyond_i64_are_exact_in_both_directions() {
+    let t = time();
+    // 21! = 21 · 20! = 21 · 2432902008176640000 = 51090942171709440000, above 2⁶³ − 1
+    // ≈ 9.22·10¹⁸, so an i64 factorial would wrap.
+    let factorial_21 = Expr::from(symlab_poly::Rational::parse("51090942171709440000").unwrap());
+    // L{t²¹} = 21!/s²².
+    let image = laplace_verified(t.pow(21), t, s()).unwrap();
+    assert_eq!(image.value, factorial_21 / s().pow(22));
+    // L⁻¹{1/s²²} = t²¹/21!, and L⁻¹{1/(s + 1)²²} = t²¹e^{−t}/21! (the residue at a pole of
+    // order 22).
+    let back = ilaplace_verified(1 / s().pow(22), s(), t).unwrap();
+    assert_eq!(back.value.expand().unwrap(), t.pow(21) / factorial_21);
+    let back = ilaplace(1 / (s() + 1).pow(22), s(), t).unwrap();
+    let expected = t.pow(21) * exp(-t) / factorial_21;
+    assert!(
+        (back - expected).expand().unwrap().is_zero(),
+        "{}",
+        back.to_plain()
+    );
+}
+
+#[test]
+fn impulses_and_late_steps_are_checked_by_their_coefficients() {
+    let t = time();
+    // L{δ(t − 2)} = e^{−2s}; the candidate 2e^{−2s} leaves the residual
+    // L⁻¹{2e^{−2s}} − δ(t − 2) = δ(t − 2), which is 0 at every sample point but t = 2.
+    let right = check_forward_transform(dirac(t - 2), exp(-2 * s()), t, s());
+    assert!(right.is_ok(), "{right:?}");
+    let wrong = check_forward_transform(dirac(t - 2), 2 * exp(-2 * s()), t, s());
+    assert!(
+        matches!(wrong, Err(LaplaceError::Unverified { .. })),
+        "{wrong:?}"
+    );
+    // L{H(t − 5)} = e^{−5s}/s; 2e^{−5s}/s leaves H(t − 5), which is 0 for t < 5.
+    assert!(check_forward_transform(heaviside(t - 5), exp(-5 * s()) / s(), t, s()).is_ok());
+    let wrong = check_forward_transform(heaviside(t - 5), 2 * exp(-5 * s()) / s(), t, s());
+    assert!(
+        matches!(wrong, Err(LaplaceError::Unverified { .. })),
+        "{wrong:?}"
+    );
+    // t·δ(t − 2) = 2·δ(t − 2), so L{t·δ(t − 2)} = 2e^{−2s}: the coefficient t of the residual
+    // 2δ(t − 2) − t·δ(t − 2) is taken at the support t = 2; 3e^{−2s} is wrong.
+    assert!(check_forward_transform(t * dirac(t - 2), 2 * exp(-2 * s()), t, s()).is_ok());
+    assert!(check_forward_transform(t * dirac(t - 2), 3 * exp(-2 * s()), t, s()).is_err());
+    // The public operations still give the right images.
+    assert_eq!(laplace(dirac(t - 2), t, s()).unwrap(), exp(-2 * s()));
+    assert_eq!(
+        laplace(heaviside(t - 5), t, s()).unwrap(),
+        exp(-5 * s()) / s()
+    );
+    // A delta is never "numerically zero".
+    assert_eq!(
+        dirac(t - 2).spot_check_zero(),
+        crate::spot_check::SpotCheck::Undecided
+    );
+}
