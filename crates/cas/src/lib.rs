@@ -125,6 +125,10 @@ pub use crate::laplace::{LaplaceError, ilaplace, laplace};
 mod state_space;
 pub use crate::state_space::{StateSpace, ss};
 
+// an ODE as a first-order system
+mod vector_field;
+pub use crate::vector_field::{VectorField, VectorFieldError, ode_to_vector_field};
+
 // rational functions and simplification
 mod integrate;
 mod kernels;
@@ -133,6 +137,7 @@ mod rational_function;
 mod simplify;
 mod trig;
 pub use crate::integrate::{IntegrationError, integrate, integrate_definite};
+pub use crate::partial_fractions::{PartialFractionError, partfrac};
 pub use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
 pub use crate::rational_function::{cancel, denom, factor, numer, numer_denom, together};
 pub use crate::simplify::{

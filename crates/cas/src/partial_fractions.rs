@@ -50,6 +50,25 @@ pub(crate) struct RationalIntegral<'a> {
 /// coefficient of `x^k`, and the last entry is non-zero (zero is empty).
 type Univariate = Vec<PolyFraction>;
 
+/// Which denominator factors a decomposition accepts.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum FactorDegrees {
+    /// Degree one or two in the variable (what the antiderivatives need).
+    AtMostTwo,
+    /// Any degree: an irreducible factor of higher degree keeps its own fraction.
+    Any,
+}
+
+/// A rational function split as `quotient + Σ Nᵢⱼ / fᵢ^j`.
+struct Decomposition {
+    /// The polynomial part.
+    quotient: Univariate,
+    /// The factors `fᵢ` of the denominator that depend on the variable, with multiplicities.
+    factors: Vec<(Poly, u32)>,
+    /// `(fᵢ, j, Nᵢⱼ)` with zero numerators left out.
+    terms: Vec<(Poly, u32, Univariate)>,
+}
+
 fn zero_coefficient() -> PolyFraction {
     PolyFraction::constant(Rational::zero())
 }
@@ -178,7 +197,71 @@ impl RationalIntegral<'_> {
         fraction: &PolyFraction,
         integrand: Expr,
     ) -> Result<Expr, IntegrationError> {
+        let decomposition = self.decompose(fraction, integrand, FactorDegrees::AtMostTwo)?;
+        self.check_poles(&decomposition.factors)?;
         let x = self.variable;
+        let mut results = Vec::new();
+        // The polynomial part, term by term.
+        for (power, coefficient) in decomposition.quotient.iter().enumerate() {
+            if coefficient.is_zero() {
+                continue;
+            }
+            let raised = (power + 1) as i64;
+            let scale = Expr::rational(Rational::new(1, raised).unwrap_or_else(Rational::one));
+            results.push(canonical::mul(&[
+                self.to_expr(coefficient)?,
+                scale,
+                canonical::pow(x, Expr::integer(raised))?,
+            ])?);
+        }
+        for (factor, power, partial_numerator) in &decomposition.terms {
+            results.push(self.integrate_partial_fraction(factor, *power, partial_numerator)?);
+        }
+        Ok(canonical::add(&results)?)
+    }
+
+    /// `fraction` as its polynomial part plus a sum of partial fractions `N(x)/f(x)^j`, each
+    /// `N` of lower degree than the irreducible factor `f` (MATLAB's `partfrac`).
+    pub(crate) fn partial_fraction_sum(
+        &self,
+        fraction: &PolyFraction,
+        value: Expr,
+    ) -> Result<Expr, IntegrationError> {
+        let decomposition = self.decompose(fraction, value, FactorDegrees::Any)?;
+        let mut results = vec![self.univariate_to_expr(&decomposition.quotient)?];
+        for (factor, power, partial_numerator) in &decomposition.terms {
+            results.push(canonical::div(
+                self.univariate_to_expr(partial_numerator)?,
+                canonical::pow(self.ring.poly_to_expr(factor)?, Expr::integer(i64::from(*power)))?,
+            )?);
+        }
+        Ok(canonical::add(&results)?)
+    }
+
+    /// `Σ cₖ xᵏ` as an expression.
+    fn univariate_to_expr(&self, poly: &Univariate) -> Result<Expr, IntegrationError> {
+        let mut terms = Vec::with_capacity(poly.len());
+        for (power, coefficient) in poly.iter().enumerate() {
+            if coefficient.is_zero() {
+                continue;
+            }
+            terms.push(canonical::mul(&[
+                self.to_expr(coefficient)?,
+                canonical::pow(self.variable, Expr::integer(power as i64))?,
+            ])?);
+        }
+        Ok(canonical::add(&terms)?)
+    }
+
+    /// Splits `fraction` into its polynomial part and partial fractions over the factors of
+    /// its denominator that depend on `x`; `degrees` says whether factors of degree above two
+    /// are an error (integration) or kept whole (the decomposition itself).
+    fn decompose(
+        &self,
+        fraction: &PolyFraction,
+        integrand: Expr,
+        degrees: FactorDegrees,
+    ) -> Result<Decomposition, IntegrationError> {
         let index = self.variable_index;
         let factorisation = factor_poly(&fraction.denominator);
         let mut free_part = PolyFraction::constant(factorisation.unit.clone());
@@ -186,7 +269,7 @@ impl RationalIntegral<'_> {
         for (factor, multiplicity) in &factorisation.factors {
             if !factor.depends_on(index) {
                 free_part = free_part.mul(&PolyFraction::from_poly(factor.pow(*multiplicity)));
-            } else if factor.degree(index) <= 2 {
+            } else if factor.degree(index) <= 2 || degrees == FactorDegrees::Any {
                 // Orient the factor so that its leading coefficient in `x`
                 // has a positive leading numeric coefficient (`x − a`, not
                 // `a − x`); the sign goes into the free part.
@@ -210,7 +293,6 @@ impl RationalIntegral<'_> {
                 ));
             }
         }
-        self.check_poles(&factors)?;
         let n_vars = self.ring.n_vars().max(fraction.numerator.n_vars());
         let mut denominator = Poly::one(n_vars);
         for (factor, multiplicity) in &factors {
@@ -227,32 +309,16 @@ impl RationalIntegral<'_> {
             ));
         };
         let (quotient, remainder) = divide(&numerator, &denominator_in_x);
-        let mut results = Vec::new();
-        // The polynomial part, term by term.
-        for (power, coefficient) in quotient.iter().enumerate() {
-            if coefficient.is_zero() {
-                continue;
-            }
-            let raised = (power + 1) as i64;
-            let scale = Expr::rational(Rational::new(1, raised).unwrap_or_else(Rational::one));
-            results.push(canonical::mul(&[
-                self.to_expr(coefficient)?,
-                scale,
-                canonical::pow(x, Expr::integer(raised))?,
-            ])?);
-        }
-        if !remainder.is_empty() {
-            for (factor, power, partial_numerator) in
-                self.partial_fractions(&remainder, &denominator, &factors)?
-            {
-                results.push(self.integrate_partial_fraction(
-                    &factor,
-                    power,
-                    &partial_numerator,
-                )?);
-            }
-        }
-        Ok(canonical::add(&results)?)
+        let terms = if remainder.is_empty() {
+            Vec::new()
+        } else {
+            self.partial_fractions(&remainder, &denominator, &factors)?
+        };
+        Ok(Decomposition {
+            quotient,
+            factors,
+            terms,
+        })
     }
 
     /// The decomposition `remainder / denominator = Σ Nᵢⱼ / fᵢ^j`; returns
@@ -461,5 +527,188 @@ impl RationalIntegral<'_> {
             }
         }
         Ok(())
+    }
+}
+
+/// Why [`partfrac`] could not decompose a value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PartialFractionError {
+    /// The variable is not a symbol.
+    #[error("partfrac: cannot decompose with respect to `{expression}`: it is not a symbol")]
+    NotAVariable {
+        /// The offending variable, in input form.
+        expression: String,
+    },
+    /// The value is not a rational function of the variable.
+    #[error(
+        "partfrac: `{value}` is not a rational function of `{variable}` (its subterm `{kernel}` depends on it)"
+    )]
+    NotRational {
+        /// The value, in input form.
+        value: String,
+        /// The variable, in input form.
+        variable: String,
+        /// The non-rational subterm.
+        kernel: String,
+    },
+    /// The decomposition itself failed.
+    #[error("partfrac: {0}")]
+    Decomposition(String),
+    /// The decomposition did not add up to the value (an engine fault, reported, never shown).
+    #[error(
+        "partfrac: the decomposition of `{value}` does not add up to it again; the result is withheld"
+    )]
+    Unverified {
+        /// The value, in input form.
+        value: String,
+    },
+}
+
+impl From<IntegrationError> for PartialFractionError {
+    fn from(error: IntegrationError) -> PartialFractionError {
+        match error {
+            IntegrationError::Unsupported { term, reason } => {
+                PartialFractionError::Decomposition(format!("`{term}`: {reason}"))
+            }
+            other => PartialFractionError::Decomposition(other.to_string()),
+        }
+    }
+}
+
+impl From<crate::kernels::SimplifyError> for PartialFractionError {
+    fn from(error: crate::kernels::SimplifyError) -> PartialFractionError {
+        PartialFractionError::Decomposition(error.to_string())
+    }
+}
+
+impl From<MathError> for PartialFractionError {
+    fn from(error: MathError) -> PartialFractionError {
+        PartialFractionError::Decomposition(error.to_string())
+    }
+}
+
+/// The partial-fraction decomposition of a rational function of `variable` (MATLAB's
+/// `partfrac`): its polynomial part plus one fraction `N(x)/f(x)^j` per power of each factor
+/// `f` of the denominator that is irreducible over Q(parameters), with `deg N < deg f`.
+/// Factors free of `variable` stay in the coefficients. The result is checked: it must add
+/// up to `value` again by the rational normal form, or it is withheld as an error.
+///
+/// ```
+/// use symlab_cas::{partfrac, sym};
+/// let x = sym("x");
+/// let parts = partfrac((x.pow(2) + 1) / (x * (x - 1).pow(2)), x).unwrap();
+/// assert_eq!(parts, 1 / x + 2 / (x - 1).pow(2));
+/// ```
+pub fn partfrac(value: Expr, variable: Expr) -> Result<Expr, PartialFractionError> {
+    if variable.as_symbol().is_none() {
+        return Err(PartialFractionError::NotAVariable {
+            expression: crate::print::print_input(variable),
+        });
+    }
+    let normal_form = together(value)?;
+    let (ring, fractions) = KernelRing::from_exprs(&[normal_form])?;
+    for &kernel in ring.kernels() {
+        if kernel != variable && kernel.has(variable) {
+            return Err(PartialFractionError::NotRational {
+                value: crate::print::print_input(value),
+                variable: crate::print::print_input(variable),
+                kernel: crate::print::print_input(kernel),
+            });
+        }
+    }
+    let Some(variable_index) = ring.index_of(variable) else {
+        return Ok(normal_form);
+    };
+    let Some(fraction) = fractions.into_iter().next() else {
+        return Ok(normal_form);
+    };
+    let decomposition = RationalIntegral {
+        ring: &ring,
+        variable,
+        variable_index,
+        absolute_logs: false,
+        interval: None,
+    }
+    .partial_fraction_sum(&fraction.normalised(), normal_form)?;
+    check_adds_up(value, decomposition)
+}
+
+/// `decomposition` if it equals `value` by the rational normal form.
+fn check_adds_up(value: Expr, decomposition: Expr) -> Result<Expr, PartialFractionError> {
+    let difference = together(canonical::sub(decomposition, value)?)?;
+    if difference.is_zero() {
+        Ok(decomposition)
+    } else {
+        Err(PartialFractionError::Unverified {
+            value: crate::print::print_input(value),
+        })
+    }
+}
+
+#[cfg(test)]
+mod partfrac_tests {
+    use super::*;
+    use crate::assume::sym;
+
+    /// Decompositions written out by hand (cover-up rule and comparing coefficients).
+    #[test]
+    fn decompositions_match_hand_derivations() {
+        let x = sym("x");
+        let a = sym("a");
+        let cases: Vec<(Expr, Expr)> = vec![
+            // 1/((x+1)(x+2)) = 1/(x+1) − 1/(x+2).
+            (1 / ((x + 1) * (x + 2)), 1 / (x + 1) - 1 / (x + 2)),
+            // (x³ + 1)/(x² − 1) = x + 1/(x − 1): the polynomial part x, and x³ + 1 = (x+1)(x²−x+1).
+            ((x.pow(3) + 1) / (x.pow(2) - 1), x + 1 / (x - 1)),
+            // 1/(x²(x+1)) = 1/x² − 1/x + 1/(x+1).
+            (1 / (x.pow(2) * (x + 1)), 1 / x.pow(2) - 1 / x + 1 / (x + 1)),
+            // 1/((x²+1)(x+1)) = 1/(2(x+1)) + (1 − x)/(2(x²+1)).
+            (
+                1 / ((x.pow(2) + 1) * (x + 1)),
+                Expr::rational(Rational::new(1, 2).unwrap()) / (x + 1)
+                    + (1 - x) / (2 * (x.pow(2) + 1)),
+            ),
+            // 1/((x²+1)²(x+1)) = 1/(4(x+1)) + (1 − x)/(4(x²+1)) + (1 − x)/(2(x²+1)²).
+            (
+                1 / ((x.pow(2) + 1).pow(2) * (x + 1)),
+                Expr::rational(Rational::new(1, 4).unwrap()) / (x + 1)
+                    + (1 - x) / (4 * (x.pow(2) + 1))
+                    + (1 - x) / (2 * (x.pow(2) + 1).pow(2)),
+            ),
+            // A parameter: 1/(x(x + a)) = 1/(a x) − 1/(a (x + a)).
+            (1 / (x * (x + a)), 1 / (a * x) - 1 / (a * (x + a))),
+            // An irreducible cubic stays whole: 1/((x³ − 2)(x − 1)) = 1/(−(x−1))… by cover-up
+            // at x = 1: 1/(1 − 2) = −1, and the cubic part is (x² + x + 1)/(x³ − 2).
+            (
+                1 / ((x.pow(3) - 2) * (x - 1)),
+                -1 / (x - 1) + (x.pow(2) + x + 1) / (x.pow(3) - 2),
+            ),
+        ];
+        for (value, expected) in cases {
+            let parts = partfrac(value, x).unwrap();
+            assert!(
+                together(parts - expected).unwrap().is_zero(),
+                "partfrac({value}) = {parts}, expected {expected}"
+            );
+            assert_eq!(parts, expected, "partfrac({value}) in canonical form");
+        }
+    }
+
+    #[test]
+    fn non_rational_values_and_non_symbols_are_errors() {
+        let x = sym("x");
+        let error = partfrac(crate::ops::sin(x) / (x + 1), x).unwrap_err();
+        assert!(matches!(error, PartialFractionError::NotRational { .. }), "{error}");
+        let error = partfrac(1 / (x + 1), x + 1).unwrap_err();
+        assert!(matches!(error, PartialFractionError::NotAVariable { .. }), "{error}");
+    }
+
+    #[test]
+    fn a_decomposition_that_does_not_add_up_is_withheld() {
+        let x = sym("x");
+        let wrong = 1 / (x + 1) + 1 / (x + 2);
+        let error = check_adds_up(1 / ((x + 1) * (x + 2)), wrong).unwrap_err();
+        assert!(matches!(error, PartialFractionError::Unverified { .. }));
+        assert_eq!(check_adds_up(x, x), Ok(x));
     }
 }

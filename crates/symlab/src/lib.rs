@@ -22,11 +22,13 @@
 
 mod engine;
 mod figure;
+mod fplot;
 pub mod report;
 mod table;
 mod typeset;
 
 pub use figure::Figure;
+pub use fplot::{FPLOT_SAMPLES, FplotError, fplot, fplot_add};
 pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_entries};
 pub use symlab_outputs::{Cell, Formula};
 pub use table::{IntoCell, Table, cell};
@@ -43,8 +45,12 @@ pub use symlab_mechanics as mechanics;
 /// vocabulary (MATLAB names where symlab has them: `sym`, `syms!`, `diff`, `subs`, ...).
 pub mod prelude {
     pub use crate::{
-        BlockError, BlockResult, Figure, Formula, Show, Table, Typeset, cell, math, md, show,
-        show_entries,
+        BlockError, BlockResult, Figure, Formula, FplotError, Show, Table, Typeset, cell, fplot,
+        fplot_add, math, md, show, show_entries,
+    };
+    // Partial fractions and an ODE as a first-order system.
+    pub use symlab_cas::{
+        PartialFractionError, VectorField, VectorFieldError, ode_to_vector_field, partfrac,
     };
     pub use symlab_cas::{
         DiscriminantSign, DsolveError, DsolveOutcome, Eigenpair, Eigenvalue, Equation, Expr,
