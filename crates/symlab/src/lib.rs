@@ -67,11 +67,29 @@ pub mod prelude {
         IntegrationError, SimplifyError, ZeroTest, cancel, factor, integrate, integrate_definite,
         is_zero, prove_equal, simplify, together,
     };
+    // Results with the check they passed (`checked: …` for prose).
+    pub use symlab_cas::{
+        Check, CheckMethod, Verified, ilaplace_verified, integrate_definite_verified,
+        integrate_verified, laplace_verified, linsolve_verified, solve_verified,
+    };
+    // Series, limits, vector calculus, coefficients, rewriting, vpa and z-transforms.
+    pub use symlab_cas::{
+        Approach, Limit, LimitError, RewriteTarget, SeriesError, SeriesExpansion, VpaError,
+        VpaValue, coeffs, coeffs_with_terms, curl, divergence, gradient, hessian, limit,
+        limit_directed, numden, rewrite, series, series_at_infinity, taylor, vpa,
+    };
+    pub use symlab_cas::{ZTransformError, iztrans, ztrans};
     pub use symlab_numeric::{
         CompiledFunction, DMatrix, LinearSystem, MassMatrixModel, NumericError, NumericMethod,
         NumericSolution, OdeMethod, OdeOptions, Trajectory, condition_number, eigenvalues_numeric,
         from_nalgebra, integrate_ode, ode23s, ode45, solve_by_inverse, solve_numeric, to_nalgebra,
     };
+    // ODEs by class, polynomial systems and numeric roots of nonlinear systems.
+    pub use symlab_cas::{
+        ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, PolynomialSystem,
+        SystemSolution, dsolve_classified,
+    };
+    pub use symlab_numeric::{NumericRoot, VpasolveOptions, vpasolve, vpasolve_with};
     // Rigid-body mechanics (Sections 1.5 and 1.6 of the lab sheet).
     pub use symlab_mechanics::{
         Accelerations, Axis, CartDrive, EquationsOfMotion, Frame, HoldingInput, JointFriction,

@@ -25,10 +25,14 @@
 //!    (checked by showing that D divides the residual's numerator), D < 0 in real
 //!    oscillating form.
 //!
-//! **Invariant:** a returned solution has been substituted back into the equation; the
-//! [`OdeCheck`] says whether the residual was proved zero by normal form or only found zero
-//! numerically at sample points.
+//! **Invariant:** a returned solution has been substituted back into the equation and its
+//! initial values; the [`OdeCheck`] says whether the residuals were proved zero by normal form
+//! or only found zero numerically at sample points, and a solution that fails is
+//! [`DsolveError::Unverified`], never returned.
 
+mod classified;
+#[cfg(test)]
+mod classified_tests;
 pub(crate) mod classify;
 #[cfg(test)]
 mod tests;
@@ -42,8 +46,13 @@ use crate::ops::{cos, exp, sin};
 use crate::sign::{SignOutcome, sign_of};
 use crate::solve::{PolynomialRoots, Root, RootValue, SolveError, roots, solve};
 use crate::spot_check::SpotCheck;
+use crate::verify::{Check, CheckMethod};
 
 use classify::{ForcingGroup, forcing_groups, linear_operator};
+
+pub use classified::{
+    ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, dsolve_classified,
+};
 
 /// Why an equation could not be solved.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -64,7 +73,7 @@ pub enum DsolveError {
     },
     /// A coefficient depends on t (or on the unknown).
     #[error(
-        "dsolve: the coefficient of {derivative} is {coefficient}, which depends on {variable}; only constant coefficients are supported"
+        "dsolve: the coefficient of {derivative} is {coefficient}, which depends on {variable}; only constant coefficients are supported here (`dsolve_classified` solves first-order and Euler–Cauchy equations)"
     )]
     VariableCoefficient {
         /// The derivative whose coefficient it is.
@@ -108,6 +117,47 @@ pub enum DsolveError {
         /// The equation's order.
         equation_order: u32,
     },
+    /// The equation is outside every class `dsolve_classified` solves.
+    #[error("dsolve: {equation} is not solved: {reason}")]
+    Unclassified {
+        /// The equation, in input form.
+        equation: String,
+        /// Why no class applies.
+        reason: String,
+    },
+    /// An integral the method needs is not found by `integrate`.
+    #[error(
+        "dsolve: the method needs the integral of {integrand} with respect to {variable}, which has no closed form here ({reason})"
+    )]
+    Integral {
+        /// The integrand, in input form.
+        integrand: String,
+        /// The variable of integration.
+        variable: String,
+        /// Why `integrate` declined it.
+        reason: String,
+    },
+    /// The initial values are given where the solution is not defined.
+    #[error("dsolve: initial values cannot be given at t = {point}: {reason}")]
+    SingularInitialPoint {
+        /// The point, in input form.
+        point: String,
+        /// Why.
+        reason: String,
+    },
+    /// No branch of the solution passes through the initial value.
+    #[error("dsolve: none of the solutions {branches} takes the value {value} at t = {point}")]
+    NoBranchThroughInitialValue {
+        /// The point t₀.
+        point: String,
+        /// The value y(t₀).
+        value: String,
+        /// The branches tried, in input form.
+        branches: String,
+    },
+    /// A rational normal form failed.
+    #[error("dsolve: {0}")]
+    Simplify(#[from] crate::kernels::SimplifyError),
     /// Solving for coefficients or constants failed.
     #[error("dsolve: {0}")]
     Solve(#[from] SolveError),
@@ -117,9 +167,20 @@ pub enum DsolveError {
     /// Differentiation failed.
     #[error("dsolve: {0}")]
     Calculus(#[from] crate::calculus::CalculusError),
+    /// The solution did not pass its check by substitution into the equation and the initial
+    /// values: a fault of the engine, reported instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, `dsolve`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }
 
-/// How a solution was checked by substitution into the equation.
+/// How a solution was checked by substitution into the equation and its initial values
+/// ([`OdeCheck::to_check`] gives the shared [`Check`]). A solution returned by the public
+/// functions never carries `Failed`: that is [`DsolveError::Unverified`] instead.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum OdeCheck {
     /// The residual L(y) − g expands to exactly zero.
@@ -131,9 +192,39 @@ pub enum OdeCheck {
     },
     /// The residual is not zero: a bug, reported rather than hidden.
     Failed {
-        /// The residual, in input form.
+        /// The residual L(y) − g, or y⁽ᵏ⁾(0) − v of an initial value, in input form.
         residual: String,
     },
+}
+
+impl OdeCheck {
+    /// The shared [`Check`] of a check that passed, `None` for [`OdeCheck::Failed`] (which
+    /// the public functions never return: a failed check is [`DsolveError::Unverified`]).
+    pub fn to_check(&self) -> Option<Check> {
+        let method = CheckMethod::Substitution;
+        match self {
+            OdeCheck::Proved => Some(Check::Exact { method }),
+            OdeCheck::NumericallyZero { points } => Some(Check::Numeric {
+                method,
+                points: *points,
+                tolerance: crate::spot_check::TOLERANCE,
+            }),
+            OdeCheck::Failed { .. } => None,
+        }
+    }
+}
+
+/// A solution whose check failed is an error, never a value.
+fn confirmed(solution: &OdeSolution) -> Result<(), DsolveError> {
+    match &solution.check {
+        OdeCheck::Failed { residual } => Err(DsolveError::Unverified {
+            operation: "dsolve",
+            detail: format!(
+                "substituted into the equation or its initial values, the solution leaves the residual {residual}"
+            ),
+        }),
+        _ => Ok(()),
+    }
 }
 
 /// The stability of the homogeneous equation, from the real parts of its characteristic roots.
@@ -224,7 +315,9 @@ pub fn dsolve_with_initial_values(
             undecided_value,
         ));
     }
-    prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)
+    let solution = prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)?;
+    confirmed(&solution)?;
+    Ok(solution)
 }
 
 /// Like [`dsolve_with_initial_values`], but when the sign of the discriminant of the
@@ -252,10 +345,9 @@ pub fn dsolve_cases(
     let prepared = Prepared::new(equation, name, t, initial)?;
     let undecided_roots = prepared.undecided_roots();
     if undecided_roots.is_empty() {
-        return Ok(DsolveOutcome::Solved(prepared.solve_with_roots(
-            prepared.characteristic_roots.clone(),
-            initial,
-        )?));
+        let solution = prepared.solve_with_roots(prepared.characteristic_roots.clone(), initial)?;
+        confirmed(&solution)?;
+        return Ok(DsolveOutcome::Solved(solution));
     }
     let Some(quadratic) = prepared.undecided_quadratic(&undecided_roots)? else {
         return Err(undecided(
@@ -319,6 +411,9 @@ pub fn dsolve_cases(
         condition: DiscriminantSign::Negative,
         solution: oscillating,
     });
+    for case in &cases {
+        confirmed(&case.solution)?;
+    }
     Ok(DsolveOutcome::Cases(OdeCases {
         equation: *equation,
         function: prepared.function,
@@ -549,6 +644,7 @@ impl Prepared {
             remaining_constants.retain(|constant| solution.has(*constant));
         }
         let check = check_by_substitution(operator, solution, t)?;
+        let check = check_initial_values(check, solution, t, initial)?;
         let stability = stability_of(&characteristic_roots.roots);
         Ok(OdeSolution {
             equation: self.equation,
@@ -758,6 +854,36 @@ fn particular_solution(
         })
     })?;
     Ok(trial.subs_many(&values)?.expand()?)
+}
+
+/// `check` (of the equation) joined with the check of the initial values y⁽ᵏ⁾(0) = v.
+fn check_initial_values(
+    mut check: OdeCheck,
+    solution: Expr,
+    t: Expr,
+    initial: &[(u32, Expr)],
+) -> Result<OdeCheck, DsolveError> {
+    for (derivative_order, value) in initial {
+        if matches!(check, OdeCheck::Failed { .. }) {
+            break;
+        }
+        let residual =
+            (derivative_n(solution, t, *derivative_order)?.subs(t, 0)? - *value).expand()?;
+        match crate::verify::residual_vanishes(residual, CheckMethod::Substitution) {
+            Ok(crate::verify::Evidence::Exact) => {}
+            Ok(crate::verify::Evidence::Numeric { points }) => {
+                if check == OdeCheck::Proved {
+                    check = OdeCheck::NumericallyZero { points };
+                }
+            }
+            Err(_) => {
+                check = OdeCheck::Failed {
+                    residual: residual.to_input(),
+                }
+            }
+        }
+    }
+    Ok(check)
 }
 
 fn check_by_substitution(

@@ -96,7 +96,8 @@ fn table_entries_both_ways() {
         "{}",
         back.to_plain()
     );
-    let _ = rat;
+    // A rational frequency: L{sin(t/2)} = (1/2)/(s² + 1/4) = 2/(4s² + 1).
+    check_pair(sin(rat(1, 2) * t), 2 / (4 * s().pow(2) + 1));
 }
 
 #[test]
@@ -154,6 +155,11 @@ fn a_delayed_impulse_transforms_both_ways() {
     assert_eq!(
         ilaplace(4 * exp(-delay * s()), s(), t).unwrap(),
         4 * dirac(t - delay)
+    );
+    // Regression: a bare e^{−Ts}, coefficient 1, is a delay too (it was "not rational").
+    assert_eq!(
+        ilaplace(exp(-delay * s()), s(), t).unwrap(),
+        dirac(t - delay)
     );
     // (1 − e^{−Ts})/(s(s + 1)): the undelayed and the delayed part separately.
     let back = ilaplace((1 - exp(-delay * s())) / (s() * (s() + 1)), s(), t).unwrap();
@@ -229,4 +235,192 @@ fn hyperbolic_functions_transform_through_their_exponentials() {
         "{}",
         transformed.to_plain()
     );
+}
+
+#[test]
+fn a_repeated_complex_pair_with_a_real_pole() {
+    // Regression: the derivatives of G = (s − p)ᵐF at a repeated pair p were split into real
+    // and imaginary parts as one fraction although they were sums of fractions, which gave
+    // f(0.7) ≈ −0.12244 here.
+    // 1/((s² + 1)²(s + 1)) = (1/4)/(s + 1) + (1 − s)/(4(s² + 1)) + (1 − s)/(2(s² + 1)²), and
+    // L⁻¹{1/(s² + 1)²} = (sin t − t cos t)/2, L⁻¹{s/(s² + 1)²} = t sin t/2, so
+    // f(t) = e^{−t}/4 + (2 sin t − cos t − t sin t − t cos t)/4, f(0.7) = 0.0084591447….
+    let t = time();
+    let back = ilaplace(1 / ((s().pow(2) + 1).pow(2) * (s() + 1)), s(), t).unwrap();
+    let expected = exp(-t) / 4 + (2 * sin(t) - cos(t) - t * sin(t) - t * cos(t)) / 4;
+    assert!(
+        (back - expected).expand().unwrap().is_zero(),
+        "{}",
+        back.to_plain()
+    );
+    let at = std::collections::HashMap::from([(t, 0.7)]);
+    assert!((back.eval_f64(&at).unwrap() - 0.008_459_144_7).abs() < 1e-9);
+    // The same pair cubed: 1/((s² + 1)³(s + 1)) = (1/8)/(s + 1) + (1 − s)/(8(s² + 1))
+    // + (1 − s)/(4(s² + 1)²) + (1 − s)/(2(s² + 1)³); with L⁻¹{1/(s² + 1)³} =
+    // ((3 − t²) sin t − 3t cos t)/8 and L⁻¹{s/(s² + 1)³} = (t sin t − t² cos t)/8:
+    let back = ilaplace(1 / ((s().pow(2) + 1).pow(3) * (s() + 1)), s(), t).unwrap();
+    let inverse_cubed = ((3 - t.pow(2)) * sin(t) - 3 * t * cos(t)) / 8;
+    let inverse_s_cubed = (t * sin(t) - t.pow(2) * cos(t)) / 8;
+    let inverse_squared = (sin(t) - t * cos(t)) / 2;
+    let inverse_s_squared = t * sin(t) / 2;
+    let expected = exp(-t) / 8
+        + (sin(t) - cos(t)) / 8
+        + (inverse_squared - inverse_s_squared) / 4
+        + (inverse_cubed - inverse_s_cubed) / 2;
+    assert!(
+        (back - expected).expand().unwrap().is_zero(),
+        "{}",
+        back.to_plain()
+    );
+}
+
+#[test]
+fn a_constant_exponential_factor_is_kept_beside_a_delay() {
+    // Regression: e^{−aT} was taken for a delay of 0 and dropped. L{H(t − T)e^{−at}} =
+    // e^{−Ts}L{e^{−a(t + T)}} = e^{−aT}e^{−Ts}/(s + a), whose inverse is H(t − T)e^{−at};
+    // and L⁻¹{e^{−2}/(s + 1)} = e^{−2}e^{−t}.
+    let t = time();
+    let (a, delay) = (sym("a").assume(positive()), sym("T").assume(positive()));
+    let image = exp(-a * delay) * exp(-delay * s()) / (s() + a);
+    let back = ilaplace(image, s(), t).unwrap();
+    assert!(
+        (back - heaviside(t - delay) * exp(-a * t)).is_zero_numerically(),
+        "{}",
+        back.to_plain()
+    );
+    let back = ilaplace(exp(Expr::from(-2)) / (s() + 1), s(), t).unwrap();
+    assert_eq!(back, exp(Expr::from(-2)) * exp(-t));
+}
+
+#[test]
+fn the_checks_reject_a_wrong_transform() {
+    // The wrong inverse that 1/((s² + 1)²(s + 1)) used to get (the residue terms taken as one
+    // fraction): e^{−t}/4 + (2 sin t − cos t − t sin t − t cos t)/4 is right; changing the
+    // t·cos t coefficient to −1/2 is what a wrong residue does, and the check must refuse it.
+    let t = time();
+    let image = 1 / ((s().pow(2) + 1).pow(2) * (s() + 1));
+    let right = exp(-t) / 4 + (2 * sin(t) - cos(t) - t * sin(t) - t * cos(t)) / 4;
+    let check = check_inverse_transform(image, right, s(), t).unwrap();
+    assert!(check.is_exact(), "{check}");
+    let wrong = right - t * cos(t) / 4;
+    let error = check_inverse_transform(image, wrong, s(), t).unwrap_err();
+    assert!(
+        error
+            .to_string()
+            .starts_with("ilaplace: the result could not be confirmed"),
+        "{error}"
+    );
+    // Forward: L{t e^{−2t}} = 1/(s + 2)², not 1/(s + 2).
+    let f = t * exp(-2 * t);
+    assert!(check_forward_transform(f, 1 / (s() + 2).pow(2), t, s()).is_ok());
+    let error = check_forward_transform(f, 1 / (s() + 2), t, s()).unwrap_err();
+    assert!(
+        error
+            .to_string()
+            .starts_with("laplace: the result could not be confirmed"),
+        "{error}"
+    );
+}
+
+#[test]
+fn the_derivative_rule_is_checked_on_a_test_function() {
+    // L{ÿ + 3ẏ} = s²Y − s y(0) − ẏ(0) + 3(sY − y(0)); a sign slip in the initial value of the
+    // rule (+ s y(0)) must be refused.
+    let t = time();
+    let terms = func_derivative("y", 2, t) + 3 * func_derivative("y", 1, t);
+    let verified = laplace_verified(terms, t, s()).unwrap();
+    assert_eq!(verified.check.method(), CheckMethod::DerivativeRule);
+    let y_at_zero = func("y", 0);
+    let slipped = verified.value + 2 * s() * y_at_zero;
+    assert!(check_derivative_rule(terms, verified.value, t, s()).is_ok());
+    assert!(check_derivative_rule(terms, slipped, t, s()).is_err());
+}
+
+#[test]
+fn a_frequency_without_assumptions_is_checked_at_numeric_instances() {
+    // L{cos(wt)} = s/(s² + w²) for any w; the inverse of s/(s² + w²) without knowing w² > 0
+    // is in complex form, (e^{t√(−4w²)/2} + e^{−t√(−4w²)/2})/2, which cannot be evaluated at
+    // real points, so the check runs with numbers for w (cos(7t/4) for w = 7/4, …).
+    let t = time();
+    let w = sym("w");
+    let verified = laplace_verified(cos(w * t), t, s()).unwrap();
+    assert_eq!(verified.value, s() / (s().pow(2) + w.pow(2)));
+    assert_eq!(
+        verified.check.to_string(),
+        "checked numerically: L⁻¹{F} − f is 0 to 1e-9 at 3 sample points"
+    );
+    // The instances refuse a wrong image: L⁻¹{1/(s² + w²)} is sin(wt)/w, not cos(wt).
+    let error = check_forward_transform(cos(w * t), 1 / (s().pow(2) + w.pow(2)), t, s());
+    assert!(error.is_err(), "{error:?}");
+}
+
+/// ∫₀^∞ e^{−st} f(t) dt by composite Simpson's rule on [0, 6] with 2400 intervals, for an
+/// f growing at most like t²e^{2t} and s = 8: the tail beyond 6 is below 36·e^{−36} ≈ 10⁻¹⁴,
+/// and Simpson's error h⁴/180·∫|d⁴/dt⁴ (e^{−st}f)| with h = 1/400 and a fourth derivative of
+/// about 8⁴ times the integrand is about 10⁻⁹ relative.
+fn numeric_laplace(f: Expr, t: Expr, s_value: f64) -> f64 {
+    let (upper, intervals) = (6.0, 2400);
+    let step = upper / intervals as f64;
+    let mut values = std::collections::HashMap::new();
+    let mut sum = 0.0;
+    for index in 0..=intervals {
+        let time_value = index as f64 * step;
+        values.insert(t, time_value);
+        let integrand = (-s_value * time_value).exp() * f.eval_f64(&values).unwrap();
+        let weight = if index == 0 || index == intervals {
+            1.0
+        } else if index % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        sum += weight * integrand;
+    }
+    sum * step / 3.0
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config {
+        cases: 16,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x11A7_1ACE),
+        failure_persistence: None,
+        ..proptest::test_runner::Config::default()
+    })]
+
+    /// (A·s + B)/((s + a)² + b²)^k times a real pole (s + c)^−m or a second quadratic
+    /// 1/(s² + d²): the inverse passes its own check, and its transform computed numerically
+    /// (the integral, not the table) equals the image at s = 8.
+    #[test]
+    fn quadratic_factors_of_any_power_invert_correctly(
+        numerator_s in -3i32..=3,
+        numerator_constant in 1i32..=3,
+        shift in -2i32..=2,
+        frequency in 1i32..=3,
+        power in 1i32..=3,
+        other in 0usize..=2,
+        pole in -2i32..=2,
+        pole_power in 1i32..=2,
+        second_frequency in 1i32..=4,
+    ) {
+        let t = time();
+        let quadratic = (s() + shift).pow(2) + frequency * frequency;
+        let mut image = (numerator_s * s() + numerator_constant) / quadratic.pow(power);
+        match other {
+            1 => image = image / (s() + pole).pow(pole_power),
+            2 if second_frequency != frequency || shift != 0 => {
+                image = image / (s().pow(2) + second_frequency * second_frequency);
+            }
+            _ => {}
+        }
+        let verified = ilaplace_verified(image, s(), t).unwrap();
+        let at = std::collections::HashMap::from([(s(), 8.0)]);
+        let expected = image.eval_f64(&at).unwrap();
+        let numeric = numeric_laplace(verified.value, t, 8.0);
+        proptest::prop_assert!(
+            (numeric - expected).abs() <= 1e-7 * expected.abs().max(1e-3),
+            "{}: ∫ e^(−8t) f dt = {numeric}, F(8) = {expected}, f = {}",
+            image.to_plain(),
+            verified.value.to_plain()
+        );
+    }
 }

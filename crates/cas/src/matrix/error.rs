@@ -7,6 +7,7 @@ use thiserror::Error;
 
 use crate::calculus::CalculusError;
 use crate::error::MathError;
+use crate::kernels::SimplifyError;
 use crate::solve::RootsError;
 
 /// Why a matrix operation has no result.
@@ -67,10 +68,22 @@ pub enum MatrixError {
     /// The eigenvalues could not be found (see [`RootsError`]).
     #[error("eig: {0}")]
     Roots(#[from] RootsError),
+    /// An entry could not be brought to rational normal form.
+    #[error(transparent)]
+    Simplify(#[from] SimplifyError),
     /// An entry could not be differentiated.
     #[error(transparent)]
     Calculus(#[from] CalculusError),
     /// Arithmetic on the entries failed.
     #[error(transparent)]
     Math(#[from] MathError),
+    /// The result did not pass its check (see [`crate::Check`]): a fault of the engine,
+    /// reported instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, e.g. `eig` or `expm`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }

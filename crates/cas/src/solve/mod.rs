@@ -9,6 +9,7 @@
 //! solving never divides by an entry that merely happened to be a pivot.
 
 mod equations;
+mod polynomial_system;
 mod print;
 mod roots;
 mod verify;
@@ -19,8 +20,10 @@ use crate::error::MathError;
 use crate::expr::Expr;
 use crate::matrix::elimination::{incremental_pivots, solve_with_block};
 use crate::matrix::{Matrix, MatrixError, PivotStructure};
+use crate::verify::{CheckMethod, Verified};
 
-pub use self::equations::{SolveOutcome, linear_coefficients, solve};
+pub use self::equations::{SolveOutcome, linear_coefficients, solve, solve_verified};
+pub use self::polynomial_system::{PolynomialSystem, SystemSolution};
 pub use self::print::Target;
 pub(crate) use self::roots::sort_roots;
 pub use self::roots::{PolynomialRoots, Root, RootValue, RootsError, roots, roots_of_coefficients};
@@ -96,6 +99,17 @@ pub enum SolveError {
         /// The unknown, in input form.
         unknown: String,
     },
+    /// A polynomial system has infinitely many solutions.
+    #[error(
+        "solve: the polynomial system has infinitely many solutions (no equation of its Gröbner basis fixes {unknown} given the unknowns after it); add equations or solve for fewer unknowns"
+    )]
+    PositiveDimensional {
+        /// An unknown the basis leaves free, in input form.
+        unknown: String,
+    },
+    /// The Gröbner basis of a polynomial system is beyond the engine's bounds.
+    #[error("solve: the polynomial system is too large to solve exactly: {0}; try vpasolve")]
+    PolynomialSystemTooLarge(String),
     /// The polynomial equation's roots could not be found.
     #[error("solve: {0}")]
     Roots(#[from] RootsError),
@@ -105,6 +119,15 @@ pub enum SolveError {
     /// Arithmetic failed.
     #[error(transparent)]
     Math(#[from] MathError),
+    /// The solution did not pass its check by substitution: a fault of the engine, reported
+    /// instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, `solve` or `linsolve`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }
 
 /// Solves `A·x = b` exactly (MATLAB's `linsolve`, without its warnings: the outcome says what
@@ -124,6 +147,41 @@ pub enum SolveError {
 /// assert!(analysis.verify(&a, &b).holds_exactly());
 /// ```
 pub fn linsolve(a: &Matrix, b: &Matrix) -> Result<LinearSystemAnalysis, SolveError> {
+    Ok(linsolve_verified(a, b)?.value)
+}
+
+/// [`linsolve`] with the check the analysis passed ([`LinearSystemAnalysis::verify`]: A·x = b,
+/// A·v = 0 for the nullspace, or the certificate of no solution). A failure is
+/// [`SolveError::Unverified`].
+///
+/// ```
+/// use symlab_cas::{linsolve_verified, matrix, Matrix};
+/// let analysis = linsolve_verified(&matrix![[1, 1], [1, -1]], &Matrix::column([3, 1])).unwrap();
+/// assert_eq!(analysis.check.to_string(), "checked: A·x = b exactly");
+/// ```
+pub fn linsolve_verified(
+    a: &Matrix,
+    b: &Matrix,
+) -> Result<Verified<LinearSystemAnalysis>, SolveError> {
+    let analysis = linsolve_unverified(a, b)?;
+    let check = analysis
+        .verify(a, b)
+        .to_check(CheckMethod::LinearSystem)
+        .map_err(|detail| SolveError::Unverified {
+            operation: "linsolve",
+            detail,
+        })?;
+    Ok(Verified {
+        value: analysis,
+        check,
+    })
+}
+
+/// The analysis of `A·x = b`, unchecked.
+pub(crate) fn linsolve_unverified(
+    a: &Matrix,
+    b: &Matrix,
+) -> Result<LinearSystemAnalysis, SolveError> {
     if b.n_cols() != 1 || b.n_rows() != a.n_rows() {
         return Err(SolveError::RightHandSideShape {
             a_shape: a.shape(),
