@@ -148,8 +148,8 @@ pub use crate::integrate::{
     IntegrationError, integrate, integrate_definite, integrate_definite_verified,
     integrate_verified,
 };
-pub use crate::partial_fractions::{PartialFractionError, partfrac};
 pub use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
+pub use crate::partial_fractions::{PartialFractionError, partfrac};
 pub use crate::rational_function::{cancel, denom, factor, numer, numer_denom, together};
 pub use crate::simplify::{
     MAX_AUTOMATIC_FACTOR_DEGREE, MAX_EXPANSION_GROWTH, MAX_GROWTH_RATIO, SIMPLIFY_TERM_BUDGET,

@@ -91,6 +91,33 @@ fn trim(mut poly: Univariate) -> Univariate {
     poly
 }
 
+/// A polynomial with rational coefficients as `content · primitive`, the primitive part with
+/// coprime integer coefficients and a positive leading one; `None` when a coefficient depends on
+/// the parameters.
+fn rational_content(poly: &Univariate) -> Option<(Rational, Univariate)> {
+    let coefficients: Vec<Rational> = poly
+        .iter()
+        .map(|coefficient| {
+            let normalised = coefficient.normalised();
+            let numerator = normalised.numerator.constant_value()?;
+            let denominator = normalised.denominator.constant_value()?;
+            numerator.checked_div(&denominator)
+        })
+        .collect::<Option<_>>()?;
+    let leading = coefficients.iter().rev().find(|value| !value.is_zero())?;
+    let mut content = coefficients
+        .iter()
+        .fold(Rational::zero(), |gcd, value| gcd.gcd(value));
+    if leading.is_negative() {
+        content = -content;
+    }
+    let primitive = coefficients
+        .iter()
+        .map(|value| Some(PolyFraction::constant(value.checked_div(&content)?)))
+        .collect::<Option<_>>()?;
+    Some((content, primitive))
+}
+
 /// The coefficients of `poly` in `variable`, each divided by `divisor`.
 fn univariate(poly: &Poly, variable: usize, divisor: &PolyFraction) -> Option<Univariate> {
     let inverse = divisor.reciprocal()?;
@@ -230,10 +257,23 @@ impl RationalIntegral<'_> {
         let decomposition = self.decompose(fraction, value, FactorDegrees::Any)?;
         let mut results = vec![self.univariate_to_expr(&decomposition.quotient)?];
         for (factor, power, partial_numerator) in &decomposition.terms {
-            results.push(canonical::div(
-                self.univariate_to_expr(partial_numerator)?,
-                canonical::pow(self.ring.poly_to_expr(factor)?, Expr::integer(i64::from(*power)))?,
-            )?);
+            let power_of_factor = canonical::pow(
+                self.ring.poly_to_expr(factor)?,
+                Expr::integer(-i64::from(*power)),
+            )?;
+            let term = match rational_content(partial_numerator) {
+                // (1/2 − x/2)/(x² + 1) reads −(x − 1)/(2(x² + 1)), as MATLAB writes it.
+                Some((content, primitive)) => canonical::mul(&[
+                    Expr::rational(content),
+                    self.univariate_to_expr(&primitive)?,
+                    power_of_factor,
+                ])?,
+                None => canonical::mul(&[
+                    together(self.univariate_to_expr(partial_numerator)?)?,
+                    power_of_factor,
+                ])?,
+            };
+            results.push(term);
         }
         Ok(canonical::add(&results)?)
     }
@@ -596,8 +636,9 @@ impl From<MathError> for PartialFractionError {
 /// ```
 /// use symlab_cas::{partfrac, sym};
 /// let x = sym("x");
+/// // (x² + 1)/(x(x − 1)²) = 1/x + 2/(x − 1)² by the cover-up rule; nothing is left for 1/(x − 1).
 /// let parts = partfrac((x.pow(2) + 1) / (x * (x - 1).pow(2)), x).unwrap();
-/// assert_eq!(parts, 1 / x + 2 / (x - 1).pow(2));
+/// assert_eq!(parts.to_plain(), "1/x + 2/(x − 1)²");
 /// ```
 pub fn partfrac(value: Expr, variable: Expr) -> Result<Expr, PartialFractionError> {
     if variable.as_symbol().is_none() {
@@ -650,47 +691,68 @@ mod partfrac_tests {
     use super::*;
     use crate::assume::sym;
 
-    /// Decompositions written out by hand (cover-up rule and comparing coefficients).
+    /// Decompositions written out by hand (cover-up rule and comparing coefficients), with the
+    /// form they print in (MATLAB's: each numerator's rational content in front).
     #[test]
     fn decompositions_match_hand_derivations() {
         let x = sym("x");
         let a = sym("a");
-        let cases: Vec<(Expr, Expr)> = vec![
+        let half = Expr::rational(Rational::new(1, 2).unwrap());
+        let quarter = Expr::rational(Rational::new(1, 4).unwrap());
+        let cases: Vec<(Expr, Expr, &str)> = vec![
             // 1/((x+1)(x+2)) = 1/(x+1) − 1/(x+2).
-            (1 / ((x + 1) * (x + 2)), 1 / (x + 1) - 1 / (x + 2)),
-            // (x³ + 1)/(x² − 1) = x + 1/(x − 1): the polynomial part x, and x³ + 1 = (x+1)(x²−x+1).
-            ((x.pow(3) + 1) / (x.pow(2) - 1), x + 1 / (x - 1)),
+            (
+                1 / ((x + 1) * (x + 2)),
+                1 / (x + 1) - 1 / (x + 2),
+                "1/(x + 1) − 1/(x + 2)",
+            ),
+            // (x³ + 1)/(x² − 1) = x + 1/(x − 1), since x³ + 1 = (x + 1)(x² − x + 1).
+            (
+                (x.pow(3) + 1) / (x.pow(2) - 1),
+                x + 1 / (x - 1),
+                "x + 1/(x − 1)",
+            ),
             // 1/(x²(x+1)) = 1/x² − 1/x + 1/(x+1).
-            (1 / (x.pow(2) * (x + 1)), 1 / x.pow(2) - 1 / x + 1 / (x + 1)),
+            (
+                1 / (x.pow(2) * (x + 1)),
+                1 / x.pow(2) - 1 / x + 1 / (x + 1),
+                "1/x² + 1/(x + 1) − 1/x",
+            ),
             // 1/((x²+1)(x+1)) = 1/(2(x+1)) + (1 − x)/(2(x²+1)).
             (
                 1 / ((x.pow(2) + 1) * (x + 1)),
-                Expr::rational(Rational::new(1, 2).unwrap()) / (x + 1)
-                    + (1 - x) / (2 * (x.pow(2) + 1)),
+                half / (x + 1) + (1 - x) / (2 * (x.pow(2) + 1)),
+                "1/(2·(x + 1)) − (x − 1)/(2·(x² + 1))",
             ),
             // 1/((x²+1)²(x+1)) = 1/(4(x+1)) + (1 − x)/(4(x²+1)) + (1 − x)/(2(x²+1)²).
             (
                 1 / ((x.pow(2) + 1).pow(2) * (x + 1)),
-                Expr::rational(Rational::new(1, 4).unwrap()) / (x + 1)
+                quarter / (x + 1)
                     + (1 - x) / (4 * (x.pow(2) + 1))
                     + (1 - x) / (2 * (x.pow(2) + 1).pow(2)),
+                "1/(4·(x + 1)) − (x − 1)/(2·(x² + 1)²) − (x − 1)/(4·(x² + 1))",
             ),
             // A parameter: 1/(x(x + a)) = 1/(a x) − 1/(a (x + a)).
-            (1 / (x * (x + a)), 1 / (a * x) - 1 / (a * (x + a))),
-            // An irreducible cubic stays whole: 1/((x³ − 2)(x − 1)) = 1/(−(x−1))… by cover-up
-            // at x = 1: 1/(1 − 2) = −1, and the cubic part is (x² + x + 1)/(x³ − 2).
+            (
+                1 / (x * (x + a)),
+                1 / (a * x) - 1 / (a * (x + a)),
+                "1/(a·x) − 1/(a·(x + a))",
+            ),
+            // An irreducible cubic keeps its own fraction: the cover-up rule at x = 1 gives
+            // 1/(1 − 2) = −1 for 1/(x − 1), and the rest is (x² + x + 1)/(x³ − 2).
             (
                 1 / ((x.pow(3) - 2) * (x - 1)),
                 -1 / (x - 1) + (x.pow(2) + x + 1) / (x.pow(3) - 2),
+                "(x² + x + 1)/(x³ − 2) − 1/(x − 1)",
             ),
         ];
-        for (value, expected) in cases {
+        for (value, expected, printed) in cases {
             let parts = partfrac(value, x).unwrap();
             assert!(
                 together(parts - expected).unwrap().is_zero(),
                 "partfrac({value}) = {parts}, expected {expected}"
             );
-            assert_eq!(parts, expected, "partfrac({value}) in canonical form");
+            assert_eq!(parts.to_plain(), printed, "partfrac({value})");
         }
     }
 
@@ -698,9 +760,15 @@ mod partfrac_tests {
     fn non_rational_values_and_non_symbols_are_errors() {
         let x = sym("x");
         let error = partfrac(crate::ops::sin(x) / (x + 1), x).unwrap_err();
-        assert!(matches!(error, PartialFractionError::NotRational { .. }), "{error}");
+        assert!(
+            matches!(error, PartialFractionError::NotRational { .. }),
+            "{error}"
+        );
         let error = partfrac(1 / (x + 1), x + 1).unwrap_err();
-        assert!(matches!(error, PartialFractionError::NotAVariable { .. }), "{error}");
+        assert!(
+            matches!(error, PartialFractionError::NotAVariable { .. }),
+            "{error}"
+        );
     }
 
     #[test]

@@ -170,7 +170,10 @@ mod tests {
             // ẏ = −2y + t.
             (eq(y(1), -2 * y(0) + t), vec![t - 2 * y1]),
             // The pendulum: ÿ + ω² sin y = 0 → (Y₂, −ω² sin Y₁).
-            (eq(y(2) + omega.pow(2) * sin(y(0)), 0), vec![y2, -omega.pow(2) * sin(y1)]),
+            (
+                eq(y(2) + omega.pow(2) * sin(y(0)), 0),
+                vec![y2, -omega.pow(2) * sin(y1)],
+            ),
             // A coefficient in t: t² ÿ + t ẏ + y = cos t → ÿ = (cos t − t Y₂ − Y₁)/t².
             (
                 eq(t.pow(2) * y(2) + t * y(1) + y(0), cos(t)),
@@ -196,10 +199,19 @@ mod tests {
     fn equations_it_cannot_solve_are_errors() {
         let t = time();
         let error = ode_to_vector_field(&eq(y(1).pow(2), y(0)), "y", t).unwrap_err();
-        assert!(matches!(error, VectorFieldError::NotSolvable { .. }), "{error}");
+        assert!(
+            matches!(error, VectorFieldError::NotSolvable { .. }),
+            "{error}"
+        );
         let error = ode_to_vector_field(&eq(y(0), t), "y", t).unwrap_err();
-        assert!(matches!(error, VectorFieldError::NoDerivative { .. }), "{error}");
+        assert!(
+            matches!(error, VectorFieldError::NoDerivative { .. }),
+            "{error}"
+        );
         let error = ode_to_vector_field(&eq(y(1), sym("Y_1")), "y", t).unwrap_err();
-        assert!(matches!(error, VectorFieldError::NameTaken { .. }), "{error}");
+        assert!(
+            matches!(error, VectorFieldError::NameTaken { .. }),
+            "{error}"
+        );
     }
 }

@@ -116,7 +116,10 @@ mod tests {
     fn poles_free_symbols_and_bad_intervals_are_errors() {
         let [x, a] = [sym("x"), sym("a")];
         let pole = sample(1 / x, x, (-1.0, 1.0)).unwrap_err();
-        assert!(matches!(pole, FplotError::NotEvaluable { at, .. } if at == 0.0), "{pole}");
+        assert!(
+            matches!(pole, FplotError::NotEvaluable { at, .. } if at == 0.0),
+            "{pole}"
+        );
         assert!(sample(a * x, x, (0.0, 1.0)).is_err());
         assert!(matches!(
             sample(x, x, (1.0, 1.0)),

@@ -50,9 +50,6 @@ pub mod prelude {
     };
     // Partial fractions and an ODE as a first-order system.
     pub use symlab_cas::{
-        PartialFractionError, VectorField, VectorFieldError, ode_to_vector_field, partfrac,
-    };
-    pub use symlab_cas::{
         DiscriminantSign, DsolveError, DsolveOutcome, Eigenpair, Eigenvalue, Equation, Expr,
         LaplaceError, LinSolution, LinearSystemAnalysis, Matrix, MatrixError, OdeCase, OdeCases,
         OdeCheck, OdeSolution, Parsed, PolynomialRoots, Rational, Root, RootValue, RowEchelon,
@@ -66,6 +63,9 @@ pub mod prelude {
     pub use symlab_cas::{
         IntegrationError, SimplifyError, ZeroTest, cancel, factor, integrate, integrate_definite,
         is_zero, prove_equal, simplify, together,
+    };
+    pub use symlab_cas::{
+        PartialFractionError, VectorField, VectorFieldError, ode_to_vector_field, partfrac,
     };
     // Results with the check they passed (`checked: …` for prose).
     pub use symlab_cas::{
