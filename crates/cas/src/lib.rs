@@ -133,6 +133,10 @@ pub use crate::verify::{Check, CheckMethod, Verified};
 mod state_space;
 pub use crate::state_space::{StateSpace, ss};
 
+// an ODE as a first-order system
+mod vector_field;
+pub use crate::vector_field::{VectorField, VectorFieldError, ode_to_vector_field};
+
 // rational functions and simplification
 mod integrate;
 mod kernels;
@@ -145,6 +149,7 @@ pub use crate::integrate::{
     integrate_verified,
 };
 pub use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
+pub use crate::partial_fractions::{PartialFractionError, partfrac};
 pub use crate::rational_function::{cancel, denom, factor, numer, numer_denom, together};
 pub use crate::simplify::{
     MAX_AUTOMATIC_FACTOR_DEGREE, MAX_EXPANSION_GROWTH, MAX_GROWTH_RATIO, SIMPLIFY_TERM_BUDGET,
