@@ -30,15 +30,9 @@ struct KnownGap {
 const KNOWN_GAPS: &[KnownGap] = &[
     KnownGap {
         section: "ztrans",
-        case: "exp_decay",
-        reason: "iztrans declines: ilaplace(e²/(s·e² − 1)) gives exp(t/e²)/e² instead of exp(t/e²), \
-                 so the series check of the inverse fails",
-    },
-    KnownGap {
-        section: "ztrans",
-        case: "ramp_exp",
-        reason: "iztrans declines: ilaplace(e/(s − e)²) gives t·exp(e·t) instead of e·t·exp(e·t), \
-                 so the series check of the inverse fails",
+        case: "sin_1",
+        reason: "iztrans declines: ilaplace cannot tell the sign of cos(1)² − 1, so the poles come \
+                 out with √−1 and its own check cannot evaluate the result at real sample points",
     },
     KnownGap {
         section: "ztrans",
