@@ -101,6 +101,9 @@
   let n = calc.max(header.len(), ..rows.map(row => row.len()))
   let columns = if n > 4 { (auto,) * n } else { n }
   let body = rows.map(row => row + ([],) * (n - row.len())).flatten()
+  // A figure keeps its body on one page unless told otherwise; a long table must continue on
+  // the next page (its header repeats) instead of running over the page's foot.
+  show figure: set block(breakable: true)
   figure(
     symlab-table-style(columns, start + horizon, header, body),
     caption: caption,
