@@ -16,6 +16,7 @@ use thiserror::Error;
 
 use crate::calculus::diff;
 use crate::expr::{Expr, FunctionKind, View};
+use crate::laplace::terms::factors_of;
 use crate::ops::{atan, atan2, cos, exp, sin, sqrt};
 use crate::series::{Expander, ExpansionPoint};
 use crate::sign::{SignOutcome, sign_of};
@@ -139,19 +140,10 @@ fn transform_term(term: Expr, n: Expr, z: Expr) -> Result<Expr, ZTransformError>
         term: term.to_input(),
         reason: reason.to_string(),
     };
-    let factors: Vec<Expr> = match term.view() {
-        View::Mul {
-            coefficient,
-            factors,
-        } => std::iter::once(Expr::number(coefficient.clone()))
-            .chain(
-                factors
-                    .iter()
-                    .map(|factor| factor.rest.pow(factor.coefficient)),
-            )
-            .collect(),
-        _ => vec![term],
-    };
+    let factors: Vec<Expr> = factors_of(term)
+        .into_iter()
+        .map(|(base, exponent)| base.pow(exponent))
+        .collect();
     let mut power_of_n = 0_i64;
     let mut ratio = Expr::one();
     let mut constant = Expr::one();
@@ -240,19 +232,10 @@ fn sequence_of_term(term: Expr, t: Expr, n: Expr) -> Result<Expr, ZTransformErro
         term: term.to_input(),
         reason: reason.to_string(),
     };
-    let factors: Vec<Expr> = match term.view() {
-        View::Mul {
-            coefficient,
-            factors,
-        } => std::iter::once(Expr::number(coefficient.clone()))
-            .chain(
-                factors
-                    .iter()
-                    .map(|factor| factor.rest.pow(factor.coefficient)),
-            )
-            .collect(),
-        _ => vec![term],
-    };
+    let factors: Vec<Expr> = factors_of(term)
+        .into_iter()
+        .map(|(base, exponent)| base.pow(exponent))
+        .collect();
     let mut power_of_t = 0_i64;
     let mut rate = Expr::zero();
     let mut constant = Expr::one();
