@@ -4,7 +4,8 @@
 //! directory or above it: every chapter's `rust,symlab` blocks are compiled and run by the
 //! preprocessor (`mdbook-symlab`, linked in), and the HTML site lands in
 //! `target/book/html/`; when `book.toml` has `[output.pdf]`, the whole book is also typeset by
-//! `symlab-pdf` into `target/book/pdf/<file-name>.pdf`.
+//! `symlab-pdf` into `target/book/pdf/<file-name>.pdf`. `symlab new DIR` starts a report of
+//! one's own ([`new_report`]).
 //!
 //! **Architecture invariant:** output directories are replaced only by a complete build: the
 //! site is rendered into a staging directory next to the old one and swapped in by renames,
@@ -12,125 +13,209 @@
 //! [`recover_interrupted_swap`]). One build of a book runs at a time: `build`, `test` and
 //! `clean` hold the book lock (`mdbook_symlab::lock`) from loading the book to their last
 //! rename.
+//!
+//! Exit codes: 0 success, 1 a failed command (a chapter that fails, a book that cannot be
+//! read), 2 a usage error (clap's).
 
+mod console;
+mod new_report;
 mod serve;
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand};
 use mdbook_driver::MDBook;
 use mdbook_html::HtmlHandlebars;
 use mdbook_renderer::{RenderContext, Renderer};
 use mdbook_symlab::lock::BookLock;
 use mdbook_symlab::{BuildReport, ChapterStatus, SymlabPreprocessor};
 
-const USAGE: &str = "\
-symlab — builds a book whose chapters compute their own results
+use crate::console::{Console, Verbosity, count};
 
-usage: symlab [COMMAND] [--book DIR]
+/// Builds a book whose chapters compute their own results.
+#[derive(Debug, Parser)]
+#[command(
+    name = "symlab",
+    version,
+    about = "Builds a book whose chapters compute their own results",
+    long_about = "Builds a book whose chapters compute their own results: every rust,symlab \
+                  block is compiled and run, and what it shows appears below it, in the HTML \
+                  site and in the PDF.",
+    after_help = "Without a command, `symlab` builds. The book is DIR, or else the current \
+                  directory or the nearest one above it with a book.toml. The site lands in \
+                  target/book/html/ below the book, the PDF in target/book/pdf/.",
+    args_conflicts_with_subcommands = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
 
-commands:
-  build         compile and run every block, render the HTML site and, with
-                [output.pdf] in book.toml, the PDF (the default)
-  serve         build, serve on http://127.0.0.1:3000 and rebuild on every change
-                (--port N to choose the port)
-  test          run every block and self-check, render nothing
-  clean         remove the built site and the block cache
+    /// The book to build when no command is given.
+    #[arg(long = "book", visible_alias = "dir", value_name = "DIR")]
+    book: Option<PathBuf>,
 
-The book is the nearest directory with a book.toml, from the current directory upwards,
-or DIR. The site lands in target/book/html/ below the book, the PDF in target/book/pdf/.";
+    #[command(flatten)]
+    verbosity: VerbosityFlags,
+}
+
+#[derive(Debug, Args)]
+struct VerbosityFlags {
+    /// Print nothing but errors and warnings.
+    #[arg(short, long, global = true, conflicts_with = "verbose")]
+    quiet: bool,
+
+    /// Print every phase, even when not on a terminal, and every chapter's status.
+    #[arg(short, long, global = true)]
+    verbose: bool,
+}
+
+impl VerbosityFlags {
+    fn verbosity(&self) -> Verbosity {
+        match (self.quiet, self.verbose) {
+            (true, _) => Verbosity::Quiet,
+            (false, true) => Verbosity::Verbose,
+            (false, false) => Verbosity::Normal,
+        }
+    }
+}
+
+/// The book a command works on.
+#[derive(Debug, Args)]
+struct BookLocation {
+    /// The book's directory, the one with book.toml [default: the current directory or the
+    /// nearest one above it with a book.toml]
+    #[arg(value_name = "DIR")]
+    directory: Option<PathBuf>,
+
+    /// The book's directory, as an option.
+    #[arg(
+        long = "book",
+        visible_alias = "dir",
+        value_name = "DIR",
+        conflicts_with = "directory"
+    )]
+    book: Option<PathBuf>,
+}
+
+impl BookLocation {
+    fn given(&self) -> Option<&Path> {
+        self.directory.as_deref().or(self.book.as_deref())
+    }
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Compile and run every block, render the HTML site and, with [output.pdf] in book.toml,
+    /// the PDF (the default command).
+    Build {
+        #[command(flatten)]
+        location: BookLocation,
+    },
+    /// Build, serve the site on http://127.0.0.1:PORT and rebuild on every change.
+    Serve {
+        #[command(flatten)]
+        location: BookLocation,
+
+        /// The port to listen on.
+        #[arg(long, short, default_value_t = 3000)]
+        port: u16,
+    },
+    /// Run every block and self-check; render nothing.
+    Test {
+        #[command(flatten)]
+        location: BookLocation,
+    },
+    /// Remove the built site, the PDF and the block cache.
+    Clean {
+        #[command(flatten)]
+        location: BookLocation,
+    },
+    /// Start a report of one's own in a new directory, ready for `symlab build` there.
+    New(new_report::NewArguments),
+}
 
 fn main() {
-    if let Err(error) = run() {
-        eprintln!("error: {error}");
+    let cli = Cli::parse();
+    let console = Console::new(cli.verbosity.verbosity());
+    if let Err(error) = run(cli, console) {
+        console.error(&error.to_string());
         for cause in error.chain().skip(1) {
-            eprintln!("  caused by: {cause}");
+            console.cause(&cause.to_string());
         }
         std::process::exit(1);
     }
 }
 
-/// Parsed command line.
-struct Invocation {
-    command: String,
-    book: Option<PathBuf>,
-    port: u16,
-}
-
-fn parse_arguments(arguments: &[String]) -> Result<Invocation> {
-    let mut invocation = Invocation {
-        command: "build".to_string(),
-        book: None,
-        port: 3000,
-    };
-    let mut index = 0;
-    let mut command_seen = false;
-    while index < arguments.len() {
-        let argument = arguments[index].as_str();
-        match argument {
-            "--book" => {
-                index += 1;
-                let value = arguments.get(index).context("`--book` needs a directory")?;
-                invocation.book = Some(PathBuf::from(value));
-            }
-            "--port" => {
-                index += 1;
-                let value = arguments.get(index).context("`--port` needs a number")?;
-                invocation.port = value
-                    .parse()
-                    .with_context(|| format!("`--port {value}`: not a port number"))?;
-            }
-            "-h" | "--help" | "help" => {
-                println!("{USAGE}");
-                std::process::exit(0);
-            }
-            "build" | "serve" | "test" | "clean" if !command_seen => {
-                invocation.command = argument.to_string();
-                command_seen = true;
-            }
-            other => bail!("unknown argument `{other}`\n\n{USAGE}"),
-        }
-        index += 1;
-    }
-    Ok(invocation)
-}
-
-fn run() -> Result<()> {
-    let arguments: Vec<String> = std::env::args().skip(1).collect();
-    let invocation = parse_arguments(&arguments)?;
-    let root = find_book_root(invocation.book.as_deref())?;
-    match invocation.command.as_str() {
-        "build" => {
-            let report = build(&root)?;
-            print_summary(&report);
+fn run(cli: Cli, console: Console) -> Result<()> {
+    let command = cli.command.unwrap_or(Command::Build {
+        location: BookLocation {
+            directory: None,
+            book: cli.book,
+        },
+    });
+    match command {
+        Command::Build { location } => {
+            let root = find_book_root(location.given())?;
+            let started = Instant::now();
+            let built = build(&root, console)?;
+            print_summary(&built.report, console);
+            console.finished(&built.closing_line(started.elapsed().as_secs_f64()));
             Ok(())
         }
-        "serve" => serve::serve(&root, invocation.port),
-        "test" => {
-            let report = test(&root)?;
-            print_summary(&report);
+        Command::Serve { location, port } => {
+            let root = find_book_root(location.given())?;
+            serve::serve(&root, port, console)
+        }
+        Command::Test { location } => {
+            let root = find_book_root(location.given())?;
+            let report = test(&root, console)?;
+            print_summary(&report, console);
             let n_blocks: usize = report.chapters.iter().map(|chapter| chapter.n_blocks).sum();
-            println!(
-                "symlab test: {n_blocks} blocks in {} chapters ran and passed their self-checks",
-                report.chapters.len()
-            );
+            if console.verbosity != Verbosity::Quiet {
+                println!(
+                    "symlab test: {n_blocks} blocks in {} chapters ran and passed their self-checks",
+                    report.chapters.len()
+                );
+            }
             Ok(())
         }
-        "clean" => clean(&root),
-        _ => unreachable!("parse_arguments accepts only known commands"),
+        Command::Clean { location } => {
+            let root = find_book_root(location.given())?;
+            clean(&root, console)
+        }
+        Command::New(arguments) => {
+            let created = new_report::create(&arguments)?;
+            console.finished(&format!(
+                "created the report {}; build it with `symlab build {}`",
+                created.display(),
+                shown(&created).display()
+            ));
+            Ok(())
+        }
     }
 }
 
-/// The nearest directory with a `book.toml`, starting at `start` or the current directory.
-fn find_book_root(start: Option<&Path>) -> Result<PathBuf> {
-    let start = match start {
-        Some(directory) => directory.to_path_buf(),
-        None => std::env::current_dir().context("reading the current directory")?,
-    };
-    let start = start
+/// The book's root: `given`, which must hold a `book.toml`, or else the nearest directory
+/// with one from the current directory upwards.
+fn find_book_root(given: Option<&Path>) -> Result<PathBuf> {
+    if let Some(directory) = given {
+        let canonical = directory.canonicalize().with_context(|| {
+            format!("the book directory {} does not exist", directory.display())
+        })?;
+        if !canonical.join("book.toml").is_file() {
+            bail!(
+                "{} is not a book: it has no book.toml (`symlab new DIR` starts one)",
+                directory.display()
+            );
+        }
+        return Ok(canonical);
+    }
+    let start = std::env::current_dir()
+        .context("reading the current directory")?
         .canonicalize()
-        .with_context(|| format!("the book directory {} does not exist", start.display()))?;
+        .context("reading the current directory")?;
     let mut directory = Some(start.as_path());
     while let Some(candidate) = directory {
         if candidate.join("book.toml").is_file() {
@@ -139,9 +224,19 @@ fn find_book_root(start: Option<&Path>) -> Result<PathBuf> {
         directory = candidate.parent();
     }
     bail!(
-        "no book.toml in {} or any directory above it",
+        "{} is not in a book: no book.toml there or in any directory above it (give the book's \
+         directory, or start one with `symlab new DIR`)",
         start.display()
     )
+}
+
+/// `path` relative to the current directory when it lies below it, else as it is.
+fn shown(path: &Path) -> PathBuf {
+    std::env::current_dir()
+        .ok()
+        .and_then(|current| path.strip_prefix(current).ok().map(Path::to_path_buf))
+        .filter(|relative| !relative.as_os_str().is_empty())
+        .unwrap_or_else(|| path.to_path_buf())
 }
 
 /// The book with the symlab preprocessor linked in (it replaces the `command` of
@@ -151,7 +246,10 @@ fn find_book_root(start: Option<&Path>) -> Result<PathBuf> {
 /// Unlike stock mdBook, a chapter listed in `SUMMARY.md` whose file is missing is an error,
 /// not a new empty file: a typo in a link would otherwise publish an empty chapter. And the
 /// site loads nothing from the network, so mdBook's MathJax (from a CDN) is refused.
-fn load_book(root: &Path) -> Result<(MDBook, std::sync::Arc<SymlabPreprocessor>)> {
+fn load_book(
+    root: &Path,
+    console: Console,
+) -> Result<(MDBook, std::sync::Arc<SymlabPreprocessor>)> {
     let manifest = root.join("book.toml");
     let mut config = mdbook_driver::config::Config::from_disk(&manifest)
         .with_context(|| format!("reading {}", manifest.display()))?;
@@ -172,7 +270,9 @@ fn load_book(root: &Path) -> Result<(MDBook, std::sync::Arc<SymlabPreprocessor>)
             root.display()
         )
     })?;
-    let preprocessor = std::sync::Arc::new(SymlabPreprocessor::for_caller_holding_lock());
+    let preprocessor = std::sync::Arc::new(
+        SymlabPreprocessor::for_caller_holding_lock().with_progress(console.progress_listener()),
+    );
     book.with_preprocessor(SharedPreprocessor(preprocessor.clone()));
     Ok((book, preprocessor))
 }
@@ -222,10 +322,38 @@ fn recover_interrupted_swap(destination: &Path, previous: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Builds the HTML site; the previous site stays in place unless this build completes.
-pub fn build(root: &Path) -> Result<BuildReport> {
+/// What a build made.
+pub struct Built {
+    /// The preprocessor's report of the run that compiled and ran what changed.
+    pub report: BuildReport,
+    /// The site's directory.
+    pub site: PathBuf,
+    /// The PDF, when the book has `[output.pdf]`: where it is, and whether it was typeset
+    /// again (false when the one there was current).
+    pub pdf: Option<(PathBuf, bool)>,
+}
+
+impl Built {
+    /// The one line that says where the outputs went.
+    fn closing_line(&self, seconds: f64) -> String {
+        let site = shown(&self.site.join("index.html"));
+        match &self.pdf {
+            Some((pdf, typeset)) => format!(
+                "built in {seconds:.1} s: the site is {}, the PDF {}{}",
+                site.display(),
+                shown(pdf).display(),
+                if *typeset { "" } else { " (unchanged)" }
+            ),
+            None => format!("built in {seconds:.1} s: the site is {}", site.display()),
+        }
+    }
+}
+
+/// Builds the HTML site and the PDF; the previous ones stay in place unless this build
+/// completes.
+pub fn build(root: &Path, console: Console) -> Result<Built> {
     let _lock = lock_book(root)?;
-    let (book, preprocessor) = load_book(root)?;
+    let (book, preprocessor) = load_book(root, console)?;
     let renderer = HtmlHandlebars::new();
     let destination = html_directory(&book);
     let parent = destination
@@ -261,6 +389,7 @@ pub fn build(root: &Path) -> Result<BuildReport> {
     // The PDF is made before anything is swapped in, so a book that fails to typeset leaves
     // both the old site and the old PDF in place.
     let pdf = if book.config.contains_key("output.pdf") {
+        console.progress("typesetting the PDF");
         Some(render_pdf(&book, &parent).context("making the PDF")?)
     } else {
         None
@@ -275,14 +404,17 @@ pub fn build(root: &Path) -> Result<BuildReport> {
         std::fs::remove_dir_all(&previous)
             .with_context(|| format!("removing {}", previous.display()))?;
     }
+    let mut written_pdf = None;
     if let Some((pdf_path, build)) = pdf {
+        let typeset = matches!(build, symlab_pdf::PdfBuild::Compiled { .. });
         if let symlab_pdf::PdfBuild::Compiled { pdf, digest } = &build {
             symlab_pdf::write_pdf_and_stamp(&pdf_path, pdf, digest)
                 .with_context(|| format!("putting the new PDF in {}", pdf_path.display()))?;
         }
         for warning in build.warnings() {
-            eprintln!("warning: {warning}");
+            console.warning(warning);
         }
+        written_pdf = Some((pdf_path, typeset));
     }
     // The first report is the HTML run's: it compiled and ran what changed, and the PDF run
     // after it found every chapter in the cache.
@@ -290,7 +422,11 @@ pub fn build(root: &Path) -> Result<BuildReport> {
         preprocessor.reports().into_iter().next().context(
             "the symlab preprocessor did not run: is [preprocessor.symlab] in book.toml?",
         )?;
-    Ok(report)
+    Ok(Built {
+        report,
+        site: destination,
+        pdf: written_pdf,
+    })
 }
 
 /// Prepares the book for the `pdf` renderer and typesets it unless the PDF there is current;
@@ -315,9 +451,9 @@ fn render_pdf(book: &MDBook, build_directory: &Path) -> Result<(PathBuf, symlab_
 }
 
 /// Runs every block and self-check without rendering.
-fn test(root: &Path) -> Result<BuildReport> {
+fn test(root: &Path, console: Console) -> Result<BuildReport> {
     let _lock = lock_book(root)?;
-    let (book, preprocessor) = load_book(root)?;
+    let (book, preprocessor) = load_book(root, console)?;
     struct TestRenderer;
     impl Renderer for TestRenderer {
         fn name(&self) -> &str {
@@ -335,9 +471,9 @@ fn test(root: &Path) -> Result<BuildReport> {
         .context("the symlab preprocessor did not run: is [preprocessor.symlab] in book.toml?")
 }
 
-fn clean(root: &Path) -> Result<()> {
+fn clean(root: &Path, console: Console) -> Result<()> {
     let _lock = lock_book(root)?;
-    let (book, _) = load_book(root)?;
+    let (book, _) = load_book(root, console)?;
     for directory in [
         book.root.join(&book.config.build.build_dir),
         book.root.join("target").join("symlab"),
@@ -345,18 +481,17 @@ fn clean(root: &Path) -> Result<()> {
         if directory.exists() {
             std::fs::remove_dir_all(&directory)
                 .with_context(|| format!("removing {}", directory.display()))?;
-            eprintln!("removed {}", directory.display());
+            console.finished(&format!("removed {}", directory.display()));
         }
     }
     Ok(())
 }
 
-/// Prints per-chapter times and what was cached, when standard error is a terminal.
-fn print_summary(report: &BuildReport) {
-    if !std::io::stderr().is_terminal() {
+/// With `-v`: per-chapter times and what was cached.
+fn print_summary(report: &BuildReport, console: Console) {
+    if console.verbosity != Verbosity::Verbose {
         return;
     }
-    eprintln!();
     for chapter in &report.chapters {
         let status = match chapter.status {
             ChapterStatus::Cached => "cached".to_string(),
@@ -364,13 +499,14 @@ fn print_summary(report: &BuildReport) {
             ChapterStatus::Failed => "failed".to_string(),
             ChapterStatus::NoBlocks => "no blocks".to_string(),
         };
-        eprintln!(
-            "  {:<40} {:>3} blocks  {status}",
-            chapter.chapter, chapter.n_blocks
-        );
+        console.detail(&format!(
+            "  {:<40} {:>11}  {status}",
+            chapter.chapter,
+            count(chapter.n_blocks, "block")
+        ));
     }
-    eprintln!(
-        "symlab: done in {:.2} s (compiling {:.2} s)",
+    console.detail(&format!(
+        "  preprocessing took {:.2} s (compiling {:.2} s)",
         report.total_seconds, report.compile_seconds
-    );
+    ));
 }

@@ -18,18 +18,22 @@ use std::time::{Duration, SystemTime};
 
 use anyhow::{Context, Result};
 
+use crate::console::Console;
+
 const RELOAD_SCRIPT: &str = "<script>(function(){var v=null;setInterval(function(){fetch('/__symlab/version').then(function(r){return r.text()}).then(function(t){if(v===null){v=t}else if(t!==v){location.reload()}}).catch(function(){})},1000)})();</script>";
 
 /// Builds, serves on `port`, and rebuilds on change until interrupted.
-pub fn serve(root: &Path, port: u16) -> Result<()> {
-    if let Err(error) = crate::build(root) {
-        eprintln!("error: {error:#}");
+pub fn serve(root: &Path, port: u16, console: Console) -> Result<()> {
+    if let Err(error) = crate::build(root, console) {
+        console.error(&format!("{error:#}"));
     }
     let site = root.join("target").join("book").join("html");
     let version = Arc::new(AtomicU64::new(1));
     let listener = TcpListener::bind(("127.0.0.1", port))
         .with_context(|| format!("listening on 127.0.0.1:{port}"))?;
-    eprintln!("symlab: serving http://127.0.0.1:{port}/ (Ctrl-C to stop)");
+    console.finished(&format!(
+        "serving http://127.0.0.1:{port}/ (Ctrl-C to stop)"
+    ));
     {
         let site = site.clone();
         let version = version.clone();
@@ -45,6 +49,7 @@ pub fn serve(root: &Path, port: u16) -> Result<()> {
     }
     let watched = [
         root.join("book"),
+        root.join("src"),
         root.join("book.toml"),
         root.join("crates"),
         root.join("theme"),
@@ -57,13 +62,20 @@ pub fn serve(root: &Path, port: u16) -> Result<()> {
             continue;
         }
         snapshot = current;
-        eprintln!("symlab: change seen, rebuilding");
-        match crate::build(root) {
-            Ok(report) => {
+        console.progress("change seen, rebuilding");
+        let started = std::time::Instant::now();
+        match crate::build(root, console) {
+            Ok(_) => {
                 version.fetch_add(1, Ordering::SeqCst);
-                eprintln!("symlab: rebuilt in {:.2} s", report.total_seconds);
+                console.finished(&format!(
+                    "rebuilt in {:.2} s",
+                    started.elapsed().as_secs_f64()
+                ));
             }
-            Err(error) => eprintln!("error: {error:#}\nsymlab: the previous site is still served"),
+            Err(error) => {
+                console.error(&format!("{error:#}"));
+                console.finished("the previous site is still served");
+            }
         }
     }
 }

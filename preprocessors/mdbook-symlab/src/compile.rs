@@ -24,8 +24,10 @@ pub struct GeneratedWorkspace {
     pub directory: PathBuf,
     /// Cargo's target directory for the chapter programs (`target/symlab/build`).
     pub target_directory: PathBuf,
-    /// The engine crate (`crates/symlab`) that chapter programs depend on.
-    pub engine_crate: PathBuf,
+    /// The value of the `symlab` dependency in each chapter's `Cargo.toml`
+    /// (`{ path = "…" }`, `{ git = "…" }` or `{ version = "…" }`, see
+    /// [`crate::EngineSource::dependency`]).
+    pub engine_dependency: String,
     /// The book's `Cargo.lock`, copied so chapter builds use the same versions.
     pub lock_file: Option<PathBuf>,
 }
@@ -94,13 +96,12 @@ impl GeneratedWorkspace {
                     .map_err(io_context(format!("copying {}", lock_file.display())))?;
             }
         }
-        let engine = self.engine_crate.display().to_string().replace('\\', "/");
         for chapter in to_write {
             let directory = self.chapter_directory(&chapter.package);
             let cargo_toml = format!(
                 "[package]\nname = \"{}\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n\
-                 [dependencies]\nsymlab = {{ path = \"{engine}\" }}\n",
-                chapter.package
+                 [dependencies]\nsymlab = {}\n",
+                chapter.package, self.engine_dependency
             );
             write_if_changed(&directory.join("Cargo.toml"), &cargo_toml)?;
             write_if_changed(&directory.join("src/main.rs"), &chapter.main_rs)?;

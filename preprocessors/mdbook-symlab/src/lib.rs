@@ -55,8 +55,8 @@ pub use crate::error::PreprocessError as Error;
 pub struct Settings {
     /// Time limit of a chapter program.
     pub timeout: Duration,
-    /// The crate chapter programs depend on, relative to the book root.
-    pub engine: PathBuf,
+    /// Where the crate chapter programs depend on comes from.
+    pub engine: EngineSource,
     /// How many chapter programs run at once.
     pub jobs: usize,
     /// Cargo target directory of the chapter programs, relative to the book root.
@@ -83,11 +83,12 @@ impl Settings {
             .unwrap_or(2);
         let mut settings = Settings {
             timeout: Duration::from_secs(120),
-            engine: PathBuf::from("crates/symlab"),
+            engine: EngineSource::Path(PathBuf::from("crates/symlab")),
             jobs: default_jobs,
             build_directory: default_build_directory(),
             memory_limit_mib: 4096,
         };
+        let mut engine_key: Option<String> = None;
         for (key, value) in table {
             match key.as_str() {
                 "timeout" => match value.as_integer() {
@@ -100,14 +101,30 @@ impl Settings {
                         )));
                     }
                 },
-                "engine" => match value.as_str() {
-                    Some(path) => settings.engine = PathBuf::from(path),
-                    None => {
+                "engine" | "engine-git" | "engine-version" => {
+                    let Some(text) = value.as_str() else {
                         return Err(PreprocessError::Config(format!(
-                            "`engine = {value}`: give the path of the symlab crate as a string"
+                            "`{key} = {value}`: give {} as a string",
+                            match key.as_str() {
+                                "engine" => "the path of the symlab crate",
+                                "engine-git" =>
+                                    "the URL of the git repository that holds the symlab crate",
+                                _ => "the version of the symlab crate",
+                            }
+                        )));
+                    };
+                    if let Some(earlier) = &engine_key {
+                        return Err(PreprocessError::Config(format!(
+                            "both `{earlier}` and `{key}` are set; the engine comes from one place: keep one of `engine` (a path), `engine-git` or `engine-version`"
                         )));
                     }
-                },
+                    engine_key = Some(key.clone());
+                    settings.engine = match key.as_str() {
+                        "engine" => EngineSource::Path(PathBuf::from(text)),
+                        "engine-git" => EngineSource::Git(text.to_string()),
+                        _ => EngineSource::Version(text.to_string()),
+                    };
+                }
                 "memory-limit" => match value.as_integer() {
                     Some(mebibytes) if mebibytes >= 0 => {
                         settings.memory_limit_mib = mebibytes as u64
@@ -137,13 +154,65 @@ impl Settings {
                 "command" | "before" | "after" | "renderers" | "optional" => {}
                 other => {
                     return Err(PreprocessError::Config(format!(
-                        "unknown key `{other}`; symlab reads `timeout`, `memory-limit`, `engine`, `jobs` and `build-dir` (and mdBook reads `command`, `before`, `after`, `renderers`, `optional`)"
+                        "unknown key `{other}`; symlab reads `timeout`, `memory-limit`, `engine`, `jobs` and `build-dir`, or `engine-git` or `engine-version` in place of `engine` (and mdBook reads `command`, `before`, `after`, `renderers`, `optional`)"
                     )));
                 }
             }
         }
         Ok(settings)
     }
+}
+
+/// Where the `symlab` crate that chapter programs depend on comes from: exactly one of the
+/// keys `engine`, `engine-git` and `engine-version` of `[preprocessor.symlab]`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum EngineSource {
+    /// `engine`: the crate's directory, relative to the book root or absolute (default
+    /// `crates/symlab`, the lab book's own). Its sources, and those of every crate it reaches
+    /// by path, are part of each chapter's cache key.
+    Path(PathBuf),
+    /// `engine-git`: a git repository whose workspace holds the crate. Cargo fetches it and
+    /// pins the revision in the generated workspace's `Cargo.lock`; the cache key holds the
+    /// URL, so `symlab clean` is what moves a report to a newer revision.
+    Git(String),
+    /// `engine-version`: a version requirement of the crate on crates.io, keyed like
+    /// `engine-git`.
+    Version(String),
+}
+
+impl EngineSource {
+    /// The dependency's value in a chapter crate's `Cargo.toml`, with a path taken from
+    /// `root` when it is relative; for a path, also checks that the crate is there.
+    pub fn dependency(&self, root: &Path) -> Result<String, PreprocessError> {
+        match self {
+            EngineSource::Path(path) => {
+                let directory = root.join(path);
+                if !directory.join("Cargo.toml").is_file() {
+                    return Err(PreprocessError::Config(format!(
+                        "the engine crate `{}` (at {}) has no Cargo.toml; set `engine` in [preprocessor.symlab] to the directory of the symlab crate (`crates/symlab` of a symlab checkout), or use `engine-git` or `engine-version`",
+                        path.display(),
+                        directory.display()
+                    )));
+                }
+                let directory = directory
+                    .canonicalize()
+                    .map_err(io_context(format!("finding {}", directory.display())))?;
+                Ok(format!(
+                    "{{ path = {} }}",
+                    toml_string(&directory.display().to_string().replace('\\', "/"))
+                ))
+            }
+            EngineSource::Git(url) => Ok(format!("{{ git = {} }}", toml_string(url))),
+            EngineSource::Version(version) => {
+                Ok(format!("{{ version = {} }}", toml_string(version)))
+            }
+        }
+    }
+}
+
+/// `text` as a TOML basic string.
+fn toml_string(text: &str) -> String {
+    toml::Value::String(text.to_string()).to_string()
 }
 
 /// Where chapter programs are compiled unless `build-dir` says otherwise: beside the rest of
@@ -198,13 +267,90 @@ pub struct BuildReport {
     pub total_seconds: f64,
 }
 
+/// A step of a build worth telling the user about while it happens.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ProgressEvent {
+    /// The outputs of these chapters come from the cache (sent once, before compiling).
+    Cached {
+        /// The chapter files, in book order.
+        chapters: Vec<String>,
+    },
+    /// One cargo build starts to compile the programs of these chapters.
+    Compiling {
+        /// The chapter files, in book order.
+        chapters: Vec<String>,
+    },
+    /// That cargo build finished.
+    Compiled {
+        /// How long it took.
+        seconds: f64,
+    },
+    /// A chapter program started: the `number`th (from 1) of `total` programs to run.
+    Running {
+        /// The chapter file.
+        chapter: String,
+        /// Its place in the order the programs start.
+        number: usize,
+        /// How many programs this build runs.
+        total: usize,
+    },
+}
+
+/// Receives [`ProgressEvent`]s; called from the threads that run chapter programs too.
+pub type ProgressListener = Box<dyn Fn(&ProgressEvent) + Send + Sync>;
+
+/// The listener of the stand-alone preprocessor: one `symlab: …` line per event on standard
+/// error, when it is a terminal and `SYMLAB_QUIET` is not set.
+pub fn print_progress_on_terminal(event: &ProgressEvent) {
+    if !std::io::stderr().is_terminal() || std::env::var_os("SYMLAB_QUIET").is_some() {
+        return;
+    }
+    let line = match event {
+        ProgressEvent::Cached { chapters } => {
+            format!(
+                "{} chapter(s) unchanged, outputs from the cache",
+                chapters.len()
+            )
+        }
+        ProgressEvent::Compiling { chapters } => format!(
+            "compiling {} chapter program(s): {}",
+            chapters.len(),
+            chapters.join(", ")
+        ),
+        ProgressEvent::Compiled { seconds } => format!("compiled in {seconds:.1} s"),
+        ProgressEvent::Running {
+            chapter,
+            number,
+            total,
+        } => format!("running chapter {number} of {total}: {chapter}"),
+    };
+    eprintln!("symlab: {line}");
+}
+
 /// The symlab preprocessor.
-#[derive(Debug, Default)]
+///
+/// It reports progress on its first run only: the runs after it prepare the same book for
+/// other renderers (the PDF after the HTML site), find every chapter in the cache, and would
+/// only repeat each chapter's line.
+#[derive(Default)]
 pub struct SymlabPreprocessor {
     reports: Mutex<Vec<BuildReport>>,
     /// True when the caller holds the book's [`lock::BookLock`] for the whole build (the CLI
     /// holds it until the site is swapped in); otherwise each run takes it.
     caller_holds_lock: bool,
+    /// Where progress goes; [`print_progress_on_terminal`] when none was given.
+    progress: Option<ProgressListener>,
+}
+
+impl std::fmt::Debug for SymlabPreprocessor {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        formatter
+            .debug_struct("SymlabPreprocessor")
+            .field("reports", &self.reports)
+            .field("caller_holds_lock", &self.caller_holds_lock)
+            .field("progress", &self.progress.as_ref().map(|_| "listener"))
+            .finish()
+    }
 }
 
 impl SymlabPreprocessor {
@@ -224,6 +370,12 @@ impl SymlabPreprocessor {
             caller_holds_lock: true,
             ..SymlabPreprocessor::default()
         }
+    }
+
+    /// Sends progress to `listener` instead of printing it.
+    pub fn with_progress(mut self, listener: ProgressListener) -> SymlabPreprocessor {
+        self.progress = Some(listener);
+        self
     }
 
     /// The reports of every run so far (one per renderer), oldest first.
@@ -251,11 +403,23 @@ impl Preprocessor for SymlabPreprocessor {
         } else {
             Some(lock::BookLock::acquire_with_notice(&context.root)?)
         };
+        let first_run = self
+            .reports
+            .lock()
+            .map(|reports| reports.is_empty())
+            .unwrap_or(true);
+        let silent = |_: &ProgressEvent| {};
+        let progress: &(dyn Fn(&ProgressEvent) + Sync) = match (&self.progress, first_run) {
+            (_, false) => &silent,
+            (Some(listener), true) => listener.as_ref(),
+            (None, true) => &print_progress_on_terminal,
+        };
         let (book, report) = process_book(
             &context.root,
             &context.config.book.src,
             &context.renderer,
             &settings,
+            progress,
             book,
         )?;
         if let Ok(mut reports) = self.reports.lock() {
@@ -287,47 +451,27 @@ struct ChapterWork {
     memory_limit_mib: u64,
 }
 
-/// Prints progress to standard error when it is a terminal.
-struct Progress {
-    enabled: bool,
-}
-
-impl Progress {
-    fn say(&self, message: &str) {
-        if self.enabled {
-            eprintln!("symlab: {message}");
-        }
-    }
-}
-
-/// Runs the whole pipeline on `book` for `renderer`.
+/// Runs the whole pipeline on `book` for `renderer`, telling `progress` what it does.
 pub fn process_book(
     root: &Path,
     source_directory: &Path,
     renderer: &str,
     settings: &Settings,
+    progress: &(dyn Fn(&ProgressEvent) + Sync),
     mut book: Book,
 ) -> Result<(Book, BuildReport), PreprocessError> {
     let started = Instant::now();
-    let progress = Progress {
-        enabled: std::io::stderr().is_terminal() && std::env::var_os("SYMLAB_QUIET").is_none(),
-    };
     let target = Target::for_renderer(renderer);
     let work_directory = root.join("target").join("symlab");
-    let engine_crate = root.join(&settings.engine);
-    if !engine_crate.join("Cargo.toml").exists() {
-        return Err(PreprocessError::Config(format!(
-            "the engine crate `{}` has no Cargo.toml; set `engine` to the path of the symlab crate",
-            settings.engine.display()
-        )));
-    }
-    let engine_crate = engine_crate
-        .canonicalize()
-        .map_err(io_context(format!("finding {}", engine_crate.display())))?;
+    let engine_dependency = settings.engine.dependency(root)?;
     let lock_file = root.join("Cargo.lock");
     let lock_bytes = std::fs::read(&lock_file).unwrap_or_default();
-    let engine_sources =
-        engine_digest(&engine_crate).map_err(io_context("reading the engine sources"))?;
+    let engine_sources = match &settings.engine {
+        EngineSource::Path(path) => {
+            engine_digest(&root.join(path)).map_err(io_context("reading the engine sources"))?
+        }
+        EngineSource::Git(_) | EngineSource::Version(_) => engine_dependency.clone(),
+    };
     let toolchain = toolchain_version();
 
     let mut failures = Vec::new();
@@ -405,14 +549,21 @@ pub fn process_book(
         {
             work.outputs = Some(outputs);
             work.status = ChapterStatus::Cached;
-            progress.say(&format!("{}: cached", work.label));
         }
+    }
+    let cached: Vec<String> = works
+        .iter()
+        .filter(|work| work.status == ChapterStatus::Cached)
+        .map(|work| work.label.clone())
+        .collect();
+    if !cached.is_empty() {
+        progress(&ProgressEvent::Cached { chapters: cached });
     }
 
     let workspace = GeneratedWorkspace {
         directory: work_directory.clone(),
         target_directory: root.join(&settings.build_directory),
-        engine_crate,
+        engine_dependency,
         lock_file: lock_file.exists().then_some(lock_file),
     };
     let all_packages: Vec<String> = works
@@ -439,12 +590,15 @@ pub fn process_book(
     let mut executables = BTreeMap::new();
     if !packages.is_empty() {
         workspace.write(&all_packages, &crates)?;
-        for work in &to_build {
-            progress.say(&format!("{}: compiling", work.label));
-        }
+        progress(&ProgressEvent::Compiling {
+            chapters: to_build.iter().map(|work| work.label.clone()).collect(),
+        });
         let compile_started = Instant::now();
         let outcomes = workspace.build(&packages)?;
         compile_seconds = compile_started.elapsed().as_secs_f64();
+        progress(&ProgressEvent::Compiled {
+            seconds: compile_seconds,
+        });
         for work in works
             .iter_mut()
             .filter(|work| work.status == ChapterStatus::Ran)
@@ -479,7 +633,7 @@ pub fn process_book(
         &executables,
         &workspace,
         settings,
-        &progress,
+        progress,
         &mut failures,
     );
     for work in works
@@ -548,17 +702,21 @@ fn run_all(
     executables: &BTreeMap<String, PathBuf>,
     workspace: &GeneratedWorkspace,
     settings: &Settings,
-    progress: &Progress,
+    progress: &(dyn Fn(&ProgressEvent) + Sync),
     failures: &mut Vec<ChapterFailure>,
 ) {
+    // Reversed, so that popping from the end starts the programs in book order.
     let queue: Mutex<Vec<&mut ChapterWork>> = Mutex::new(
         works
             .iter_mut()
             .filter(|work| {
                 work.status == ChapterStatus::Ran && executables.contains_key(&work.package)
             })
+            .rev()
             .collect(),
     );
+    let total = queue.lock().map(|queue| queue.len()).unwrap_or_default();
+    let started_programs = std::sync::atomic::AtomicUsize::new(0);
     let collected_failures = Mutex::new(Vec::new());
     std::thread::scope(|scope| {
         for _ in 0..settings.jobs.max(1) {
@@ -566,7 +724,13 @@ fn run_all(
                 // The closure drops the lock before the chapter runs.
                 let next_chapter = || queue.lock().ok().and_then(|mut queue| queue.pop());
                 while let Some(work) = next_chapter() {
-                    progress.say(&format!("{}: running", work.label));
+                    let number =
+                        1 + started_programs.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                    progress(&ProgressEvent::Running {
+                        chapter: work.label.clone(),
+                        number,
+                        total,
+                    });
                     let limits = RunLimits {
                         chapter: settings.timeout,
                         per_block: work
@@ -797,5 +961,85 @@ fn write_report(work_directory: &Path, report: &BuildReport) {
         && let Ok(json) = serde_json::to_string_pretty(report)
     {
         let _ = compile::write_if_changed(&work_directory.join(file_name), &json);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn settings(text: &str) -> Result<Settings, PreprocessError> {
+        Settings::from_table(&text.parse::<toml::Table>().unwrap())
+    }
+
+    #[test]
+    fn the_engine_comes_from_a_path_a_git_repository_or_a_version() {
+        assert_eq!(
+            settings("").unwrap().engine,
+            EngineSource::Path(PathBuf::from("crates/symlab"))
+        );
+        assert_eq!(
+            settings("engine = \"/opt/symlab/crates/symlab\"")
+                .unwrap()
+                .engine,
+            EngineSource::Path(PathBuf::from("/opt/symlab/crates/symlab"))
+        );
+        assert_eq!(
+            settings("engine-git = \"https://example.org/symlab.git\"")
+                .unwrap()
+                .engine,
+            EngineSource::Git("https://example.org/symlab.git".to_string())
+        );
+        assert_eq!(
+            settings("engine-version = \"0.1\"").unwrap().engine,
+            EngineSource::Version("0.1".to_string())
+        );
+    }
+
+    #[test]
+    fn two_engine_sources_are_an_error_naming_both() {
+        let error = settings("engine = \"crates/symlab\"\nengine-version = \"0.1\"")
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains("`engine`"), "{error}");
+        assert!(error.contains("`engine-version`"), "{error}");
+        let error = settings("engine-git = 3").unwrap_err().to_string();
+        assert!(error.contains("URL of the git repository"), "{error}");
+    }
+
+    #[test]
+    fn each_engine_source_becomes_the_chapter_crates_dependency() {
+        let root = tempfile::tempdir().unwrap();
+        let engine = root.path().join("engine");
+        std::fs::create_dir_all(&engine).unwrap();
+        std::fs::write(engine.join("Cargo.toml"), "[package]\n").unwrap();
+        let path = EngineSource::Path(PathBuf::from("engine"));
+        assert_eq!(
+            path.dependency(root.path()).unwrap(),
+            format!(
+                "{{ path = \"{}\" }}",
+                engine.canonicalize().unwrap().display()
+            )
+        );
+        assert_eq!(
+            EngineSource::Git("https://example.org/s.git".into())
+                .dependency(root.path())
+                .unwrap(),
+            "{ git = \"https://example.org/s.git\" }"
+        );
+        assert_eq!(
+            EngineSource::Version("0.1.0".into())
+                .dependency(root.path())
+                .unwrap(),
+            "{ version = \"0.1.0\" }"
+        );
+        let missing = EngineSource::Path(PathBuf::from("nowhere"))
+            .dependency(root.path())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            missing.contains("the engine crate `nowhere`") && missing.contains("has no Cargo.toml"),
+            "{missing}"
+        );
     }
 }
