@@ -33,9 +33,23 @@
 //!    two `log`s for a quadratic whose `4ac − b²` is known to be negative,
 //!    the reduction formula for powers of quadratics), all computed exactly
 //!    over Q(parameters): see `partial_fractions.rs`.
+//! 3. **Polynomial times a power of a logarithm**: `c · xⁿ · log(a·x + b)^k` with
+//!    `k ≥ 1`, `a`, `b`, `c` free of `x`, and `n ≥ 0` an integer (any integer when
+//!    `b = 0`), times `(a·x + b)ʲ` for any integer `j`.
+//!    With `u = a·x + b`, `xⁿ = ((u − b)/a)ⁿ` is expanded by the binomial theorem
+//!    and each `∫ uʲ log(u)^k du` is the reduction formula of repeated integration by parts,
+//!    `∫ uʲ log(u)^k du = u^{j+1} Σᵢ₌₀ᵏ (−1)ⁱ k!/(k−i)! · log(u)^{k−i} / (j+1)^{i+1}`
+//!    for `j ≠ −1` and `log(u)^{k+1}/(k+1)` for `j = −1` (Gradshteyn and Ryzhik, 2.722).
+//!    The polynomial multiplying each power of the logarithm is expanded in `x`, and the
+//!    constant term of the one without logarithm is dropped (a constant of integration).
+//!    `xⁿ log(a·x + b)` with `n < 0` and `b ≠ 0` is a dilogarithm, not elementary, and is
+//!    declined.
+//! 4. **Polynomial times an arctangent**: `c · xⁿ · atan(a·x + b)` with `n ≥ 0`, by parts once:
+//!    with `Q = c·x^{n+1}/(n+1)`, `∫ c·xⁿ atan(u) dx = Q·atan(u) − ∫ Q·a/(1 + u²) dx`, and the
+//!    remaining integrand is rational (class 2).
 //!
 //! Definite integrals are `F(b) − F(a)` with `log|f|` in place of `log f`,
-//! after checking (when both limits are numbers) that no real root of a
+//! after checking (when neither limit has a free symbol) that no real root of a
 //! denominator factor lies in the closed interval.
 
 use symlab_poly::Rational;
@@ -48,6 +62,7 @@ use crate::kernels::{KernelRing, SimplifyError};
 use crate::partial_fractions::RationalIntegral;
 use crate::rational_function::together;
 use crate::simplify::simplify;
+use crate::verify::Verified;
 
 /// Why an integral could not be computed.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
@@ -61,14 +76,23 @@ pub enum IntegrationError {
     /// A term of the integrand is outside what `integrate` supports.
     #[error(
         "integrate: the term `{term}` is outside what is supported ({reason}); supported are sums of \
-         products of polynomials, exp and sin/cos of linear arguments, and rational functions whose \
-         denominators factor over Q into factors of degree 1 and 2 in the variable"
+         products of polynomials, exp and sin/cos of linear arguments, rational functions whose \
+         denominators factor over Q into factors of degree 1 and 2 in the variable, and polynomials \
+         times powers of log(a*x + b) or times atan(a*x + b)"
     )]
     Unsupported {
         /// The term, in input form.
         term: String,
         /// Why it is not supported.
         reason: String,
+    },
+    /// A definite integral whose interval contains the zero of a logarithm's argument.
+    #[error(
+        "integrate_definite: the argument `{argument}` of a logarithm in the integrand vanishes in the interval, so the integral is improper"
+    )]
+    LogarithmSingularInInterval {
+        /// The logarithm's argument, in input form.
+        argument: String,
     },
     /// A definite integral whose interval contains a pole of the integrand.
     #[error(
@@ -78,12 +102,30 @@ pub enum IntegrationError {
         /// The factor of the denominator, in input form.
         factor: String,
     },
+    /// A limit of a definite integral is a constant without a finite real value, so whether
+    /// the interval holds a pole cannot be decided.
+    #[error(
+        "integrate_definite: the limit `{limit}` has no finite real value, so the interval cannot be checked for poles"
+    )]
+    LimitNotReal {
+        /// The limit, in input form.
+        limit: String,
+    },
     /// The rational normal form could not be computed.
     #[error(transparent)]
     Simplify(#[from] SimplifyError),
     /// Arithmetic failed while building the result.
     #[error(transparent)]
     Math(#[from] MathError),
+    /// The result did not pass its check (the derivative of the antiderivative is not the
+    /// integrand): a fault of the engine, reported instead of a doubtful answer.
+    #[error("{operation}: the result could not be confirmed, so none is given: {detail}")]
+    Unverified {
+        /// The operation, `integrate` or `integrate_definite`.
+        operation: &'static str,
+        /// What the check found.
+        detail: String,
+    },
 }
 
 /// An antiderivative of `value` with respect to the symbol `variable` (no
@@ -100,14 +142,45 @@ pub enum IntegrationError {
 /// assert!(integrate(exp(x.pow(2)), x).unwrap_err().to_string().contains("exp(x^2)"));
 /// ```
 pub fn integrate(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> {
+    Ok(integrate_verified(value, variable)?.value)
+}
+
+/// An antiderivative of `value` with the check it passed: its derivative minus the integrand
+/// reduces to 0 (or, where the rational normal form does not decide it, is 0 at sample
+/// points). A result that fails is [`IntegrationError::Unverified`].
+///
+/// ```
+/// use symlab_cas::{integrate_verified, sym};
+/// let x = sym("x");
+/// let antiderivative = integrate_verified(x.pow(2), x).unwrap();
+/// assert_eq!(antiderivative.value, x.pow(3) / 3);
+/// assert_eq!(antiderivative.check.to_string(), "checked: d/dx ∫f dx = f exactly");
+/// ```
+pub fn integrate_verified(value: Expr, variable: Expr) -> Result<Verified<Expr>, IntegrationError> {
+    let antiderivative = integrate_unverified(value, variable)?;
+    let check = crate::verify::check_antiderivative(value, antiderivative, variable).map_err(
+        |mismatch| IntegrationError::Unverified {
+            operation: "integrate",
+            detail: mismatch.detail,
+        },
+    )?;
+    Ok(Verified {
+        value: antiderivative,
+        check,
+    })
+}
+
+/// The antiderivative, unchecked.
+fn integrate_unverified(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> {
     Integrator::new(variable, LogStyle::Plain)?.integrate(value)
 }
 
 /// The definite integral of `value` for `variable` from `lower` to `upper`,
 /// `F(upper) − F(lower)` simplified, with `log|f|` for the logarithms of an
-/// antiderivative `F`. When both limits are numbers, an interval containing a
-/// real root of a denominator factor is [`IntegrationError::PoleInInterval`];
-/// with symbolic limits the interval is assumed to contain no pole.
+/// antiderivative `F`. When neither limit has a free symbol (numbers, e, π, …), an
+/// interval containing a real root of a denominator factor is
+/// [`IntegrationError::PoleInInterval`]; with symbolic limits the interval is assumed to
+/// contain no pole.
 ///
 /// ```
 /// use symlab_cas::{exp, integrate_definite, sym, Expr};
@@ -121,15 +194,65 @@ pub fn integrate_definite(
     lower: Expr,
     upper: Expr,
 ) -> Result<Expr, IntegrationError> {
+    Ok(integrate_definite_verified(value, variable, lower, upper)?.value)
+}
+
+/// The definite integral with the check it passed: the antiderivative it is built from
+/// (with `log|f|`) differentiates back to the integrand.
+pub fn integrate_definite_verified(
+    value: Expr,
+    variable: Expr,
+    lower: Expr,
+    upper: Expr,
+) -> Result<Verified<Expr>, IntegrationError> {
+    let (antiderivative, definite) = integrate_definite_unverified(value, variable, lower, upper)?;
+    let check = crate::verify::check_antiderivative(value, antiderivative, variable).map_err(
+        |mismatch| IntegrationError::Unverified {
+            operation: "integrate_definite",
+            detail: mismatch.detail,
+        },
+    )?;
+    Ok(Verified {
+        value: definite,
+        check,
+    })
+}
+
+/// The antiderivative (with `log|f|`) and the definite integral built from it, unchecked.
+fn integrate_definite_unverified(
+    value: Expr,
+    variable: Expr,
+    lower: Expr,
+    upper: Expr,
+) -> Result<(Expr, Expr), IntegrationError> {
     let mut integrator = Integrator::new(variable, LogStyle::Absolute)?;
-    integrator.interval = match (lower.as_number(), upper.as_number()) {
-        (Some(a), Some(b)) => Some((a.to_f64().min(b.to_f64()), a.to_f64().max(b.to_f64()))),
-        _ => None,
-    };
+    integrator.interval = numeric_interval(lower, upper)?;
     let antiderivative = integrator.integrate(value)?;
     let at_upper = antiderivative.subs(variable, upper)?;
     let at_lower = antiderivative.subs(variable, lower)?;
-    Ok(simplify(canonical::sub(at_upper, at_lower)?)?)
+    let definite = simplify(canonical::sub(at_upper, at_lower)?)?;
+    Ok((antiderivative, definite))
+}
+
+/// The interval between two limits without free symbols (numbers, or constants such as e
+/// and π, evaluated in f64), to be checked for poles; `None` when a limit has a free symbol.
+/// A constant limit without a real value is [`IntegrationError::LimitNotReal`].
+fn numeric_interval(lower: Expr, upper: Expr) -> Result<Option<(f64, f64)>, IntegrationError> {
+    if !lower.free_symbols().is_empty() || !upper.free_symbols().is_empty() {
+        return Ok(None);
+    }
+    let empty = std::collections::HashMap::new();
+    let value_of = |limit: Expr| {
+        limit
+            .eval_f64(&empty)
+            .ok()
+            .filter(|value| value.is_finite())
+            .ok_or_else(|| IntegrationError::LimitNotReal {
+                limit: crate::print::print_input(limit),
+            })
+    };
+    let (a, b) = (value_of(lower)?, value_of(upper)?);
+    Ok(Some((a.min(b), a.max(b))))
 }
 
 /// How logarithms are written in an antiderivative.
@@ -188,16 +311,27 @@ impl Integrator {
         let expanded = value.expand()?;
         let mut results = Vec::new();
         let mut rational_terms = Vec::new();
+        let mut logarithmic_terms = Vec::new();
         for term in sum_terms(expanded)? {
             if !term.has(self.variable) {
                 results.push(canonical::mul(&[term, self.variable])?);
             } else if let Some(parsed) = self.exponential_term(term)? {
                 results.push(self.integrate_exponential_term(parsed)?);
+            } else if let Some(parsed) = self.logarithmic_term(term)? {
+                logarithmic_terms.push((term, parsed));
+            } else if let Some((integrated_part, remaining_integrand)) =
+                self.arctangent_term(term)?
+            {
+                results.push(integrated_part);
+                rational_terms.push(remaining_integrand);
             } else if self.is_rational_in_variable(term)? {
                 rational_terms.push(term);
             } else {
                 return Err(self.unsupported(term, self.reason_for(term)));
             }
+        }
+        if !logarithmic_terms.is_empty() {
+            results.push(self.integrate_logarithmic_terms(logarithmic_terms)?);
         }
         if !rational_terms.is_empty() {
             results.push(self.integrate_rational(canonical::add(&rational_terms)?)?);
@@ -226,6 +360,15 @@ impl Integrator {
                 );
             }
             if let Node::Function(kind, args) = base.node() {
+                if *kind == FunctionKind::Atan {
+                    return "an arctangent is supported only as atan(a*x + b) times a polynomial"
+                        .to_string();
+                }
+                if *kind == FunctionKind::Log {
+                    return "a logarithm is supported only as a power of log(a*x + b) times a \
+                            polynomial and a power of a*x + b"
+                        .to_string();
+                }
                 if matches!(
                     kind,
                     FunctionKind::Sin | FunctionKind::Cos | FunctionKind::Exp
@@ -462,8 +605,283 @@ impl Integrator {
     }
 }
 
+/// One term `coefficient · xⁿ · uʲ · log(u)^k` of class 3, `u = slope·x + intercept`.
+struct LogarithmicTerm {
+    coefficient: Expr,
+    power: i64,
+    argument_power: i64,
+    argument: Expr,
+    slope: Expr,
+    intercept: Expr,
+    log_power: u32,
+}
+
+impl Integrator {
+    /// Parses a term of class 3, or `None` if it is not of that form.
+    fn logarithmic_term(&self, term: Expr) -> Result<Option<LogarithmicTerm>, IntegrationError> {
+        let mut constant_factors = Vec::new();
+        let mut power = 0i64;
+        let mut logarithm: Option<(Expr, u32)> = None;
+        // Powers of other bases, allowed only when the base is the logarithm's argument.
+        let mut argument_powers: Vec<(Expr, i64)> = Vec::new();
+        for (base, exponent) in product_factors(term) {
+            if !base.has(self.variable) && !exponent.has(self.variable) {
+                constant_factors.push(canonical::pow(base, exponent)?);
+                continue;
+            }
+            let Some(integer_exponent) = exponent.as_i64() else {
+                return Ok(None);
+            };
+            if base == self.variable {
+                power = match power.checked_add(integer_exponent) {
+                    Some(sum) if sum.abs() <= 64 => sum,
+                    _ => return Ok(None),
+                };
+                continue;
+            }
+            let Node::Function(FunctionKind::Log, args) = base.node() else {
+                if !(-64..=64).contains(&integer_exponent) {
+                    return Ok(None);
+                }
+                argument_powers.push((base, integer_exponent));
+                continue;
+            };
+            let Ok(log_power) = u32::try_from(integer_exponent) else {
+                return Ok(None);
+            };
+            logarithm = match logarithm {
+                None => Some((args[0], log_power)),
+                Some((argument, earlier)) if argument == args[0] => {
+                    Some((argument, earlier + log_power))
+                }
+                Some(_) => return Ok(None),
+            };
+        }
+        let Some((argument, log_power)) = logarithm else {
+            return Ok(None);
+        };
+        if !(1..=64).contains(&log_power) {
+            return Ok(None);
+        }
+        let mut argument_power = 0i64;
+        for (base, exponent) in argument_powers {
+            if base != argument {
+                return Ok(None);
+            }
+            argument_power += exponent;
+        }
+        let Some((slope, intercept)) = self.linear(argument)? else {
+            return Ok(None);
+        };
+        Ok(Some(LogarithmicTerm {
+            coefficient: canonical::mul(&constant_factors)?,
+            power,
+            argument_power,
+            argument,
+            slope,
+            intercept,
+            log_power,
+        }))
+    }
+
+    /// A class-4 term `c · xⁿ · atan(a·x + b)` integrated by parts: `Q·atan(u)` and the
+    /// rational integrand `−Q·a/(1 + u²)` still to integrate, or `None` if the term is not of
+    /// that form.
+    fn arctangent_term(&self, term: Expr) -> Result<Option<(Expr, Expr)>, IntegrationError> {
+        let mut constant_factors = Vec::new();
+        let mut power = 0i64;
+        let mut arctangent = None;
+        for (base, exponent) in product_factors(term) {
+            if !base.has(self.variable) && !exponent.has(self.variable) {
+                constant_factors.push(canonical::pow(base, exponent)?);
+                continue;
+            }
+            let Some(integer_exponent) = exponent.as_i64() else {
+                return Ok(None);
+            };
+            if base == self.variable && (0..=64).contains(&integer_exponent) {
+                power += integer_exponent;
+                continue;
+            }
+            match base.node() {
+                Node::Function(FunctionKind::Atan, args)
+                    if integer_exponent == 1 && arctangent.is_none() =>
+                {
+                    arctangent = Some((base, args[0]));
+                }
+                _ => return Ok(None),
+            }
+        }
+        let Some((arctangent, argument)) = arctangent else {
+            return Ok(None);
+        };
+        if power > 64 {
+            return Ok(None);
+        }
+        let Some((slope, _)) = self.linear(argument)? else {
+            return Ok(None);
+        };
+        let antiderivative_of_polynomial = canonical::mul(&[
+            canonical::mul(&constant_factors)?,
+            canonical::pow(self.variable, Expr::integer(power + 1))?,
+            Expr::rational(Rational::new(1, power + 1).unwrap_or_else(Rational::one)),
+        ])?;
+        let derivative_of_arctangent = canonical::mul(&[
+            slope,
+            canonical::pow(
+                canonical::add(&[Expr::one(), canonical::pow(argument, Expr::integer(2))?])?,
+                Expr::integer(-1),
+            )?,
+        ])?;
+        Ok(Some((
+            canonical::mul(&[antiderivative_of_polynomial, arctangent])?,
+            canonical::neg(canonical::mul(&[
+                antiderivative_of_polynomial,
+                derivative_of_arctangent,
+            ])?)?,
+        )))
+    }
+
+    /// Integrates class-3 terms, collecting those with the same logarithm: one polynomial
+    /// in the variable for each power of each logarithm.
+    fn integrate_logarithmic_terms(
+        &self,
+        terms: Vec<(Expr, LogarithmicTerm)>,
+    ) -> Result<Expr, IntegrationError> {
+        // (argument, intercept, the parts multiplying log(argument)^m indexed by m).
+        let mut groups: Vec<(Expr, Expr, Vec<Vec<Expr>>)> = Vec::new();
+        for (term, parsed) in terms {
+            let (argument, intercept) = (parsed.argument, parsed.intercept);
+            let parts = self.integrate_logarithmic_term(term, parsed)?;
+            let index = match groups.iter().position(|group| group.0 == argument) {
+                Some(index) => index,
+                None => {
+                    groups.push((argument, intercept, Vec::new()));
+                    groups.len() - 1
+                }
+            };
+            let group = &mut groups[index].2;
+            if group.len() < parts.len() {
+                group.resize(parts.len(), Vec::new());
+            }
+            for (m, part) in parts.into_iter().enumerate() {
+                group[m].push(part);
+            }
+        }
+        let mut results = Vec::new();
+        for (argument, intercept, parts) in groups {
+            let logarithm = canonical::function(FunctionKind::Log, &[argument])?;
+            for (m, part) in parts.into_iter().enumerate() {
+                let mut polynomial = canonical::add(&part)?.expand()?;
+                if m == 0 && !intercept.is_zero() {
+                    polynomial = canonical::sub(polynomial, polynomial.coeff(self.variable, 0)?)?;
+                }
+                let log_factor = canonical::pow(logarithm, Expr::integer(m as i64))?;
+                results.push(canonical::mul(&[polynomial, log_factor])?);
+            }
+        }
+        Ok(canonical::add(&results)?)
+    }
+
+    /// Integrates one class-3 term by the reduction formula (see the module documentation):
+    /// the parts multiplying `log(u)^m`, indexed by `m`, before expansion.
+    fn integrate_logarithmic_term(
+        &self,
+        term: Expr,
+        parsed: LogarithmicTerm,
+    ) -> Result<Vec<Expr>, IntegrationError> {
+        let LogarithmicTerm {
+            coefficient,
+            power,
+            argument_power,
+            argument,
+            slope,
+            intercept,
+            log_power,
+        } = parsed;
+        if let (Some((low, high)), Some(a), Some(b)) =
+            (self.interval, slope.as_number(), intercept.as_number())
+        {
+            let root = -b.to_f64() / a.to_f64();
+            if (low..=high).contains(&root) {
+                return Err(IntegrationError::LogarithmSingularInInterval {
+                    argument: crate::print::print_input(argument),
+                });
+            }
+        }
+        // xⁿ = Σⱼ weightⱼ · uʲ with u = a·x + b (and dx = du/a).
+        let scale = canonical::pow(slope, Expr::integer(-(power + 1)))?;
+        let mut pieces: Vec<(i64, Expr)> = Vec::new();
+        if intercept.is_zero() {
+            pieces.push((power, scale));
+        } else if power < 0 {
+            return Err(self.unsupported(
+                term,
+                "a negative power of the variable times the logarithm of a shifted argument has \
+                 no elementary antiderivative (it is a dilogarithm)",
+            ));
+        } else {
+            let negated_intercept = canonical::neg(intercept)?;
+            let mut binomial = Rational::one();
+            for j in (0..=power).rev() {
+                let shift = canonical::pow(negated_intercept, Expr::integer(power - j))?;
+                pieces.push((
+                    j,
+                    canonical::mul(&[Expr::rational(binomial.clone()), shift, scale])?,
+                ));
+                // binomial(n, j − 1) = binomial(n, j) · j / (n − j + 1).
+                binomial = &(&binomial * &Rational::from(j))
+                    * &Rational::new(1, power - j + 1).unwrap_or_else(Rational::one);
+            }
+        }
+        // The factor u^{argument_power} shifts every power of u.
+        for piece in &mut pieces {
+            piece.0 += argument_power;
+        }
+        let log_power = i64::from(log_power);
+        let mut results = Vec::new();
+        for m in 0..=log_power + 1 {
+            let mut polynomial = Vec::new();
+            for (j, weight) in &pieces {
+                let numeric = if *j == -1 {
+                    if m != log_power + 1 {
+                        continue;
+                    }
+                    Rational::new(1, log_power + 1).unwrap_or_else(Rational::one)
+                } else {
+                    if m > log_power {
+                        continue;
+                    }
+                    // (−1)ⁱ k!/m! / (j+1)^{i+1} with i = k − m.
+                    let i = log_power - m;
+                    let mut value = Rational::new(1, j + 1)
+                        .and_then(|reciprocal| reciprocal.pow(i + 1))
+                        .unwrap_or_else(Rational::one);
+                    for factor in m + 1..=log_power {
+                        value = &value * &Rational::from(factor);
+                    }
+                    if i % 2 == 1 {
+                        value = -value;
+                    }
+                    value
+                };
+                let raised = canonical::pow(argument, Expr::integer(j + 1))?;
+                polynomial.push(canonical::mul(&[Expr::rational(numeric), *weight, raised])?);
+            }
+            results.push(canonical::mul(&[
+                coefficient,
+                canonical::add(&polynomial)?,
+            ])?);
+        }
+        Ok(results)
+    }
+}
+
 /// `(a + ib)(c + id)` for expressions, expanded.
-fn complex_multiply(left: (Expr, Expr), right: (Expr, Expr)) -> Result<(Expr, Expr), MathError> {
+pub(crate) fn complex_multiply(
+    left: (Expr, Expr),
+    right: (Expr, Expr),
+) -> Result<(Expr, Expr), MathError> {
     let real = canonical::sub(
         canonical::mul(&[left.0, right.0])?,
         canonical::mul(&[left.1, right.1])?,

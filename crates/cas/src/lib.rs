@@ -106,12 +106,16 @@ pub use crate::matrix::{
 };
 pub use crate::solve::{
     LinSolution, LinearSystemAnalysis, PolynomialRoots, Root, RootValue, RootsError, SolveError,
-    SolveOutcome, Target, Verification, linear_coefficients, linsolve, roots,
-    roots_of_coefficients, solve,
+    SolveOutcome, Target, Verification, linear_coefficients, linsolve, linsolve_verified, roots,
+    roots_of_coefficients, solve, solve_verified,
 };
+pub use crate::solve::{PolynomialSystem, SystemSolution};
 
 // ordinary differential equations
 mod dsolve;
+pub use crate::dsolve::{
+    ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, dsolve_classified,
+};
 pub use crate::dsolve::{
     DiscriminantSign, DsolveError, DsolveOutcome, OdeCase, OdeCases, OdeCheck, OdeSolution,
     Stability, dsolve, dsolve_cases, dsolve_with_initial_values,
@@ -119,11 +123,19 @@ pub use crate::dsolve::{
 
 // Laplace transforms
 mod laplace;
-pub use crate::laplace::{LaplaceError, ilaplace, laplace};
+pub use crate::laplace::{LaplaceError, ilaplace, ilaplace_verified, laplace, laplace_verified};
+
+// results that carry the check they passed
+mod verify;
+pub use crate::verify::{Check, CheckMethod, Verified};
 
 // state-space models
 mod state_space;
 pub use crate::state_space::{StateSpace, ss};
+
+// an ODE as a first-order system
+mod vector_field;
+pub use crate::vector_field::{VectorField, VectorFieldError, ode_to_vector_field};
 
 // rational functions and simplification
 mod integrate;
@@ -132,10 +144,38 @@ mod partial_fractions;
 mod rational_function;
 mod simplify;
 mod trig;
-pub use crate::integrate::{IntegrationError, integrate, integrate_definite};
+pub use crate::integrate::{
+    IntegrationError, integrate, integrate_definite, integrate_definite_verified,
+    integrate_verified,
+};
 pub use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
+pub use crate::partial_fractions::{PartialFractionError, partfrac};
 pub use crate::rational_function::{cancel, denom, factor, numer, numer_denom, together};
 pub use crate::simplify::{
     MAX_AUTOMATIC_FACTOR_DEGREE, MAX_EXPANSION_GROWTH, MAX_GROWTH_RATIO, SIMPLIFY_TERM_BUDGET,
     ZeroTest, expression_size, is_zero, prove_equal, simplify,
 };
+
+// series and limits
+mod series;
+pub use crate::series::{
+    MAX_ORDER, SeriesCheck, SeriesError, SeriesExpansion, series, series_at_infinity, taylor,
+};
+mod limit;
+pub use crate::limit::{Approach, Limit, LimitError, limit, limit_directed};
+
+// vector calculus, coefficients and rewriting
+mod polynomial_parts;
+mod rewrite;
+mod vector_calculus;
+pub use crate::polynomial_parts::{CoefficientsError, coeffs, coeffs_with_terms, numden};
+pub use crate::rewrite::{RewriteError, RewriteTarget, rewrite};
+pub use crate::vector_calculus::{curl, divergence, gradient, hessian};
+
+// arbitrary-precision numbers
+mod vpa;
+pub use crate::vpa::{MAX_VPA_DIGITS, VpaError, VpaValue, vpa};
+
+// z-transforms
+mod ztransform;
+pub use crate::ztransform::{ZTransformError, iztrans, ztrans};

@@ -22,11 +22,13 @@
 
 mod engine;
 mod figure;
+mod fplot;
 pub mod report;
 mod table;
 mod typeset;
 
 pub use figure::Figure;
+pub use fplot::{FPLOT_SAMPLES, FplotError, fplot, fplot_add};
 pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_entries};
 pub use symlab_outputs::{Cell, Formula};
 pub use table::{IntoCell, Table, cell};
@@ -43,9 +45,10 @@ pub use symlab_mechanics as mechanics;
 /// vocabulary (MATLAB names where symlab has them: `sym`, `syms!`, `diff`, `subs`, ...).
 pub mod prelude {
     pub use crate::{
-        BlockError, BlockResult, Figure, Formula, Show, Table, Typeset, cell, math, md, show,
-        show_entries,
+        BlockError, BlockResult, Figure, Formula, FplotError, Show, Table, Typeset, cell, fplot,
+        fplot_add, math, md, show, show_entries,
     };
+    // Partial fractions and an ODE as a first-order system.
     pub use symlab_cas::{
         DiscriminantSign, DsolveError, DsolveOutcome, Eigenpair, Eigenvalue, Equation, Expr,
         LaplaceError, LinSolution, LinearSystemAnalysis, Matrix, MatrixError, OdeCase, OdeCases,
@@ -61,11 +64,32 @@ pub mod prelude {
         IntegrationError, SimplifyError, ZeroTest, cancel, factor, integrate, integrate_definite,
         is_zero, prove_equal, simplify, together,
     };
+    pub use symlab_cas::{
+        PartialFractionError, VectorField, VectorFieldError, ode_to_vector_field, partfrac,
+    };
+    // Results with the check they passed (`checked: …` for prose).
+    pub use symlab_cas::{
+        Check, CheckMethod, Verified, ilaplace_verified, integrate_definite_verified,
+        integrate_verified, laplace_verified, linsolve_verified, solve_verified,
+    };
+    // Series, limits, vector calculus, coefficients, rewriting, vpa and z-transforms.
+    pub use symlab_cas::{
+        Approach, Limit, LimitError, RewriteTarget, SeriesError, SeriesExpansion, VpaError,
+        VpaValue, coeffs, coeffs_with_terms, curl, divergence, gradient, hessian, limit,
+        limit_directed, numden, rewrite, series, series_at_infinity, taylor, vpa,
+    };
+    pub use symlab_cas::{ZTransformError, iztrans, ztrans};
     pub use symlab_numeric::{
         CompiledFunction, DMatrix, LinearSystem, MassMatrixModel, NumericError, NumericMethod,
         NumericSolution, OdeMethod, OdeOptions, Trajectory, condition_number, eigenvalues_numeric,
         from_nalgebra, integrate_ode, ode23s, ode45, solve_by_inverse, solve_numeric, to_nalgebra,
     };
+    // ODEs by class, polynomial systems and numeric roots of nonlinear systems.
+    pub use symlab_cas::{
+        ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, PolynomialSystem,
+        SystemSolution, dsolve_classified,
+    };
+    pub use symlab_numeric::{NumericRoot, VpasolveOptions, vpasolve, vpasolve_with};
     // Rigid-body mechanics (Sections 1.5 and 1.6 of the lab sheet).
     pub use symlab_mechanics::{
         Accelerations, Axis, CartDrive, EquationsOfMotion, Frame, HoldingInput, JointFriction,

@@ -10,6 +10,17 @@
 
 use crate::matrix::{Matrix, MatrixError};
 use crate::solve::{Root, RootValue, roots_of_coefficients, sort_roots};
+use crate::verify::{
+    Check, CheckMethod, Mismatch, Verified, check_eigenvalues, check_eigenvectors,
+};
+
+/// The mismatch of a check as the error of `operation`.
+pub(crate) fn unverified(operation: &'static str) -> impl Fn(Mismatch) -> MatrixError {
+    move |mismatch| MatrixError::Unverified {
+        operation,
+        detail: mismatch.detail,
+    }
+}
 
 /// An eigenvalue with its algebraic multiplicity: the same type as a polynomial root, so it
 /// says whether it is exact ([`RootValue::Exact`], [`RootValue::ConjugatePair`]) or numeric.
@@ -26,6 +37,34 @@ pub struct Eigenpair {
     pub eigenvectors: Vec<Matrix>,
 }
 
+/// True if the two exact values are equal: structurally, or because their difference cancels
+/// to 0 in the rational normal form (eigenvalues of different blocks may be written
+/// differently, 1 and (x² − 1)/(x − 1) − x). Numeric values are never merged.
+fn same_exact_value(left: &RootValue, right: &RootValue) -> bool {
+    let cancels = |left: crate::expr::Expr, right: crate::expr::Expr| {
+        left == right
+            || (left - right)
+                .expand()
+                .ok()
+                .and_then(|difference| crate::rational_function::cancel(difference).ok())
+                .is_some_and(|difference| difference.is_zero())
+    };
+    match (left, right) {
+        (RootValue::Exact(left), RootValue::Exact(right)) => cancels(*left, *right),
+        (
+            RootValue::ConjugatePair {
+                real_part: left_real,
+                imaginary_part: left_imaginary,
+            },
+            RootValue::ConjugatePair {
+                real_part: right_real,
+                imaginary_part: right_imaginary,
+            },
+        ) => cancels(*left_real, *right_real) && cancels(*left_imaginary, *right_imaginary),
+        _ => false,
+    }
+}
+
 impl Matrix {
     /// The eigenvalues with their algebraic multiplicities (MATLAB's `eig`): exact where the
     /// characteristic polynomial has rational roots, factors over Q into pieces of degree ≤ 2,
@@ -39,6 +78,30 @@ impl Matrix {
     /// assert_eq!(eigenvalues[1].value, RootValue::Exact(3.into()));
     /// ```
     pub fn eig(&self) -> Result<Vec<Eigenvalue>, MatrixError> {
+        Ok(self.eig_verified()?.value)
+    }
+
+    /// The eigenvalues with the check they passed: each is a root of det(λI − A) of at least
+    /// its claimed multiplicity (exactly, conjugate pairs with i² = −1; numeric values to a
+    /// relative 10⁻⁸), distinct values are shown to differ, and the multiplicities add up to
+    /// n. A failure is [`MatrixError::Unverified`].
+    ///
+    /// ```
+    /// use symlab_cas::matrix;
+    /// let eigenvalues = matrix![[0, -2], [2, 0]].eig_verified().unwrap();
+    /// assert_eq!(eigenvalues.check.to_string(), "checked: det(A − λI) = 0 exactly for each eigenvalue");
+    /// ```
+    pub fn eig_verified(&self) -> Result<Verified<Vec<Eigenvalue>>, MatrixError> {
+        let eigenvalues = self.eig_unverified()?;
+        let check = check_eigenvalues(self, &eigenvalues).map_err(unverified("eig"))?;
+        Ok(Verified {
+            value: eigenvalues,
+            check,
+        })
+    }
+
+    /// The eigenvalues, unchecked.
+    fn eig_unverified(&self) -> Result<Vec<Eigenvalue>, MatrixError> {
         self.require_square("eig")?;
         let mut found: Vec<Eigenvalue> = Vec::new();
         for block in self.diagonal_blocks() {
@@ -55,7 +118,7 @@ impl Matrix {
             for root in block_values {
                 match found
                     .iter_mut()
-                    .find(|earlier| earlier.value.is_exact() && earlier.value == root.value)
+                    .find(|earlier| same_exact_value(&earlier.value, &root.value))
                 {
                     Some(earlier) => earlier.multiplicity += root.multiplicity,
                     None => found.push(root),
@@ -76,8 +139,34 @@ impl Matrix {
     /// assert_eq!(pairs[1].eigenvectors, vec![Matrix::column([1, 1])]);
     /// ```
     pub fn eigenvectors(&self) -> Result<Vec<Eigenpair>, MatrixError> {
+        Ok(self.eigenvectors_verified()?.value)
+    }
+
+    /// The eigenpairs with the check they passed: the eigenvalues as in
+    /// [`Matrix::eig_verified`], and A·v = λ·v with v ≠ 0 for every eigenvector.
+    pub fn eigenvectors_verified(&self) -> Result<Verified<Vec<Eigenpair>>, MatrixError> {
+        let verified_values = self.eig_verified()?;
+        let pairs = self.eigenvectors_of(verified_values.value)?;
+        let mut check = Check::Exact {
+            method: CheckMethod::EigenvectorEquation,
+        };
+        for pair in &pairs {
+            if let RootValue::Exact(value) = pair.eigenvalue.value {
+                let evidence = check_eigenvectors(self, value, &pair.eigenvectors)
+                    .map_err(unverified("eigenvectors"))?;
+                check = check.weakest(evidence);
+            }
+        }
+        Ok(Verified {
+            value: pairs,
+            check: check.and(verified_values.check),
+        })
+    }
+
+    /// The eigenspaces of the given eigenvalues, unchecked.
+    fn eigenvectors_of(&self, eigenvalues: Vec<Eigenvalue>) -> Result<Vec<Eigenpair>, MatrixError> {
         let mut pairs = Vec::new();
-        for eigenvalue in self.eig()? {
+        for eigenvalue in eigenvalues {
             let eigenvectors = match eigenvalue.value {
                 RootValue::Exact(value) => {
                     let shifted =

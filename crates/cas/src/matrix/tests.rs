@@ -142,7 +142,13 @@ fn powers_and_entry_assignment() {
     );
     m[(1, 0)] = Expr::one();
     assert_eq!(m.det().unwrap(), a.pow(2) - 1);
-    assert!(matrix![[1, 2]].pow(2).is_err());
+    assert!(matches!(
+        matrix![[1, 2]].pow(2),
+        Err(MatrixError::NotSquare {
+            operation: "pow",
+            shape: (1, 2)
+        })
+    ));
 }
 
 #[test]
@@ -239,6 +245,30 @@ fn eigenvectors_satisfy_a_v_equals_lambda_v() {
         .eigenvectors()
         .unwrap();
     assert_eq!(repeated[0].eigenvectors.len(), 2);
+}
+
+#[test]
+fn equal_eigenvalues_of_different_blocks_are_merged() {
+    // [[1, 1], [0, e]] with e = (x² − 1)/(x − 1) − x = (x + 1) − x = 1 is the Jordan block
+    // J₂(1): the eigenvalue 1 has multiplicity 2 and a one-dimensional eigenspace spanned by
+    // (1, 0), since A − I = [[0, 1], [0, 0]].
+    let x = sym("x");
+    let e = (x.pow(2) - 1) / (x - 1) - x;
+    let jordan = Matrix::from_rows(vec![vec![Expr::one(), Expr::one()], vec![Expr::zero(), e]]);
+    let eigenvalues = jordan.eig().unwrap();
+    assert_eq!(eigenvalues.len(), 1, "{eigenvalues:?}");
+    assert_eq!(eigenvalues[0].multiplicity, 2);
+    let RootValue::Exact(value) = eigenvalues[0].value else {
+        panic!("{eigenvalues:?}");
+    };
+    assert!(
+        crate::rational_function::cancel(value - 1)
+            .unwrap()
+            .is_zero()
+    );
+    let pairs = jordan.eigenvectors().unwrap();
+    assert_eq!(pairs.len(), 1);
+    assert_eq!(pairs[0].eigenvectors, vec![Matrix::column([1, 0])]);
 }
 
 #[test]

@@ -9,6 +9,7 @@ use crate::expr::Expr;
 use crate::matrix::Matrix;
 use crate::solve::{LinSolution, LinearSystemAnalysis};
 use crate::spot_check::SpotCheck;
+use crate::verify::{Check, CheckMethod};
 
 /// The result of substituting a solution back into its equations.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,11 +42,35 @@ impl Verification {
         matches!(self, Verification::HoldsExactly)
     }
 
+    /// The shared [`Check`] of a verification that holds (with `method`, what was compared),
+    /// or for a failure a sentence naming the equation and its residual.
+    pub fn to_check(&self, method: CheckMethod) -> Result<Check, String> {
+        match self {
+            Verification::HoldsExactly => Ok(Check::Exact { method }),
+            Verification::HoldsNumerically { points } => Ok(Check::Numeric {
+                method,
+                points: *points,
+                tolerance: crate::spot_check::TOLERANCE,
+            }),
+            Verification::Fails { equation, residual } => Err(format!(
+                "substituted back, equation {} leaves the residual {}",
+                equation + 1,
+                residual.to_input()
+            )),
+        }
+    }
+
     /// The weaker of two verifications (a failure wins, then a numeric check).
     pub(crate) fn and(self, other: Verification) -> Verification {
         match (self, other) {
             (failure @ Verification::Fails { .. }, _)
             | (_, failure @ Verification::Fails { .. }) => failure,
+            (
+                Verification::HoldsNumerically { points: first },
+                Verification::HoldsNumerically { points: second },
+            ) => Verification::HoldsNumerically {
+                points: first.min(second),
+            },
             (Verification::HoldsNumerically { points }, _)
             | (_, Verification::HoldsNumerically { points }) => {
                 Verification::HoldsNumerically { points }
@@ -180,5 +205,20 @@ impl LinSolution {
                 Ok(result)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Verification;
+
+    #[test]
+    fn two_numeric_verifications_report_the_fewest_points() {
+        // Equations checked at 12 and at 9 points are backed by 9 points each.
+        let twelve = Verification::HoldsNumerically { points: 12 };
+        let nine = Verification::HoldsNumerically { points: 9 };
+        assert_eq!(twelve.clone().and(nine.clone()), nine);
+        assert_eq!(nine.clone().and(twelve), nine);
+        assert_eq!(Verification::HoldsExactly.and(nine.clone()), nine);
     }
 }
