@@ -96,8 +96,9 @@ fn a_new_report_builds_its_site_and_pdf_and_follows_an_edit() {
         "the table has y(1) for ω = 2, {}",
         damped_sine(2.0, 1.0)
     );
+    // mdBook names an additional stylesheet after its content hash: symlab-<hash>.css.
     assert!(
-        page.contains("theme/symlab.css"),
+        page.contains("href=\"theme/symlab-") && page.contains(".css\""),
         "the page loads the lab book's stylesheet"
     );
     assert_eq!(

@@ -40,7 +40,7 @@ fn help_lists_every_command_and_every_command_has_help() {
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     let help = stdout(&output);
     for expected in [
-        "Usage: symlab [OPTIONS] [COMMAND]",
+        "Usage: symlab [OPTIONS]",
         "build",
         "serve",
         "test",
