@@ -13,6 +13,7 @@ use symlab_cas::{Expr, Matrix, dt, jacobian};
 
 use crate::error::MechanicsError;
 use crate::normal_form::{NormalFormMethod, ZeroCheck, shared_trig_normal_form, zero_check};
+use crate::rotation::Axis;
 
 /// The pose of a frame in the inertial frame: `p_inertial = origin + orientation · p_local`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -87,6 +88,27 @@ impl Frame {
             .origin
             .try_add(&self.orientation.try_mul(local)?)?
             .map(shared_trig_normal_form())?)
+    }
+
+    /// The unit vector of one of this frame's axes in inertial coordinates: that column of
+    /// `R` (the direction a drawing shows the axis in, or measures an angle from).
+    ///
+    /// ```
+    /// use symlab_cas::{coord, cos, sin, Matrix};
+    /// use symlab_mechanics::{elementary_rotation, Axis, Frame, RotationConvention};
+    /// let phi = coord("phi");
+    /// let turned = Frame::inertial()
+    ///     .child(&Matrix::zeros(3, 1), &elementary_rotation(Axis::X, phi, RotationConvention::RightHanded))
+    ///     .unwrap();
+    /// assert_eq!(turned.axis(Axis::Z), Matrix::column([0.into(), -sin(phi), cos(phi)]));
+    /// ```
+    pub fn axis(&self, axis: Axis) -> Matrix {
+        let column = match axis {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        };
+        Matrix::column([0, 1, 2].map(|row| self.orientation[(row, column)]))
     }
 
     /// The angular velocity of this frame relative to the inertial frame, in inertial

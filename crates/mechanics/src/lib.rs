@@ -50,6 +50,9 @@
 //! `linearise`, `pendulum` (the
 //! n-link pendulum on a cart), `error`.
 
+mod animation;
+mod drawing;
+mod drawing_svg;
 mod elimination;
 mod energy;
 mod error;
@@ -61,6 +64,10 @@ mod pendulum;
 mod rotation;
 mod trig_polynomial;
 
+pub use crate::animation::{
+    AnimationOptions, MAX_ANIMATION_BYTES, MAX_ANIMATION_FRAMES, ModelAnimation, Motion, StillFrame,
+};
+pub use crate::drawing::{DrawingError, Label, LabelKind, ModelDrawing, Projection, Side};
 pub use crate::elimination::FactoredAccelerations;
 pub use crate::energy::{
     RigidBody, generalized_forces_of_force, generalized_forces_of_torque,

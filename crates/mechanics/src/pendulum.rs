@@ -13,6 +13,7 @@
 
 use symlab_cas::{Expr, Matrix, coord, rat, sym};
 
+use crate::drawing::{Label, ModelDrawing, Side};
 use crate::energy::{RigidBody, generalized_forces_of_force, inertia_tensor, rayleigh_term};
 use crate::error::MechanicsError;
 use crate::frames::{Frame, time_derivative};
@@ -103,6 +104,116 @@ pub struct PendulumOnCart {
     pub gravity: Expr,
     /// The links' parameters, link 1 first.
     pub links: Vec<LinkParameters>,
+    /// The cart's frame (at the inertial origin for a fixed cart).
+    pub cart_frame: Frame,
+    /// The frame of each link at its joint, z along the link, link 1 first.
+    pub link_frames: Vec<Frame>,
+}
+
+impl PendulumOnCart {
+    /// A drawing of the pendulum from its own frames, as the sheet's Figure 1.2 draws it for
+    /// two links: the track (`track_length` long along y_i from the inertial origin) and the
+    /// cart, each link with its joint, centre of gravity (or point mass), frame G_k, the angle
+    /// φ_k from z_i and the lengths l_k and l_Sk, and the cart position y. The end of the last
+    /// link is traced in animations.
+    ///
+    /// ```
+    /// use symlab_cas::sym;
+    /// use symlab_mechanics::*;
+    /// let config = PendulumConfig {
+    ///     n_links: 2,
+    ///     link_model: LinkModel::General,
+    ///     cart_drive: CartDrive::Acceleration,
+    ///     joint_friction: JointFriction::None,
+    /// };
+    /// let pendulum = pendulum_on_cart(&config)?;
+    /// let mut values = vec![(pendulum.cart_position, 0.5), (pendulum.angles[0], 0.3), (pendulum.angles[1], 0.8)];
+    /// for link in &pendulum.links {
+    ///     values.extend([(link.length, 0.4), (link.centre_distance, 0.2)]);
+    /// }
+    /// let svg = pendulum.drawing(1.0)?.to_svg(&values)?;
+    /// assert!(svg.contains("<title>"));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn drawing(&self, track_length: f64) -> Result<ModelDrawing, MechanicsError> {
+        let column = |y: f64, z: f64| -> Result<Matrix, MechanicsError> {
+            Ok(Matrix::column([
+                Expr::zero(),
+                Expr::float(y)?,
+                Expr::float(z)?,
+            ]))
+        };
+        let along_link = |distance: Expr| Matrix::column([Expr::zero(), Expr::zero(), distance]);
+        let (cart_width, cart_height) = (0.16 * track_length, 0.07 * track_length);
+        let axis_length = 0.09 * track_length;
+        let cart_point = self.cart_frame.origin().clone();
+        let moving_cart = self.cart_position_is_drawn();
+        let mut drawing = ModelDrawing::new(format!(
+            "The {}-link pendulum on a cart, drawn from its frames",
+            self.links.len()
+        ));
+        if moving_cart {
+            let rail_height = -cart_height / 2.0;
+            drawing = drawing
+                .ground(
+                    &column(0.0, rail_height)?,
+                    &column(track_length, rail_height)?,
+                )
+                .block(&cart_point, cart_width, cart_height)
+                .length(
+                    &column(0.0, rail_height)?,
+                    &self.cart_frame.point(&column(0.0, rail_height)?)?,
+                    Label::from(self.cart_position),
+                    Side::Right,
+                );
+        } else {
+            let half = track_length / 4.0;
+            drawing = drawing.ground(
+                &column(-half, -0.02 * track_length)?,
+                &column(half, -0.02 * track_length)?,
+            );
+        }
+        drawing = drawing.frame(&Frame::inertial(), "i", axis_length);
+        let upward = Frame::inertial().axis(Axis::Z);
+        let mut tip = cart_point;
+        for (k, (frame, link)) in self.link_frames.iter().zip(&self.links).enumerate() {
+            let joint = frame.origin().clone();
+            tip = frame.point(&along_link(link.length))?;
+            drawing = drawing.link(&joint, &tip).length(
+                &joint,
+                &tip,
+                Label::from(link.length),
+                Side::Right,
+            );
+            if link.centre_distance == link.length {
+                drawing = drawing.mass(&tip, Some(Label::from(link.mass)));
+            } else {
+                let centre = frame.point(&along_link(link.centre_distance))?;
+                drawing = drawing
+                    .centre_of_gravity(&centre, Some(Label::name(&format!("S_{}", k + 1))))
+                    .length(
+                        &joint,
+                        &centre,
+                        Label::from(link.centre_distance),
+                        Side::Left,
+                    );
+            }
+            drawing = drawing
+                .frame(frame, &format!("G{}", k + 1), axis_length)
+                .angle(&joint, &upward, &frame.axis(Axis::Z), self.angles[k])
+                .joint(&joint);
+        }
+        Ok(drawing.trace(&tip))
+    }
+
+    /// Whether the cart moves (and so has a position to draw).
+    fn cart_position_is_drawn(&self) -> bool {
+        self.cart_frame
+            .origin()
+            .entries()
+            .iter()
+            .any(|entry| entry.has(self.cart_position))
+    }
 }
 
 /// Generates the n-link pendulum on a cart described in the module documentation.
@@ -149,6 +260,7 @@ pub fn pendulum_on_cart(config: &PendulumConfig) -> Result<PendulumOnCart, Mecha
     let mut potential = Expr::zero();
     let mut dissipation = Expr::zero();
     let mut joint_frame = cart_frame.clone();
+    let mut link_frames = Vec::with_capacity(config.n_links);
     let mut previous_angle = Expr::zero();
     let mut previous_length = Expr::zero();
     for (&angle, link) in angles.iter().zip(&links) {
@@ -159,6 +271,7 @@ pub fn pendulum_on_cart(config: &PendulumConfig) -> Result<PendulumOnCart, Mecha
         );
         let offset = Matrix::column([Expr::zero(), Expr::zero(), previous_length]);
         joint_frame = joint_frame.child(&offset, &relative)?;
+        link_frames.push(joint_frame.clone());
         let thin_link = inertia_tensor(
             [link.inertia, link.inertia, Expr::zero()],
             [Expr::zero(), Expr::zero(), Expr::zero()],
@@ -224,6 +337,8 @@ pub fn pendulum_on_cart(config: &PendulumConfig) -> Result<PendulumOnCart, Mecha
         cart_mass,
         gravity,
         links,
+        cart_frame,
+        link_frames,
     })
 }
 
