@@ -56,6 +56,16 @@ pub enum Cell {
     },
 }
 
+/// One still frame of an animated figure: what renderers where nothing moves (the PDF) show
+/// instead of the animation, side by side with the other frames.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct FilmstripFrame {
+    /// The frame as a complete, static SVG document.
+    pub svg: String,
+    /// What the frame shows, e.g. its time `t = 1.20 s`.
+    pub label: String,
+}
+
 /// Where in the generated chapter program something happened, as the program itself sees it.
 /// The preprocessor maps the line back to the Markdown file.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -119,6 +129,16 @@ pub enum Record {
     Figure {
         /// The SVG source.
         svg: String,
+        /// Optional caption shown under the figure.
+        caption: Option<String>,
+    },
+    /// An animated figure: an SVG document that moves by itself (CSS or SMIL, no script), and
+    /// still frames of it for renderers where nothing moves.
+    AnimatedFigure {
+        /// The animated SVG source.
+        svg: String,
+        /// The still frames, in order.
+        still_frames: Vec<FilmstripFrame>,
         /// Optional caption shown under the figure.
         caption: Option<String>,
     },
@@ -290,6 +310,28 @@ mod tests {
                 StreamItem::Record(Record::ChapterEnd),
             ]
         );
+    }
+
+    #[test]
+    fn an_animated_figure_keeps_its_still_frames_through_the_stream() {
+        let record = Record::AnimatedFigure {
+            svg: "<svg><style>@keyframes a{}</style></svg>\n".into(),
+            still_frames: vec![
+                FilmstripFrame {
+                    svg: "<svg>0</svg>".into(),
+                    label: "t = 0.00 s".into(),
+                },
+                FilmstripFrame {
+                    svg: "<svg>1</svg>".into(),
+                    label: "t = 1.00 s".into(),
+                },
+            ],
+            caption: Some("A swing".into()),
+        };
+        let line = encode_record(&record);
+        assert_eq!(line.matches('\n').count(), 1, "one line: {line}");
+        assert!(line.contains("\"kind\":\"animated_figure\""));
+        assert_eq!(split_stream(&line), vec![StreamItem::Record(record)]);
     }
 
     #[test]

@@ -18,6 +18,7 @@
 #set heading(numbering: none)
 #show heading: set block(above: 1.5em, below: 0.9em)
 #show heading.where(level: 1): set text(size: 1.7em)
+#show heading.where(level: 1): it => counter(figure.where(kind: image)).update(0) + it
 #show heading.where(level: 2): set text(size: 1.35em)
 #show heading.where(level: 3): set text(size: 1.12em)
 #set list(indent: 0.8em)
@@ -119,12 +120,30 @@
   symlab-table-style(widths, align, header, body)
 }
 
-// A figure a block drew: the same SVG as in HTML, as wide as the text.
+// A figure a block drew: the same SVG as in HTML, as wide as the text. A figure with a caption
+// is numbered within its chapter, as the HTML page numbers it.
 #let symlab-figure(svg, caption: none) = figure(
   image(bytes(svg), format: "svg", width: 100%),
   caption: caption,
-  numbering: none,
-  supplement: none,
+  numbering: if caption == none { none } else { "1" },
+  supplement: if caption == none { none } else { [Figure] },
+)
+
+// An animated figure in print: its still frames side by side, each with its time under it.
+#let symlab-filmstrip(frames, caption: none) = figure(
+  grid(
+    columns: calc.min(frames.len(), 3),
+    column-gutter: 0.8em,
+    row-gutter: 0.8em,
+    ..frames.map(frame => stack(
+      spacing: 0.35em,
+      image(bytes(frame.at(0)), format: "svg", width: 100%),
+      align(center, text(size: 0.85em, frame.at(1))),
+    )),
+  ),
+  caption: caption,
+  numbering: if caption == none { none } else { "1" },
+  supplement: if caption == none { none } else { [Figure] },
 )
 
 #let symlab-image(path) = image(path, width: 100%)

@@ -1,15 +1,29 @@
-//! Figures: complete SVG documents shown below their block.
+//! Figures: complete SVG documents shown below their block, still or animated.
+//!
+//! An animated figure carries still frames as well: the HTML page shows the animation, the PDF
+//! the frames side by side (a filmstrip).
 //!
 //! **Invariant:** a figure holds the SVG text exactly as produced; renderers embed it without
 //! re-encoding, so the same input gives the same bytes in HTML and PDF.
 
-use symlab_outputs::Record;
+use symlab_mechanics::ModelAnimation;
+use symlab_outputs::{FilmstripFrame, Record};
 
 /// A figure given as an SVG document, with an optional caption.
+///
+/// ```
+/// use symlab::Figure;
+/// use symlab_outputs::Record;
+/// let figure = Figure::animated("<svg>moving</svg>", [("t = 0 s", "<svg>0</svg>"), ("t = 1 s", "<svg>1</svg>")])
+///     .caption("A motion");
+/// let Record::AnimatedFigure { still_frames, caption, .. } = figure.to_record() else { panic!() };
+/// assert_eq!((still_frames.len(), caption.as_deref()), (2, Some("A motion")));
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Figure {
     svg: String,
     caption: Option<String>,
+    still_frames: Vec<FilmstripFrame>,
 }
 
 impl Figure {
@@ -18,7 +32,38 @@ impl Figure {
         Figure {
             svg: svg.into(),
             caption: None,
+            still_frames: Vec::new(),
         }
+    }
+
+    /// An animated figure from its animated SVG and its still frames `(label, svg)`, which
+    /// the PDF shows side by side instead.
+    pub fn animated<Label: Into<String>, Svg: Into<String>>(
+        svg: impl Into<String>,
+        still_frames: impl IntoIterator<Item = (Label, Svg)>,
+    ) -> Figure {
+        Figure {
+            svg: svg.into(),
+            caption: None,
+            still_frames: still_frames
+                .into_iter()
+                .map(|(label, svg)| FilmstripFrame {
+                    svg: svg.into(),
+                    label: label.into(),
+                })
+                .collect(),
+        }
+    }
+
+    /// The animated figure of a model's animation ([`ModelDrawing::animate`](symlab_mechanics::ModelDrawing::animate)).
+    pub fn from_animation(animation: &ModelAnimation) -> Figure {
+        Figure::animated(
+            animation.svg.clone(),
+            animation
+                .still_frames
+                .iter()
+                .map(|frame| (frame.label.clone(), frame.svg.clone())),
+        )
     }
 
     /// Sets the caption shown under the figure.
@@ -34,9 +79,17 @@ impl Figure {
 
     /// The record that shows this figure.
     pub fn to_record(&self) -> Record {
-        Record::Figure {
-            svg: self.svg.clone(),
-            caption: self.caption.clone(),
+        if self.still_frames.is_empty() {
+            Record::Figure {
+                svg: self.svg.clone(),
+                caption: self.caption.clone(),
+            }
+        } else {
+            Record::AnimatedFigure {
+                svg: self.svg.clone(),
+                still_frames: self.still_frames.clone(),
+                caption: self.caption.clone(),
+            }
         }
     }
 }

@@ -2,7 +2,8 @@
 //!
 //! Every chapter of a symlab book is compiled into one program whose blocks run in order and
 //! share their variables. The program starts with `use symlab::prelude::*;` and shows its
-//! results with [`show!`] (any [`Typeset`] value, a [`Table`] or a [`Figure`]) and [`md!`]
+//! results with [`show!`] (any [`Typeset`] value, a [`Table`] or a [`Figure`], still or
+//! animated) and [`md!`]
 //! (prose with computed values). Those macros write structured records to the output channel
 //! (see [`report`]); the preprocessor turns them into HTML and PDF.
 //!
@@ -102,6 +103,10 @@ pub mod prelude {
         pendulum_on_cart, potential_energy, rayleigh_of_coordinates, rayleigh_term,
         relative_angle_form, rotational_kinetic_energy, skew_symmetry, time_derivative,
         translational_kinetic_energy, translational_velocity, trig_normal_form, zero_check,
+    };
+    // Drawings of a model from its frames, and animations of them from a simulation.
+    pub use symlab_mechanics::{
+        AnimationOptions, DrawingError, ModelAnimation, ModelDrawing, Motion, Projection, Side,
     };
     pub use symlab_plot::{LinePlot, Stroke, TrajectoryPlot3, plot, plot3};
 }

@@ -75,6 +75,7 @@ fn readable(record: &Record) -> String {
             format!("[table: {} columns, {} rows]\n", header.len(), rows.len())
         }
         Record::Figure { .. } => "[figure]\n".to_string(),
+        Record::AnimatedFigure { .. } => "[animated figure]\n".to_string(),
         Record::Failure { message, .. } => format!("error: {message}\n"),
         Record::ExpectedFailure { message } => format!("expected error: {message}\n"),
         Record::UnexpectedSuccess => "error: the block was expected to fail\n".to_string(),

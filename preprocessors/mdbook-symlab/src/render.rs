@@ -9,8 +9,9 @@
 //! Typst forms (the engine's own Typst printer, never converted from LaTeX). The exchange format:
 //! - the code as a fenced block with info string `rust,symlab-source` (the renderer may drop it);
 //! - each output as a fenced block with info string `symlab-typst` whose body is Typst markup,
-//!   calling only `symlab-equation`, `symlab-output`, `symlab-error`, `symlab-table` and
-//!   `symlab-figure`, which the PDF renderer defines;
+//!   calling only `symlab-equation`, `symlab-output`, `symlab-error`, `symlab-table`,
+//!   `symlab-figure` and `symlab-filmstrip` (an animated figure's still frames as an array of
+//!   `(svg, label)` pairs), which the PDF renderer defines;
 //! - an engine formula inside `md!` prose as the inline HTML comment
 //!   `<!--symlab-typst:MATH-->`, MATH being Typst math with `%`, `-`, `<`, `>` and newlines
 //!   percent-encoded (see [`encode_inline_typst`]);
@@ -216,6 +217,24 @@ fn render_record(record: &Record) -> Result<String, String> {
             html.push_str("</figure>");
             html
         }
+        Record::AnimatedFigure { svg, caption, .. } => {
+            // The pause control is a checkbox: the page's style sheet stops every animation of
+            // the figure while it is checked, without a script.
+            let svg: Vec<&str> = svg.lines().filter(|line| !line.trim().is_empty()).collect();
+            let mut html = format!(
+                "<figure class=\"symlab-figure symlab-animated\">\
+                 <label class=\"symlab-pause\"><input type=\"checkbox\"> <span>pause</span></label>\n{}",
+                svg.join("\n")
+            );
+            if let Some(caption) = caption {
+                html.push_str(&format!(
+                    "<figcaption>{}</figcaption>",
+                    escape_html(caption)
+                ));
+            }
+            html.push_str("</figure>");
+            html
+        }
         Record::ExpectedFailure { message } => {
             format!(
                 "<pre class=\"symlab-error\">error: {}</pre>",
@@ -309,6 +328,27 @@ fn render_pdf_outputs(shown: &[Shown]) -> String {
                 typst.push_str(&format!(
                     "#symlab-figure({}, caption: {})\n",
                     typst_string(svg),
+                    optional_string(caption.as_deref())
+                ));
+            }
+            Record::AnimatedFigure {
+                still_frames,
+                caption,
+                ..
+            } => {
+                let frames: Vec<String> = still_frames
+                    .iter()
+                    .map(|frame| {
+                        format!(
+                            "({}, {})",
+                            typst_string(&frame.svg),
+                            typst_string(&frame.label)
+                        )
+                    })
+                    .collect();
+                typst.push_str(&format!(
+                    "#symlab-filmstrip(({},), caption: {})\n",
+                    frames.join(", "),
                     optional_string(caption.as_deref())
                 ));
             }
@@ -444,6 +484,49 @@ mod tests {
             rendered.contains("```rust,ignore\nshow!(1);\n```"),
             "{rendered}"
         );
+    }
+
+    #[test]
+    fn an_animated_figure_is_an_animation_with_a_pause_control_in_html_and_a_filmstrip_in_pdf() {
+        let record = Record::AnimatedFigure {
+            svg: "<svg id=\"a\">\n\n<style>@keyframes a-f{}</style>\n<g class=\"f\"></g>\n</svg>\n"
+                .into(),
+            still_frames: vec![
+                symlab_outputs::FilmstripFrame {
+                    svg: "<svg>first</svg>".into(),
+                    label: "t = 0.00 s".into(),
+                },
+                symlab_outputs::FilmstripFrame {
+                    svg: "<svg>\"last\"</svg>".into(),
+                    label: "t = 2.00 s".into(),
+                },
+            ],
+            caption: Some("Two <swings>".into()),
+        };
+        let html = render_record(&record).unwrap();
+        assert!(html.contains("@keyframes a-f"), "{html}");
+        assert!(html.contains("<input type=\"checkbox\">"), "{html}");
+        assert!(
+            !html.contains("\n\n"),
+            "no blank line ends the raw HTML block: {html}"
+        );
+        assert!(
+            html.contains("<figcaption>Two &lt;swings&gt;</figcaption>"),
+            "{html}"
+        );
+        assert!(
+            !html.contains("first"),
+            "the still frames are for print only: {html}"
+        );
+        let block = block("```rust,symlab\nshow!(x);\n```\n");
+        let pdf = render_block(&block, &[Shown::Record { record }], Target::Pdf).unwrap();
+        assert!(
+            pdf.contains(
+                "#symlab-filmstrip(((\"<svg>first</svg>\", \"t = 0.00 s\"), (\"<svg>\\\"last\\\"</svg>\", \"t = 2.00 s\"),), caption: \"Two <swings>\")"
+            ),
+            "{pdf}"
+        );
+        assert!(!pdf.contains("keyframes"), "{pdf}");
     }
 
     #[test]
