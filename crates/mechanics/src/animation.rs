@@ -46,8 +46,8 @@ use symlab_cas::Expr;
 
 use crate::drawing::{DrawingError, ModelDrawing, evaluate_point};
 use crate::drawing_svg::{
-    BODY_COLOUR, Bounds, COORDINATE_COLOUR, FRAME_COLOUR, Ink, Page, Resolved, distance,
-    escape_xml, num,
+    BODY_COLOUR, Bounds, COORDINATE_COLOUR, FRAME_COLOUR, Ink, Page, Resolved, assign_angle_rings,
+    distance, escape_xml, num,
 };
 
 /// The colours of successive motions when several are overlaid.
@@ -178,7 +178,9 @@ impl ModelDrawing {
             .iter()
             .flat_map(|motion| motion.coordinates.iter().copied())
             .collect();
-        let static_layer = self.resolve(&base, |element| !element.moves_with(&all_coordinates))?;
+        let mut static_layer =
+            self.resolve(&base, |element| !element.moves_with(&all_coordinates))?;
+        assign_angle_rings(&mut static_layer);
         let mut frames: Vec<Vec<Vec<Resolved>>> = Vec::with_capacity(n_frames);
         let mut traces: Vec<Vec<[f64; 3]>> = vec![Vec::new(); motions.len()];
         for &time in &frame_times {

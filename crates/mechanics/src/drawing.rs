@@ -41,7 +41,7 @@
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
-use crate::drawing_svg::{Bounds, Ink, Page, Resolved, escape_xml};
+use crate::drawing_svg::{Bounds, Ink, Page, Resolved, assign_angle_rings, escape_xml};
 
 use symlab_cas::{Expr, Matrix, View, sym};
 
@@ -428,20 +428,20 @@ impl ModelDrawing {
         self
     }
 
-    /// A point mass, optionally labelled (with its mass parameter, say).
-    pub fn mass(mut self, at: &Matrix, label: Option<Label>) -> ModelDrawing {
+    /// A point mass, labelled (with its mass parameter, say).
+    pub fn mass(mut self, at: &Matrix, label: impl Into<Label>) -> ModelDrawing {
         self.elements.push(Element::Mass {
             at: at.clone(),
-            label,
+            label: Some(label.into()),
         });
         self
     }
 
-    /// The centre of gravity of a body, drawn with the usual quartered circle.
-    pub fn centre_of_gravity(mut self, at: &Matrix, label: Option<Label>) -> ModelDrawing {
+    /// The centre of gravity of a body, drawn with the usual quartered circle, labelled.
+    pub fn centre_of_gravity(mut self, at: &Matrix, label: impl Into<Label>) -> ModelDrawing {
         self.elements.push(Element::CentreOfGravity {
             at: at.clone(),
-            label,
+            label: Some(label.into()),
         });
         self
     }
@@ -538,7 +538,8 @@ impl ModelDrawing {
     /// depend on), as a complete SVG document.
     pub fn to_svg(&self, values: &[(Expr, f64)]) -> Result<String, DrawingError> {
         let values: HashMap<Expr, f64> = values.iter().copied().collect();
-        let resolved = self.resolve(&values, |_| true)?;
+        let mut resolved = self.resolve(&values, |_| true)?;
+        assign_angle_rings(&mut resolved);
         let mut bounds = Bounds::default();
         for element in &resolved {
             element.extend_bounds(&self.projection, &mut bounds);
@@ -653,12 +654,25 @@ mod tests {
         assert!(x2 < x1 - 100.0, "{x1} → {x2}");
         assert_eq!(y1, y2);
         // From up to left is counter-clockwise on the page: SVG sweep flag 0, arrow at the arm.
-        assert!(svg.contains("A34 34 0 0 0 "), "{svg}");
+        assert!(svg.contains("A40 40 0 0 0 "), "{svg}");
         // A negative angle turns the other way.
         let svg = drawing
             .to_svg(&[(phi, -std::f64::consts::FRAC_PI_2), (l, 1.0)])
             .unwrap();
-        assert!(svg.contains("A34 34 0 0 1 "), "{svg}");
+        assert!(svg.contains("A40 40 0 0 1 "), "{svg}");
+    }
+
+    #[test]
+    fn a_second_angle_at_the_same_vertex_goes_outside_the_first() {
+        let (phi, l, arm, tip) = one_arm();
+        let up = Frame::inertial().axis(Axis::Z);
+        let svg = ModelDrawing::new("two angles")
+            .link(arm.origin(), &tip)
+            .angle(arm.origin(), &up, &arm.axis(Axis::Z), phi)
+            .angle(arm.origin(), &up, &arm.axis(Axis::Y), sym("psi"))
+            .to_svg(&[(phi, 0.5), (l, 1.0)])
+            .unwrap();
+        assert!(svg.contains("A40 40 ") && svg.contains("A58 58 "), "{svg}");
     }
 
     #[test]

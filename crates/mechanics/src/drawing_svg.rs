@@ -17,6 +17,26 @@ use crate::drawing::{DrawingError, Element, Label, LabelKind, Projection, Side, 
 pub(crate) struct Resolved {
     element: Element,
     points: Vec<[f64; 3]>,
+    /// For an angle: how many angles drawn before it share its vertex (its arc goes outside
+    /// theirs, so the labels do not collide).
+    ring: usize,
+}
+
+/// Sets the ring of every angle: the number of earlier angles at the same vertex.
+pub(crate) fn assign_angle_rings(elements: &mut [Resolved]) {
+    let mut vertices: Vec<[f64; 3]> = Vec::new();
+    for element in elements.iter_mut() {
+        if let Element::Angle { .. } = element.element {
+            let vertex = element.points[0];
+            let same = |other: &[f64; 3]| {
+                (0..3).all(|axis| {
+                    (other[axis] - vertex[axis]).abs() <= 1e-9 * (1.0 + vertex[axis].abs())
+                })
+            };
+            element.ring = vertices.iter().filter(|other| same(other)).count();
+            vertices.push(vertex);
+        }
+    }
 }
 
 impl Resolved {
@@ -32,6 +52,7 @@ impl Resolved {
         Ok(Resolved {
             element: element.clone(),
             points,
+            ring: 0,
         })
     }
 
@@ -280,7 +301,7 @@ impl Resolved {
         while sweep <= -std::f64::consts::PI {
             sweep += 2.0 * std::f64::consts::PI;
         }
-        let radius = ANGLE_RADIUS;
+        let radius = ANGLE_RADIUS + 18.0 * self.ring as f64;
         let colour = label_colour(label);
         let start = [vertex[0] + radius * from[0], vertex[1] + radius * from[1]];
         let end = [vertex[0] + radius * to[0], vertex[1] + radius * to[1]];
@@ -398,7 +419,7 @@ impl Ink {
 /// Links are drawn this wide (page units).
 const LINK_WIDTH: f64 = 7.0;
 /// Radius of an angle's arc (page units).
-const ANGLE_RADIUS: f64 = 34.0;
+const ANGLE_RADIUS: f64 = 40.0;
 /// Links and blocks: a slate grey that reads on white and on dark backgrounds.
 pub(crate) const BODY_COLOUR: &str = "#8796ab";
 /// Frames: a mid blue.
@@ -411,7 +432,7 @@ const BACKGROUND_SAFE: &str = "#b8c2cf";
 const MARGIN: f64 = 44.0;
 /// The largest width and height of a drawing (page units, CSS pixels at 100 %).
 const MAX_WIDTH: f64 = 620.0;
-const MAX_HEIGHT: f64 = 460.0;
+const MAX_HEIGHT: f64 = 520.0;
 
 fn label_colour(label: &Label) -> &'static str {
     match label.kind {

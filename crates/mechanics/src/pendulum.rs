@@ -186,11 +186,11 @@ impl PendulumOnCart {
                 Side::Right,
             );
             if link.centre_distance == link.length {
-                drawing = drawing.mass(&tip, Some(Label::from(link.mass)));
+                drawing = drawing.mass(&tip, link.mass);
             } else {
                 let centre = frame.point(&along_link(link.centre_distance))?;
                 drawing = drawing
-                    .centre_of_gravity(&centre, Some(Label::name(&format!("S_{}", k + 1))))
+                    .centre_of_gravity(&centre, Label::name(&format!("S_{}", k + 1)))
                     .length(
                         &joint,
                         &centre,
