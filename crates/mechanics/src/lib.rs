@@ -48,7 +48,8 @@
 //! `trig_polynomial` (the fast representation of that form: derivation and energies run on it), `rotation`,
 //! `frames` (frames, points, velocities), `energy`, `lagrange`, `elimination` (the accelerations factored, for large models),
 //! `linearise`, `pendulum` (the
-//! n-link pendulum on a cart), `error`.
+//! n-link pendulum on a cart), `drawing` and `drawing_svg` (a model drawn from its own frames as
+//! SVG), `animation` (the drawing along a simulated motion), `error`.
 
 mod animation;
 mod drawing;

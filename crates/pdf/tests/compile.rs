@@ -36,6 +36,7 @@ let x = linsolve(&a, &b)?;
 #symlab-output("printed: \"quoted\" text")
 #symlab-table(("name", "value",), (("mass", $0.881$,),), caption: "A table")
 #symlab-figure("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200\" height=\"100\"><rect width=\"200\" height=\"100\" fill=\"#0072b2\"/></svg>", caption: "A figure")
+#symlab-filmstrip((("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"80\" height=\"60\"><circle cx=\"20\" cy=\"30\" r=\"9\"/></svg>", "t = 0.00 s"), ("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"80\" height=\"60\"><circle cx=\"60\" cy=\"30\" r=\"9\"/></svg>", "t = 1.00 s"),), caption: "A motion")
 #symlab-error("the block failed as expected")
 ```
 
@@ -127,7 +128,10 @@ fn a_processed_book_compiles_to_a_pdf_with_its_text() {
         "let x = linsolve(&a, &b)?;",
         "printed: \"quoted\" text",
         "A table",
-        "A figure",
+        "Figure 1: A figure",
+        "t = 0.00 s",
+        "t = 1.00 s",
+        "Figure 2: A motion",
         "error: the block failed as expected",
         "A footnote.",
         "A tip.",
