@@ -147,6 +147,10 @@ fn cases() -> Vec<(&'static str, Shown)> {
         case("sine_of_pi_fifth", sin(pi() / 5)),
         case("function_power", sin(x).pow(2) + cos(x).pow(2)),
         case(
+            "function_power_of_a_sum_and_in_a_fraction",
+            tan(x - y).pow(3) / cos(2 * x).pow(2) + sin(x).pow(-2),
+        ),
+        case(
             "coordinate_and_derivatives",
             phi_1 + phi_1.dot() + phi_1.ddot(),
         ),

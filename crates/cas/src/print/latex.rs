@@ -66,6 +66,15 @@ fn render_level(layout: &Layout, out: &mut String) {
             render(denominator, out);
             out.push('}');
         }
+        Layout::Power(..) if layout.as_power_of_trig_call().is_some() => {
+            if let Some((kind, args, exponent)) = layout.as_power_of_trig_call() {
+                out.push_str(function_name(kind));
+                out.push_str("^{");
+                render(exponent, out);
+                out.push('}');
+                parenthesised(args, out);
+            }
+        }
         Layout::Power(base, exponent) => {
             render(base, out);
             out.push_str("^{");

@@ -281,6 +281,28 @@ fn product_of(mut factors: Vec<Layout>) -> Layout {
     }
 }
 
+impl Layout {
+    /// The function and arguments of `sin(x)^n`, `cos(x)^n` or `tan(x)^n` with a whole
+    /// exponent n ≥ 2, which mathematics writes with the exponent on the name (cos²φ, and so
+    /// the LaTeX and Typst forms); `None` for every other shape. The plain form keeps
+    /// MATLAB's `cos(phi)^2`.
+    pub(crate) fn as_power_of_trig_call(&self) -> Option<(FunctionKind, &[Layout], &Layout)> {
+        let Layout::Power(base, exponent) = self else {
+            return None;
+        };
+        match (&**base, &**exponent) {
+            (
+                Layout::Call(
+                    kind @ (FunctionKind::Sin | FunctionKind::Cos | FunctionKind::Tan),
+                    args,
+                ),
+                Layout::Integer(digits),
+            ) if digits != "0" && digits != "1" => Some((*kind, args, exponent)),
+            _ => None,
+        }
+    }
+}
+
 /// `base^exponent` for a positive-looking exponent.
 fn power_layout(base: Expr, exponent: Expr) -> Layout {
     if exponent.is_one() {

@@ -71,6 +71,14 @@ fn render_level(layout: &Layout, out: &mut String) {
             out.push('/');
             render_operand(denominator, out, true);
         }
+        Layout::Power(..) if layout.as_power_of_trig_call().is_some() => {
+            if let Some((kind, args, exponent)) = layout.as_power_of_trig_call() {
+                out.push_str(function_name(kind));
+                out.push('^');
+                render(exponent, out);
+                render_arguments(args, out);
+            }
+        }
         Layout::Power(base, exponent) => {
             render(base, out);
             out.push('^');
@@ -88,14 +96,7 @@ fn render_level(layout: &Layout, out: &mut String) {
         }
         Layout::Call(kind, args) => {
             out.push_str(function_name(*kind));
-            out.push('(');
-            for (index, arg) in args.iter().enumerate() {
-                if index > 0 {
-                    out.push_str(", ");
-                }
-                render(arg, out);
-            }
-            out.push(')');
+            render_arguments(args, out);
         }
         Layout::Abs(inner) => {
             out.push_str("abs(");
@@ -114,12 +115,26 @@ fn render_level(layout: &Layout, out: &mut String) {
     }
 }
 
+/// Renders a call's arguments, in parentheses and separated by commas.
+fn render_arguments(args: &[Layout], out: &mut String) {
+    out.push('(');
+    for (index, arg) in args.iter().enumerate() {
+        if index > 0 {
+            out.push_str(", ");
+        }
+        render(arg, out);
+    }
+    out.push(')');
+}
+
 /// Renders an operand of `/` or `^`, in parentheses unless it is a single
 /// token (Typst drops these parentheses when it typesets the fraction or
 /// exponent).
 fn render_operand(layout: &Layout, out: &mut String, in_fraction: bool) {
     let single_token = match layout {
         Layout::Integer(_) => true,
+        // `sin^2(x)` is two atoms for Typst, the attached name and the group.
+        Layout::Power(..) if layout.as_power_of_trig_call().is_some() => false,
         // Attachments and calls bind tighter than `/` in Typst.
         Layout::Power(..)
         | Layout::Sqrt(_)
