@@ -31,34 +31,39 @@
 //! assert!(dt(energy).unwrap().has(phi_1.ddot()));
 //! ```
 //!
-//! Layout of the crate: `expr.rs` (the handle and node kinds), `arena.rs`
-//! (storage), `canonical.rs` (the construction rules, listed there as
-//! numbered steps), `order.rs` (the canonical order), `assume.rs` and
-//! `sign.rs` (assumptions and sign queries), `ops.rs` (operators and
-//! elementary functions), `calculus.rs`, `transform.rs`, `rebuild.rs`,
-//! `eval.rs`, `spot_check.rs` (numeric zero test, labelled as such),
-//! `parse.rs`, `equation.rs`, and `print/` (one layout step, four back
-//! ends).
+//! Layout of the crate, one folder per concept: `expression/` (the handle, the arena, numbers,
+//! assumptions and signs, the canonical rules in `canonical.rs` as numbered steps, order,
+//! operators, parsing, errors), `simplification/` (substitution and expansion, the bridge to
+//! polynomials in `kernels.rs`, rational forms, `simplify`, trigonometry, partial fractions),
+//! `calculus/` (derivatives, integrals, limits, series, vector calculus), `solve/` (algebraic
+//! equations, `dsolve/`, `vector_field.rs`), `transforms/` (Laplace and z), `matrix/` (linear
+//! algebra, `expm`, state-space models), `evaluation/` (numbers, `vpa`, the checks every result
+//! passes) and `print/` (one layout step, four back ends).
 
-mod arena;
-mod assume;
 mod calculus;
-mod canonical;
-mod constant;
-mod equation;
-mod error;
-mod eval;
-mod expr;
-mod number;
-mod ops;
-mod order;
-mod parse;
+mod evaluation;
+mod expression;
+mod matrix;
 mod print;
-mod rebuild;
-mod sign;
-mod spot_check;
-mod stack;
-mod transform;
+mod simplification;
+mod solve;
+mod transforms;
+
+// The crate root names every module directly, so that paths inside the crate stay short
+// (`crate::expr`, `crate::laplace`) whatever folder a module lives in.
+use calculus::{integrate, limit, series, vector_calculus};
+use evaluation::{spot_check, verify, vpa};
+use expression::{
+    arena, assume, canonical, constant, equation, error, expr, number, ops, order, parse, rebuild,
+    sign, stack,
+};
+use matrix::state_space;
+use simplification::{
+    kernels, partial_fractions, polynomial_parts, rational_function, rewrite, simplify, transform,
+    trig,
+};
+use solve::{dsolve, vector_field};
+use transforms::{laplace, ztransform};
 
 pub use crate::transform::{MAX_EXPANDED_TERMS, expanded_power_terms};
 
@@ -99,8 +104,6 @@ macro_rules! syms {
 }
 
 // linear algebra and solving
-mod matrix;
-mod solve;
 pub use crate::matrix::{
     Eigenpair, Eigenvalue, Matrix, MatrixError, PivotStructure, RowEchelon, jacobian,
 };
@@ -112,7 +115,6 @@ pub use crate::solve::{
 pub use crate::solve::{PolynomialSystem, SystemSolution};
 
 // ordinary differential equations
-mod dsolve;
 pub use crate::dsolve::{
     ClassifiedOdeSolution, InitialValues, OdeClass, OdeSolutionForm, dsolve_classified,
 };
@@ -122,28 +124,18 @@ pub use crate::dsolve::{
 };
 
 // Laplace transforms
-mod laplace;
 pub use crate::laplace::{LaplaceError, ilaplace, ilaplace_verified, laplace, laplace_verified};
 
 // results that carry the check they passed
-mod verify;
 pub use crate::verify::{Check, CheckMethod, Verified};
 
 // state-space models
-mod state_space;
 pub use crate::state_space::{StateSpace, ss};
 
 // an ODE as a first-order system
-mod vector_field;
 pub use crate::vector_field::{VectorField, VectorFieldError, ode_to_vector_field};
 
 // rational functions and simplification
-mod integrate;
-mod kernels;
-mod partial_fractions;
-mod rational_function;
-mod simplify;
-mod trig;
 pub use crate::integrate::{
     IntegrationError, integrate, integrate_definite, integrate_definite_verified,
     integrate_verified,
@@ -157,25 +149,18 @@ pub use crate::simplify::{
 };
 
 // series and limits
-mod series;
+pub use crate::limit::{Approach, Limit, LimitError, limit, limit_directed};
 pub use crate::series::{
     MAX_ORDER, SeriesCheck, SeriesError, SeriesExpansion, series, series_at_infinity, taylor,
 };
-mod limit;
-pub use crate::limit::{Approach, Limit, LimitError, limit, limit_directed};
 
 // vector calculus, coefficients and rewriting
-mod polynomial_parts;
-mod rewrite;
-mod vector_calculus;
 pub use crate::polynomial_parts::{CoefficientsError, coeffs, coeffs_with_terms, numden};
 pub use crate::rewrite::{RewriteError, RewriteTarget, rewrite};
 pub use crate::vector_calculus::{curl, divergence, gradient, hessian};
 
 // arbitrary-precision numbers
-mod vpa;
 pub use crate::vpa::{MAX_VPA_DIGITS, VpaError, VpaValue, vpa};
 
 // z-transforms
-mod ztransform;
 pub use crate::ztransform::{ZTransformError, iztrans, ztrans};

@@ -67,14 +67,14 @@ pub struct LongFile {
 /// so a module's length includes its `mod tests`.
 pub const LONG_FILES: &[LongFile] = &[
     LongFile {
-        path: "crates/cas/src/series.rs",
+        path: "crates/cas/src/calculus/series.rs",
         reason: "truncated Laurent-series arithmetic: the series type, its products, quotients \
                  and compositions with exp, log, sin, cos, atan and powers, and the check by \
                  derivatives share one private representation. To be split (the elementary \
                  function expansions apart from the arithmetic).",
     },
     LongFile {
-        path: "crates/cas/src/dsolve/classified.rs",
+        path: "crates/cas/src/solve/dsolve/classified.rs",
         reason: "one solver per class (linear, Bernoulli, separable, exact, Euler-Cauchy) over \
                  one shared context of equation, unknown and initial values. To be split, one \
                  file per class.",

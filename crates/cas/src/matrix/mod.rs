@@ -7,7 +7,7 @@
 //! `+ - *` panic with that same message, because a shape mismatch in a book block is a
 //! programming error like an out-of-range index.
 //!
-//! Submodules: `exact` (rational matrices: Bareiss determinant, incremental elimination),
+//! Submodules: `state_space` (the symbolic state-space model), `exact` (rational matrices: Bareiss determinant, incremental elimination),
 //! `berkowitz` (division-free determinant, characteristic polynomial and adjugate for symbolic
 //! entries), `elimination` (rank, rref, nullspace and inverse on top of both), `eigen`
 //! (eigenvalues and eigenvectors), `exponential` (the matrix exponential e^{At}), `print`
@@ -20,6 +20,7 @@ mod error;
 pub(crate) mod exact;
 mod exponential;
 mod print;
+pub(crate) mod state_space;
 
 use std::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
 

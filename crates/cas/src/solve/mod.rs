@@ -1,6 +1,7 @@
 //! Solving: linear systems `A·x = b` ([`linsolve`]), equations in unknowns ([`solve`]) and
 //! polynomial roots ([`roots`]), each with an outcome that says what was found and a
-//! substitution check ([`Verification`]).
+//! substitution check ([`Verification`]). Its folder also holds differential equations
+//! (`dsolve/`) and the reduction of an ODE to a first-order system (`vector_field.rs`).
 //!
 //! Invariant: an outcome is a value, not an error — "infinitely many solutions" and "no
 //! solution" are [`LinSolution`] variants with the ranks that explain them; errors are only
@@ -8,10 +9,12 @@
 //! determinant of one pivot block as their only denominator (see `matrix::elimination`), so
 //! solving never divides by an entry that merely happened to be a pivot.
 
+pub(crate) mod dsolve;
 mod equations;
 mod polynomial_system;
 mod print;
 mod roots;
+pub(crate) mod vector_field;
 mod verify;
 
 use thiserror::Error;

@@ -1,5 +1,7 @@
-//! Differentiation: `diff` with respect to a symbol or an undefined-function
-//! value, `dt` (total time derivative) and generalized coordinates.
+//! Calculus. This module: differentiation, `diff` with respect to a symbol or an
+//! undefined-function value, `dt` (total time derivative) and generalized coordinates; its
+//! folder also holds integrals (`integrate.rs`), limits (`limit.rs`), series (`series.rs`) and
+//! vector calculus (`vector_calculus.rs`).
 //!
 //! Invariant: the derivative is computed by the sum, product, power and chain
 //! rules on the canonical form, so `diff` never changes the value it
@@ -8,6 +10,11 @@
 //! coordinates `q = q(t)`. Differentiating with respect to a value such as `q̇`
 //! treats it as an independent variable, as Lagrange's equations require for
 //! `∂L/∂q̇`.
+
+pub(crate) mod integrate;
+pub(crate) mod limit;
+pub(crate) mod series;
+pub(crate) mod vector_calculus;
 
 use std::collections::HashMap;
 

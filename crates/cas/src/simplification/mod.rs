@@ -1,0 +1,15 @@
+//! Simplification: structural transformations (`subs`, `expand`, `collect`), the bridge from
+//! expressions to polynomials in kernels, rational normal forms, `simplify`, the trigonometric
+//! normal form, partial fractions, coefficients and rewriting.
+//!
+//! Invariant: every transformation returns an expression equal in value to its input;
+//! `kernels.rs` is the one place an expression becomes a polynomial.
+
+pub(crate) mod kernels;
+pub(crate) mod partial_fractions;
+pub(crate) mod polynomial_parts;
+pub(crate) mod rational_function;
+pub(crate) mod rewrite;
+pub(crate) mod simplify;
+pub(crate) mod transform;
+pub(crate) mod trig;
