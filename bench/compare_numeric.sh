@@ -25,8 +25,8 @@ if ! "$venv/bin/python" -c "import sympy, numpy, scipy" 2>/dev/null; then
 fi
 
 load_start="$(cut -d' ' -f1-3 /proc/loadavg)"
-echo "== cargo bench -p symlab-numeric --bench double_pendulum_ode (one shot)" >&2
-SYMLAB_ODE_ONE_SHOT=1 cargo bench -p symlab-numeric --bench double_pendulum_ode >"$out/rust.jsonl"
+echo "== cargo bench -p symlab-mechanics --bench double_pendulum_ode (one shot)" >&2
+SYMLAB_ODE_ONE_SHOT=1 cargo bench -p symlab-mechanics --bench double_pendulum_ode >"$out/rust.jsonl"
 echo "== bench/numeric/scipy_double_pendulum.py" >&2
 "$venv/bin/python" bench/numeric/scipy_double_pendulum.py >"$out/scipy.jsonl"
 load_end="$(cut -d' ' -f1-3 /proc/loadavg)"

@@ -1,4 +1,4 @@
-"""The double pendulum of crates/numeric/benches/double_pendulum_ode.rs with scipy:
+"""The double pendulum of crates/mechanics/benches/double_pendulum_ode.rs with scipy:
 solve_ivp RK45 for 100 s at rtol 1e-8, atol 1e-10, with two right-hand sides:
 
 - `sympy lambdify`: the accelerations q'' = M^-1 f by Cramer's rule derived in SymPy from M and

@@ -105,7 +105,8 @@ macro_rules! syms {
 
 // linear algebra and solving
 pub use crate::matrix::{
-    Eigenpair, Eigenvalue, Matrix, MatrixError, PivotStructure, RowEchelon, jacobian,
+    Eigenpair, Eigenvalue, MAX_MINOR_EXPANSION_SIZE, Matrix, MatrixError, PivotStructure,
+    RowEchelon, jacobian,
 };
 pub use crate::solve::{
     LinSolution, LinearSystemAnalysis, PolynomialRoots, Root, RootValue, RootsError, SolveError,

@@ -525,15 +525,12 @@ pub(crate) fn cramer(
     right_hand_side: &Matrix,
     context: &'static str,
 ) -> Result<(Matrix, Expr), MechanicsError> {
-    let n = mass_matrix.n_rows();
-    let (determinant, adjugate) = if n <= MAX_LAPLACE_SIZE {
-        let mut minors = MinorDeterminants::new(mass_matrix);
-        let all = (1u64 << n) - 1;
-        (minors.determinant(all, all)?, minors.adjugate()?)
+    let (determinant, adjugate) = if mass_matrix.n_rows() <= MAX_LAPLACE_SIZE {
+        mass_matrix.determinant_and_adjugate_by_minors(shared_trig_normal_form())?
     } else {
         (
             trig_normal_form(mass_matrix.det()?)?,
-            adjugate_by_berkowitz(mass_matrix)?,
+            mass_matrix.adjugate()?.map(shared_trig_normal_form())?,
         )
     };
     if determinant.is_zero() {
@@ -545,106 +542,10 @@ pub(crate) fn cramer(
     Ok((numerators, determinant))
 }
 
-/// The largest matrix whose minors [`MinorDeterminants`] expands (there are at most C(2n, n)
-/// of them, 184 756 for n = 10); larger matrices use the engine's Berkowitz determinant for
-/// each cofactor.
+/// The largest mass matrix whose adjugate comes from memoised minors in the trig normal form
+/// (there are at most C(2n, n) of them, 184 756 for n = 10); larger ones take each cofactor's
+/// Berkowitz determinant and reduce it afterwards.
 const MAX_LAPLACE_SIZE: usize = 10;
-
-/// Determinants of the minors of one square matrix by Laplace expansion along the first
-/// remaining row, memoised by (row set, column set) and reduced to the trig normal form at
-/// every step, so the intermediate expressions stay as small as the normal form makes them.
-/// The cofactors of the adjugate share most of their minors.
-struct MinorDeterminants<'a> {
-    matrix: &'a Matrix,
-    memo: std::collections::HashMap<(u64, u64), Expr>,
-}
-
-impl<'a> MinorDeterminants<'a> {
-    fn new(matrix: &'a Matrix) -> MinorDeterminants<'a> {
-        MinorDeterminants {
-            matrix,
-            memo: std::collections::HashMap::new(),
-        }
-    }
-
-    /// The determinant of the submatrix with the rows and columns whose bits are set (as
-    /// many of each).
-    fn determinant(&mut self, rows: u64, cols: u64) -> Result<Expr, MechanicsError> {
-        if rows == 0 {
-            return Ok(Expr::one());
-        }
-        if let Some(&known) = self.memo.get(&(rows, cols)) {
-            return Ok(known);
-        }
-        let n = self.matrix.n_rows();
-        let first_row = rows.trailing_zeros() as usize;
-        let remaining_rows = rows & !(1u64 << first_row);
-        let mut terms = Vec::new();
-        let mut sign = 1;
-        for col in (0..n).filter(|&c| cols >> c & 1 == 1) {
-            let entry = self.matrix[(first_row, col)];
-            if !entry.is_zero() {
-                let minor = self.determinant(remaining_rows, cols & !(1u64 << col))?;
-                terms.push(entry.try_mul(minor)?.try_mul(Expr::integer(sign))?);
-            }
-            sign = -sign;
-        }
-        let value = trig_normal_form(symlab_cas::try_sum(&terms)?)?;
-        self.memo.insert((rows, cols), value);
-        Ok(value)
-    }
-
-    /// The adjugate (transposed cofactor matrix), `A·adj(A) = det(A)·I`.
-    fn adjugate(&mut self) -> Result<Matrix, MechanicsError> {
-        let n = self.matrix.n_rows();
-        let all = (1u64 << n) - 1;
-        adjugate_from_minors(n, |row, col| {
-            self.determinant(all & !(1u64 << row), all & !(1u64 << col))
-        })
-    }
-}
-
-/// The adjugate of an n×n matrix from its minors: `adj(A)[col][row] = (−1)^(row+col)·m(row, col)`
-/// with `m(row, col) = minor_determinant(row, col)`, the determinant of A without that row and
-/// column. Both ways of computing the minors ([`MinorDeterminants`], Berkowitz) assemble the
-/// adjugate here.
-fn adjugate_from_minors(
-    n: usize,
-    mut minor_determinant: impl FnMut(usize, usize) -> Result<Expr, MechanicsError>,
-) -> Result<Matrix, MechanicsError> {
-    let mut entries = vec![Expr::zero(); n * n];
-    for row in 0..n {
-        for col in 0..n {
-            let minor = minor_determinant(row, col)?;
-            entries[col * n + row] = if (row + col) % 2 == 0 {
-                minor
-            } else {
-                minor.try_mul(Expr::integer(-1))?
-            };
-        }
-    }
-    let rows: Vec<Vec<Expr>> = entries.chunks(n).map(<[Expr]>::to_vec).collect();
-    Ok(Matrix::try_from_rows(rows)?)
-}
-
-/// The adjugate (transposed cofactor matrix) of a square matrix, `A·adj(A) = det(A)·I`, each
-/// cofactor by the engine's (Berkowitz) determinant, for matrices too large for
-/// [`MinorDeterminants`].
-fn adjugate_by_berkowitz(matrix: &Matrix) -> Result<Matrix, MechanicsError> {
-    let n = matrix.n_rows();
-    if n == 1 {
-        return Ok(Matrix::identity(1));
-    }
-    adjugate_from_minors(n, |row, col| {
-        let keep_rows: Vec<usize> = (0..n).filter(|&r| r != row).collect();
-        let keep_cols: Vec<usize> = (0..n).filter(|&c| c != col).collect();
-        // The selection is in range by construction; were it not, the entry stays zero.
-        match matrix.select(&keep_rows, &keep_cols) {
-            Some(minor) => Ok(trig_normal_form(minor.det()?)?),
-            None => Ok(Expr::zero()),
-        }
-    })
-}
 
 /// The nonlinear state space `ẋ = F(x, u)`, `y = h(x, u)` with `x = [qᵀ q̇ᵀ]ᵀ` (1.28), held as
 /// `M(q)·q̈ = f(q, q̇, u)` so that nothing is inverted until asked for.
@@ -737,26 +638,25 @@ impl StateSpaceModel {
     }
 
     /// `F(x, u)` at numbers: `values` gives every state, input and parameter; `M·q̈ = f` is
-    /// solved by Gaussian elimination with partial pivoting (Golub and Van Loan, *Matrix
-    /// Computations*, §3.4).
+    /// solved by the numeric crate's LU with partial pivoting ([`symlab_numeric::solve_mass_matrix`]).
     pub fn eval_rhs(&self, values: &HashMap<Expr, f64>) -> Result<Vec<f64>, MechanicsError> {
-        let n = self.coordinates.len();
-        let mut mass = vec![vec![0.0; n]; n];
-        for (row, mass_row) in mass.iter_mut().enumerate() {
-            for (col, entry) in mass_row.iter_mut().enumerate() {
-                *entry = self.mass_matrix[(row, col)].eval_f64(values)?;
-            }
-        }
+        let mass = self
+            .mass_matrix
+            .entries()
+            .iter()
+            .map(|entry| entry.eval_f64(values))
+            .collect::<Result<Vec<_>, _>>()?;
         let forces = self
             .remaining_terms
             .entries()
             .iter()
             .map(|entry| entry.eval_f64(values))
             .collect::<Result<Vec<_>, _>>()?;
-        let accelerations =
-            solve_dense(mass, forces).ok_or(MechanicsError::SingularMassMatrix {
+        let accelerations = symlab_numeric::solve_mass_matrix(&mass, &forces).map_err(|_| {
+            MechanicsError::SingularMassMatrix {
                 context: "the numeric right-hand side at the given state",
-            })?;
+            }
+        })?;
         let mut rhs = self
             .coordinates
             .iter()
@@ -774,39 +674,6 @@ impl StateSpaceModel {
             .map(|output| output.eval_f64(values))
             .collect::<Result<Vec<_>, _>>()?)
     }
-}
-
-/// Solves `a·x = b` for a dense square `a` by Gaussian elimination with partial pivoting;
-/// `None` if a pivot is (numerically) zero.
-pub(crate) fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
-    let n = b.len();
-    let scale = a
-        .iter()
-        .flatten()
-        .fold(0.0_f64, |largest, value| largest.max(value.abs()));
-    for column in 0..n {
-        let pivot_row =
-            (column..n).max_by(|&i, &j| a[i][column].abs().total_cmp(&a[j][column].abs()))?;
-        if a[pivot_row][column].abs() <= f64::EPSILON * scale * n as f64 {
-            return None;
-        }
-        a.swap(column, pivot_row);
-        b.swap(column, pivot_row);
-        for row in column + 1..n {
-            let factor = a[row][column] / a[column][column];
-            let pivot = a[column].clone();
-            for (target, &above) in a[row][column..].iter_mut().zip(&pivot[column..]) {
-                *target -= factor * above;
-            }
-            b[row] -= factor * b[column];
-        }
-    }
-    let mut x = vec![0.0; n];
-    for row in (0..n).rev() {
-        let known: f64 = (row + 1..n).map(|k| a[row][k] * x[k]).sum();
-        x[row] = (b[row] - known) / a[row][row];
-    }
-    Some(x)
 }
 
 #[cfg(test)]
@@ -951,6 +818,8 @@ mod tests {
         ));
     }
 
+    /// The mass-matrix route (memoised minors in the trig normal form) and the Berkowitz
+    /// cofactors agree, and `M·adj(M) = det(M)·I` once reduced.
     #[test]
     fn both_adjugates_agree_and_invert_up_to_the_determinant() {
         let [a, b, c] = [coord("q_1"), coord("q_2"), sym("c")];
@@ -959,23 +828,13 @@ mod tests {
             [cos(a - b), 2 * c, 0],
             [sin(a), 0, c * cos(b).pow(2)]
         ];
-        let mut minors = MinorDeterminants::new(&matrix);
-        let by_laplace = minors.adjugate().unwrap();
-        let by_berkowitz = adjugate_by_berkowitz(&matrix).unwrap();
-        assert_eq!(by_laplace, by_berkowitz);
-        let determinant = minors.determinant(0b111, 0b111).unwrap();
-        let product = (&matrix * &by_laplace).map(trig_normal_form).unwrap();
+        let (determinant, by_minors) = matrix
+            .determinant_and_adjugate_by_minors(trig_normal_form)
+            .unwrap();
+        let by_berkowitz = matrix.adjugate().unwrap().map(trig_normal_form).unwrap();
+        assert_eq!(by_minors.map(trig_normal_form).unwrap(), by_berkowitz);
+        let product = (&matrix * &by_minors).map(trig_normal_form).unwrap();
         let scaled_identity = Matrix::identity(3).try_scale(determinant).unwrap();
         assert_eq!(product, scaled_identity);
-    }
-
-    #[test]
-    fn dense_solve_matches_a_hand_solution() {
-        let x = solve_dense(vec![vec![0.0, 2.0], vec![4.0, 1.0]], vec![2.0, 9.0]).unwrap();
-        assert!(
-            (x[0] - 2.0).abs() < 1e-15 && (x[1] - 1.0).abs() < 1e-15,
-            "{x:?}"
-        );
-        assert!(solve_dense(vec![vec![1.0, 2.0], vec![2.0, 4.0]], vec![1.0, 1.0]).is_none());
     }
 }

@@ -48,7 +48,7 @@ mod ode;
 mod vpasolve;
 
 pub use compiled::{CompiledFunction, Evaluator};
-pub use mass_matrix::{LinearSystem, MassMatrixModel};
+pub use mass_matrix::{LinearSystem, MassMatrixModel, solve_mass_matrix};
 pub use nalgebra;
 pub use nalgebra::{Complex, DMatrix};
 pub use ode::{OdeMethod, OdeOptions, Trajectory, integrate_ode, ode23s, ode45};

@@ -193,21 +193,42 @@ impl<'a> Workspace<'a> {
             .eval_into(&self.leaves, &mut self.mass_entries)?;
         self.force_evaluator
             .eval_into(&self.leaves, &mut self.force_entries)?;
-        let mass = DMatrix::from_row_slice(n, n, &self.mass_entries);
-        let forces = DVector::from_column_slice(&self.force_entries);
-        let accelerations = mass
-            .lu()
-            .solve(&forces)
-            .filter(|solution| solution.iter().all(|value| value.is_finite()))
-            .ok_or_else(|| NumericError::Singular {
-                size: n,
-                condition_number: "infinite (a zero pivot in the LU factorisation of M(q))"
-                    .to_string(),
-            })?;
+        let accelerations = solve_mass_matrix(&self.mass_entries, &self.force_entries)?;
         derivative[..n].copy_from_slice(&state[n..]);
-        derivative[n..].copy_from_slice(accelerations.as_slice());
+        derivative[n..].copy_from_slice(&accelerations);
         Ok(())
     }
+}
+
+/// The accelerations `q̈` of `M·q̈ = f` at one state, with `M` given row by row
+/// (`mass_entries.len() = n²` for `n = forces.len()`), by LU with partial pivoting; an error if
+/// `M` is singular there (a zero pivot or a non-finite result) or the lengths do not fit.
+///
+/// ```
+/// // M = [[0, 2], [4, 1]], f = [2, 9]: q̈ = (2, 1) by hand.
+/// let accelerations = symlab_numeric::solve_mass_matrix(&[0.0, 2.0, 4.0, 1.0], &[2.0, 9.0]).unwrap();
+/// assert!((accelerations[0] - 2.0).abs() < 1e-15 && (accelerations[1] - 1.0).abs() < 1e-15);
+/// assert!(symlab_numeric::solve_mass_matrix(&[1.0, 2.0, 2.0, 4.0], &[1.0, 1.0]).is_err());
+/// ```
+pub fn solve_mass_matrix(mass_entries: &[f64], forces: &[f64]) -> Result<Vec<f64>, NumericError> {
+    let n = forces.len();
+    if mass_entries.len() != n * n {
+        return Err(NumericError::ShapeMismatch {
+            a_shape: (mass_entries.len() / n.max(1), n),
+            b_shape: (n, 1),
+        });
+    }
+    let mass = DMatrix::from_row_slice(n, n, mass_entries);
+    let forces = DVector::from_column_slice(forces);
+    let accelerations = mass
+        .lu()
+        .solve(&forces)
+        .filter(|solution| solution.iter().all(|value| value.is_finite()))
+        .ok_or_else(|| NumericError::Singular {
+            size: n,
+            condition_number: "infinite (a zero pivot in the LU factorisation of M(q))".to_string(),
+        })?;
+    Ok(accelerations.as_slice().to_vec())
 }
 
 /// A linear model `ẋ = A·x + B·u` with numeric matrices, e.g. a linearisation in Δx, Δu.

@@ -1,5 +1,5 @@
-//! Division-free determinant, characteristic polynomial and adjugate for matrices with
-//! symbolic entries, by Berkowitz's algorithm.
+//! Division-free determinant and characteristic polynomial for matrices with symbolic
+//! entries, by Berkowitz's algorithm (the adjugate's cofactors use it, in `cofactors.rs`).
 //!
 //! Invariant: nothing here divides. Every intermediate value is a sum of products of the
 //! entries, kept expanded, so a determinant of polynomial entries is a polynomial and no
@@ -67,35 +67,6 @@ pub(crate) fn determinant(matrix: &Matrix) -> Result<Expr, MathError> {
     } else {
         last.try_mul(Expr::integer(-1))?.expand()
     }
-}
-
-/// The adjugate (transposed cofactor matrix), so that `A·adj(A) = det(A)·I`, each entry an
-/// expanded division-free determinant of a minor.
-pub(crate) fn adjugate(matrix: &Matrix) -> Result<Matrix, MathError> {
-    let n = matrix.n_rows();
-    if n == 1 {
-        return Ok(Matrix::identity(1));
-    }
-    let mut entries = vec![Expr::zero(); n * n];
-    for row in 0..n {
-        for col in 0..n {
-            let keep_rows: Vec<usize> = (0..n).filter(|&r| r != row).collect();
-            let keep_cols: Vec<usize> = (0..n).filter(|&c| c != col).collect();
-            let minor = matrix
-                .select(&keep_rows, &keep_cols)
-                .unwrap_or_else(|| Matrix::zeros(n - 1, n - 1));
-            let cofactor = determinant_any(&minor)?;
-            let signed = if (row + col) % 2 == 0 {
-                cofactor
-            } else {
-                cofactor.try_mul(Expr::integer(-1))?
-            };
-            // adj(A)[col][row] = cofactor(row, col).
-            entries[col * n + row] = signed;
-        }
-    }
-    let rows: Vec<Vec<Expr>> = entries.chunks(n).map(<[Expr]>::to_vec).collect();
-    Ok(Matrix::from_rows(rows))
 }
 
 /// The determinant of a square matrix: Bareiss for exact numbers, Berkowitz otherwise.

@@ -18,9 +18,9 @@ use crate::error::MathError;
 use symlab_poly::Rational;
 
 use crate::expr::{Expr, View};
-use crate::matrix::berkowitz;
 use crate::matrix::exact::{IncrementalPivots, RationalMatrix};
 use crate::matrix::{Matrix, MatrixError};
+use crate::matrix::{berkowitz, cofactors};
 
 /// Which rows of a matrix are independent and which columns hold the pivots.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -138,7 +138,7 @@ pub(crate) fn solve_with_block(
             rank: block.rank()?,
         });
     }
-    let numerators = berkowitz::adjugate(block)?.try_mul(right_hand_sides)?;
+    let numerators = cofactors::adjugate_by_determinants(block)?.try_mul(right_hand_sides)?;
     Ok(numerators.map(|numerator| over_determinant(numerator, determinant))?)
 }
 
@@ -346,7 +346,8 @@ impl Matrix {
                     .unwrap_or_else(|| Matrix::zeros(pivots.rank, 1));
                 match symbolic_determinant {
                     Some(determinant) => {
-                        let adjugate_part = berkowitz::adjugate(&block)?.try_mul(&column)?;
+                        let adjugate_part =
+                            cofactors::adjugate_by_determinants(&block)?.try_mul(&column)?;
                         vector[free] = determinant;
                         for (index, &pivot_col) in pivots.pivot_columns.iter().enumerate() {
                             vector[pivot_col] = adjugate_part.entries()[index]

@@ -7,13 +7,16 @@
 //! `+ - *` panic with that same message, because a shape mismatch in a book block is a
 //! programming error like an out-of-range index.
 //!
-//! Submodules: `state_space` (the symbolic state-space model), `exact` (rational matrices: Bareiss determinant, incremental elimination),
-//! `berkowitz` (division-free determinant, characteristic polynomial and adjugate for symbolic
-//! entries), `elimination` (rank, rref, nullspace and inverse on top of both), `eigen`
+//! Submodules: `state_space` (the symbolic state-space model), `exact` (rational matrices:
+//! Bareiss determinant, incremental elimination), `berkowitz` (division-free determinant and
+//! characteristic polynomial for symbolic entries), `cofactors` (the adjugate, by Berkowitz
+//! cofactors or by memoised minors under a normal form), `elimination` (rank, rref, nullspace and inverse on top of both), `eigen`
 //! (eigenvalues and eigenvectors), `exponential` (the matrix exponential e^{At}), `print`
 //! (LaTeX, Typst and plain text).
 
 mod berkowitz;
+mod cofactors;
+pub use cofactors::MAX_MINOR_EXPANSION_SIZE;
 mod eigen;
 pub(crate) mod elimination;
 mod error;

@@ -9,7 +9,7 @@
 //! unexpanded) → `CompiledFunction`. Before timing,
 //! the two right-hand sides are checked to agree at a sample state.
 //!
-//! `cargo bench -p symlab-numeric --bench double_pendulum_ode` gives divan's medians;
+//! `cargo bench -p symlab-mechanics --bench double_pendulum_ode` gives divan's medians;
 //! `SYMLAB_ODE_ONE_SHOT=1` set prints, for each right-hand side, one JSON line with the seconds
 //! of one integration, the number of right-hand-side evaluations and the final state, which
 //! `bench/compare_numeric.sh` compares with scipy.
@@ -22,7 +22,8 @@ use symlab_cas::{Expr, sym};
 use symlab_mechanics::{CartDrive, JointFriction, LinkModel, PendulumConfig, pendulum_on_cart};
 use symlab_numeric::{CompiledFunction, OdeOptions, Trajectory, integrate_ode};
 
-#[path = "common/double_pendulum.rs"]
+// The hand-written right-hand side is shared with the numeric crate's `pendulum_rhs` benchmark.
+#[path = "../../numeric/benches/common/double_pendulum.rs"]
 mod double_pendulum;
 use double_pendulum::*;
 
