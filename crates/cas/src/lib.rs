@@ -83,7 +83,8 @@ pub use crate::ops::{
 };
 pub use crate::parse::{MAX_DEPTH, Parsed, parse, parse_expr, parse_with};
 pub use crate::print::{
-    DISPLAY_LINE_WIDTH, print_input, print_latex, print_latex_display, print_plain, print_typst,
+    DISPLAY_LINE_WIDTH, print_input, print_latex, print_latex_aligned_equations,
+    print_latex_display, print_plain, print_typst, print_typst_aligned_equations,
     print_typst_display,
 };
 pub use crate::sign::{SignOutcome, is_real, sign_of};

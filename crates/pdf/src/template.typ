@@ -11,6 +11,8 @@
 #set text(font: "New Computer Modern", size: settings.font-size, lang: settings.language)
 #set par(justify: true, leading: 0.62em, spacing: 1.1em)
 #show math.equation: set text(font: "New Computer Modern Math")
+// A list of aligned equations (a matrix shown entry by entry) may continue on the next page.
+#show math.equation.where(block: true): set block(breakable: true)
 #show raw: set text(font: "DejaVu Sans Mono", size: 0.82em)
 #show link: it => {
   if type(it.dest) == str { underline(stroke: 0.4pt + luma(150), offset: 2pt, it) } else { it }

@@ -247,19 +247,49 @@ pub fn show_value<T: Show + ?Sized>(label: Option<&dyn AsRef<str>>, value: &T) {
     emit(&value.to_record(label.map(|label| label.as_ref())));
 }
 
-/// Shows the entries of `matrix` one per line as `name_ij = entry` (`name_i` for a column or a
-/// row), for matrices too wide to read as one formula: each entry is then a display formula of
-/// its own, which the page breaks across lines where it is long. Zero entries are left out, and
-/// a last line says so when there were any.
+/// Shows the entries of `matrix` as one display of aligned equations `name_ij = entry`
+/// (`name_i` for a column or a row), for matrices too wide to read as one formula: the equals
+/// signs stand under one another and a long entry continues on indented lines, broken at + or
+/// −. Zero entries are left out, and a last line says so when there were any.
 pub fn show_entries(name: &str, matrix: &symlab_cas::Matrix) {
     let labelled = labelled_entries(name, matrix);
     let n_zero = matrix.n_rows() * matrix.n_cols() - labelled.len();
-    for (label, entry) in &labelled {
-        show_value(Some(label), entry);
+    if !labelled.is_empty() {
+        emit(&Record::Math {
+            label: None,
+            formula: aligned_entries_formula(&labelled),
+        });
     }
     if n_zero > 0 {
         let text = format!("The other {n_zero} entries of {name} are 0.");
         show_value(None, text.as_str());
+    }
+}
+
+/// The labelled entries as one formula of aligned equations, in LaTeX, Typst and text (one
+/// equation per line).
+fn aligned_entries_formula(labelled: &[(String, symlab_cas::Expr)]) -> Formula {
+    let labels: Vec<Formula> = labelled
+        .iter()
+        .map(|(label, _)| label_formula(label))
+        .collect();
+    let rows = |pick: fn(&Formula) -> &String| -> Vec<(String, symlab_cas::Expr)> {
+        labels
+            .iter()
+            .zip(labelled)
+            .map(|(label, (_, entry))| (pick(label).clone(), *entry))
+            .collect()
+    };
+    let width = symlab_cas::DISPLAY_LINE_WIDTH;
+    Formula {
+        latex: symlab_cas::print_latex_aligned_equations(&rows(|label| &label.latex), width),
+        typst: symlab_cas::print_typst_aligned_equations(&rows(|label| &label.typst), width),
+        text: labels
+            .iter()
+            .zip(labelled)
+            .map(|(label, (_, entry))| format!("{} = {}", label.text, entry.to_plain()))
+            .collect::<Vec<_>>()
+            .join("\n"),
     }
 }
 
@@ -295,7 +325,36 @@ pub fn labelled_entries(
 mod entry_tests {
     use symlab_cas::{Expr, Matrix, sym};
 
-    use super::labelled_entries;
+    use super::{aligned_entries_formula, labelled_entries};
+
+    /// The entries of a matrix form one aligned display: one `&=` per entry, rows separated by
+    /// line breaks, a long entry continued on indented lines that start with their sign.
+    #[test]
+    fn entries_are_shown_as_one_block_of_aligned_equations() {
+        let [a, b] = [sym("a"), sym("b")];
+        let square = Matrix::from_rows(vec![vec![a + b, Expr::zero()], vec![Expr::zero(), a * b]]);
+        let formula = aligned_entries_formula(&labelled_entries("M", &square));
+        assert_eq!(
+            formula.latex,
+            "\\begin{aligned} M_{11} &= a + b \\\\ M_{22} &= a b \\end{aligned}"
+        );
+        assert_eq!(formula.typst, "M_11 &= a + b \\\nM_22 &= a b");
+        assert_eq!(formula.text, "M₁₁ = a + b\nM₂₂ = a·b");
+        // Forty terms do not fit one line: the entry continues on lines of its own.
+        let long: Expr = (1..=40)
+            .map(|k| sym(&format!("x{k}")))
+            .fold(Expr::zero(), |sum, x| sum + x);
+        let formula = aligned_entries_formula(&[("f_1".to_string(), long), ("f_2".to_string(), a)]);
+        let lines: Vec<&str> = formula.latex.split(" \\\\ ").collect();
+        assert!(lines.len() > 3, "{}", formula.latex);
+        assert!(
+            lines[0].starts_with("\\begin{aligned} f_{1} &= x_{1} + "),
+            "{}",
+            lines[0]
+        );
+        assert!(lines[1].starts_with("&\\quad {}+ "), "{}", lines[1]);
+        assert_eq!(*lines.last().unwrap(), "f_{2} &= a \\end{aligned}");
+    }
 
     #[test]
     fn entries_are_labelled_by_position_and_zeros_are_left_out() {

@@ -116,33 +116,93 @@ pub fn print_latex_display(value: Expr, max_width: usize) -> String {
 }
 
 fn latex_display_with_prefix(left_side: Option<String>, value: Expr, max_width: usize) -> String {
-    let Some(lines) = broken_sum_lines(value, max_width) else {
+    if broken_sum_lines(value, max_width).is_none() {
         return match left_side {
             Some(left) => format!("{left} = {}", print_latex(value)),
             None => print_latex(value),
         };
+    }
+    let rows = latex_aligned_rows(left_side.as_deref(), value, max_width);
+    format!(
+        "\\begin{{aligned}} {} \\end{{aligned}}",
+        rows.join(" \\\\ ")
+    )
+}
+
+/// The lines of `left = value` (or of `value` alone) inside an `aligned` environment: the
+/// alignment point before `=`, continuation lines indented and starting with their sign.
+fn latex_aligned_rows(left_side: Option<&str>, value: Expr, max_width: usize) -> Vec<String> {
+    let Some(lines) = broken_sum_lines(value, max_width) else {
+        return vec![match left_side {
+            Some(left) => format!("{left} &= {}", print_latex(value)),
+            None => format!("& {}", print_latex(value)),
+        }];
     };
     let (first, rest) = render_lines(lines, |line| {
         let mut out = String::new();
         latex::render(line, &mut out);
         out
     });
-    let mut out = String::from("\\begin{aligned}");
-    match &left_side {
-        Some(left) => out.push_str(&format!(" {left} &= {first}")),
-        None => out.push_str(&format!(" & {first}")),
-    }
+    let mut rows = vec![match left_side {
+        Some(left) => format!("{left} &= {first}"),
+        None => format!("& {first}"),
+    }];
+    let indent = if left_side.is_some() {
+        "&\\quad {}"
+    } else {
+        "& {}"
+    };
     for (negative, line) in rest {
         let sign = if negative { "-" } else { "+" };
-        let indent = if left_side.is_some() {
-            "&\\quad {}"
-        } else {
-            "& {}"
-        };
-        out.push_str(&format!(" \\\\ {indent}{sign} {line}"));
+        rows.push(format!("{indent}{sign} {line}"));
     }
-    out.push_str(" \\end{aligned}");
-    out
+    rows
+}
+
+/// LaTeX for a list of equations `leftᵢ = valueᵢ` (left sides given as LaTeX) as one `aligned`
+/// block with the equals signs under one another, each long sum broken as in
+/// [`print_latex_display`]: how a hand-in writes the entries of a matrix that is too wide to
+/// show whole.
+///
+/// ```
+/// use symlab_cas::{print_latex_aligned_equations, sym};
+/// let [a, b] = [sym("a"), sym("b")];
+/// let rows = [("M_{11}".to_string(), a + b), ("M_{12}".to_string(), a * b)];
+/// assert_eq!(
+///     print_latex_aligned_equations(&rows, 60),
+///     "\\begin{aligned} M_{11} &= a + b \\\\ M_{12} &= a b \\end{aligned}"
+/// );
+/// ```
+pub fn print_latex_aligned_equations(rows: &[(String, Expr)], max_width: usize) -> String {
+    let lines: Vec<String> = rows
+        .iter()
+        .flat_map(|(left, value)| latex_aligned_rows(Some(left), *value, max_width))
+        .collect();
+    format!(
+        "\\begin{{aligned}} {} \\end{{aligned}}",
+        lines.join(" \\\\ ")
+    )
+}
+
+/// Typst math for a list of equations `leftᵢ = valueᵢ` (left sides given as Typst math), the
+/// counterpart of [`print_latex_aligned_equations`]: `&=` alignment points and `\` line
+/// breaks.
+///
+/// ```
+/// use symlab_cas::{print_typst_aligned_equations, sym};
+/// let [a, b] = [sym("a"), sym("b")];
+/// let rows = [("M_(11)".to_string(), a + b), ("M_(12)".to_string(), a * b)];
+/// assert_eq!(
+///     print_typst_aligned_equations(&rows, 60),
+///     "M_(11) &= a + b \\\nM_(12) &= a b"
+/// );
+/// ```
+pub fn print_typst_aligned_equations(rows: &[(String, Expr)], max_width: usize) -> String {
+    let lines: Vec<String> = rows
+        .iter()
+        .flat_map(|(left, value)| typst_aligned_rows(Some(left), *value, max_width))
+        .collect();
+    lines.join(" \\\n")
 }
 
 /// Typst math for display: like [`print_typst`], with sums wider than `max_width` plain
@@ -152,27 +212,39 @@ pub fn print_typst_display(value: Expr, max_width: usize) -> String {
 }
 
 fn typst_display_with_prefix(left_side: Option<String>, value: Expr, max_width: usize) -> String {
-    let Some(lines) = broken_sum_lines(value, max_width) else {
+    if broken_sum_lines(value, max_width).is_none() {
         return match left_side {
             Some(left) => format!("{left} = {}", print_typst(value)),
             None => print_typst(value),
         };
+    }
+    typst_aligned_rows(left_side.as_deref(), value, max_width).join(" \\\n")
+}
+
+/// The lines of `left = value` (or of `value` alone) for Typst: `&` alignment points,
+/// continuation lines indented and starting with their sign.
+fn typst_aligned_rows(left_side: Option<&str>, value: Expr, max_width: usize) -> Vec<String> {
+    let Some(lines) = broken_sum_lines(value, max_width) else {
+        return vec![match left_side {
+            Some(left) => format!("{left} &= {}", print_typst(value)),
+            None => format!("& {}", print_typst(value)),
+        }];
     };
     let (first, rest) = render_lines(lines, |line| {
         let mut out = String::new();
         typst::render(line, &mut out);
         out
     });
-    let mut out = match &left_side {
+    let mut rows = vec![match left_side {
         Some(left) => format!("{left} &= {first}"),
         None => format!("& {first}"),
-    };
+    }];
+    let indent = if left_side.is_some() { "& quad" } else { "&" };
     for (negative, line) in rest {
         let sign = if negative { "-" } else { "+" };
-        let indent = if left_side.is_some() { "& quad" } else { "&" };
-        out.push_str(&format!(" \\\n{indent} {sign} {line}"));
+        rows.push(format!("{indent} {sign} {line}"));
     }
-    out
+    rows
 }
 
 impl Expr {
