@@ -1,4 +1,4 @@
-//! Plots as deterministic SVG: 2-D line plots and 3-D trajectories, drawn with plotters.
+//! Plots as deterministic SVG: line plots, 3-D trajectories, pole-zero maps, Bode diagrams and phase portraits, drawn with plotters.
 //!
 //! A plot is described first ([`LinePlot`], [`TrajectoryPlot3`]) and drawn in one call
 //! (`to_svg`), which checks the data and returns an error naming what is wrong instead of a
@@ -7,7 +7,8 @@
 //!
 //! **Invariant:** the same description gives the same SVG bytes on every run and machine:
 //! text is measured with a fixed estimate (no system fonts), and nothing time- or
-//! address-dependent is written.
+//! address-dependent is written. Every SVG has an accessible name: a `<title>` element and
+//! `role="img"` with an `aria-label`, from the plot's title or, without one, its axis labels.
 //!
 //! ```
 //! use symlab_plot::LinePlot;
@@ -25,10 +26,16 @@
 //! assert!(svg.contains("A damped oscillation"));
 //! ```
 
+mod bode;
 mod line;
+mod phase_portrait;
+mod pole_zero;
 mod trajectory;
 
+pub use bode::BodePlot;
 pub use line::{LinePlot, Stroke};
+pub use phase_portrait::PhasePortraitPlot;
+pub use pole_zero::PoleZeroPlot;
 pub use trajectory::TrajectoryPlot3;
 
 /// A plot of y against x, like MATLAB's `plot(x, y)`; add titles, labels and more series with
@@ -72,6 +79,14 @@ pub enum PlotError {
     /// Nothing to draw.
     #[error("plot: add at least one series before drawing")]
     NoSeries,
+    /// An axis cannot be drawn from the data or settings given.
+    #[error("plot: the {axis} axis cannot be drawn: {reason}")]
+    BadAxis {
+        /// The axis.
+        axis: &'static str,
+        /// Why.
+        reason: &'static str,
+    },
     /// plotters failed while drawing.
     #[error("plot: drawing failed: {0}")]
     Drawing(String),
@@ -89,10 +104,12 @@ pub(crate) const PALETTE: [(u8, u8, u8); 7] = [
     (0, 0, 0),
 ];
 
-/// Draws on a white SVG canvas of nominal `size` (oversampled) and returns the document; the
-/// one place where a plot's canvas is created and finished.
+/// Draws on a white SVG canvas of nominal `size` (oversampled) and returns the document,
+/// named `accessible_name` for screen readers; the one place where a plot's canvas is created
+/// and finished.
 pub(crate) fn render_svg(
     size: (u32, u32),
+    accessible_name: &str,
     draw: impl FnOnce(
         &plotters::drawing::DrawingArea<plotters::prelude::SVGBackend<'_>, plotters::coord::Shift>,
     ) -> Result<(), PlotError>,
@@ -107,7 +124,55 @@ pub(crate) fn render_svg(
         draw(&area)?;
         area.present().map_err(drawing_error)?;
     }
-    Ok(svg)
+    Ok(with_accessible_name(&svg, accessible_name))
+}
+
+/// The SVG document with `role="img"`, an `aria-label` and a `<title>` naming it: the text
+/// alternative a screen reader announces for an inline SVG.
+fn with_accessible_name(svg: &str, accessible_name: &str) -> String {
+    let name = escape_xml(accessible_name);
+    let Some(tag_end) = svg.find('>') else {
+        return svg.to_string();
+    };
+    let (opening, rest) = svg.split_at(tag_end);
+    let opening = opening.trim_end_matches('/');
+    format!(
+        "{opening} role=\"img\" aria-label=\"{name}\">\n<title>{name}</title>{}",
+        &rest[1..]
+    )
+}
+
+/// Text made safe for XML content and attribute values.
+pub(crate) fn escape_xml(text: &str) -> String {
+    let mut escaped = String::with_capacity(text.len());
+    for character in text.chars() {
+        match character {
+            '&' => escaped.push_str("&amp;"),
+            '<' => escaped.push_str("&lt;"),
+            '>' => escaped.push_str("&gt;"),
+            '"' => escaped.push_str("&quot;"),
+            '\'' => escaped.push_str("&apos;"),
+            other => escaped.push(other),
+        }
+    }
+    escaped
+}
+
+/// The accessible name of a plot: its title, or what it shows from its axis labels.
+pub(crate) fn accessible_name(
+    kind: &str,
+    title: Option<&str>,
+    axis_labels: &[Option<&str>],
+) -> String {
+    if let Some(title) = title {
+        return title.to_string();
+    }
+    let labels: Vec<&str> = axis_labels.iter().flatten().copied().collect();
+    if labels.is_empty() {
+        kind.to_string()
+    } else {
+        format!("{kind} of {}", labels.join(" against "))
+    }
 }
 
 /// Turns an error of plotters into ours.
@@ -177,9 +242,10 @@ pub(crate) fn tick_label(value: &f64) -> String {
     }
 }
 
-/// Draws the legend of a chart in the house style: upper right, on a light box.
+/// Draws the legend of a chart in the house style: at `position`, on a light box.
 pub(crate) fn draw_legend<'area, DB, CT>(
     chart: &mut plotters::chart::ChartContext<'area, DB, CT>,
+    position: plotters::chart::SeriesLabelPosition,
 ) -> Result<(), PlotError>
 where
     DB: plotters::prelude::DrawingBackend + 'area,
@@ -188,13 +254,69 @@ where
     use plotters::prelude::*;
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(position)
         .legend_area_size(30 * OVERSAMPLING)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.3))
         .label_font(font(14))
         .draw()
         .map_err(|error| PlotError::Drawing(error.to_string()))
+}
+
+/// The corner of the plotting area where a legend with `labels` covers the fewest data
+/// points, upper right on a tie. `points` are in data coordinates, `plot_size` the nominal
+/// size of the plotting area in pixels; the legend's size is estimated from its text at the
+/// legend font (about 8 px per character and 20 px per row at 14 pt).
+pub(crate) fn emptiest_corner(
+    points: impl Iterator<Item = (f64, f64)>,
+    x_range: &std::ops::Range<f64>,
+    y_range: &std::ops::Range<f64>,
+    labels: &[&str],
+    plot_size: (u32, u32),
+) -> plotters::chart::SeriesLabelPosition {
+    use plotters::chart::SeriesLabelPosition;
+    let longest = labels
+        .iter()
+        .map(|label| label.chars().count())
+        .max()
+        .unwrap_or(0);
+    let legend_width = (longest as f64 * 8.0 + 60.0) / f64::from(plot_size.0.max(1));
+    let legend_height = (labels.len() as f64 * 20.0 + 16.0) / f64::from(plot_size.1.max(1));
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let mut covered = [0usize; 4];
+    let x_span = (x_range.end - x_range.start).max(f64::MIN_POSITIVE);
+    let y_span = (y_range.end - y_range.start).max(f64::MIN_POSITIVE);
+    for (x, y) in points {
+        let across = (x - x_range.start) / x_span;
+        let up = (y - y_range.start) / y_span;
+        for (count, (_, right, upper)) in covered.iter_mut().zip(corners.iter()) {
+            let in_x = if *right {
+                across >= 1.0 - legend_width
+            } else {
+                across <= legend_width
+            };
+            let in_y = if *upper {
+                up >= 1.0 - legend_height
+            } else {
+                up <= legend_height
+            };
+            if in_x && in_y {
+                *count += 1;
+            }
+        }
+    }
+    let best = (0..4).min_by_key(|&corner| covered[corner]).unwrap_or(0);
+    match corners[best].0 {
+        SeriesLabelPosition::UpperLeft => SeriesLabelPosition::UpperLeft,
+        SeriesLabelPosition::LowerRight => SeriesLabelPosition::LowerRight,
+        SeriesLabelPosition::LowerLeft => SeriesLabelPosition::LowerLeft,
+        _ => SeriesLabelPosition::UpperRight,
+    }
 }
 
 /// Checks one series and returns its number of points.

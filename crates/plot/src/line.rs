@@ -7,8 +7,9 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, check_series, dashed_legend_swatch, draw_legend, drawing_error, font,
-    legend_swatch, padded_range, render_svg, series_style, tick_label,
+    OVERSAMPLING, PlotError, accessible_name, check_series, dashed_legend_swatch, draw_legend,
+    drawing_error, emptiest_corner, font, legend_swatch, padded_range, render_svg, series_style,
+    tick_label,
 };
 
 /// A 2-D plot of one or more line series.
@@ -101,6 +102,21 @@ impl LinePlot {
         self
     }
 
+    /// The title, if one was set.
+    pub fn title_text(&self) -> Option<&str> {
+        self.title.as_deref()
+    }
+
+    /// What a screen reader announces for the plot (its `<title>`): the title, or the axis
+    /// labels ("line plot of y against t").
+    pub fn accessible_name(&self) -> String {
+        accessible_name(
+            "line plot",
+            self.title.as_deref(),
+            &[self.y_label.as_deref(), self.x_label.as_deref()],
+        )
+    }
+
     /// Draws the plot as an SVG document.
     pub fn to_svg(&self) -> Result<String, PlotError> {
         if self.series.is_empty() {
@@ -111,7 +127,21 @@ impl LinePlot {
         }
         let x_range = padded_range(self.series.iter().flat_map(|series| series.x.iter()));
         let y_range = padded_range(self.series.iter().flat_map(|series| series.y.iter()));
-        render_svg(self.size, |area| {
+        let labels: Vec<&str> = self
+            .series
+            .iter()
+            .map(|series| series.name.as_str())
+            .collect();
+        let points = self
+            .series
+            .iter()
+            .flat_map(|series| series.x.iter().copied().zip(series.y.iter().copied()));
+        let plot_area = (
+            self.size.0.saturating_sub(96),
+            self.size.1.saturating_sub(92),
+        );
+        let legend_at = emptiest_corner(points, &x_range, &y_range, &labels, plot_area);
+        render_svg(self.size, &self.accessible_name(), |area| {
             let mut builder = ChartBuilder::on(area);
             builder
                 .margin(12 * OVERSAMPLING)
@@ -153,7 +183,7 @@ impl LinePlot {
                 };
             }
             if self.series.len() > 1 || !self.series[0].name.is_empty() {
-                draw_legend(&mut chart)?;
+                draw_legend(&mut chart, legend_at)?;
             }
             Ok(())
         })
@@ -186,6 +216,57 @@ mod tests {
         for text in ["sine", "ẏ(t)", "sin", "half"] {
             assert!(svg.contains(text), "{text} in the SVG");
         }
+    }
+
+    #[test]
+    fn the_svg_is_named_for_screen_readers_and_parses() {
+        let svg = sample().to_svg().unwrap();
+        let document = roxmltree::Document::parse(&svg).unwrap();
+        let root = document.root_element();
+        assert_eq!(root.attribute("role"), Some("img"));
+        assert_eq!(root.attribute("aria-label"), Some("sine"));
+        let title = root.first_element_child().unwrap();
+        assert_eq!(
+            (title.tag_name().name(), title.text()),
+            ("title", Some("sine"))
+        );
+        let untitled =
+            LinePlot::new()
+                .x_label("t in s")
+                .y_label("x in m")
+                .line("", &[0.0, 1.0], &[0.0, 1.0]);
+        assert_eq!(
+            untitled.accessible_name(),
+            "line plot of x in m against t in s"
+        );
+    }
+
+    #[test]
+    fn the_legend_goes_to_the_corner_without_data() {
+        // A rising line fills the upper right and the lower left; a falling one the other two.
+        let x: Vec<f64> = (0..=100).map(f64::from).collect();
+        let rising = LinePlot::new().line("a", &x, &x).line("b", &x, &x);
+        let falling: Vec<f64> = x.iter().map(|value| 100.0 - value).collect();
+        let falling = LinePlot::new()
+            .line("a", &x, &falling)
+            .line("b", &x, &falling);
+        let legend_x = |svg: &str| {
+            // The legend's box is the last rectangle with the light fill.
+            let at = svg.rfind("<rect").unwrap();
+            let x_at = svg[at..].find(" x=\"").unwrap() + at + 4;
+            svg[x_at..svg[x_at..].find('"').unwrap() + x_at]
+                .parse::<f64>()
+                .unwrap()
+        };
+        let width = f64::from(720 * OVERSAMPLING);
+        assert!(
+            legend_x(&rising.to_svg().unwrap()) < width / 2.0,
+            "rising: upper left"
+        );
+        assert!(
+            legend_x(&falling.to_svg().unwrap()) > width / 2.0,
+            "falling: upper right"
+        );
     }
 
     #[test]

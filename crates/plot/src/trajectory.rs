@@ -7,8 +7,8 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, check_series, draw_legend, drawing_error, font, legend_swatch,
-    padded_range, render_svg, series_style, tick_label,
+    OVERSAMPLING, PlotError, accessible_name, check_series, draw_legend, drawing_error, font,
+    legend_swatch, padded_range, render_svg, series_style, tick_label,
 };
 
 /// A 3-D plot of one or more curves.
@@ -48,6 +48,11 @@ impl TrajectoryPlot3 {
             yaw: 0.6,
             pitch: 0.35,
         }
+    }
+
+    /// The title, if one was set.
+    pub fn title_text(&self) -> Option<&str> {
+        self.title.as_deref()
     }
 
     /// The title above the plot.
@@ -102,7 +107,16 @@ impl TrajectoryPlot3 {
         let x_range = padded_range(self.curves.iter().flat_map(|curve| curve.x.iter()));
         let y_range = padded_range(self.curves.iter().flat_map(|curve| curve.y.iter()));
         let z_range = padded_range(self.curves.iter().flat_map(|curve| curve.z.iter()));
-        render_svg(self.size, |area| {
+        let name = accessible_name(
+            "3-D trajectory",
+            self.title.as_deref(),
+            &[
+                self.labels[0].as_deref(),
+                self.labels[1].as_deref(),
+                self.labels[2].as_deref(),
+            ],
+        );
+        render_svg(self.size, &name, |area| {
             let mut builder = ChartBuilder::on(area);
             builder.margin(16 * OVERSAMPLING);
             if let Some(title) = &self.title {
@@ -143,7 +157,7 @@ impl TrajectoryPlot3 {
             }
             let named = self.curves.iter().any(|curve| !curve.name.is_empty());
             if named {
-                draw_legend(&mut chart)?;
+                draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
             }
             let axis_names: Vec<String> = ["x", "y", "z"]
                 .iter()
