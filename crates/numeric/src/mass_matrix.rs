@@ -250,6 +250,16 @@ impl LinearSystem {
         self.b.ncols()
     }
 
+    /// The system matrix A.
+    pub fn a(&self) -> &DMatrix<f64> {
+        &self.a
+    }
+
+    /// The input matrix B.
+    pub fn b(&self) -> &DMatrix<f64> {
+        &self.b
+    }
+
     /// Integrates from `initial` over `interval` with the input `input(t, u)`, as
     /// [`MassMatrixModel::simulate`] does.
     pub fn simulate(

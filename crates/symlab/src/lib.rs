@@ -20,6 +20,7 @@
 //! show!(table);
 //! ```
 
+pub mod control;
 mod engine;
 mod figure;
 mod fplot;
@@ -103,7 +104,14 @@ pub mod prelude {
         relative_angle_form, rotational_kinetic_energy, skew_symmetry, time_derivative,
         translational_kinetic_energy, translational_velocity, trig_normal_form, zero_check,
     };
-    pub use symlab_plot::{LinePlot, Stroke, TrajectoryPlot3, plot, plot3};
+    pub use symlab_plot::{
+        BodePlot, LinePlot, PhasePortraitPlot, PoleZeroPlot, Stroke, TrajectoryPlot3, plot, plot3,
+    };
+    // Control-engineering views (MATLAB's ss2tf, pzmap, step, impulse, bode).
+    pub use crate::control::{
+        ControlError, ControlModel, FrequencyResponse, PoleZeroMap, ResponseKind, TimeResponse,
+        TransferFunction, bode, impulse, phase_portrait, pzmap, pzmap_channel, ss2tf, step,
+    };
 }
 
 /// Displays a value below the block: `show!(value)` or `show!("label", value)`.

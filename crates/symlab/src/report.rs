@@ -229,6 +229,24 @@ impl Show for symlab_plot::TrajectoryPlot3 {
     }
 }
 
+impl Show for symlab_plot::PoleZeroPlot {
+    fn to_record(&self, _label: Option<&str>) -> Record {
+        plot_record(self.to_svg())
+    }
+}
+
+impl Show for symlab_plot::BodePlot {
+    fn to_record(&self, _label: Option<&str>) -> Record {
+        plot_record(self.to_svg())
+    }
+}
+
+impl Show for symlab_plot::PhasePortraitPlot {
+    fn to_record(&self, _label: Option<&str>) -> Record {
+        plot_record(self.to_svg())
+    }
+}
+
 /// A drawn plot becomes a figure; a plot that cannot be drawn fails its block with the
 /// reason (the preprocessor stops the build at the first failure record).
 fn plot_record(drawn: Result<String, symlab_plot::PlotError>) -> Record {
