@@ -18,6 +18,11 @@
 #set heading(numbering: none)
 #show heading: set block(above: 1.5em, below: 0.9em)
 #show heading.where(level: 1): set text(size: 1.7em)
+// Figures are numbered per chapter, as the HTML pages number them.
+#show heading.where(level: 1): it => {
+  counter(figure.where(kind: image)).update(0)
+  it
+}
 #show heading.where(level: 2): set text(size: 1.35em)
 #show heading.where(level: 3): set text(size: 1.12em)
 #set list(indent: 0.8em)
@@ -123,8 +128,8 @@
 #let symlab-figure(svg, caption: none) = figure(
   image(bytes(svg), format: "svg", width: 100%),
   caption: caption,
-  numbering: none,
-  supplement: none,
+  numbering: "1",
+  supplement: [Figure],
 )
 
 #let symlab-image(path) = image(path, width: 100%)

@@ -15,6 +15,8 @@ use crate::{
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodePlot {
     title: Option<String>,
+    /// Whether the title is drawn in the picture (not when a caption shows it).
+    title_drawn: bool,
     frequencies: Vec<f64>,
     frequency_unit: String,
     series: Vec<BodeSeries>,
@@ -35,6 +37,7 @@ impl BodePlot {
     pub fn new(frequencies: &[f64]) -> BodePlot {
         BodePlot {
             title: None,
+            title_drawn: true,
             frequencies: frequencies.to_vec(),
             frequency_unit: "rad/s".to_string(),
             series: Vec::new(),
@@ -51,6 +54,14 @@ impl BodePlot {
     /// The title, if one was set.
     pub fn title_text(&self) -> Option<&str> {
         self.title.as_deref()
+    }
+
+    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
+    /// title drawn above the plot, still named by it for screen readers.
+    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
+        let mut untitled = self.clone();
+        untitled.title_drawn = false;
+        untitled.to_svg()
     }
 
     /// The unit of the frequency axis.
@@ -136,7 +147,7 @@ impl BodePlot {
         );
         let frequency_label = format!("frequency ω in {}", self.frequency_unit);
         render_svg(self.size, &self.accessible_name(), |area| {
-            let area = match &self.title {
+            let area = match self.title.as_ref().filter(|_| self.title_drawn) {
                 Some(title) => area.titled(title, font(20)).map_err(drawing_error)?,
                 None => area.clone(),
             };

@@ -128,17 +128,28 @@ pub(crate) fn render_svg(
 }
 
 /// The SVG document with `role="img"`, an `aria-label` and a `<title>` naming it: the text
-/// alternative a screen reader announces for an inline SVG.
-fn with_accessible_name(svg: &str, accessible_name: &str) -> String {
-    let name = escape_xml(accessible_name);
-    let Some(tag_end) = svg.find('>') else {
+/// alternative a screen reader announces for an inline SVG. A document that already has a
+/// `<title>` or an `aria-label`, or has no `<svg` element, is returned unchanged.
+pub fn with_accessible_name(svg: &str, accessible_name: &str) -> String {
+    let Some(start) = svg.find("<svg") else {
         return svg.to_string();
     };
-    let (opening, rest) = svg.split_at(tag_end);
+    let Some(tag_length) = svg[start..].find('>') else {
+        return svg.to_string();
+    };
+    let tag_end = start + tag_length;
+    let opening = &svg[start..tag_end];
+    if opening.contains("aria-label") || svg.contains("<title") {
+        return svg.to_string();
+    }
+    let name = escape_xml(accessible_name);
+    let self_closing = opening.ends_with('/');
     let opening = opening.trim_end_matches('/');
+    let rest = &svg[tag_end + 1..];
+    let closing = if self_closing { "</svg>" } else { "" };
     format!(
-        "{opening} role=\"img\" aria-label=\"{name}\">\n<title>{name}</title>{}",
-        &rest[1..]
+        "{}{opening} role=\"img\" aria-label=\"{name}\">\n<title>{name}</title>{closing}{rest}",
+        &svg[..start]
     )
 }
 

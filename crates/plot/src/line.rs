@@ -13,9 +13,11 @@ use crate::{
 };
 
 /// A 2-D plot of one or more line series.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct LinePlot {
     title: Option<String>,
+    /// Whether the title is drawn in the picture (not when a caption shows it).
+    title_drawn: bool,
     x_label: Option<String>,
     y_label: Option<String>,
     series: Vec<Series>,
@@ -41,12 +43,22 @@ struct Series {
     stroke: Stroke,
 }
 
+impl Default for LinePlot {
+    fn default() -> LinePlot {
+        LinePlot::new()
+    }
+}
+
 impl LinePlot {
     /// An empty plot, 720 × 420 px.
     pub fn new() -> LinePlot {
         LinePlot {
+            title: None,
+            title_drawn: true,
+            x_label: None,
+            y_label: None,
+            series: Vec::new(),
             size: (720, 420),
-            ..LinePlot::default()
         }
     }
 
@@ -107,6 +119,14 @@ impl LinePlot {
         self.title.as_deref()
     }
 
+    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
+    /// title drawn above the plot, still named by it for screen readers.
+    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
+        let mut untitled = self.clone();
+        untitled.title_drawn = false;
+        untitled.to_svg()
+    }
+
     /// What a screen reader announces for the plot (its `<title>`): the title, or the axis
     /// labels ("line plot of y against t").
     pub fn accessible_name(&self) -> String {
@@ -147,7 +167,7 @@ impl LinePlot {
                 .margin(12 * OVERSAMPLING)
                 .x_label_area_size(48 * OVERSAMPLING)
                 .y_label_area_size(72 * OVERSAMPLING);
-            if let Some(title) = &self.title {
+            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
                 builder.caption(title, font(20));
             }
             let mut chart = builder

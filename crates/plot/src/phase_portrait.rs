@@ -16,6 +16,8 @@ use crate::{
 #[derive(Debug, Clone, PartialEq)]
 pub struct PhasePortraitPlot {
     title: Option<String>,
+    /// Whether the title is drawn in the picture (not when a caption shows it).
+    title_drawn: bool,
     x_label: Option<String>,
     y_label: Option<String>,
     x_range: (f64, f64),
@@ -34,6 +36,7 @@ impl PhasePortraitPlot {
     pub fn new(x_range: (f64, f64), y_range: (f64, f64)) -> PhasePortraitPlot {
         PhasePortraitPlot {
             title: None,
+            title_drawn: true,
             x_label: None,
             y_label: None,
             x_range,
@@ -54,6 +57,14 @@ impl PhasePortraitPlot {
     /// The title, if one was set.
     pub fn title_text(&self) -> Option<&str> {
         self.title.as_deref()
+    }
+
+    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
+    /// title drawn above the plot, still named by it for screen readers.
+    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
+        let mut untitled = self.clone();
+        untitled.title_drawn = false;
+        untitled.to_svg()
     }
 
     /// The labels of the two state axes.
@@ -181,7 +192,7 @@ impl PhasePortraitPlot {
                 .margin(12 * OVERSAMPLING)
                 .x_label_area_size(48 * OVERSAMPLING)
                 .y_label_area_size(72 * OVERSAMPLING);
-            if let Some(title) = &self.title {
+            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
                 builder.caption(title, font(20));
             }
             let mut chart = builder

@@ -16,6 +16,8 @@ use crate::{
 #[derive(Debug, Clone, PartialEq)]
 pub struct PoleZeroPlot {
     title: Option<String>,
+    /// Whether the title is drawn in the picture (not when a caption shows it).
+    title_drawn: bool,
     poles: Vec<(f64, f64)>,
     zeros: Vec<(f64, f64)>,
     unit: String,
@@ -33,6 +35,7 @@ impl PoleZeroPlot {
     pub fn new() -> PoleZeroPlot {
         PoleZeroPlot {
             title: None,
+            title_drawn: true,
             poles: Vec::new(),
             zeros: Vec::new(),
             unit: "1/s".to_string(),
@@ -49,6 +52,14 @@ impl PoleZeroPlot {
     /// The title, if one was set.
     pub fn title_text(&self) -> Option<&str> {
         self.title.as_deref()
+    }
+
+    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
+    /// title drawn above the plot, still named by it for screen readers.
+    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
+        let mut untitled = self.clone();
+        untitled.title_drawn = false;
+        untitled.to_svg()
     }
 
     /// The unit of both axes (1/s unless set; rad/s reads as well for the imaginary part).
@@ -122,7 +133,7 @@ impl PoleZeroPlot {
                 .margin(12 * OVERSAMPLING)
                 .x_label_area_size(48 * OVERSAMPLING)
                 .y_label_area_size(72 * OVERSAMPLING);
-            if let Some(title) = &self.title {
+            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
                 builder.caption(title, font(20));
             }
             let mut chart = builder

@@ -15,6 +15,8 @@ use crate::{
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrajectoryPlot3 {
     title: Option<String>,
+    /// Whether the title is drawn in the picture (not when a caption shows it).
+    title_drawn: bool,
     labels: [Option<String>; 3],
     curves: Vec<Curve>,
     size: (u32, u32),
@@ -42,6 +44,7 @@ impl TrajectoryPlot3 {
     pub fn new() -> TrajectoryPlot3 {
         TrajectoryPlot3 {
             title: None,
+            title_drawn: true,
             labels: [None, None, None],
             curves: Vec::new(),
             size: (720, 560),
@@ -53,6 +56,27 @@ impl TrajectoryPlot3 {
     /// The title, if one was set.
     pub fn title_text(&self) -> Option<&str> {
         self.title.as_deref()
+    }
+
+    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
+    /// title drawn above the plot, still named by it for screen readers.
+    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
+        let mut untitled = self.clone();
+        untitled.title_drawn = false;
+        untitled.to_svg()
+    }
+
+    /// What a screen reader announces: the title, or the axis labels.
+    pub fn accessible_name(&self) -> String {
+        accessible_name(
+            "3-D trajectory",
+            self.title.as_deref(),
+            &[
+                self.labels[0].as_deref(),
+                self.labels[1].as_deref(),
+                self.labels[2].as_deref(),
+            ],
+        )
     }
 
     /// The title above the plot.
@@ -107,19 +131,10 @@ impl TrajectoryPlot3 {
         let x_range = padded_range(self.curves.iter().flat_map(|curve| curve.x.iter()));
         let y_range = padded_range(self.curves.iter().flat_map(|curve| curve.y.iter()));
         let z_range = padded_range(self.curves.iter().flat_map(|curve| curve.z.iter()));
-        let name = accessible_name(
-            "3-D trajectory",
-            self.title.as_deref(),
-            &[
-                self.labels[0].as_deref(),
-                self.labels[1].as_deref(),
-                self.labels[2].as_deref(),
-            ],
-        );
-        render_svg(self.size, &name, |area| {
+        render_svg(self.size, &self.accessible_name(), |area| {
             let mut builder = ChartBuilder::on(area);
             builder.margin(16 * OVERSAMPLING);
-            if let Some(title) = &self.title {
+            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
                 builder.caption(title, font(20));
             }
             // plotters' 3-D charts put their second axis vertically; our z (the third

@@ -217,41 +217,38 @@ impl Show for Figure {
     }
 }
 
-impl Show for symlab_plot::LinePlot {
-    fn to_record(&self, _label: Option<&str>) -> Record {
-        plot_record(self.to_svg())
-    }
+/// A plot is shown as a figure captioned with its title (drawn without it, so the title
+/// appears once), or with its accessible name when it has no title.
+macro_rules! show_plot {
+    ($($plot:ty),* $(,)?) => {$(
+        impl Show for $plot {
+            fn to_record(&self, _label: Option<&str>) -> Record {
+                let caption = self
+                    .title_text()
+                    .map(str::to_string)
+                    .unwrap_or_else(|| self.accessible_name());
+                plot_record(self.to_svg_without_title(), caption)
+            }
+        }
+    )*};
 }
 
-impl Show for symlab_plot::TrajectoryPlot3 {
-    fn to_record(&self, _label: Option<&str>) -> Record {
-        plot_record(self.to_svg())
-    }
-}
-
-impl Show for symlab_plot::PoleZeroPlot {
-    fn to_record(&self, _label: Option<&str>) -> Record {
-        plot_record(self.to_svg())
-    }
-}
-
-impl Show for symlab_plot::BodePlot {
-    fn to_record(&self, _label: Option<&str>) -> Record {
-        plot_record(self.to_svg())
-    }
-}
-
-impl Show for symlab_plot::PhasePortraitPlot {
-    fn to_record(&self, _label: Option<&str>) -> Record {
-        plot_record(self.to_svg())
-    }
-}
+show_plot!(
+    symlab_plot::LinePlot,
+    symlab_plot::TrajectoryPlot3,
+    symlab_plot::PoleZeroPlot,
+    symlab_plot::BodePlot,
+    symlab_plot::PhasePortraitPlot,
+);
 
 /// A drawn plot becomes a figure; a plot that cannot be drawn fails its block with the
 /// reason (the preprocessor stops the build at the first failure record).
-fn plot_record(drawn: Result<String, symlab_plot::PlotError>) -> Record {
+fn plot_record(drawn: Result<String, symlab_plot::PlotError>, caption: String) -> Record {
     match drawn {
-        Ok(svg) => Record::Figure { svg, caption: None },
+        Ok(svg) => Record::Figure {
+            svg,
+            caption: Some(caption),
+        },
         Err(error) => Record::Failure {
             failure: FailureKind::Returned,
             message: error.to_string(),
