@@ -7,8 +7,9 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, accessible_name, check_series, draw_legend, drawing_error,
-    emptiest_corner, font, legend_swatch, padded_range, render_svg, series_style, tick_label,
+    LABEL_POINTS, OVERSAMPLING, PlotError, TITLE_POINTS, accessible_name, check_series,
+    draw_legend, drawing_error, emptiest_corner, font, legend_swatch, padded_range, render_svg,
+    series_style, tick_label,
 };
 
 /// A Bode diagram of one or more frequency responses.
@@ -87,7 +88,7 @@ impl BodePlot {
 
     /// What a screen reader announces: the title, or "Bode diagram".
     pub fn accessible_name(&self) -> String {
-        accessible_name("Bode diagram", self.title.as_deref(), &[])
+        accessible_name("Bode diagram", self.title.as_deref(), None, None)
     }
 
     /// Draws the diagram as an SVG document.
@@ -148,15 +149,17 @@ impl BodePlot {
         let frequency_label = format!("frequency ω in {}", self.frequency_unit);
         render_svg(self.size, &self.accessible_name(), |area| {
             let area = match self.title.as_ref().filter(|_| self.title_drawn) {
-                Some(title) => area.titled(title, font(20)).map_err(drawing_error)?,
+                Some(title) => area
+                    .titled(title, font(TITLE_POINTS))
+                    .map_err(drawing_error)?,
                 None => area.clone(),
             };
             let (_, height) = area.dim_in_pixel();
             let (upper, lower) = area.split_vertically(height / 2);
             let mut magnitude = ChartBuilder::on(&upper)
                 .margin(12 * OVERSAMPLING)
-                .x_label_area_size(28 * OVERSAMPLING)
-                .y_label_area_size(72 * OVERSAMPLING)
+                .x_label_area_size(34 * OVERSAMPLING)
+                .y_label_area_size(92 * OVERSAMPLING)
                 .build_cartesian_2d((low..high).log_scale(), magnitude_range)
                 .map_err(drawing_error)?;
             magnitude
@@ -166,13 +169,13 @@ impl BodePlot {
                 .x_label_formatter(&tick_label)
                 .y_label_formatter(&tick_label)
                 .y_desc("magnitude in dB")
-                .label_style(font(14))
+                .label_style(font(LABEL_POINTS))
                 .draw()
                 .map_err(drawing_error)?;
             let mut phase = ChartBuilder::on(&lower)
                 .margin(12 * OVERSAMPLING)
-                .x_label_area_size(48 * OVERSAMPLING)
-                .y_label_area_size(72 * OVERSAMPLING)
+                .x_label_area_size(60 * OVERSAMPLING)
+                .y_label_area_size(92 * OVERSAMPLING)
                 .build_cartesian_2d((low..high).log_scale(), phase_range)
                 .map_err(drawing_error)?;
             phase
@@ -183,7 +186,7 @@ impl BodePlot {
                 .y_label_formatter(&tick_label)
                 .x_desc(&frequency_label)
                 .y_desc("phase in °")
-                .label_style(font(14))
+                .label_style(font(LABEL_POINTS))
                 .draw()
                 .map_err(drawing_error)?;
             for (index, series) in self.series.iter().enumerate() {

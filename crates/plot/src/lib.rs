@@ -169,20 +169,25 @@ pub(crate) fn escape_xml(text: &str) -> String {
     escaped
 }
 
-/// The accessible name of a plot: its title, or what it shows from its axis labels.
+/// The accessible name of a plot: its title, or what it shows: "`kind` of `shown` against
+/// `across`" from whichever of the two descriptions there are.
 pub(crate) fn accessible_name(
     kind: &str,
     title: Option<&str>,
-    axis_labels: &[Option<&str>],
+    shown: Option<&str>,
+    across: Option<&str>,
 ) -> String {
     if let Some(title) = title {
         return title.to_string();
     }
-    let labels: Vec<&str> = axis_labels.iter().flatten().copied().collect();
-    if labels.is_empty() {
-        kind.to_string()
-    } else {
-        format!("{kind} of {}", labels.join(" against "))
+    match (
+        shown.filter(|text| !text.is_empty()),
+        across.filter(|text| !text.is_empty()),
+    ) {
+        (Some(shown), Some(across)) => format!("{kind} of {shown} against {across}"),
+        (Some(shown), None) => format!("{kind} of {shown}"),
+        (None, Some(across)) => format!("{kind} against {across}"),
+        (None, None) => kind.to_string(),
     }
 }
 
@@ -236,6 +241,14 @@ pub(crate) fn dashed_legend_swatch(
 /// whole pixels; drawing large and letting the SVG scale down keeps curves smooth.
 pub(crate) const OVERSAMPLING: u32 = 2;
 
+/// The size of tick labels, axis descriptions and legends: a 720 px wide plot shown in a
+/// 650 px column (mdBook's content width) reads like the page's text at 100 % zoom, and like
+/// 9 pt in the PDF.
+pub(crate) const LABEL_POINTS: u32 = 18;
+
+/// The size of a title drawn above a plot (in the book the caption carries it instead).
+pub(crate) const TITLE_POINTS: u32 = 22;
+
 /// A font of `points` nominal size, scaled like the rest of the drawing.
 pub(crate) fn font(points: u32) -> (&'static str, u32) {
     ("sans-serif", points * OVERSAMPLING)
@@ -266,10 +279,10 @@ where
     chart
         .configure_series_labels()
         .position(position)
-        .legend_area_size(30 * OVERSAMPLING)
+        .legend_area_size(34 * OVERSAMPLING)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.3))
-        .label_font(font(14))
+        .label_font(font(LABEL_POINTS))
         .draw()
         .map_err(|error| PlotError::Drawing(error.to_string()))
 }
@@ -277,7 +290,7 @@ where
 /// The corner of the plotting area where a legend with `labels` covers the fewest data
 /// points, upper right on a tie. `points` are in data coordinates, `plot_size` the nominal
 /// size of the plotting area in pixels; the legend's size is estimated from its text at the
-/// legend font (about 8 px per character and 20 px per row at 14 pt).
+/// legend font (about 10 px per character and 26 px per row).
 pub(crate) fn emptiest_corner(
     points: impl Iterator<Item = (f64, f64)>,
     x_range: &std::ops::Range<f64>,
@@ -291,8 +304,8 @@ pub(crate) fn emptiest_corner(
         .map(|label| label.chars().count())
         .max()
         .unwrap_or(0);
-    let legend_width = (longest as f64 * 8.0 + 60.0) / f64::from(plot_size.0.max(1));
-    let legend_height = (labels.len() as f64 * 20.0 + 16.0) / f64::from(plot_size.1.max(1));
+    let legend_width = (longest as f64 * 10.0 + 70.0) / f64::from(plot_size.0.max(1));
+    let legend_height = (labels.len() as f64 * 26.0 + 20.0) / f64::from(plot_size.1.max(1));
     let corners = [
         (SeriesLabelPosition::UpperRight, true, true),
         (SeriesLabelPosition::UpperLeft, false, true),

@@ -7,9 +7,9 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, accessible_name, check_series, dashed_legend_swatch, draw_legend,
-    drawing_error, emptiest_corner, font, legend_swatch, padded_range, render_svg, series_style,
-    tick_label,
+    LABEL_POINTS, OVERSAMPLING, PlotError, TITLE_POINTS, accessible_name, check_series,
+    dashed_legend_swatch, draw_legend, drawing_error, emptiest_corner, font, legend_swatch,
+    padded_range, render_svg, series_style, tick_label,
 };
 
 /// A 2-D plot of one or more line series.
@@ -128,12 +128,21 @@ impl LinePlot {
     }
 
     /// What a screen reader announces for the plot (its `<title>`): the title, or the axis
-    /// labels ("line plot of y against t").
+    /// labels ("line plot of y against t"), the series' names standing in for a missing
+    /// vertical label.
     pub fn accessible_name(&self) -> String {
+        let names: Vec<&str> = self
+            .series
+            .iter()
+            .map(|series| series.name.as_str())
+            .filter(|name| !name.is_empty())
+            .collect();
+        let names = names.join(", ");
         accessible_name(
             "line plot",
             self.title.as_deref(),
-            &[self.y_label.as_deref(), self.x_label.as_deref()],
+            self.y_label.as_deref().or(Some(names.as_str())),
+            self.x_label.as_deref(),
         )
     }
 
@@ -165,10 +174,10 @@ impl LinePlot {
             let mut builder = ChartBuilder::on(area);
             builder
                 .margin(12 * OVERSAMPLING)
-                .x_label_area_size(48 * OVERSAMPLING)
-                .y_label_area_size(72 * OVERSAMPLING);
+                .x_label_area_size(60 * OVERSAMPLING)
+                .y_label_area_size(92 * OVERSAMPLING);
             if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
-                builder.caption(title, font(20));
+                builder.caption(title, font(TITLE_POINTS));
             }
             let mut chart = builder
                 .build_cartesian_2d(x_range, y_range)
@@ -184,7 +193,9 @@ impl LinePlot {
             if let Some(label) = &self.y_label {
                 mesh.y_desc(label);
             }
-            mesh.label_style(font(14)).draw().map_err(drawing_error)?;
+            mesh.label_style(font(LABEL_POINTS))
+                .draw()
+                .map_err(drawing_error)?;
             for (index, series) in self.series.iter().enumerate() {
                 let style = series_style(index);
                 let points = series.x.iter().copied().zip(series.y.iter().copied());

@@ -8,8 +8,9 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, accessible_name, check_series, draw_legend, drawing_error,
-    emptiest_corner, font, legend_swatch, render_svg, series_style, tick_label,
+    LABEL_POINTS, OVERSAMPLING, PlotError, TITLE_POINTS, accessible_name, check_series,
+    draw_legend, drawing_error, emptiest_corner, font, legend_swatch, render_svg, series_style,
+    tick_label,
 };
 
 /// A phase portrait over a fixed window of the plane.
@@ -120,7 +121,8 @@ impl PhasePortraitPlot {
         accessible_name(
             "phase portrait",
             self.title.as_deref(),
-            &[self.y_label.as_deref(), self.x_label.as_deref()],
+            self.y_label.as_deref(),
+            self.x_label.as_deref(),
         )
     }
 
@@ -190,10 +192,10 @@ impl PhasePortraitPlot {
             let mut builder = ChartBuilder::on(area);
             builder
                 .margin(12 * OVERSAMPLING)
-                .x_label_area_size(48 * OVERSAMPLING)
-                .y_label_area_size(72 * OVERSAMPLING);
+                .x_label_area_size(60 * OVERSAMPLING)
+                .y_label_area_size(92 * OVERSAMPLING);
             if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
-                builder.caption(title, font(20));
+                builder.caption(title, font(TITLE_POINTS));
             }
             let mut chart = builder
                 .build_cartesian_2d(x_low..x_high, y_low..y_high)
@@ -209,7 +211,9 @@ impl PhasePortraitPlot {
             if let Some(label) = &self.y_label {
                 mesh.y_desc(label);
             }
-            mesh.label_style(font(14)).draw().map_err(drawing_error)?;
+            mesh.label_style(font(LABEL_POINTS))
+                .draw()
+                .map_err(drawing_error)?;
             let arrow_style = BLACK.mix(0.45).stroke_width(OVERSAMPLING);
             chart
                 .draw_series(

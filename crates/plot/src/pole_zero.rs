@@ -8,8 +8,8 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PALETTE, PlotError, accessible_name, check_series, draw_legend, drawing_error,
-    emptiest_corner, font, render_svg, tick_label,
+    LABEL_POINTS, OVERSAMPLING, PALETTE, PlotError, TITLE_POINTS, accessible_name, check_series,
+    draw_legend, drawing_error, emptiest_corner, font, render_svg, tick_label,
 };
 
 /// A pole–zero map: points of the complex plane as (real part, imaginary part).
@@ -88,7 +88,7 @@ impl PoleZeroPlot {
 
     /// What a screen reader announces: the title, or "pole-zero map".
     pub fn accessible_name(&self) -> String {
-        accessible_name("pole-zero map", self.title.as_deref(), &[])
+        accessible_name("pole-zero map", self.title.as_deref(), None, None)
     }
 
     /// Draws the map as an SVG document.
@@ -131,10 +131,10 @@ impl PoleZeroPlot {
             let mut builder = ChartBuilder::on(area);
             builder
                 .margin(12 * OVERSAMPLING)
-                .x_label_area_size(48 * OVERSAMPLING)
-                .y_label_area_size(72 * OVERSAMPLING);
+                .x_label_area_size(60 * OVERSAMPLING)
+                .y_label_area_size(92 * OVERSAMPLING);
             if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
-                builder.caption(title, font(20));
+                builder.caption(title, font(TITLE_POINTS));
             }
             let mut chart = builder
                 .build_cartesian_2d(re_low..re_high, im_low..im_high)
@@ -161,7 +161,7 @@ impl PoleZeroPlot {
                 .y_label_formatter(&tick_label)
                 .x_desc(format!("real part in {unit}"))
                 .y_desc(format!("imaginary part in {unit}"))
-                .label_style(font(14))
+                .label_style(font(LABEL_POINTS))
                 .draw()
                 .map_err(drawing_error)?;
             let axis = BLACK.mix(0.6).stroke_width(OVERSAMPLING);
@@ -176,7 +176,7 @@ impl PoleZeroPlot {
                 Text::new(
                     text.to_string(),
                     (x, label_y),
-                    font(14).into_font().color(&colour.mix(0.9)),
+                    font(LABEL_POINTS).into_font().color(&colour.mix(0.9)),
                 )
             };
             chart
@@ -228,7 +228,11 @@ impl PoleZeroPlot {
                 .chain(&zeros)
                 .filter(|(_, count)| *count > 1)
                 .map(|((x, y), count)| {
-                    Text::new(format!("{count}"), (x + offset, y + offset), font(14))
+                    Text::new(
+                        format!("{count}"),
+                        (x + offset, y + offset),
+                        font(LABEL_POINTS),
+                    )
                 });
             chart.draw_series(counts).map_err(drawing_error)?;
             draw_legend(&mut chart, legend_at)?;

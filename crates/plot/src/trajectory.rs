@@ -7,8 +7,9 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, accessible_name, check_series, draw_legend, drawing_error, font,
-    legend_swatch, padded_range, render_svg, series_style, tick_label,
+    LABEL_POINTS, OVERSAMPLING, PlotError, TITLE_POINTS, accessible_name, check_series,
+    draw_legend, drawing_error, font, legend_swatch, padded_range, render_svg, series_style,
+    tick_label,
 };
 
 /// A 3-D plot of one or more curves.
@@ -68,15 +69,9 @@ impl TrajectoryPlot3 {
 
     /// What a screen reader announces: the title, or the axis labels.
     pub fn accessible_name(&self) -> String {
-        accessible_name(
-            "3-D trajectory",
-            self.title.as_deref(),
-            &[
-                self.labels[0].as_deref(),
-                self.labels[1].as_deref(),
-                self.labels[2].as_deref(),
-            ],
-        )
+        let labels: Vec<&str> = self.labels.iter().flatten().map(String::as_str).collect();
+        let labels = labels.join(", ");
+        accessible_name("3-D trajectory", self.title.as_deref(), Some(&labels), None)
     }
 
     /// The title above the plot.
@@ -135,7 +130,7 @@ impl TrajectoryPlot3 {
             let mut builder = ChartBuilder::on(area);
             builder.margin(16 * OVERSAMPLING);
             if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
-                builder.caption(title, font(20));
+                builder.caption(title, font(TITLE_POINTS));
             }
             // plotters' 3-D charts put their second axis vertically; our z (the third
             // coordinate) is drawn upwards, so the ranges are passed as (x, z, y).
@@ -153,7 +148,7 @@ impl TrajectoryPlot3 {
                 .configure_axes()
                 .light_grid_style(BLACK.mix(0.08))
                 .max_light_lines(4)
-                .label_style(font(12))
+                .label_style(font(LABEL_POINTS - 2))
                 .x_formatter(&tick_label)
                 .y_formatter(&tick_label)
                 .z_formatter(&tick_label)
@@ -182,8 +177,12 @@ impl TrajectoryPlot3 {
             let caption = format!("axes: {} (upwards)", axis_names.join(", "));
             let height = (self.size.1 * OVERSAMPLING) as i32;
             let margin = (16 * OVERSAMPLING) as i32;
-            area.draw(&Text::new(caption, (margin, height - 2 * margin), font(14)))
-                .map_err(drawing_error)?;
+            area.draw(&Text::new(
+                caption,
+                (margin, height - 2 * margin),
+                font(LABEL_POINTS),
+            ))
+            .map_err(drawing_error)?;
             Ok(())
         })
     }
