@@ -144,7 +144,10 @@ pub fn book_to_typst(
                         )),
                     }
                 }
-                source.push_str("\n#pagebreak(weak: true)\n");
+                // Figures are numbered per chapter, as each HTML page numbers its own.
+                source.push_str(
+                    "\n#pagebreak(weak: true)\n#counter(figure.where(kind: image)).update(0)\n",
+                );
                 let start = source.len();
                 source.push_str(&converted.markup);
                 ranges.push((start..source.len(), book_path));

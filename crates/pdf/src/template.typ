@@ -18,11 +18,6 @@
 #set heading(numbering: none)
 #show heading: set block(above: 1.5em, below: 0.9em)
 #show heading.where(level: 1): set text(size: 1.7em)
-// Figures are numbered per chapter, as the HTML pages number them.
-#show heading.where(level: 1): it => {
-  counter(figure.where(kind: image)).update(0)
-  it
-}
 #show heading.where(level: 2): set text(size: 1.35em)
 #show heading.where(level: 3): set text(size: 1.12em)
 #set list(indent: 0.8em)

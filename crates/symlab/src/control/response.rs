@@ -388,6 +388,32 @@ mod tests {
     }
 
     #[test]
+    fn a_numeric_linear_system_answers_with_its_whole_state() {
+        // The oscillator as a LinearSystem: its outputs are x₁ = y and x₂ = ẏ; the step
+        // response of x₂ is the derivative of y's, by hand
+        // ẏ(t) = e^{−ζω₀t}·(ω₀²/ω_d)·sin ω_d t (the impulse response of 4/(s² + 0.4s + 4)).
+        let system = symlab_numeric::LinearSystem::new(
+            &matrix![[0, 1], [-4, symlab_cas::rat(-2, 5)]],
+            &Matrix::column([0, 4]),
+        )
+        .unwrap();
+        let response = step(&system, 10.0).unwrap();
+        let (zeta, natural) = (0.1_f64, 2.0_f64);
+        let damped = natural * (1.0 - zeta * zeta).sqrt();
+        for (&time, &rate) in response.times.iter().zip(response.output(1, 0).unwrap()) {
+            let exact =
+                (-zeta * natural * time).exp() * natural * natural / damped * (damped * time).sin();
+            assert!((rate - exact).abs() < 1e-11, "t = {time}");
+        }
+        let as_state_space = oscillator();
+        let from_model = step(&as_state_space, 10.0).unwrap();
+        assert_eq!(
+            response.output(0, 0).unwrap(),
+            from_model.output(0, 0).unwrap()
+        );
+    }
+
+    #[test]
     fn the_bode_diagram_of_the_oscillator_has_its_resonance_peak() {
         // |G(jω)| = 4/√((4 − ω²)² + 0.16ω²); at ω = 2: 4/0.8 = 5, i.e. 13.98 dB, phase −90°.
         let diagram = bode(&oscillator(), (0.01, 100.0)).unwrap();
