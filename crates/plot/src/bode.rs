@@ -145,7 +145,8 @@ impl BodePlot {
             &magnitude_range,
             &labels,
             panel,
-        );
+        )
+        .position;
         let frequency_label = format!("frequency ω in {}", self.frequency_unit);
         render_svg(self.size, &self.accessible_name(), |area| {
             let area = match self.title.as_ref().filter(|_| self.title_drawn) {

@@ -297,7 +297,7 @@ pub(crate) fn emptiest_corner(
     y_range: &std::ops::Range<f64>,
     labels: &[&str],
     plot_size: (u32, u32),
-) -> plotters::chart::SeriesLabelPosition {
+) -> LegendPlace {
     use plotters::chart::SeriesLabelPosition;
     let longest = labels
         .iter()
@@ -335,11 +335,41 @@ pub(crate) fn emptiest_corner(
         }
     }
     let best = (0..4).min_by_key(|&corner| covered[corner]).unwrap_or(0);
-    match corners[best].0 {
+    let position = match corners[best].0 {
         SeriesLabelPosition::UpperLeft => SeriesLabelPosition::UpperLeft,
         SeriesLabelPosition::LowerRight => SeriesLabelPosition::LowerRight,
         SeriesLabelPosition::LowerLeft => SeriesLabelPosition::LowerLeft,
         _ => SeriesLabelPosition::UpperRight,
+    };
+    LegendPlace {
+        position,
+        covered_points: covered[best],
+        height_fraction: legend_height,
+    }
+}
+
+/// Where [`emptiest_corner`] puts a legend and how many data points it would still cover.
+pub(crate) struct LegendPlace {
+    /// The corner.
+    pub(crate) position: plotters::chart::SeriesLabelPosition,
+    /// The data points inside the legend's box there.
+    pub(crate) covered_points: usize,
+    /// The legend's height as a fraction of the plotting area's.
+    pub(crate) height_fraction: f64,
+}
+
+impl LegendPlace {
+    /// The vertical range with room for the legend: unchanged when a corner is free;
+    /// otherwise raised at the top by the legend's height, so that the legend sits in the
+    /// upper right above every data point.
+    pub(crate) fn make_room(&mut self, y_range: std::ops::Range<f64>) -> std::ops::Range<f64> {
+        if self.covered_points == 0 {
+            return y_range;
+        }
+        self.position = plotters::chart::SeriesLabelPosition::UpperRight;
+        let fraction = self.height_fraction.min(0.6);
+        let span = y_range.end - y_range.start;
+        y_range.start..y_range.end + span * fraction / (1.0 - fraction)
     }
 }
 

@@ -169,7 +169,14 @@ impl LinePlot {
             self.size.0.saturating_sub(96),
             self.size.1.saturating_sub(92),
         );
-        let legend_at = emptiest_corner(points, &x_range, &y_range, &labels, plot_area);
+        let mut legend = emptiest_corner(points, &x_range, &y_range, &labels, plot_area);
+        let has_legend = self.series.len() > 1 || !self.series[0].name.is_empty();
+        let y_range = if has_legend {
+            legend.make_room(y_range)
+        } else {
+            y_range
+        };
+        let legend_at = legend.position;
         render_svg(self.size, &self.accessible_name(), |area| {
             let mut builder = ChartBuilder::on(area);
             builder
@@ -213,7 +220,7 @@ impl LinePlot {
                         .legend(dashed_legend_swatch(style)),
                 };
             }
-            if self.series.len() > 1 || !self.series[0].name.is_empty() {
+            if has_legend {
                 draw_legend(&mut chart, legend_at)?;
             }
             Ok(())
@@ -298,6 +305,26 @@ mod tests {
             legend_x(&falling.to_svg().unwrap()) > width / 2.0,
             "falling: upper right"
         );
+    }
+
+    #[test]
+    fn a_legend_with_no_free_corner_gets_room_above_the_data() {
+        // A fast sine fills every corner of its box, so the range grows at the top by the
+        // legend's height and the legend goes to the upper right, above every point.
+        let x: Vec<f64> = (0..=2000).map(|step| f64::from(step) * 0.05).collect();
+        let y: Vec<f64> = x.iter().map(|value| value.sin()).collect();
+        let y_range = padded_range(y.iter());
+        let points = x.iter().copied().zip(y.iter().copied());
+        let x_range = padded_range(x.iter());
+        let mut legend = emptiest_corner(points, &x_range, &y_range, &["a", "b"], (624, 328));
+        assert!(legend.covered_points > 0);
+        let widened = legend.make_room(y_range.clone());
+        let legend_bottom = widened.end - legend.height_fraction * (widened.end - widened.start);
+        assert!(
+            legend_bottom >= y_range.end - 1e-12,
+            "{legend_bottom} above {y_range:?}"
+        );
+        assert_eq!(legend.position, SeriesLabelPosition::UpperRight);
     }
 
     #[test]

@@ -164,7 +164,8 @@ impl PhasePortraitPlot {
             &(y_low..y_high),
             &labels,
             plot_area,
-        );
+        )
+        .position;
         // Arrow geometry in page units: each axis scaled to its pixel extent, so all arrows
         // have the same length on the page whatever the aspect of the window.
         let (width, height) = (f64::from(plot_area.0), f64::from(plot_area.1));

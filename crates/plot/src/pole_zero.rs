@@ -126,7 +126,8 @@ impl PoleZeroPlot {
                 self.size.0.saturating_sub(96),
                 self.size.1.saturating_sub(92),
             ),
-        );
+        )
+        .position;
         render_svg(self.size, &self.accessible_name(), |area| {
             let mut builder = ChartBuilder::on(area);
             builder
