@@ -116,6 +116,9 @@ impl BodePlot {
         let low = self.frequencies[0];
         let high = *self.frequencies.last().unwrap_or(&low);
         let high = if high > low { high } else { low * 10.0 };
+        // A hair wider than the data, so that decades at the ends (0.1 and 100 for a diagram
+        // from 0.1 to 100 rad/s) are inside the axis and get their tick labels.
+        let axis = (low / 1.001)..(high * 1.001);
         let magnitude_range = padded_range(
             self.series
                 .iter()
@@ -161,7 +164,7 @@ impl BodePlot {
                 .margin(12 * OVERSAMPLING)
                 .x_label_area_size(34 * OVERSAMPLING)
                 .y_label_area_size(92 * OVERSAMPLING)
-                .build_cartesian_2d((low..high).log_scale(), magnitude_range)
+                .build_cartesian_2d(axis.clone().log_scale(), magnitude_range)
                 .map_err(drawing_error)?;
             magnitude
                 .configure_mesh()
@@ -177,7 +180,7 @@ impl BodePlot {
                 .margin(12 * OVERSAMPLING)
                 .x_label_area_size(60 * OVERSAMPLING)
                 .y_label_area_size(92 * OVERSAMPLING)
-                .build_cartesian_2d((low..high).log_scale(), phase_range)
+                .build_cartesian_2d(axis.clone().log_scale(), phase_range)
                 .map_err(drawing_error)?;
             phase
                 .configure_mesh()
