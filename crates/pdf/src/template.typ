@@ -125,8 +125,8 @@
 #let symlab-figure(svg, caption: none) = figure(
   image(bytes(svg), format: "svg", width: 100%),
   caption: caption,
-  numbering: none,
-  supplement: none,
+  numbering: "1",
+  supplement: [Figure],
 )
 
 #let symlab-image(path) = image(path, width: 100%)
