@@ -9,6 +9,7 @@ use std::ops::Range;
 use pulldown_cmark::{CodeBlockKind, Event, Options, Parser, Tag, TagEnd};
 
 use crate::error::ChapterError;
+use crate::solutions::{SolutionSection, find_sections};
 
 /// How a block is run and shown, from the words after `symlab` in its info string.
 #[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize)]
@@ -21,6 +22,11 @@ pub struct BlockOptions {
     pub expect_error: bool,
     /// Seconds this block may run, overriding the book's limit.
     pub timeout_seconds: Option<u64>,
+    /// Part of the solution: it runs in every build (later blocks may use its variables), and
+    /// the handout leaves out its code and outputs. Not part of the cache key, since it does
+    /// not change what the program does.
+    #[serde(skip)]
+    pub solution: bool,
 }
 
 /// One `rust,symlab` block of a chapter.
@@ -65,6 +71,20 @@ pub struct ChapterScan {
     pub blocks: Vec<SymlabBlock>,
     /// The prose math, in order.
     pub math: Vec<ProseMath>,
+    /// The `::: solution` sections, in order.
+    pub solutions: Vec<SolutionSection>,
+}
+
+impl ChapterScan {
+    /// Whether the handout leaves `block` out: a `solution` block or one inside a section.
+    pub fn is_solution(&self, block: &SymlabBlock) -> bool {
+        block.options.solution || self.in_solution_section(&block.range)
+    }
+
+    /// Whether `range` lies inside a `::: solution` section.
+    pub fn in_solution_section(&self, range: &Range<usize>) -> bool {
+        self.solutions.iter().any(|section| section.contains(range))
+    }
 }
 
 /// What a line of block code is when it is compiled and when it is shown.
@@ -115,6 +135,7 @@ pub fn parse_options(words: &[&str], line: usize) -> Result<BlockOptions, Chapte
             "hide" => options.hide = true,
             "no_run" => options.no_run = true,
             "expect_error" => options.expect_error = true,
+            "solution" => options.solution = true,
             other => {
                 if let Some(value) = other.strip_prefix("timeout=") {
                     let seconds = value.parse::<u64>().ok().filter(|seconds| *seconds > 0);
@@ -133,7 +154,7 @@ pub fn parse_options(words: &[&str], line: usize) -> Result<BlockOptions, Chapte
                     return Err(ChapterError::at(
                         line,
                         format!(
-                            "unknown block option `{other}`; the options are `hide`, `no_run`, `expect_error` and `timeout=N`"
+                            "unknown block option `{other}`; the options are `hide`, `no_run`, `expect_error`, `solution` and `timeout=N`"
                         ),
                     ));
                 }
@@ -156,7 +177,7 @@ fn info_words(info: &str) -> Vec<&str> {
         .collect()
 }
 
-/// Finds the symlab blocks and the prose math of a chapter.
+/// Finds the symlab blocks, the prose math and the solution sections of a chapter.
 pub fn scan_chapter(text: &str) -> Result<ChapterScan, ChapterError> {
     let line_starts = line_starts(text);
     let line_of = |offset: usize| line_starts.partition_point(|start| *start <= offset);
@@ -203,6 +224,7 @@ pub fn scan_chapter(text: &str) -> Result<ChapterScan, ChapterError> {
             _ => {}
         }
     }
+    scan.solutions = find_sections(text)?;
     Ok(scan)
 }
 
@@ -278,6 +300,22 @@ mod tests {
         assert_eq!(scan.math[1].latex, "\\frac{1}{2}");
         assert!(scan.math[1].display);
         assert_eq!(scan.math[1].line, 10);
+    }
+
+    #[test]
+    fn marking_a_block_as_solution_leaves_its_cache_key_alone() {
+        let plain = scan_chapter("```rust,symlab,hide\nlet a = 1;\n```\n").unwrap();
+        let marked = scan_chapter("```rust,symlab,hide,solution\nlet a = 1;\n```\n").unwrap();
+        assert!(marked.blocks[0].options.solution);
+        assert!(marked.is_solution(&marked.blocks[0]));
+        assert!(!plain.is_solution(&plain.blocks[0]));
+        assert_eq!(
+            serde_json::to_string(&plain.blocks[0].options).unwrap(),
+            serde_json::to_string(&marked.blocks[0].options).unwrap()
+        );
+        let in_section =
+            scan_chapter("::: solution\n\n```rust,symlab\nlet a = 1;\n```\n\n:::\n").unwrap();
+        assert!(in_section.is_solution(&in_section.blocks[0]));
     }
 
     #[test]

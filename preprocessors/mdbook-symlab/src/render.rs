@@ -229,6 +229,29 @@ fn render_record(record: &Record) -> Result<String, String> {
     })
 }
 
+/// What replaces the opening of a solution part in the full book: for HTML a
+/// `symlab-solution` box (with a visible "Solution" label for a `::: solution` section, none
+/// for a single `solution` block); elsewhere only a line break, so the lines of the PDF's
+/// source stay where they were.
+pub fn solution_opening(target: Target, labelled: bool) -> String {
+    match (target, labelled) {
+        (Target::Html, true) => {
+            "<div class=\"symlab-solution\"><p class=\"symlab-solution-label\">Solution</p>\n\n"
+                .to_string()
+        }
+        (Target::Html, false) => "\n<div class=\"symlab-solution\">\n".to_string(),
+        _ => "\n".to_string(),
+    }
+}
+
+/// What replaces the end of a solution part in the full book (see [`solution_opening`]).
+pub fn solution_closing(target: Target) -> String {
+    match target {
+        Target::Html => "\n</div>\n\n".to_string(),
+        _ => "\n".to_string(),
+    }
+}
+
 /// The outputs of one block for the PDF renderer: Typst blocks and `md!` prose, in order.
 fn render_pdf_outputs(shown: &[Shown]) -> String {
     let mut out = String::new();
