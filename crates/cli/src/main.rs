@@ -4,8 +4,10 @@
 //! directory or above it: every chapter's `rust,symlab` blocks are compiled and run by the
 //! preprocessor (`mdbook-symlab`, linked in), and the HTML site lands in
 //! `target/book/html/`; when `book.toml` has `[output.pdf]`, the whole book is also typeset by
-//! `symlab-pdf` into `target/book/pdf/<file-name>.pdf`. `symlab new DIR` starts a report of
-//! one's own ([`new_report`]).
+//! `symlab-pdf` into `target/book/pdf/<file-name>.pdf`. `symlab build --handout` makes the
+//! students' handout of the same book in `target/book/handout/` (`html/`, `pdf/`), without its
+//! solution parts (`mdbook_symlab::solutions`). `symlab new DIR` starts a report of one's own
+//! ([`new_report`]).
 //!
 //! **Architecture invariant:** output directories are replaced only by a complete build: the
 //! site is rendered into a staging directory next to the old one and swapped in by renames,
@@ -30,6 +32,7 @@ use mdbook_driver::MDBook;
 use mdbook_html::HtmlHandlebars;
 use mdbook_renderer::{RenderContext, Renderer};
 use mdbook_symlab::lock::BookLock;
+use mdbook_symlab::solutions::Edition;
 use mdbook_symlab::{BuildReport, ChapterStatus, SymlabPreprocessor};
 
 use crate::console::{Console, Verbosity, count};
@@ -45,7 +48,8 @@ use crate::console::{Console, Verbosity, count};
                   site and in the PDF.",
     after_help = "Without a command, `symlab` builds. The book is DIR, or else the current \
                   directory or the nearest one above it with a book.toml. The site lands in \
-                  target/book/html/ below the book, the PDF in target/book/pdf/.",
+                  target/book/html/ below the book, the PDF in target/book/pdf/; with \
+                  --handout, the students' handout lands in target/book/handout/.",
     args_conflicts_with_subcommands = true
 )]
 struct Cli {
@@ -105,6 +109,26 @@ impl BookLocation {
     }
 }
 
+/// Which edition of the book a command makes.
+#[derive(Debug, Args)]
+struct EditionFlag {
+    /// Make the students' handout in target/book/handout/ (html/ and pdf/ below it): blocks
+    /// marked `solution`, their outputs and `::: solution` sections are left out; the chapter
+    /// programs and their cache are the full book's.
+    #[arg(long)]
+    handout: bool,
+}
+
+impl EditionFlag {
+    fn edition(&self) -> Edition {
+        if self.handout {
+            Edition::Handout
+        } else {
+            Edition::Full
+        }
+    }
+}
+
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Compile and run every block, render the HTML site and, with [output.pdf] in book.toml,
@@ -112,6 +136,9 @@ enum Command {
     Build {
         #[command(flatten)]
         location: BookLocation,
+
+        #[command(flatten)]
+        edition: EditionFlag,
     },
     /// Build, serve the site on http://127.0.0.1:PORT and rebuild on every change.
     Serve {
@@ -121,6 +148,9 @@ enum Command {
         /// The port to listen on.
         #[arg(long, short, default_value_t = 3000)]
         port: u16,
+
+        #[command(flatten)]
+        edition: EditionFlag,
     },
     /// Run every block and self-check; render nothing.
     Test {
@@ -154,19 +184,24 @@ fn run(cli: Cli, console: Console) -> Result<()> {
             directory: None,
             book: cli.book,
         },
+        edition: EditionFlag { handout: false },
     });
     match command {
-        Command::Build { location } => {
+        Command::Build { location, edition } => {
             let root = find_book_root(location.given())?;
             let started = Instant::now();
-            let built = build(&root, console)?;
+            let built = build(&root, edition.edition(), console)?;
             print_summary(&built.report, console);
             console.finished(&built.closing_line(started.elapsed().as_secs_f64()));
             Ok(())
         }
-        Command::Serve { location, port } => {
+        Command::Serve {
+            location,
+            port,
+            edition,
+        } => {
             let root = find_book_root(location.given())?;
-            serve::serve(&root, port, console)
+            serve::serve(&root, port, edition.edition(), console)
         }
         Command::Test { location } => {
             let root = find_book_root(location.given())?;
@@ -246,14 +281,28 @@ fn shown(path: &Path) -> PathBuf {
 /// Unlike stock mdBook, a chapter listed in `SUMMARY.md` whose file is missing is an error,
 /// not a new empty file: a typo in a link would otherwise publish an empty chapter. And the
 /// site loads nothing from the network, so mdBook's MathJax (from a CDN) is refused.
+///
+/// As with stock mdBook, `MDBOOK_*` environment variables override `book.toml` (e.g.
+/// `MDBOOK_OUTPUT__HTML__SITE_URL`). The handout is the same book with `handout = true` in
+/// `[preprocessor.symlab]` and `handout/` below the build directory.
 fn load_book(
     root: &Path,
+    edition: Edition,
     console: Console,
 ) -> Result<(MDBook, std::sync::Arc<SymlabPreprocessor>)> {
     let manifest = root.join("book.toml");
     let mut config = mdbook_driver::config::Config::from_disk(&manifest)
         .with_context(|| format!("reading {}", manifest.display()))?;
+    config
+        .update_from_env()
+        .context("reading the MDBOOK_* environment variables")?;
     config.build.create_missing = false;
+    if edition == Edition::Handout {
+        config
+            .set("preprocessor.symlab.handout", true)
+            .context("setting `handout` in [preprocessor.symlab]")?;
+        config.build.build_dir = config.build.build_dir.join("handout");
+    }
     if config
         .html_config()
         .is_some_and(|html| html.mathjax_support)
@@ -349,11 +398,11 @@ impl Built {
     }
 }
 
-/// Builds the HTML site and the PDF; the previous ones stay in place unless this build
-/// completes.
-pub fn build(root: &Path, console: Console) -> Result<Built> {
+/// Builds the HTML site and the PDF of `edition` (the handout's below `handout/` of the build
+/// directory); the previous ones stay in place unless this build completes.
+pub fn build(root: &Path, edition: Edition, console: Console) -> Result<Built> {
     let _lock = lock_book(root)?;
-    let (book, preprocessor) = load_book(root, console)?;
+    let (book, preprocessor) = load_book(root, edition, console)?;
     let renderer = HtmlHandlebars::new();
     let destination = html_directory(&book);
     let parent = destination
@@ -453,7 +502,7 @@ fn render_pdf(book: &MDBook, build_directory: &Path) -> Result<(PathBuf, symlab_
 /// Runs every block and self-check without rendering.
 fn test(root: &Path, console: Console) -> Result<BuildReport> {
     let _lock = lock_book(root)?;
-    let (book, preprocessor) = load_book(root, console)?;
+    let (book, preprocessor) = load_book(root, Edition::Full, console)?;
     struct TestRenderer;
     impl Renderer for TestRenderer {
         fn name(&self) -> &str {
@@ -473,7 +522,7 @@ fn test(root: &Path, console: Console) -> Result<BuildReport> {
 
 fn clean(root: &Path, console: Console) -> Result<()> {
     let _lock = lock_book(root)?;
-    let (book, _) = load_book(root, console)?;
+    let (book, _) = load_book(root, Edition::Full, console)?;
     for directory in [
         book.root.join(&book.config.build.build_dir),
         book.root.join("target").join("symlab"),

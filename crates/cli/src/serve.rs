@@ -1,6 +1,6 @@
 //! `symlab serve`: the site on a local port, rebuilt when a source changes, pages reloaded.
 //!
-//! A small HTTP/1.1 file server on 127.0.0.1 serves `target/book/html`. Pages get a short
+//! A small HTTP/1.1 file server on 127.0.0.1 serves `target/book/html` (`target/book/handout/html` with `--handout`). Pages get a short
 //! script injected on the way out (never written to disk) that asks `/__symlab/version`
 //! once a second and reloads when a rebuild finished. The watcher polls modification times of
 //! the book sources, `book.toml` and the crates, which needs no platform-specific API.
@@ -17,17 +17,22 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, SystemTime};
 
 use anyhow::{Context, Result};
+use mdbook_symlab::solutions::Edition;
 
 use crate::console::Console;
 
 const RELOAD_SCRIPT: &str = "<script>(function(){var v=null;setInterval(function(){fetch('/__symlab/version').then(function(r){return r.text()}).then(function(t){if(v===null){v=t}else if(t!==v){location.reload()}}).catch(function(){})},1000)})();</script>";
 
 /// Builds, serves on `port`, and rebuilds on change until interrupted.
-pub fn serve(root: &Path, port: u16, console: Console) -> Result<()> {
-    if let Err(error) = crate::build(root, console) {
+pub fn serve(root: &Path, port: u16, edition: Edition, console: Console) -> Result<()> {
+    if let Err(error) = crate::build(root, edition, console) {
         console.error(&format!("{error:#}"));
     }
-    let site = root.join("target").join("book").join("html");
+    let book = root.join("target").join("book");
+    let site = match edition {
+        Edition::Full => book.join("html"),
+        Edition::Handout => book.join("handout").join("html"),
+    };
     let version = Arc::new(AtomicU64::new(1));
     let listener = TcpListener::bind(("127.0.0.1", port))
         .with_context(|| format!("listening on 127.0.0.1:{port}"))?;
@@ -64,7 +69,7 @@ pub fn serve(root: &Path, port: u16, console: Console) -> Result<()> {
         snapshot = current;
         console.progress("change seen, rebuilding");
         let started = std::time::Instant::now();
-        match crate::build(root, console) {
+        match crate::build(root, edition, console) {
             Ok(_) => {
                 version.fetch_add(1, Ordering::SeqCst);
                 console.finished(&format!(

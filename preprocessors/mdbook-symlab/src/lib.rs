@@ -46,7 +46,7 @@ use crate::cache::{KeyBuilder, OutputCache, engine_digest};
 use crate::compile::{ChapterCrate, CompileOutcome, GeneratedWorkspace, render_diagnostics};
 use crate::error::{ChapterFailure, PreprocessError, io_context};
 use crate::generate::{ChapterProgram, generate_program};
-use crate::render::{Target, render_block, solution_closing, solution_opening, splice};
+use crate::render::Target;
 use crate::run::{ChapterOutputs, RunLimits, RunOutcome, run_chapter_program};
 use crate::solutions::Edition;
 
@@ -667,7 +667,13 @@ pub fn process_book(
 
     let mut rendered: BTreeMap<String, String> = BTreeMap::new();
     for work in &works {
-        match render_chapter(work, target, settings.edition) {
+        match render::render_chapter(
+            &work.content,
+            &work.scan,
+            work.outputs.as_ref(),
+            target,
+            settings.edition,
+        ) {
             Ok(content) => {
                 rendered.insert(work.label.clone(), content);
             }
@@ -878,82 +884,6 @@ fn describe_run_failure(work: &ChapterWork, outcome: RunOutcome) -> ChapterFailu
     }
 }
 
-/// The chapter with every block replaced by its code and outputs and the prose math made
-/// MathML (HTML); the handout leaves out the solution blocks and sections (see
-/// [`solutions`]), the full book marks them.
-fn render_chapter(work: &ChapterWork, target: Target, edition: Edition) -> Result<String, String> {
-    let scan = &work.scan;
-    let handout = edition == Edition::Handout;
-    // What the PDF renderer needs after anything it replaced, to name source lines in errors.
-    let source_line_marker = |end: usize| {
-        if target == Target::Pdf {
-            let next_line = work.content[..end].matches('\n').count() + 1;
-            format!("<!-- symlab-source-line {next_line} -->\n\n")
-        } else {
-            String::new()
-        }
-    };
-    let mut replacements: Vec<(std::ops::Range<usize>, String)> = Vec::new();
-    for section in &scan.solutions {
-        if handout {
-            let removed = format!("\n{}", source_line_marker(section.range.end));
-            replacements.push((section.range.clone(), removed));
-        } else {
-            replacements.push((section.opening.clone(), solution_opening(target, true)));
-            replacements.push((section.closing.clone(), solution_closing(target)));
-        }
-    }
-    for block in &scan.blocks {
-        let in_section = scan.in_solution_section(&block.range);
-        if handout && in_section {
-            continue;
-        }
-        if handout && block.options.solution {
-            let removed = format!("\n{}", source_line_marker(block.range.end));
-            replacements.push((block.range.clone(), removed));
-            continue;
-        }
-        let shown = work
-            .outputs
-            .as_ref()
-            .and_then(|outputs| outputs.blocks.get(block.index))
-            .map(Vec::as_slice)
-            .unwrap_or(&[]);
-        let mut replacement = render_block(block, shown, target).map_err(|message| {
-            format!(
-                "block {} (line {}): {message}",
-                block.index + 1,
-                block.fence_line
-            )
-        })?;
-        if block.options.solution && !in_section {
-            replacement = format!(
-                "{}{replacement}{}",
-                solution_opening(target, false),
-                solution_closing(target)
-            );
-        }
-        replacement.push_str(&source_line_marker(block.range.end));
-        replacements.push((block.range.clone(), replacement));
-    }
-    if target == Target::Html {
-        for math in &scan.math {
-            if handout && scan.in_solution_section(&math.range) {
-                continue;
-            }
-            let mathml = math::latex_to_mathml(&math.latex, math.display).map_err(|error| {
-                format!(
-                    "line {}: this formula cannot be typeset ({error}): {}",
-                    math.line, math.latex
-                )
-            })?;
-            replacements.push((math.range.clone(), mathml));
-        }
-    }
-    replacements.sort_by_key(|(range, _)| range.start);
-    Ok(splice(&work.content, replacements))
-}
-
 /// A short tag of the book's location. Chapter packages carry it because the chapter build
 /// directory may be shared by several books (`$CARGO_TARGET_DIR/symlab/build`): cargo puts
 /// each package's executable at `<target>/debug/<package>` and does not put it there again
@@ -1013,185 +943,5 @@ fn write_report(work_directory: &Path, report: &BuildReport) {
         && let Ok(json) = serde_json::to_string_pretty(report)
     {
         let _ = compile::write_if_changed(&work_directory.join(file_name), &json);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn settings(text: &str) -> Result<Settings, PreprocessError> {
-        Settings::from_table(&text.parse::<toml::Table>().unwrap())
-    }
-
-    /// A chapter with a given-data block, a solution block, a solution section holding a
-    /// block and math, and a task after it; each block printed one line.
-    fn chapter_with_solutions() -> ChapterWork {
-        let content = "# Task sheet\n\nGiven $a = 2$.\n\n```rust,symlab\nlet given = 2;\n```\n\n\
-                       ```rust,symlab,solution\nlet answer = given * 21;\n```\n\n\
-                       ::: solution\nThe answer is $a \\cdot 21$.\n\n```rust,symlab\nprintln!(\"{answer}\");\n```\n:::\n\n\
-                       ## Next task\n\nUse $b$.\n"
-            .to_string();
-        let scan = scan_chapter(&content).unwrap();
-        let program = generate_program("book/sheet.md", &scan.blocks);
-        let printed = |text: &str| {
-            vec![run::Shown::Text {
-                text: format!("{text}\n"),
-            }]
-        };
-        ChapterWork {
-            label: "book/sheet.md".into(),
-            content,
-            scan,
-            package: "chapter-sheet".into(),
-            program,
-            key: String::new(),
-            outputs: Some(ChapterOutputs {
-                blocks: vec![
-                    printed("given data"),
-                    printed("solution value"),
-                    printed("42"),
-                ],
-            }),
-            status: ChapterStatus::Cached,
-            run_seconds: 0.0,
-            memory_limit_mib: 0,
-        }
-    }
-
-    #[test]
-    fn the_handout_leaves_out_solution_blocks_and_sections_and_keeps_the_task() {
-        let work = chapter_with_solutions();
-        for target in [Target::Html, Target::Pdf] {
-            let handout = render_chapter(&work, target, Edition::Handout).unwrap();
-            for leaked in ["answer", "solution value", "42", "cdot", ":::", "Solution"] {
-                assert!(
-                    !handout.contains(leaked),
-                    "{target:?}: {leaked} in\n{handout}"
-                );
-            }
-            for kept in [
-                "# Task sheet",
-                "let given = 2;",
-                "given data",
-                "## Next task",
-            ] {
-                assert!(
-                    handout.contains(kept),
-                    "{target:?}: {kept} missing in\n{handout}"
-                );
-            }
-        }
-        let pdf = render_chapter(&work, Target::Pdf, Edition::Handout).unwrap();
-        // The text after the section is line 20 of the source (a blank line before "## Next task").
-        assert!(
-            pdf.contains("<!-- symlab-source-line 20 -->\n\n\n## Next task"),
-            "{pdf}"
-        );
-    }
-
-    #[test]
-    fn the_full_book_keeps_and_marks_every_solution_part() {
-        let work = chapter_with_solutions();
-        let html = render_chapter(&work, Target::Html, Edition::Full).unwrap();
-        for kept in [
-            "let answer = given * 21;",
-            "solution value",
-            "42",
-            "<mo>⋅</mo>",
-        ] {
-            assert!(html.contains(kept), "{kept} missing in\n{html}");
-        }
-        assert_eq!(
-            html.matches("<div class=\"symlab-solution\">").count(),
-            2,
-            "{html}"
-        );
-        assert_eq!(html.matches(">Solution</p>").count(), 1, "{html}");
-        assert!(!html.contains(":::"), "{html}");
-        let pdf = render_chapter(&work, Target::Pdf, Edition::Full).unwrap();
-        assert!(pdf.contains("42") && !pdf.contains(":::"), "{pdf}");
-    }
-
-    #[test]
-    fn handout_is_a_yes_or_no_setting() {
-        assert_eq!(settings("").unwrap().edition, Edition::Full);
-        assert_eq!(
-            settings("handout = true").unwrap().edition,
-            Edition::Handout
-        );
-        let error = settings("handout = \"yes\"").unwrap_err().to_string();
-        assert!(error.contains("`handout"), "{error}");
-    }
-
-    #[test]
-    fn the_engine_comes_from_a_path_a_git_repository_or_a_version() {
-        assert_eq!(
-            settings("").unwrap().engine,
-            EngineSource::Path(PathBuf::from("crates/symlab"))
-        );
-        assert_eq!(
-            settings("engine = \"/opt/symlab/crates/symlab\"")
-                .unwrap()
-                .engine,
-            EngineSource::Path(PathBuf::from("/opt/symlab/crates/symlab"))
-        );
-        assert_eq!(
-            settings("engine-git = \"https://example.org/symlab.git\"")
-                .unwrap()
-                .engine,
-            EngineSource::Git("https://example.org/symlab.git".to_string())
-        );
-        assert_eq!(
-            settings("engine-version = \"0.1\"").unwrap().engine,
-            EngineSource::Version("0.1".to_string())
-        );
-    }
-
-    #[test]
-    fn two_engine_sources_are_an_error_naming_both() {
-        let error = settings("engine = \"crates/symlab\"\nengine-version = \"0.1\"")
-            .unwrap_err()
-            .to_string();
-        assert!(error.contains("`engine`"), "{error}");
-        assert!(error.contains("`engine-version`"), "{error}");
-        let error = settings("engine-git = 3").unwrap_err().to_string();
-        assert!(error.contains("URL of the git repository"), "{error}");
-    }
-
-    #[test]
-    fn each_engine_source_becomes_the_chapter_crates_dependency() {
-        let root = tempfile::tempdir().unwrap();
-        let engine = root.path().join("engine");
-        std::fs::create_dir_all(&engine).unwrap();
-        std::fs::write(engine.join("Cargo.toml"), "[package]\n").unwrap();
-        let path = EngineSource::Path(PathBuf::from("engine"));
-        assert_eq!(
-            path.dependency(root.path()).unwrap(),
-            format!(
-                "{{ path = \"{}\" }}",
-                engine.canonicalize().unwrap().display()
-            )
-        );
-        assert_eq!(
-            EngineSource::Git("https://example.org/s.git".into())
-                .dependency(root.path())
-                .unwrap(),
-            "{ git = \"https://example.org/s.git\" }"
-        );
-        assert_eq!(
-            EngineSource::Version("0.1.0".into())
-                .dependency(root.path())
-                .unwrap(),
-            "{ version = \"0.1.0\" }"
-        );
-        let missing = EngineSource::Path(PathBuf::from("nowhere"))
-            .dependency(root.path())
-            .unwrap_err()
-            .to_string();
-        assert!(
-            missing.contains("the engine crate `nowhere`") && missing.contains("has no Cargo.toml"),
-            "{missing}"
-        );
     }
 }

@@ -26,9 +26,10 @@
 
 use symlab_outputs::{Cell, Formula, Record, math_placeholder, typst_string};
 
-use crate::blocks::{CodeLine, SymlabBlock};
+use crate::blocks::{ChapterScan, CodeLine, SymlabBlock};
 use crate::math::{escape_html, latex_to_mathml};
-use crate::run::Shown;
+use crate::run::{ChapterOutputs, Shown};
+use crate::solutions::Edition;
 
 /// Which output a replacement is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -229,6 +230,85 @@ fn render_record(record: &Record) -> Result<String, String> {
     })
 }
 
+/// The chapter with every block replaced by its code and outputs and the prose math made
+/// MathML (HTML); the handout leaves out the solution blocks and sections (see
+/// [`crate::solutions`]), the full book marks them.
+pub fn render_chapter(
+    content: &str,
+    scan: &ChapterScan,
+    outputs: Option<&ChapterOutputs>,
+    target: Target,
+    edition: Edition,
+) -> Result<String, String> {
+    let handout = edition == Edition::Handout;
+    // What the PDF renderer needs after anything it replaced, to name source lines in errors.
+    let source_line_marker = |end: usize| {
+        if target == Target::Pdf {
+            let next_line = content[..end].matches('\n').count() + 1;
+            format!("<!-- symlab-source-line {next_line} -->\n\n")
+        } else {
+            String::new()
+        }
+    };
+    let mut replacements: Vec<(std::ops::Range<usize>, String)> = Vec::new();
+    for section in &scan.solutions {
+        if handout {
+            let removed = format!("\n{}", source_line_marker(section.range.end));
+            replacements.push((section.range.clone(), removed));
+        } else {
+            replacements.push((section.opening.clone(), solution_opening(target, true)));
+            replacements.push((section.closing.clone(), solution_closing(target)));
+        }
+    }
+    for block in &scan.blocks {
+        let in_section = scan.in_solution_section(&block.range);
+        if handout && in_section {
+            continue;
+        }
+        if handout && block.options.solution {
+            let removed = format!("\n{}", source_line_marker(block.range.end));
+            replacements.push((block.range.clone(), removed));
+            continue;
+        }
+        let shown = outputs
+            .and_then(|outputs| outputs.blocks.get(block.index))
+            .map(Vec::as_slice)
+            .unwrap_or(&[]);
+        let mut replacement = render_block(block, shown, target).map_err(|message| {
+            format!(
+                "block {} (line {}): {message}",
+                block.index + 1,
+                block.fence_line
+            )
+        })?;
+        if block.options.solution && !in_section {
+            replacement = format!(
+                "{}{replacement}{}",
+                solution_opening(target, false),
+                solution_closing(target)
+            );
+        }
+        replacement.push_str(&source_line_marker(block.range.end));
+        replacements.push((block.range.clone(), replacement));
+    }
+    if target == Target::Html {
+        for math in &scan.math {
+            if handout && scan.in_solution_section(&math.range) {
+                continue;
+            }
+            let mathml = latex_to_mathml(&math.latex, math.display).map_err(|error| {
+                format!(
+                    "line {}: this formula cannot be typeset ({error}): {}",
+                    math.line, math.latex
+                )
+            })?;
+            replacements.push((math.range.clone(), mathml));
+        }
+    }
+    replacements.sort_by_key(|(range, _)| range.start);
+    Ok(splice(content, replacements))
+}
+
 /// What replaces the opening of a solution part in the full book: for HTML a
 /// `symlab-solution` box (with a visible "Solution" label for a `::: solution` section, none
 /// for a single `solution` block); elsewhere only a line break, so the lines of the PDF's
@@ -424,6 +504,94 @@ mod tests {
 
     fn block(source: &str) -> SymlabBlock {
         scan_chapter(source).unwrap().blocks.remove(0)
+    }
+
+    /// A chapter with a given-data block, a solution block, a solution section holding a
+    /// block and math, and a task after it; each block printed one line.
+    fn chapter_with_solutions() -> (String, ChapterScan, ChapterOutputs) {
+        let content = "# Task sheet\n\nGiven $a = 2$.\n\n```rust,symlab\nlet given = 2;\n```\n\n\
+                       ```rust,symlab,solution\nlet answer = given * 21;\n```\n\n\
+                       ::: solution\nThe answer is $a \\cdot 21$.\n\n```rust,symlab\nprintln!(\"{answer}\");\n```\n:::\n\n\
+                       ## Next task\n\nUse $b$.\n"
+            .to_string();
+        let scan = scan_chapter(&content).unwrap();
+        let printed = |text: &str| {
+            vec![Shown::Text {
+                text: format!("{text}\n"),
+            }]
+        };
+        let outputs = ChapterOutputs {
+            blocks: vec![
+                printed("given data"),
+                printed("solution value"),
+                printed("42"),
+            ],
+        };
+        (content, scan, outputs)
+    }
+
+    #[test]
+    fn the_handout_leaves_out_solution_blocks_and_sections_and_keeps_the_task() {
+        let (content, scan, outputs) = chapter_with_solutions();
+        for target in [Target::Html, Target::Pdf] {
+            let handout =
+                render_chapter(&content, &scan, Some(&outputs), target, Edition::Handout).unwrap();
+            for leaked in ["answer", "solution value", "42", "cdot", ":::", "Solution"] {
+                assert!(
+                    !handout.contains(leaked),
+                    "{target:?}: {leaked} in\n{handout}"
+                );
+            }
+            for kept in [
+                "# Task sheet",
+                "let given = 2;",
+                "given data",
+                "## Next task",
+            ] {
+                assert!(
+                    handout.contains(kept),
+                    "{target:?}: {kept} missing in\n{handout}"
+                );
+            }
+        }
+        let pdf = render_chapter(
+            &content,
+            &scan,
+            Some(&outputs),
+            Target::Pdf,
+            Edition::Handout,
+        )
+        .unwrap();
+        // The text after the section is line 20 of the source (a blank line before "## Next task").
+        assert!(
+            pdf.contains("<!-- symlab-source-line 20 -->\n\n\n## Next task"),
+            "{pdf}"
+        );
+    }
+
+    #[test]
+    fn the_full_book_keeps_and_marks_every_solution_part() {
+        let (content, scan, outputs) = chapter_with_solutions();
+        let html =
+            render_chapter(&content, &scan, Some(&outputs), Target::Html, Edition::Full).unwrap();
+        for kept in [
+            "let answer = given * 21;",
+            "solution value",
+            "42",
+            "<mo>⋅</mo>",
+        ] {
+            assert!(html.contains(kept), "{kept} missing in\n{html}");
+        }
+        assert_eq!(
+            html.matches("<div class=\"symlab-solution\">").count(),
+            2,
+            "{html}"
+        );
+        assert_eq!(html.matches(">Solution</p>").count(), 1, "{html}");
+        assert!(!html.contains(":::"), "{html}");
+        let pdf =
+            render_chapter(&content, &scan, Some(&outputs), Target::Pdf, Edition::Full).unwrap();
+        assert!(pdf.contains("42") && !pdf.contains(":::"), "{pdf}");
     }
 
     #[test]
