@@ -112,6 +112,7 @@ fn site_texts(site: &Path) -> Vec<(PathBuf, String)> {
         .collect()
 }
 
+/// The PDF's text as poppler reads it, with line breaks joined.
 fn pdf_text(pdf: &Path) -> String {
     let output = Command::new("pdftotext")
         .arg(pdf)
@@ -125,7 +126,10 @@ fn pdf_text(pdf: &Path) -> String {
         "pdftotext failed on {}",
         pdf.display()
     );
-    String::from_utf8(output.stdout).unwrap()
+    // Lines end where the typesetter broke them, words too (a hyphen at the line's end): join
+    // both, so that a phrase is found wherever its line breaks fell.
+    let text = String::from_utf8(output.stdout).unwrap().replace("-\n", "");
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 #[test]
@@ -408,5 +412,123 @@ fn links_resolve_like_a_browser() {
             r##"<a href="x.html#f"><a href="https://e.org"><img src="i.svg"><a href="#t">"##
         ),
         vec!["x.html", "i.svg"]
+    );
+}
+
+/// The lab book's handout is the lab sheet: every exercise with its task text and given data,
+/// and nothing of the marked solutions, in the site and in the PDF.
+#[test]
+fn the_lab_books_handout_is_the_task_sheet_without_its_solutions() {
+    let repository = support::repository_root();
+    let build = |arguments: &[&str]| {
+        let _guard = one_build_at_a_time();
+        let output = Command::new(env!("CARGO_BIN_EXE_symlab"))
+            .arg("build")
+            .args(arguments)
+            .arg("--book")
+            .arg(&repository)
+            .output()
+            .unwrap();
+        assert_success(&output);
+    };
+    build(&[]);
+    build(&["--handout"]);
+    let full_site = repository.join("target/book/html");
+    let handout_site = repository.join("target/book/handout/html");
+    let pdf_name = "system-analysis-with-symlab.pdf";
+    let full_pdf = pdf_text(&repository.join("target/book/pdf").join(pdf_name));
+    let handout_pdf = pdf_text(&repository.join("target/book/handout/pdf").join(pdf_name));
+
+    // Task text and given data: the sheet's exercises, Table 1.2 and the sheet's self-check.
+    let task = [
+        "Exercise 1.2",
+        "Exercise 1.3",
+        "Exercise 1.4",
+        "Exercise 1.5",
+        "Exercise 1.6",
+        "Exercise 1.8",
+        "Analyze if and how many solutions exist",
+        "Write a short",
+        "Comment on the stability of",
+        "should take the value",
+        "to the time domain",
+        "Determine suitable generalized coordinates",
+        "Table 1.2: the parameters",
+        "Maxima variable",
+        "J_G1xx",
+        "standard form",
+    ];
+    // Solution code, results, prose and the headings of the worked extras.
+    let solution = [
+        "Rouché",
+        "is rearranged into",
+        "Hilbert",
+        "Equivalently",
+        "omega_d",
+        "Both zeros lie in the open left half-plane",
+        "Largest difference between the numerical",
+        "spirals into the equilibrium",
+        "Transformed back",
+        "damped sine",
+        "W_kin_sheet",
+        "relative_angle_form",
+        "pendulum_on_cart",
+        "Beyond the sheet",
+        "Simulation from a small deflection",
+    ];
+    let full_pages: String = site_texts(&full_site)
+        .into_iter()
+        .filter(|(file, _)| {
+            file.extension()
+                .is_some_and(|extension| extension == "html")
+        })
+        .map(|(_, content)| content)
+        .collect();
+    for text in task.iter().chain(&solution) {
+        assert!(full_pages.contains(text), "the full site shows {text:?}");
+        assert!(full_pdf.contains(text), "the full PDF shows {text:?}");
+    }
+    let handout_pages = site_texts(&handout_site);
+    for text in task {
+        assert!(
+            handout_pages
+                .iter()
+                .any(|(_, content)| content.contains(text)),
+            "the handout site shows {text:?}"
+        );
+        assert!(handout_pdf.contains(text), "the handout PDF shows {text:?}");
+    }
+    for (file, content) in &handout_pages {
+        for text in solution {
+            assert!(
+                !content.contains(text),
+                "the handout's {} holds the solution's {text:?}",
+                file.display()
+            );
+        }
+    }
+    for text in solution {
+        assert!(
+            !handout_pdf.contains(text),
+            "the handout PDF holds {text:?}"
+        );
+    }
+    // The figures of the solved exercises are gone; the given script's (the crane) stay.
+    let figures = |site: &Path, page: &str| {
+        std::fs::read_to_string(site.join(page))
+            .unwrap()
+            .matches("<figure")
+            .count()
+    };
+    for page in [
+        "ordinary-differential-equations.html",
+        "double-pendulum.html",
+    ] {
+        assert!(figures(&full_site, page) > 0, "{page} has figures");
+        assert_eq!(figures(&handout_site, page), 0, "the handout's {page}");
+    }
+    assert_eq!(
+        figures(&handout_site, "tower-crane.html"),
+        figures(&full_site, "tower-crane.html")
     );
 }
