@@ -18,7 +18,7 @@ fn configuration_errors_name_the_key_and_what_to_write() {
         ),
         (
             "timout = 5",
-            "book.toml, [preprocessor.symlab]: unknown key `timout`; symlab reads `timeout`, `memory-limit`, `engine`, `jobs` and `build-dir`",
+            "book.toml, [preprocessor.symlab]: unknown key `timout`; symlab reads `timeout`, `memory-limit`, `engine`, `jobs`, `build-dir` and `handout`",
         ),
         (
             "memory-limit = -1",
@@ -130,6 +130,14 @@ fn every_failing_chapter_is_reported_with_its_block_and_line() {
                 .to_string(),
         ),
         (
+            "open-solution.md",
+            "# Open\n\nTask.\n\n::: solution\nThe answer, never closed.\n".to_string(),
+        ),
+        (
+            "renumbered.md",
+            "# Renumbered\n\n::: solution\n## Result\n:::\n\n## Result\n".to_string(),
+        ),
+        (
             "crlf-broken.md",
             "# Broken\r\n\r\n```rust,symlab\r\nlet a = 1;\r\nlet b = a + missing_value;\r\n```\r\n"
                 .to_string(),
@@ -141,12 +149,14 @@ fn every_failing_chapter_is_reported_with_its_block_and_line() {
     }
     let message = assert_failure(&book.symlab("build"));
     let expected = [
-        "book/typo.md:3: unknown block option `hidden`; the options are `hide`, `no_run`, `expect_error` and `timeout=N`",
+        "book/typo.md:3: unknown block option `hidden`; the options are `hide`, `no_run`, `expect_error`, `solution` and `timeout=N`",
         "book/unclosed.md:5: this code block is never closed: add a line ````` after its code",
         "book/forever.md: block 1 (line 3): still running after the time limit of 4 s; raise it with `timeout=N` on the block or `timeout` in [preprocessor.symlab]",
         "book/hungry.md: block 1 (line 3): ran out of memory: the chapter program may use at most 512 MiB (`memory-limit` in [preprocessor.symlab])",
         "book/exits.md: block 2 (line 7): the chapter program ended early (exit code 0) without finishing its blocks; does the block call std::process::exit?",
         "book/flood.md: block 1 (line 3): printed more than 64 MiB; the program was stopped",
+        "book/open-solution.md:5: this `::: solution` section is never closed: add a line `:::` after its last paragraph",
+        "book/renumbered.md:7: this heading has the text of the heading at line 4 inside a solution section",
         "book/crlf-broken.md:5:13",
     ];
     for line in expected {
