@@ -189,7 +189,7 @@ fn the_handout_keeps_the_task_leaks_no_solution_and_both_sites_work_under_a_sub_
         assert!(full_pdf.contains(text), "the full PDF shows {text:?}");
         assert!(handout_pdf.contains(text), "the handout PDF shows {text:?}");
     }
-    for text in SOLUTION.iter().filter(|text| **text != "Solution") {
+    for text in SOLUTION {
         assert!(full_pdf.contains(text), "the full PDF shows {text:?}");
         assert!(
             !handout_pdf.contains(text),

@@ -311,10 +311,12 @@ pub fn render_chapter(
 
 /// What replaces the opening of a solution part in the full book: for HTML a
 /// `symlab-solution` box (with a visible "Solution" label for a `::: solution` section, none
-/// for a single `solution` block); elsewhere only a line break, so the lines of the PDF's
-/// source stay where they were.
+/// for a single `solution` block); for the PDF a section's marker line becomes the line
+/// `**Solution.**`, a single block's a line break, so the lines of the PDF's source stay where
+/// they were.
 pub fn solution_opening(target: Target, labelled: bool) -> String {
     match (target, labelled) {
+        (Target::Pdf, true) => "**Solution.**\n".to_string(),
         (Target::Html, true) => {
             "<div class=\"symlab-solution\"><p class=\"symlab-solution-label\">Solution</p>\n\n"
                 .to_string()
@@ -592,6 +594,7 @@ mod tests {
         let pdf =
             render_chapter(&content, &scan, Some(&outputs), Target::Pdf, Edition::Full).unwrap();
         assert!(pdf.contains("42") && !pdf.contains(":::"), "{pdf}");
+        assert!(pdf.contains("\n**Solution.**\nThe answer is"), "{pdf}");
     }
 
     #[test]
