@@ -61,6 +61,9 @@ struct Cli {
     book: Option<PathBuf>,
 
     #[command(flatten)]
+    edition: EditionFlag,
+
+    #[command(flatten)]
     verbosity: VerbosityFlags,
 }
 
@@ -184,7 +187,7 @@ fn run(cli: Cli, console: Console) -> Result<()> {
             directory: None,
             book: cli.book,
         },
-        edition: EditionFlag { handout: false },
+        edition: cli.edition,
     });
     match command {
         Command::Build { location, edition } => {

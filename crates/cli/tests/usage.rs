@@ -143,6 +143,29 @@ fn a_directory_without_book_toml_is_not_a_book() {
 }
 
 #[test]
+fn handout_is_a_flag_of_build_serve_and_the_bare_command() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = directory.path().to_str().unwrap();
+    // Parsed (the book is then refused with exit code 1, not a usage error with 2).
+    for arguments in [
+        vec!["build", "--handout", path],
+        vec!["--handout", "--book", path],
+    ] {
+        let output = symlab(&arguments);
+        assert_eq!(output.status.code(), Some(1), "{arguments:?}");
+        assert!(stderr(&output).contains("is not a book"), "{arguments:?}");
+    }
+    let help = symlab(&["serve", "--help"]);
+    assert!(String::from_utf8_lossy(&help.stdout).contains("--handout"));
+    let misplaced = symlab(&["test", "--handout", path]);
+    assert_eq!(misplaced.status.code(), Some(2), "test has no handout");
+    assert!(
+        files_below(directory.path()).is_empty(),
+        "nothing was written"
+    );
+}
+
+#[test]
 fn a_book_whose_engine_is_missing_fails_with_exit_code_1_naming_it() {
     let directory = tempfile::tempdir().unwrap();
     std::fs::create_dir(directory.path().join("src")).unwrap();
