@@ -172,6 +172,13 @@ fn the_handout_keeps_the_task_leaks_no_solution_and_both_sites_work_under_a_sub_
     assert_eq!(full_page.matches("<figure").count(), 2, "{full_page}");
     assert_eq!(handout_page.matches("<figure").count(), 1, "{handout_page}");
     assert!(!handout_page.contains("orange") && full_page.contains("orange"));
+    // In its place a step of the figure counter, so later figures keep their numbers.
+    assert_eq!(
+        handout_page
+            .matches("class=\"symlab-figure-removed\"")
+            .count(),
+        1
+    );
     // The scaffold's code is shown, the solution's box is not even empty in the handout.
     assert!(!handout_page.contains("symlab-solution"), "{handout_page}");
     assert!(

@@ -138,6 +138,10 @@
   [#text(fill: colour, weight: "bold", title) \ #body],
 )
 
+// Where the handout left out a figure of a solution: one step of the figure counter, so the
+// figures after it keep the numbers they have in the full book.
+#let symlab-figure-removed() = counter(figure.where(kind: image)).step()
+
 // The title page.
 #page(numbering: none, header: none, footer: none)[
   #v(1fr)

@@ -9,8 +9,9 @@
 //! Typst forms (the engine's own Typst printer, never converted from LaTeX). The exchange format:
 //! - the code as a fenced block with info string `rust,symlab-source` (the renderer may drop it);
 //! - each output as a fenced block with info string `symlab-typst` whose body is Typst markup,
-//!   calling only `symlab-equation`, `symlab-output`, `symlab-error`, `symlab-table` and
-//!   `symlab-figure`, which the PDF renderer defines;
+//!   calling only `symlab-equation`, `symlab-output`, `symlab-error`, `symlab-table`,
+//!   `symlab-figure` and `symlab-figure-removed` (a step of the figure counter where the handout
+//!   left a figure out), which the PDF renderer defines;
 //! - an engine formula inside `md!` prose as the inline HTML comment
 //!   `<!--symlab-typst:MATH-->`, MATH being Typst math with `%`, `-`, `<`, `>` and newlines
 //!   percent-encoded (see [`encode_inline_typst`]);
@@ -251,9 +252,25 @@ pub fn render_chapter(
         }
     };
     let mut replacements: Vec<(std::ops::Range<usize>, String)> = Vec::new();
+    let shown_by = |block: &SymlabBlock| -> &[Shown] {
+        outputs
+            .and_then(|outputs| outputs.blocks.get(block.index))
+            .map(Vec::as_slice)
+            .unwrap_or(&[])
+    };
     for section in &scan.solutions {
         if handout {
-            let removed = format!("\n{}", source_line_marker(section.range.end));
+            let figures: usize = scan
+                .blocks
+                .iter()
+                .filter(|block| section.contains(&block.range))
+                .map(|block| count_figures(shown_by(block)))
+                .sum();
+            let removed = format!(
+                "\n{}{}",
+                removed_figures(figures, target),
+                source_line_marker(section.range.end)
+            );
             replacements.push((section.range.clone(), removed));
         } else {
             replacements.push((section.opening.clone(), solution_opening(target, true)));
@@ -266,15 +283,15 @@ pub fn render_chapter(
             continue;
         }
         if handout && block.options.solution {
-            let removed = format!("\n{}", source_line_marker(block.range.end));
+            let removed = format!(
+                "\n{}{}",
+                removed_figures(count_figures(shown_by(block)), target),
+                source_line_marker(block.range.end)
+            );
             replacements.push((block.range.clone(), removed));
             continue;
         }
-        let shown = outputs
-            .and_then(|outputs| outputs.blocks.get(block.index))
-            .map(Vec::as_slice)
-            .unwrap_or(&[]);
-        let mut replacement = render_block(block, shown, target).map_err(|message| {
+        let mut replacement = render_block(block, shown_by(block), target).map_err(|message| {
             format!(
                 "block {} (line {}): {message}",
                 block.index + 1,
@@ -307,6 +324,38 @@ pub fn render_chapter(
     }
     replacements.sort_by_key(|(range, _)| range.start);
     Ok(splice(content, replacements))
+}
+
+fn count_figures(shown: &[Shown]) -> usize {
+    shown
+        .iter()
+        .filter(|item| {
+            matches!(
+                item,
+                Shown::Record {
+                    record: Record::Figure { .. }
+                }
+            )
+        })
+        .count()
+}
+
+/// What stands in the handout for `count` figures of left-out solution parts: a step of the
+/// figure counter each, showing nothing, so that every later figure keeps the number it has in
+/// the full book (figures are numbered by counting, in the HTML by the `symlab-figure` CSS
+/// counter, in the PDF by Typst's figure counter).
+pub fn removed_figures(count: usize, target: Target) -> String {
+    if count == 0 {
+        return String::new();
+    }
+    match target {
+        Target::Html => "<div class=\"symlab-figure-removed\"></div>\n\n".repeat(count),
+        Target::Pdf => format!(
+            "```symlab-typst\n{}```\n\n",
+            "#symlab-figure-removed()\n".repeat(count)
+        ),
+        Target::CodeOnly => String::new(),
+    }
 }
 
 /// What replaces the opening of a solution part in the full book: for HTML a
@@ -569,6 +618,51 @@ mod tests {
             pdf.contains("<!-- symlab-source-line 20 -->\n\n\n## Next task"),
             "{pdf}"
         );
+    }
+
+    #[test]
+    fn later_figures_keep_their_full_book_numbers_in_the_handout() {
+        let content = "```rust,symlab\ngiven();\n```\n\n```rust,symlab,solution\nsolved();\n```\n\n\
+                       ::: solution\n```rust,symlab\nalso_solved();\n```\n:::\n\n```rust,symlab\nlast();\n```\n";
+        let scan = crate::blocks::scan_chapter(content).unwrap();
+        let figure = |caption: &str| {
+            vec![Shown::Record {
+                record: Record::Figure {
+                    svg: "<svg xmlns=\"http://www.w3.org/2000/svg\"/>".into(),
+                    caption: Some(caption.into()),
+                },
+            }]
+        };
+        let outputs = ChapterOutputs {
+            blocks: vec![
+                figure("given"),
+                figure("solved"),
+                figure("also solved"),
+                figure("last"),
+            ],
+        };
+        // The figures counted before the last one's caption: in the HTML each `<figure` or
+        // counter step, in the PDF each `#symlab-figure` call (a step included).
+        let counted_before_last =
+            |page: &str, mark: &str| page[..page.find("last").unwrap()].matches(mark).count();
+        for (target, marks) in [
+            (Target::Html, &["<figure", "symlab-figure-removed"][..]),
+            (Target::Pdf, &["#symlab-figure"][..]),
+        ] {
+            let full =
+                render_chapter(content, &scan, Some(&outputs), target, Edition::Full).unwrap();
+            let handout =
+                render_chapter(content, &scan, Some(&outputs), target, Edition::Handout).unwrap();
+            assert!(!handout.contains("solved"), "{handout}");
+            let count = |page: &str| -> usize {
+                marks
+                    .iter()
+                    .map(|mark| counted_before_last(page, mark))
+                    .sum()
+            };
+            assert_eq!(count(&full), 3, "{target:?}: {full}");
+            assert_eq!(count(&handout), 3, "{target:?}: {handout}");
+        }
     }
 
     #[test]
