@@ -51,7 +51,7 @@ pub use compiled::{CompiledFunction, Evaluator};
 pub use mass_matrix::{LinearSystem, MassMatrixModel};
 pub use nalgebra;
 pub use nalgebra::{Complex, DMatrix};
-pub use ode::{OdeMethod, OdeOptions, Trajectory, integrate_ode, ode23s, ode45};
+pub use ode::{OdeMethod, OdeOptions, OdeStatistics, Trajectory, integrate_ode, ode23s, ode45};
 use symlab_cas::{Expr, Matrix};
 use thiserror::Error;
 pub use vpasolve::{NumericRoot, VpasolveOptions, vpasolve, vpasolve_with};

@@ -57,6 +57,20 @@ pub struct Trajectory {
     pub times: Vec<f64>,
     /// `states[k]` is the state at `times[k]`.
     pub states: Vec<Vec<f64>>,
+    /// How much work the integrator did (MATLAB's `odeset('Stats', 'on')`).
+    pub statistics: OdeStatistics,
+}
+
+/// The integrator's counts for one solution: the steps it kept, the steps it rejected (and
+/// retried smaller) and the evaluations of the right-hand side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct OdeStatistics {
+    /// Steps accepted by the error control.
+    pub accepted_steps: usize,
+    /// Steps rejected by the error control and retried with a smaller step.
+    pub rejected_steps: usize,
+    /// Evaluations of the right-hand side (finite-difference Jacobians included).
+    pub rhs_evaluations: usize,
 }
 
 impl Trajectory {
@@ -220,12 +234,17 @@ where
         options.relative_tolerance,
         options.absolute_tolerance,
     );
-    stepper
+    let counts = stepper
         .integrate()
         .map_err(|error| NumericError::OdeFailed {
             time: f64::NAN,
             reason: error.to_string(),
         })?;
+    let statistics = OdeStatistics {
+        accepted_steps: counts.accepted_steps as usize,
+        rejected_steps: counts.rejected_steps as usize,
+        rhs_evaluations: counts.num_eval as usize,
+    };
     let mut times = stepper.x_out().clone();
     let mut states: Vec<Vec<f64>> = stepper
         .y_out()
@@ -241,7 +260,11 @@ where
     }
     dedup_times(&mut times, &mut states);
     check_finite(&times, &states)?;
-    Ok(Trajectory { times, states })
+    Ok(Trajectory {
+        times,
+        states,
+        statistics,
+    })
 }
 
 fn dedup_times(times: &mut Vec<f64>, states: &mut Vec<Vec<f64>>) {
@@ -302,6 +325,10 @@ fn rosenbrock<F: Fn(f64, &[f64], &mut [f64])>(
     let mut step = (end - start) / 100.0;
     let minimum_step = 16.0 * f64::EPSILON * (end - start).abs().max(1.0);
     let mut n_steps = 0usize;
+    let mut statistics = OdeStatistics {
+        rhs_evaluations: 1,
+        ..OdeStatistics::default()
+    };
     while time < end {
         n_steps += 1;
         if n_steps > 1_000_000 {
@@ -323,6 +350,7 @@ fn rosenbrock<F: Fn(f64, &[f64], &mut [f64])>(
         }
         let time_delta = f64::EPSILON.sqrt() * time.abs().max(1.0);
         let time_derivative = (evaluate(time + time_delta, &state) - &slope) / time_delta;
+        statistics.rhs_evaluations += n + 1;
         loop {
             let w = DMatrix::identity(n, n) - &jacobian * (step * d);
             let Some(lu) = Some(w.lu()).filter(|lu| lu.is_invertible()) else {
@@ -344,6 +372,7 @@ fn rosenbrock<F: Fn(f64, &[f64], &mut [f64])>(
             let k2 = solve(&f1 - &k1) + &k1;
             let new_state = &state + &k2 * step;
             let f2 = evaluate(time + step, &new_state);
+            statistics.rhs_evaluations += 2;
             let k3 = solve(
                 &f2 - (&k2 - &f1) * e32 - (&k1 - &slope) * 2.0 + &time_derivative * (step * d),
             );
@@ -355,8 +384,10 @@ fn rosenbrock<F: Fn(f64, &[f64], &mut [f64])>(
                 error_norm = error_norm.max((error[index] / scale).abs());
             }
             if !error_norm.is_finite() {
+                statistics.rejected_steps += 1;
                 step *= 0.25;
             } else if error_norm <= 1.0 {
+                statistics.accepted_steps += 1;
                 let new_time = if end - (time + step) <= minimum_step {
                     end
                 } else {
@@ -376,6 +407,7 @@ fn rosenbrock<F: Fn(f64, &[f64], &mut [f64])>(
                 step *= (0.8 * error_norm.max(1e-10).powf(-1.0 / 3.0)).clamp(0.2, 5.0);
                 break;
             } else {
+                statistics.rejected_steps += 1;
                 step *= (0.8 * error_norm.powf(-1.0 / 3.0)).clamp(0.1, 0.8);
             }
             if step < minimum_step {
@@ -387,7 +419,11 @@ fn rosenbrock<F: Fn(f64, &[f64], &mut [f64])>(
         }
     }
     check_finite(&times, &states)?;
-    Ok(Trajectory { times, states })
+    Ok(Trajectory {
+        times,
+        states,
+        statistics,
+    })
 }
 
 /// Cubic Hermite interpolation on [t₀, t₁] from values and slopes at both ends.
@@ -444,6 +480,44 @@ mod tests {
                 state[0],
                 exact(*time)
             );
+        }
+    }
+
+    /// The counts are the integrator's own: the right-hand side is counted here independently,
+    /// and a tighter tolerance must cost more steps and give a smaller error.
+    #[test]
+    fn statistics_count_the_right_hand_sides_and_grow_with_the_tolerance() {
+        for method in [OdeMethod::DormandPrince45, OdeMethod::Rosenbrock23] {
+            let run = |relative_tolerance: f64, absolute_tolerance: f64| {
+                let calls = std::cell::Cell::new(0usize);
+                let trajectory = integrate_ode(
+                    |time, state, derivative| {
+                        calls.set(calls.get() + 1);
+                        oscillator(time, state, derivative)
+                    },
+                    (0.0, 10.0),
+                    &[1.0, 0.0],
+                    OdeOptions {
+                        method,
+                        relative_tolerance,
+                        absolute_tolerance,
+                        n_output_intervals: 50,
+                    },
+                )
+                .unwrap();
+                let error = (trajectory.states.last().unwrap()[0] - exact(10.0)).abs();
+                (trajectory.statistics, calls.get(), error)
+            };
+            let (loose, loose_calls, loose_error) = run(1e-3, 1e-6);
+            let (tight, tight_calls, tight_error) = run(1e-8, 1e-10);
+            assert_eq!(loose.rhs_evaluations, loose_calls, "{method:?}");
+            assert_eq!(tight.rhs_evaluations, tight_calls, "{method:?}");
+            assert!(loose.accepted_steps > 0, "{method:?}");
+            assert!(
+                tight.accepted_steps > 2 * loose.accepted_steps,
+                "{method:?}: {tight:?} against {loose:?}"
+            );
+            assert!(tight_error < loose_error, "{method:?}");
         }
     }
 

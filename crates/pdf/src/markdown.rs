@@ -284,6 +284,9 @@ struct Converter<'a> {
     links: Vec<String>,
     /// Whether an image's alt text is being read (it is dropped).
     in_image: usize,
+    /// The `<span>`s open inside self-check lines (`<span class="symlab-check">`), innermost
+    /// last: true for a check line, false for a span inside one.
+    open_spans: Vec<bool>,
 }
 
 /// Converts one chapter, or says what in it cannot be converted (with source lines).
@@ -305,6 +308,7 @@ pub fn convert_chapter(
         heading: None,
         links: Vec::new(),
         in_image: 0,
+        open_spans: Vec::new(),
     };
     // Footnote definitions are collected first, so a reference can carry its text.
     converter.collect_footnotes();
@@ -481,6 +485,20 @@ impl Converter<'_> {
         {
             let typst = decode_inline_typst(encoded);
             self.push(&format!("${}$", typst.trim()));
+            return;
+        }
+        // A block's self-check line (`checked!` in `crates/symlab`): its own box in the PDF.
+        if trimmed == CHECK_LINE_START {
+            self.open_spans.push(true);
+            self.push("#symlab-check[");
+            return;
+        }
+        if !self.open_spans.is_empty() {
+            if trimmed.starts_with("<span") {
+                self.open_spans.push(false);
+            } else if trimmed == "</span>" && self.open_spans.pop() == Some(true) {
+                self.push("]");
+            }
             return;
         }
         if trimmed.eq_ignore_ascii_case("<br>") || trimmed.eq_ignore_ascii_case("<br/>") {
@@ -939,6 +957,10 @@ pub fn escape_markup(text: &str) -> String {
     escaped
 }
 
+/// How a self-check line starts in the Markdown the preprocessor made (the `symlab` crate's
+/// `CHECK_LINE_START`; this crate does not link it).
+const CHECK_LINE_START: &str = "<span class=\"symlab-check\">";
+
 /// Reverses the preprocessor's percent-encoding of inline Typst math.
 fn decode_inline_typst(encoded: &str) -> String {
     let mut decoded = String::with_capacity(encoded.len());
@@ -1079,6 +1101,19 @@ mod tests {
             "{markup}"
         );
         assert!(markup.contains("So $a->b$ holds."), "{markup}");
+    }
+
+    #[test]
+    fn a_self_check_line_becomes_its_box_with_its_math_and_escaped_text() {
+        let markup = convert(concat!(
+            "<span class=\"symlab-check\">checked: L\\{F\\} at <!--symlab-typst:x%5E2--> ",
+            "and <span>kept</span></span>\n",
+        ))
+        .unwrap();
+        assert!(
+            markup.contains("#symlab-check[checked: L{F} at $x^2$ and kept]"),
+            "{markup}"
+        );
     }
 
     #[test]

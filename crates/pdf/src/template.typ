@@ -60,6 +60,18 @@
   raw(text, block: true),
 )
 
+// A self-check line of a block (`checked!`): what was compared with what, set apart from
+// the prose by a tick and a green rule.
+#let symlab-check(body) = block(
+  width: 100%,
+  stroke: (left: 2pt + rgb("#009e73")),
+  inset: (left: 0.7em, y: 0.25em),
+  above: 0.5em,
+  below: 0.5em,
+  breakable: false,
+  text(size: 0.9em, fill: rgb("#1d4d3f"))[#text(font: "DejaVu Sans Mono", fill: rgb("#009e73"))[✓] #body],
+)
+
 // The error an `expect_error` block showed.
 #let symlab-error(text) = block(
   width: 100%,

@@ -29,7 +29,7 @@ mod typeset;
 
 pub use figure::Figure;
 pub use fplot::{FPLOT_SAMPLES, FplotError, fplot, fplot_add};
-pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_entries};
+pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_check_line, show_entries};
 pub use symlab_outputs::{Cell, Formula};
 pub use table::{IntoCell, Table, cell};
 pub use typeset::{Typeset, escape_latex_text, text_formula};
@@ -45,8 +45,8 @@ pub use symlab_mechanics as mechanics;
 /// vocabulary (MATLAB names where symlab has them: `sym`, `syms!`, `diff`, `subs`, ...).
 pub mod prelude {
     pub use crate::{
-        BlockError, BlockResult, Figure, Formula, FplotError, Show, Table, Typeset, cell, fplot,
-        fplot_add, math, md, show, show_entries,
+        BlockError, BlockResult, Figure, Formula, FplotError, Show, Table, Typeset, cell, checked,
+        fplot, fplot_add, math, md, show, show_entries,
     };
     // Partial fractions and an ODE as a first-order system.
     pub use symlab_cas::{
@@ -81,8 +81,9 @@ pub mod prelude {
     pub use symlab_cas::{ZTransformError, iztrans, ztrans};
     pub use symlab_numeric::{
         CompiledFunction, DMatrix, LinearSystem, MassMatrixModel, NumericError, NumericMethod,
-        NumericSolution, OdeMethod, OdeOptions, Trajectory, condition_number, eigenvalues_numeric,
-        from_nalgebra, integrate_ode, ode23s, ode45, solve_by_inverse, solve_numeric, to_nalgebra,
+        NumericSolution, OdeMethod, OdeOptions, OdeStatistics, Trajectory, condition_number,
+        eigenvalues_numeric, from_nalgebra, integrate_ode, ode23s, ode45, solve_by_inverse,
+        solve_numeric, to_nalgebra,
     };
     // ODEs by class, polynomial systems and numeric roots of nonlinear systems.
     pub use symlab_cas::{
@@ -109,7 +110,8 @@ pub mod prelude {
 /// Displays a value below the block: `show!(value)` or `show!("label", value)`.
 ///
 /// The value may be anything that implements [`Show`]: every [`Typeset`] value (shown as a
-/// formula), a string (shown as text), a [`Table`] or a [`Figure`]. With a label the formula is
+/// formula), a string (shown as text), a [`Table`], a [`Figure`] or the `Check` of a
+/// `*_verified` result (shown as a "checked: …" line, like [`checked!`]). With a label the formula is
 /// shown as `label = value`.
 #[macro_export]
 macro_rules! show {
@@ -132,5 +134,32 @@ macro_rules! md {
         let collecting = $crate::report::InlineMathCollector::start();
         let markdown = ::std::format!($($argument)*);
         collecting.finish(markdown);
+    }};
+}
+
+/// A self-check that shows what it compared: `checked!(condition, "what was compared with
+/// what", args…)`.
+///
+/// The condition is asserted (a false one fails the build at the block's line, like
+/// `assert!`), and the message, Markdown with `format!` syntax and [`math`] values as in
+/// [`md!`], is shown below the block as a line "checked: …" set apart from the prose, in HTML
+/// and in the PDF. Say what was compared with what, not only that it holds:
+///
+/// ```
+/// use symlab::prelude::*;
+///
+/// let x = rat(47, 31);
+/// checked!(5 * x + 3 * rat(25, 31) == Expr::from(10), "5·x₁ + 3·x₂ = 10 with the exact {}", math(x));
+/// ```
+#[macro_export]
+macro_rules! checked {
+    ($condition:expr, $($argument:tt)+) => {{
+        let holds: bool = $condition;
+        if !holds {
+            $crate::report::check_failed(::std::format!($($argument)+));
+        }
+        let collecting = $crate::report::InlineMathCollector::start();
+        let what = ::std::format!($($argument)+);
+        collecting.finish_check(what);
     }};
 }

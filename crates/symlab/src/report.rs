@@ -340,6 +340,15 @@ impl InlineMathCollector {
         InlineMathCollector { _private: () }
     }
 
+    /// Shows `what` as a self-check line ([`show_check_line`]) with the formulas collected
+    /// since `start`.
+    pub fn finish_check(self, what: String) {
+        let inline_math = INLINE_MATH
+            .with(|collected| collected.borrow_mut().take())
+            .unwrap_or_default();
+        show_check_line(what, inline_math);
+    }
+
     /// Shows `markdown` with the formulas collected since `start`.
     pub fn finish(self, markdown: String) {
         let inline_math = INLINE_MATH
@@ -377,5 +386,91 @@ impl fmt::Display for InlineMath {
             Some(placeholder) => formatter.write_str(&placeholder),
             None => formatter.write_str(&self.formula.text),
         }
+    }
+}
+
+/// The HTML element that marks a self-check line in `md!` prose; the PDF renderer turns the
+/// same element into its `symlab-check` box, so no record kind of its own is needed.
+pub const CHECK_LINE_START: &str = "<span class=\"symlab-check\">";
+
+/// The end of a self-check line (see [`CHECK_LINE_START`]).
+pub const CHECK_LINE_END: &str = "</span>";
+
+/// Shows `what` as a self-check line below the block: "checked: …" set apart from the prose.
+///
+/// `what` is Markdown (as in `md!`) saying what was compared with what; it must not start with
+/// "checked". The [`checked!`](crate::checked) macro asserts a condition and calls this.
+pub fn show_check_line(what: String, inline_math: Vec<Formula>) {
+    emit(&Record::Markdown {
+        markdown: format!("{CHECK_LINE_START}checked: {what}{CHECK_LINE_END}"),
+        inline_math,
+    });
+}
+
+/// `show!(check)` or `show!("F(s)", check)` shows the check an engine operation passed (the
+/// `check` of a `*_verified` result) as a self-check line, after the result it confirmed.
+impl Show for symlab_cas::Check {
+    fn to_record(&self, label: Option<&str>) -> Record {
+        let sentence = escape_markdown(&self.to_string());
+        let markdown = match label {
+            Some(label) => format!(
+                "{CHECK_LINE_START}{} — {sentence}{CHECK_LINE_END}",
+                escape_markdown(label)
+            ),
+            None => format!("{CHECK_LINE_START}{sentence}{CHECK_LINE_END}"),
+        };
+        Record::Markdown {
+            markdown,
+            inline_math: Vec::new(),
+        }
+    }
+}
+
+/// Text made safe to stand in Markdown as itself: every ASCII punctuation character that
+/// Markdown or the prose math could read as markup is escaped with a backslash.
+pub fn escape_markdown(text: &str) -> String {
+    let mut escaped = String::with_capacity(text.len());
+    for character in text.chars() {
+        if "\\`*_{}[]<>()#+-!|$~&".contains(character) {
+            escaped.push('\\');
+        }
+        escaped.push(character);
+    }
+    escaped
+}
+
+/// What `checked!` calls when its condition is false: the block fails with the message.
+#[doc(hidden)]
+pub fn check_failed(message: String) -> ! {
+    panic!("self-check failed: {message}")
+}
+
+#[cfg(test)]
+mod check_line_tests {
+    use symlab_cas::{Check, CheckMethod};
+
+    use super::{CHECK_LINE_END, CHECK_LINE_START, Show, escape_markdown};
+    use symlab_outputs::Record;
+
+    #[test]
+    fn an_engine_check_becomes_one_marked_markdown_line_with_its_text_escaped() {
+        let check = Check::Exact {
+            method: CheckMethod::InverseTransform,
+        };
+        let Record::Markdown { markdown, .. } = check.to_record(Some("F(s)")) else {
+            panic!("a check line is Markdown");
+        };
+        assert!(markdown.starts_with(CHECK_LINE_START), "{markdown}");
+        assert!(markdown.ends_with(CHECK_LINE_END), "{markdown}");
+        assert!(
+            markdown.contains(r"checked: L⁻¹\{F\} − f simplifies to 0"),
+            "{markdown}"
+        );
+        assert!(markdown.contains(r"F\(s\) — "), "{markdown}");
+    }
+
+    #[test]
+    fn markdown_characters_are_escaped_and_others_kept() {
+        assert_eq!(escape_markdown("a*b_c <x> $y$ ∫"), r"a\*b\_c \<x\> \$y\$ ∫");
     }
 }
