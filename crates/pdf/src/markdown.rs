@@ -1106,12 +1106,12 @@ mod tests {
     #[test]
     fn a_self_check_line_becomes_its_box_with_its_math_and_escaped_text() {
         let markup = convert(concat!(
-            "<span class=\"symlab-check\">checked: L\\{F\\} at <!--symlab-typst:x%5E2--> ",
+            "<span class=\"symlab-check\">checked: L\\{F\\} at <!--symlab-typst:a%2D%3Eb--> ",
             "and <span>kept</span></span>\n",
         ))
         .unwrap();
         assert!(
-            markup.contains("#symlab-check[checked: L{F} at $x^2$ and kept]"),
+            markup.contains("#symlab-check[checked: L{F} at $a->b$ and kept]"),
             "{markup}"
         );
     }
