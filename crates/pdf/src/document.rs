@@ -144,7 +144,7 @@ pub fn book_to_typst(
                         )),
                     }
                 }
-                // Figures are numbered within their chapter, as each HTML page numbers its own.
+                // Figures are numbered per chapter, as each HTML page numbers its own.
                 source.push_str(
                     "\n#pagebreak(weak: true)\n#counter(figure.where(kind: image)).update(0)\n",
                 );

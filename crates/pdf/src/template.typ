@@ -11,6 +11,8 @@
 #set text(font: "New Computer Modern", size: settings.font-size, lang: settings.language)
 #set par(justify: true, leading: 0.62em, spacing: 1.1em)
 #show math.equation: set text(font: "New Computer Modern Math")
+// A list of aligned equations (a matrix shown entry by entry) may continue on the next page.
+#show math.equation.where(block: true): set block(breakable: true)
 #show raw: set text(font: "DejaVu Sans Mono", size: 0.82em)
 #show link: it => {
   if type(it.dest) == str { underline(stroke: 0.4pt + luma(150), offset: 2pt, it) } else { it }
@@ -58,6 +60,18 @@
   inset: (x: 0.7em, y: 0.55em),
   breakable: true,
   raw(text, block: true),
+)
+
+// A self-check line of a block (`checked!`): what was compared with what, set apart from
+// the prose by a tick and a green rule.
+#let symlab-check(body) = block(
+  width: 100%,
+  stroke: (left: 2pt + rgb("#009e73")),
+  inset: (left: 0.7em, y: 0.25em),
+  above: 0.5em,
+  below: 0.5em,
+  breakable: false,
+  text(size: 0.9em, fill: rgb("#1d4d3f"))[#text(font: "DejaVu Sans Mono", fill: rgb("#009e73"))[✓] #body],
 )
 
 // The error an `expect_error` block showed.
@@ -119,13 +133,13 @@
   symlab-table-style(widths, align, header, body)
 }
 
-// A figure a block drew: the same SVG as in HTML, as wide as the text. A figure with a caption
-// is numbered within its chapter, as the HTML page numbers it.
+// A figure a block drew: the same SVG as in HTML, as wide as the text, numbered within its
+// chapter as the HTML page numbers it.
 #let symlab-figure(svg, caption: none) = figure(
   image(bytes(svg), format: "svg", width: 100%),
   caption: caption,
-  numbering: if caption == none { none } else { "1" },
-  supplement: if caption == none { none } else { [Figure] },
+  numbering: "1",
+  supplement: [Figure],
 )
 
 // An animated figure in print: its still frames side by side, each with its time under it.
@@ -141,8 +155,8 @@
     )),
   ),
   caption: caption,
-  numbering: if caption == none { none } else { "1" },
-  supplement: if caption == none { none } else { [Figure] },
+  numbering: "1",
+  supplement: [Figure],
 )
 
 #let symlab-image(path) = image(path, width: 100%)
@@ -155,6 +169,10 @@
   breakable: true,
   [#text(fill: colour, weight: "bold", title) \ #body],
 )
+
+// Where the handout left out a figure of a solution: one step of the figure counter, so the
+// figures after it keep the numbers they have in the full book.
+#let symlab-figure-removed() = counter(figure.where(kind: image)).step()
 
 // The title page.
 #page(numbering: none, header: none, footer: none)[

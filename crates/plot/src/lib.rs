@@ -1,4 +1,4 @@
-//! Plots as deterministic SVG: 2-D line plots and 3-D trajectories, drawn with plotters.
+//! Plots as deterministic SVG: line plots, 3-D trajectories, pole-zero maps, Bode diagrams and phase portraits, drawn with plotters.
 //!
 //! A plot is described first ([`LinePlot`], [`TrajectoryPlot3`]) and drawn in one call
 //! (`to_svg`), which checks the data and returns an error naming what is wrong instead of a
@@ -7,7 +7,8 @@
 //!
 //! **Invariant:** the same description gives the same SVG bytes on every run and machine:
 //! text is measured with a fixed estimate (no system fonts), and nothing time- or
-//! address-dependent is written.
+//! address-dependent is written. Every SVG has an accessible name: a `<title>` element and
+//! `role="img"` with an `aria-label`, from the plot's title or, without one, its axis labels.
 //!
 //! ```
 //! use symlab_plot::LinePlot;
@@ -25,10 +26,16 @@
 //! assert!(svg.contains("A damped oscillation"));
 //! ```
 
+mod bode;
 mod line;
+mod phase_portrait;
+mod pole_zero;
 mod trajectory;
 
+pub use bode::BodePlot;
 pub use line::{LinePlot, Stroke};
+pub use phase_portrait::PhasePortraitPlot;
+pub use pole_zero::PoleZeroPlot;
 pub use trajectory::TrajectoryPlot3;
 
 /// A plot of y against x, like MATLAB's `plot(x, y)`; add titles, labels and more series with
@@ -72,6 +79,14 @@ pub enum PlotError {
     /// Nothing to draw.
     #[error("plot: add at least one series before drawing")]
     NoSeries,
+    /// An axis cannot be drawn from the data or settings given.
+    #[error("plot: the {axis} axis cannot be drawn: {reason}")]
+    BadAxis {
+        /// The axis.
+        axis: &'static str,
+        /// Why.
+        reason: &'static str,
+    },
     /// plotters failed while drawing.
     #[error("plot: drawing failed: {0}")]
     Drawing(String),
@@ -89,10 +104,12 @@ pub(crate) const PALETTE: [(u8, u8, u8); 7] = [
     (0, 0, 0),
 ];
 
-/// Draws on a white SVG canvas of nominal `size` (oversampled) and returns the document; the
-/// one place where a plot's canvas is created and finished.
+/// Draws on a white SVG canvas of nominal `size` (oversampled) and returns the document,
+/// named `accessible_name` for screen readers; the one place where a plot's canvas is created
+/// and finished.
 pub(crate) fn render_svg(
     size: (u32, u32),
+    accessible_name: &str,
     draw: impl FnOnce(
         &plotters::drawing::DrawingArea<plotters::prelude::SVGBackend<'_>, plotters::coord::Shift>,
     ) -> Result<(), PlotError>,
@@ -107,7 +124,71 @@ pub(crate) fn render_svg(
         draw(&area)?;
         area.present().map_err(drawing_error)?;
     }
-    Ok(svg)
+    Ok(with_accessible_name(&svg, accessible_name))
+}
+
+/// The SVG document with `role="img"`, an `aria-label` and a `<title>` naming it: the text
+/// alternative a screen reader announces for an inline SVG. A document that already has a
+/// `<title>` or an `aria-label`, or has no `<svg` element, is returned unchanged.
+pub fn with_accessible_name(svg: &str, accessible_name: &str) -> String {
+    let Some(start) = svg.find("<svg") else {
+        return svg.to_string();
+    };
+    let Some(tag_length) = svg[start..].find('>') else {
+        return svg.to_string();
+    };
+    let tag_end = start + tag_length;
+    let opening = &svg[start..tag_end];
+    if opening.contains("aria-label") || svg.contains("<title") {
+        return svg.to_string();
+    }
+    let name = escape_xml(accessible_name);
+    let self_closing = opening.ends_with('/');
+    let opening = opening.trim_end_matches('/');
+    let rest = &svg[tag_end + 1..];
+    let closing = if self_closing { "</svg>" } else { "" };
+    format!(
+        "{}{opening} role=\"img\" aria-label=\"{name}\">\n<title>{name}</title>{closing}{rest}",
+        &svg[..start]
+    )
+}
+
+/// Text made safe for XML content and attribute values.
+pub(crate) fn escape_xml(text: &str) -> String {
+    let mut escaped = String::with_capacity(text.len());
+    for character in text.chars() {
+        match character {
+            '&' => escaped.push_str("&amp;"),
+            '<' => escaped.push_str("&lt;"),
+            '>' => escaped.push_str("&gt;"),
+            '"' => escaped.push_str("&quot;"),
+            '\'' => escaped.push_str("&apos;"),
+            other => escaped.push(other),
+        }
+    }
+    escaped
+}
+
+/// The accessible name of a plot: its title, or what it shows: "`kind` of `shown` against
+/// `across`" from whichever of the two descriptions there are.
+pub(crate) fn accessible_name(
+    kind: &str,
+    title: Option<&str>,
+    shown: Option<&str>,
+    across: Option<&str>,
+) -> String {
+    if let Some(title) = title {
+        return title.to_string();
+    }
+    match (
+        shown.filter(|text| !text.is_empty()),
+        across.filter(|text| !text.is_empty()),
+    ) {
+        (Some(shown), Some(across)) => format!("{kind} of {shown} against {across}"),
+        (Some(shown), None) => format!("{kind} of {shown}"),
+        (None, Some(across)) => format!("{kind} against {across}"),
+        (None, None) => kind.to_string(),
+    }
 }
 
 /// Turns an error of plotters into ours.
@@ -160,6 +241,14 @@ pub(crate) fn dashed_legend_swatch(
 /// whole pixels; drawing large and letting the SVG scale down keeps curves smooth.
 pub(crate) const OVERSAMPLING: u32 = 2;
 
+/// The size of tick labels, axis descriptions and legends: a 720 px wide plot shown in a
+/// 650 px column (mdBook's content width) reads like the page's text at 100 % zoom, and like
+/// 9 pt in the PDF.
+pub(crate) const LABEL_POINTS: u32 = 18;
+
+/// The size of a title drawn above a plot (in the book the caption carries it instead).
+pub(crate) const TITLE_POINTS: u32 = 22;
+
 /// A font of `points` nominal size, scaled like the rest of the drawing.
 pub(crate) fn font(points: u32) -> (&'static str, u32) {
     ("sans-serif", points * OVERSAMPLING)
@@ -177,9 +266,10 @@ pub(crate) fn tick_label(value: &f64) -> String {
     }
 }
 
-/// Draws the legend of a chart in the house style: upper right, on a light box.
+/// Draws the legend of a chart in the house style: at `position`, on a light box.
 pub(crate) fn draw_legend<'area, DB, CT>(
     chart: &mut plotters::chart::ChartContext<'area, DB, CT>,
+    position: plotters::chart::SeriesLabelPosition,
 ) -> Result<(), PlotError>
 where
     DB: plotters::prelude::DrawingBackend + 'area,
@@ -188,13 +278,99 @@ where
     use plotters::prelude::*;
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .legend_area_size(30 * OVERSAMPLING)
+        .position(position)
+        .legend_area_size(34 * OVERSAMPLING)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.3))
-        .label_font(font(14))
+        .label_font(font(LABEL_POINTS))
         .draw()
         .map_err(|error| PlotError::Drawing(error.to_string()))
+}
+
+/// The corner of the plotting area where a legend with `labels` covers the fewest data
+/// points, upper right on a tie. `points` are in data coordinates, `plot_size` the nominal
+/// size of the plotting area in pixels; the legend's size is estimated from its text at the
+/// legend font (about 10 px per character and 26 px per row).
+pub(crate) fn emptiest_corner(
+    points: impl Iterator<Item = (f64, f64)>,
+    x_range: &std::ops::Range<f64>,
+    y_range: &std::ops::Range<f64>,
+    labels: &[&str],
+    plot_size: (u32, u32),
+) -> LegendPlace {
+    use plotters::chart::SeriesLabelPosition;
+    let longest = labels
+        .iter()
+        .map(|label| label.chars().count())
+        .max()
+        .unwrap_or(0);
+    let legend_width = (longest as f64 * 10.0 + 70.0) / f64::from(plot_size.0.max(1));
+    let legend_height = (labels.len() as f64 * 26.0 + 20.0) / f64::from(plot_size.1.max(1));
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let mut covered = [0usize; 4];
+    let x_span = (x_range.end - x_range.start).max(f64::MIN_POSITIVE);
+    let y_span = (y_range.end - y_range.start).max(f64::MIN_POSITIVE);
+    for (x, y) in points {
+        let across = (x - x_range.start) / x_span;
+        let up = (y - y_range.start) / y_span;
+        for (count, (_, right, upper)) in covered.iter_mut().zip(corners.iter()) {
+            let in_x = if *right {
+                across >= 1.0 - legend_width
+            } else {
+                across <= legend_width
+            };
+            let in_y = if *upper {
+                up >= 1.0 - legend_height
+            } else {
+                up <= legend_height
+            };
+            if in_x && in_y {
+                *count += 1;
+            }
+        }
+    }
+    let best = (0..4).min_by_key(|&corner| covered[corner]).unwrap_or(0);
+    let position = match corners[best].0 {
+        SeriesLabelPosition::UpperLeft => SeriesLabelPosition::UpperLeft,
+        SeriesLabelPosition::LowerRight => SeriesLabelPosition::LowerRight,
+        SeriesLabelPosition::LowerLeft => SeriesLabelPosition::LowerLeft,
+        _ => SeriesLabelPosition::UpperRight,
+    };
+    LegendPlace {
+        position,
+        covered_points: covered[best],
+        height_fraction: legend_height,
+    }
+}
+
+/// Where [`emptiest_corner`] puts a legend and how many data points it would still cover.
+pub(crate) struct LegendPlace {
+    /// The corner.
+    pub(crate) position: plotters::chart::SeriesLabelPosition,
+    /// The data points inside the legend's box there.
+    pub(crate) covered_points: usize,
+    /// The legend's height as a fraction of the plotting area's.
+    pub(crate) height_fraction: f64,
+}
+
+impl LegendPlace {
+    /// The vertical range with room for the legend: unchanged when a corner is free;
+    /// otherwise raised at the top by the legend's height, so that the legend sits in the
+    /// upper right above every data point.
+    pub(crate) fn make_room(&mut self, y_range: std::ops::Range<f64>) -> std::ops::Range<f64> {
+        if self.covered_points == 0 {
+            return y_range;
+        }
+        self.position = plotters::chart::SeriesLabelPosition::UpperRight;
+        let fraction = self.height_fraction.min(0.6);
+        let span = y_range.end - y_range.start;
+        y_range.start..y_range.end + span * fraction / (1.0 - fraction)
+    }
 }
 
 /// Checks one series and returns its number of points.

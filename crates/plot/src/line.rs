@@ -7,14 +7,17 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, check_series, dashed_legend_swatch, draw_legend, drawing_error, font,
-    legend_swatch, padded_range, render_svg, series_style, tick_label,
+    LABEL_POINTS, OVERSAMPLING, PlotError, TITLE_POINTS, accessible_name, check_series,
+    dashed_legend_swatch, draw_legend, drawing_error, emptiest_corner, font, legend_swatch,
+    padded_range, render_svg, series_style, tick_label,
 };
 
 /// A 2-D plot of one or more line series.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct LinePlot {
     title: Option<String>,
+    /// Whether the title is drawn in the picture (not when a caption shows it).
+    title_drawn: bool,
     x_label: Option<String>,
     y_label: Option<String>,
     series: Vec<Series>,
@@ -40,12 +43,22 @@ struct Series {
     stroke: Stroke,
 }
 
+impl Default for LinePlot {
+    fn default() -> LinePlot {
+        LinePlot::new()
+    }
+}
+
 impl LinePlot {
     /// An empty plot, 720 × 420 px.
     pub fn new() -> LinePlot {
         LinePlot {
+            title: None,
+            title_drawn: true,
+            x_label: None,
+            y_label: None,
+            series: Vec::new(),
             size: (720, 420),
-            ..LinePlot::default()
         }
     }
 
@@ -101,6 +114,38 @@ impl LinePlot {
         self
     }
 
+    /// The title, if one was set.
+    pub fn title_text(&self) -> Option<&str> {
+        self.title.as_deref()
+    }
+
+    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
+    /// title drawn above the plot, still named by it for screen readers.
+    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
+        let mut untitled = self.clone();
+        untitled.title_drawn = false;
+        untitled.to_svg()
+    }
+
+    /// What a screen reader announces for the plot (its `<title>`): the title, or the axis
+    /// labels ("line plot of y against t"), the series' names standing in for a missing
+    /// vertical label.
+    pub fn accessible_name(&self) -> String {
+        let names: Vec<&str> = self
+            .series
+            .iter()
+            .map(|series| series.name.as_str())
+            .filter(|name| !name.is_empty())
+            .collect();
+        let names = names.join(", ");
+        accessible_name(
+            "line plot",
+            self.title.as_deref(),
+            self.y_label.as_deref().or(Some(names.as_str())),
+            self.x_label.as_deref(),
+        )
+    }
+
     /// Draws the plot as an SVG document.
     pub fn to_svg(&self) -> Result<String, PlotError> {
         if self.series.is_empty() {
@@ -111,14 +156,35 @@ impl LinePlot {
         }
         let x_range = padded_range(self.series.iter().flat_map(|series| series.x.iter()));
         let y_range = padded_range(self.series.iter().flat_map(|series| series.y.iter()));
-        render_svg(self.size, |area| {
+        let labels: Vec<&str> = self
+            .series
+            .iter()
+            .map(|series| series.name.as_str())
+            .collect();
+        let points = self
+            .series
+            .iter()
+            .flat_map(|series| series.x.iter().copied().zip(series.y.iter().copied()));
+        let plot_area = (
+            self.size.0.saturating_sub(96),
+            self.size.1.saturating_sub(92),
+        );
+        let mut legend = emptiest_corner(points, &x_range, &y_range, &labels, plot_area);
+        let has_legend = self.series.len() > 1 || !self.series[0].name.is_empty();
+        let y_range = if has_legend {
+            legend.make_room(y_range)
+        } else {
+            y_range
+        };
+        let legend_at = legend.position;
+        render_svg(self.size, &self.accessible_name(), |area| {
             let mut builder = ChartBuilder::on(area);
             builder
                 .margin(12 * OVERSAMPLING)
-                .x_label_area_size(48 * OVERSAMPLING)
-                .y_label_area_size(72 * OVERSAMPLING);
-            if let Some(title) = &self.title {
-                builder.caption(title, font(20));
+                .x_label_area_size(60 * OVERSAMPLING)
+                .y_label_area_size(92 * OVERSAMPLING);
+            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
+                builder.caption(title, font(TITLE_POINTS));
             }
             let mut chart = builder
                 .build_cartesian_2d(x_range, y_range)
@@ -134,7 +200,9 @@ impl LinePlot {
             if let Some(label) = &self.y_label {
                 mesh.y_desc(label);
             }
-            mesh.label_style(font(14)).draw().map_err(drawing_error)?;
+            mesh.label_style(font(LABEL_POINTS))
+                .draw()
+                .map_err(drawing_error)?;
             for (index, series) in self.series.iter().enumerate() {
                 let style = series_style(index);
                 let points = series.x.iter().copied().zip(series.y.iter().copied());
@@ -152,8 +220,8 @@ impl LinePlot {
                         .legend(dashed_legend_swatch(style)),
                 };
             }
-            if self.series.len() > 1 || !self.series[0].name.is_empty() {
-                draw_legend(&mut chart)?;
+            if has_legend {
+                draw_legend(&mut chart, legend_at)?;
             }
             Ok(())
         })
@@ -186,6 +254,77 @@ mod tests {
         for text in ["sine", "ẏ(t)", "sin", "half"] {
             assert!(svg.contains(text), "{text} in the SVG");
         }
+    }
+
+    #[test]
+    fn the_svg_is_named_for_screen_readers_and_parses() {
+        let svg = sample().to_svg().unwrap();
+        let document = roxmltree::Document::parse(&svg).unwrap();
+        let root = document.root_element();
+        assert_eq!(root.attribute("role"), Some("img"));
+        assert_eq!(root.attribute("aria-label"), Some("sine"));
+        let title = root.first_element_child().unwrap();
+        assert_eq!(
+            (title.tag_name().name(), title.text()),
+            ("title", Some("sine"))
+        );
+        let untitled =
+            LinePlot::new()
+                .x_label("t in s")
+                .y_label("x in m")
+                .line("", &[0.0, 1.0], &[0.0, 1.0]);
+        assert_eq!(
+            untitled.accessible_name(),
+            "line plot of x in m against t in s"
+        );
+    }
+
+    #[test]
+    fn the_legend_goes_to_the_corner_without_data() {
+        // A rising line fills the upper right and the lower left; a falling one the other two.
+        let x: Vec<f64> = (0..=100).map(f64::from).collect();
+        let rising = LinePlot::new().line("a", &x, &x).line("b", &x, &x);
+        let falling: Vec<f64> = x.iter().map(|value| 100.0 - value).collect();
+        let falling = LinePlot::new()
+            .line("a", &x, &falling)
+            .line("b", &x, &falling);
+        let legend_x = |svg: &str| {
+            // The legend's box is the last rectangle with the light fill.
+            let at = svg.rfind("<rect").unwrap();
+            let x_at = svg[at..].find(" x=\"").unwrap() + at + 4;
+            svg[x_at..svg[x_at..].find('"').unwrap() + x_at]
+                .parse::<f64>()
+                .unwrap()
+        };
+        let width = f64::from(720 * OVERSAMPLING);
+        assert!(
+            legend_x(&rising.to_svg().unwrap()) < width / 2.0,
+            "rising: upper left"
+        );
+        assert!(
+            legend_x(&falling.to_svg().unwrap()) > width / 2.0,
+            "falling: upper right"
+        );
+    }
+
+    #[test]
+    fn a_legend_with_no_free_corner_gets_room_above_the_data() {
+        // A fast sine fills every corner of its box, so the range grows at the top by the
+        // legend's height and the legend goes to the upper right, above every point.
+        let x: Vec<f64> = (0..=2000).map(|step| f64::from(step) * 0.05).collect();
+        let y: Vec<f64> = x.iter().map(|value| value.sin()).collect();
+        let y_range = padded_range(y.iter());
+        let points = x.iter().copied().zip(y.iter().copied());
+        let x_range = padded_range(x.iter());
+        let mut legend = emptiest_corner(points, &x_range, &y_range, &["a", "b"], (624, 328));
+        assert!(legend.covered_points > 0);
+        let widened = legend.make_room(y_range.clone());
+        let legend_bottom = widened.end - legend.height_fraction * (widened.end - widened.start);
+        assert!(
+            legend_bottom >= y_range.end - 1e-12,
+            "{legend_bottom} above {y_range:?}"
+        );
+        assert_eq!(legend.position, SeriesLabelPosition::UpperRight);
     }
 
     #[test]

@@ -7,14 +7,17 @@
 use plotters::prelude::*;
 
 use crate::{
-    OVERSAMPLING, PlotError, check_series, draw_legend, drawing_error, font, legend_swatch,
-    padded_range, render_svg, series_style, tick_label,
+    LABEL_POINTS, OVERSAMPLING, PlotError, TITLE_POINTS, accessible_name, check_series,
+    draw_legend, drawing_error, font, legend_swatch, padded_range, render_svg, series_style,
+    tick_label,
 };
 
 /// A 3-D plot of one or more curves.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrajectoryPlot3 {
     title: Option<String>,
+    /// Whether the title is drawn in the picture (not when a caption shows it).
+    title_drawn: bool,
     labels: [Option<String>; 3],
     curves: Vec<Curve>,
     size: (u32, u32),
@@ -42,12 +45,33 @@ impl TrajectoryPlot3 {
     pub fn new() -> TrajectoryPlot3 {
         TrajectoryPlot3 {
             title: None,
+            title_drawn: true,
             labels: [None, None, None],
             curves: Vec::new(),
             size: (720, 560),
             yaw: 0.6,
             pitch: 0.35,
         }
+    }
+
+    /// The title, if one was set.
+    pub fn title_text(&self) -> Option<&str> {
+        self.title.as_deref()
+    }
+
+    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
+    /// title drawn above the plot, still named by it for screen readers.
+    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
+        let mut untitled = self.clone();
+        untitled.title_drawn = false;
+        untitled.to_svg()
+    }
+
+    /// What a screen reader announces: the title, or the axis labels.
+    pub fn accessible_name(&self) -> String {
+        let labels: Vec<&str> = self.labels.iter().flatten().map(String::as_str).collect();
+        let labels = labels.join(", ");
+        accessible_name("3-D trajectory", self.title.as_deref(), Some(&labels), None)
     }
 
     /// The title above the plot.
@@ -102,11 +126,11 @@ impl TrajectoryPlot3 {
         let x_range = padded_range(self.curves.iter().flat_map(|curve| curve.x.iter()));
         let y_range = padded_range(self.curves.iter().flat_map(|curve| curve.y.iter()));
         let z_range = padded_range(self.curves.iter().flat_map(|curve| curve.z.iter()));
-        render_svg(self.size, |area| {
+        render_svg(self.size, &self.accessible_name(), |area| {
             let mut builder = ChartBuilder::on(area);
             builder.margin(16 * OVERSAMPLING);
-            if let Some(title) = &self.title {
-                builder.caption(title, font(20));
+            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
+                builder.caption(title, font(TITLE_POINTS));
             }
             // plotters' 3-D charts put their second axis vertically; our z (the third
             // coordinate) is drawn upwards, so the ranges are passed as (x, z, y).
@@ -124,7 +148,7 @@ impl TrajectoryPlot3 {
                 .configure_axes()
                 .light_grid_style(BLACK.mix(0.08))
                 .max_light_lines(4)
-                .label_style(font(12))
+                .label_style(font(LABEL_POINTS - 2))
                 .x_formatter(&tick_label)
                 .y_formatter(&tick_label)
                 .z_formatter(&tick_label)
@@ -143,7 +167,7 @@ impl TrajectoryPlot3 {
             }
             let named = self.curves.iter().any(|curve| !curve.name.is_empty());
             if named {
-                draw_legend(&mut chart)?;
+                draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
             }
             let axis_names: Vec<String> = ["x", "y", "z"]
                 .iter()
@@ -153,8 +177,12 @@ impl TrajectoryPlot3 {
             let caption = format!("axes: {} (upwards)", axis_names.join(", "));
             let height = (self.size.1 * OVERSAMPLING) as i32;
             let margin = (16 * OVERSAMPLING) as i32;
-            area.draw(&Text::new(caption, (margin, height - 2 * margin), font(14)))
-                .map_err(drawing_error)?;
+            area.draw(&Text::new(
+                caption,
+                (margin, height - 2 * margin),
+                font(LABEL_POINTS),
+            ))
+            .map_err(drawing_error)?;
             Ok(())
         })
     }

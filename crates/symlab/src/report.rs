@@ -218,23 +218,38 @@ impl Show for Figure {
     }
 }
 
-impl Show for symlab_plot::LinePlot {
-    fn to_record(&self, _label: Option<&str>) -> Record {
-        plot_record(self.to_svg())
-    }
+/// A plot is shown as a figure captioned with its title (drawn without it, so the title
+/// appears once), or with its accessible name when it has no title.
+macro_rules! show_plot {
+    ($($plot:ty),* $(,)?) => {$(
+        impl Show for $plot {
+            fn to_record(&self, _label: Option<&str>) -> Record {
+                let caption = self
+                    .title_text()
+                    .map(str::to_string)
+                    .unwrap_or_else(|| self.accessible_name());
+                plot_record(self.to_svg_without_title(), caption)
+            }
+        }
+    )*};
 }
 
-impl Show for symlab_plot::TrajectoryPlot3 {
-    fn to_record(&self, _label: Option<&str>) -> Record {
-        plot_record(self.to_svg())
-    }
-}
+show_plot!(
+    symlab_plot::LinePlot,
+    symlab_plot::TrajectoryPlot3,
+    symlab_plot::PoleZeroPlot,
+    symlab_plot::BodePlot,
+    symlab_plot::PhasePortraitPlot,
+);
 
 /// A drawn plot becomes a figure; a plot that cannot be drawn fails its block with the
 /// reason (the preprocessor stops the build at the first failure record).
-fn plot_record(drawn: Result<String, symlab_plot::PlotError>) -> Record {
+fn plot_record(drawn: Result<String, symlab_plot::PlotError>, caption: String) -> Record {
     match drawn {
-        Ok(svg) => Record::Figure { svg, caption: None },
+        Ok(svg) => Record::Figure {
+            svg,
+            caption: Some(caption),
+        },
         Err(error) => Record::Failure {
             failure: FailureKind::Returned,
             message: error.to_string(),
@@ -248,19 +263,49 @@ pub fn show_value<T: Show + ?Sized>(label: Option<&dyn AsRef<str>>, value: &T) {
     emit(&value.to_record(label.map(|label| label.as_ref())));
 }
 
-/// Shows the entries of `matrix` one per line as `name_ij = entry` (`name_i` for a column or a
-/// row), for matrices too wide to read as one formula: each entry is then a display formula of
-/// its own, which the page breaks across lines where it is long. Zero entries are left out, and
-/// a last line says so when there were any.
+/// Shows the entries of `matrix` as one display of aligned equations `name_ij = entry`
+/// (`name_i` for a column or a row), for matrices too wide to read as one formula: the equals
+/// signs stand under one another and a long entry continues on indented lines, broken at + or
+/// −. Zero entries are left out, and a last line says so when there were any.
 pub fn show_entries(name: &str, matrix: &symlab_cas::Matrix) {
     let labelled = labelled_entries(name, matrix);
     let n_zero = matrix.n_rows() * matrix.n_cols() - labelled.len();
-    for (label, entry) in &labelled {
-        show_value(Some(label), entry);
+    if !labelled.is_empty() {
+        emit(&Record::Math {
+            label: None,
+            formula: aligned_entries_formula(&labelled),
+        });
     }
     if n_zero > 0 {
         let text = format!("The other {n_zero} entries of {name} are 0.");
         show_value(None, text.as_str());
+    }
+}
+
+/// The labelled entries as one formula of aligned equations, in LaTeX, Typst and text (one
+/// equation per line).
+fn aligned_entries_formula(labelled: &[(String, symlab_cas::Expr)]) -> Formula {
+    let labels: Vec<Formula> = labelled
+        .iter()
+        .map(|(label, _)| label_formula(label))
+        .collect();
+    let rows = |pick: fn(&Formula) -> &String| -> Vec<(String, symlab_cas::Expr)> {
+        labels
+            .iter()
+            .zip(labelled)
+            .map(|(label, (_, entry))| (pick(label).clone(), *entry))
+            .collect()
+    };
+    let width = symlab_cas::DISPLAY_LINE_WIDTH;
+    Formula {
+        latex: symlab_cas::print_latex_aligned_equations(&rows(|label| &label.latex), width),
+        typst: symlab_cas::print_typst_aligned_equations(&rows(|label| &label.typst), width),
+        text: labels
+            .iter()
+            .zip(labelled)
+            .map(|(label, (_, entry))| format!("{} = {}", label.text, entry.to_plain()))
+            .collect::<Vec<_>>()
+            .join("\n"),
     }
 }
 
@@ -296,7 +341,36 @@ pub fn labelled_entries(
 mod entry_tests {
     use symlab_cas::{Expr, Matrix, sym};
 
-    use super::labelled_entries;
+    use super::{aligned_entries_formula, labelled_entries};
+
+    /// The entries of a matrix form one aligned display: one `&=` per entry, rows separated by
+    /// line breaks, a long entry continued on indented lines that start with their sign.
+    #[test]
+    fn entries_are_shown_as_one_block_of_aligned_equations() {
+        let [a, b] = [sym("a"), sym("b")];
+        let square = Matrix::from_rows(vec![vec![a + b, Expr::zero()], vec![Expr::zero(), a * b]]);
+        let formula = aligned_entries_formula(&labelled_entries("M", &square));
+        assert_eq!(
+            formula.latex,
+            "\\begin{aligned} M_{11} &= a + b \\\\ M_{22} &= a b \\end{aligned}"
+        );
+        assert_eq!(formula.typst, "M_11 &= a + b \\\nM_22 &= a b");
+        assert_eq!(formula.text, "M₁₁ = a + b\nM₂₂ = a·b");
+        // Forty terms do not fit one line: the entry continues on lines of its own.
+        let long: Expr = (1..=40)
+            .map(|k| sym(&format!("x{k}")))
+            .fold(Expr::zero(), |sum, x| sum + x);
+        let formula = aligned_entries_formula(&[("f_1".to_string(), long), ("f_2".to_string(), a)]);
+        let lines: Vec<&str> = formula.latex.split(" \\\\ ").collect();
+        assert!(lines.len() > 3, "{}", formula.latex);
+        assert!(
+            lines[0].starts_with("\\begin{aligned} f_{1} &= x_{1} + "),
+            "{}",
+            lines[0]
+        );
+        assert!(lines[1].starts_with("&\\quad {}+ "), "{}", lines[1]);
+        assert_eq!(*lines.last().unwrap(), "f_{2} &= a \\end{aligned}");
+    }
 
     #[test]
     fn entries_are_labelled_by_position_and_zeros_are_left_out() {
@@ -341,6 +415,15 @@ impl InlineMathCollector {
         InlineMathCollector { _private: () }
     }
 
+    /// Shows `what` as a self-check line ([`show_check_line`]) with the formulas collected
+    /// since `start`.
+    pub fn finish_check(self, what: String) {
+        let inline_math = INLINE_MATH
+            .with(|collected| collected.borrow_mut().take())
+            .unwrap_or_default();
+        show_check_line(what, inline_math);
+    }
+
     /// Shows `markdown` with the formulas collected since `start`.
     pub fn finish(self, markdown: String) {
         let inline_math = INLINE_MATH
@@ -378,5 +461,91 @@ impl fmt::Display for InlineMath {
             Some(placeholder) => formatter.write_str(&placeholder),
             None => formatter.write_str(&self.formula.text),
         }
+    }
+}
+
+/// The HTML element that marks a self-check line in `md!` prose; the PDF renderer turns the
+/// same element into its `symlab-check` box, so no record kind of its own is needed.
+pub const CHECK_LINE_START: &str = "<span class=\"symlab-check\">";
+
+/// The end of a self-check line (see [`CHECK_LINE_START`]).
+pub const CHECK_LINE_END: &str = "</span>";
+
+/// Shows `what` as a self-check line below the block: "checked: …" set apart from the prose.
+///
+/// `what` is Markdown (as in `md!`) saying what was compared with what; it must not start with
+/// "checked". The [`checked!`](crate::checked) macro asserts a condition and calls this.
+pub fn show_check_line(what: String, inline_math: Vec<Formula>) {
+    emit(&Record::Markdown {
+        markdown: format!("{CHECK_LINE_START}checked: {what}{CHECK_LINE_END}"),
+        inline_math,
+    });
+}
+
+/// `show!(check)` or `show!("F(s)", check)` shows the check an engine operation passed (the
+/// `check` of a `*_verified` result) as a self-check line, after the result it confirmed.
+impl Show for symlab_cas::Check {
+    fn to_record(&self, label: Option<&str>) -> Record {
+        let sentence = escape_markdown(&self.to_string());
+        let markdown = match label {
+            Some(label) => format!(
+                "{CHECK_LINE_START}{} — {sentence}{CHECK_LINE_END}",
+                escape_markdown(label)
+            ),
+            None => format!("{CHECK_LINE_START}{sentence}{CHECK_LINE_END}"),
+        };
+        Record::Markdown {
+            markdown,
+            inline_math: Vec::new(),
+        }
+    }
+}
+
+/// Text made safe to stand in Markdown as itself: every ASCII punctuation character that
+/// Markdown or the prose math could read as markup is escaped with a backslash.
+pub fn escape_markdown(text: &str) -> String {
+    let mut escaped = String::with_capacity(text.len());
+    for character in text.chars() {
+        if "\\`*_{}[]<>()#+-!|$~&".contains(character) {
+            escaped.push('\\');
+        }
+        escaped.push(character);
+    }
+    escaped
+}
+
+/// What `checked!` calls when its condition is false: the block fails with the message.
+#[doc(hidden)]
+pub fn check_failed(message: String) -> ! {
+    panic!("self-check failed: {message}")
+}
+
+#[cfg(test)]
+mod check_line_tests {
+    use symlab_cas::{Check, CheckMethod};
+
+    use super::{CHECK_LINE_END, CHECK_LINE_START, Show, escape_markdown};
+    use symlab_outputs::Record;
+
+    #[test]
+    fn an_engine_check_becomes_one_marked_markdown_line_with_its_text_escaped() {
+        let check = Check::Exact {
+            method: CheckMethod::InverseTransform,
+        };
+        let Record::Markdown { markdown, .. } = check.to_record(Some("F(s)")) else {
+            panic!("a check line is Markdown");
+        };
+        assert!(markdown.starts_with(CHECK_LINE_START), "{markdown}");
+        assert!(markdown.ends_with(CHECK_LINE_END), "{markdown}");
+        assert!(
+            markdown.contains(r"checked: L⁻¹\{F\} − f simplifies to 0"),
+            "{markdown}"
+        );
+        assert!(markdown.contains(r"F\(s\) — "), "{markdown}");
+    }
+
+    #[test]
+    fn markdown_characters_are_escaped_and_others_kept() {
+        assert_eq!(escape_markdown("a*b_c <x> $y$ ∫"), r"a\*b\_c \<x\> \$y\$ ∫");
     }
 }

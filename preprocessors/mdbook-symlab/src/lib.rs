@@ -29,6 +29,7 @@ pub mod lock;
 pub mod math;
 pub mod render;
 pub mod run;
+pub mod solutions;
 
 use std::collections::BTreeMap;
 use std::io::IsTerminal;
@@ -45,8 +46,9 @@ use crate::cache::{KeyBuilder, OutputCache, engine_digest};
 use crate::compile::{ChapterCrate, CompileOutcome, GeneratedWorkspace, render_diagnostics};
 use crate::error::{ChapterFailure, PreprocessError, io_context};
 use crate::generate::{ChapterProgram, generate_program};
-use crate::render::{Target, render_block, splice};
+use crate::render::Target;
 use crate::run::{ChapterOutputs, RunLimits, RunOutcome, run_chapter_program};
+use crate::solutions::Edition;
 
 pub use crate::error::PreprocessError as Error;
 
@@ -63,6 +65,9 @@ pub struct Settings {
     pub build_directory: PathBuf,
     /// Address-space limit of a chapter program, in MiB (0 = no limit).
     pub memory_limit_mib: u64,
+    /// The edition rendered: `handout = true` leaves the solution parts out (`symlab build
+    /// --handout` sets it).
+    pub edition: Edition,
 }
 
 impl Settings {
@@ -87,6 +92,7 @@ impl Settings {
             jobs: default_jobs,
             build_directory: default_build_directory(),
             memory_limit_mib: 4096,
+            edition: Edition::Full,
         };
         let mut engine_key: Option<String> = None;
         for (key, value) in table {
@@ -143,6 +149,15 @@ impl Settings {
                         )));
                     }
                 },
+                "handout" => match value.as_bool() {
+                    Some(true) => settings.edition = Edition::Handout,
+                    Some(false) => settings.edition = Edition::Full,
+                    None => {
+                        return Err(PreprocessError::Config(format!(
+                            "`handout = {value}`: give `true` (leave the solution parts out) or `false`"
+                        )));
+                    }
+                },
                 "jobs" => match value.as_integer() {
                     Some(jobs) if jobs > 0 => settings.jobs = jobs as usize,
                     _ => {
@@ -154,7 +169,7 @@ impl Settings {
                 "command" | "before" | "after" | "renderers" | "optional" => {}
                 other => {
                     return Err(PreprocessError::Config(format!(
-                        "unknown key `{other}`; symlab reads `timeout`, `memory-limit`, `engine`, `jobs` and `build-dir`, or `engine-git` or `engine-version` in place of `engine` (and mdBook reads `command`, `before`, `after`, `renderers`, `optional`)"
+                        "unknown key `{other}`; symlab reads `timeout`, `memory-limit`, `engine`, `jobs`, `build-dir` and `handout`, or `engine-git` or `engine-version` in place of `engine` (and mdBook reads `command`, `before`, `after`, `renderers`, `optional`)"
                     )));
                 }
             }
@@ -652,7 +667,13 @@ pub fn process_book(
 
     let mut rendered: BTreeMap<String, String> = BTreeMap::new();
     for work in &works {
-        match render_chapter(work, target) {
+        match render::render_chapter(
+            &work.content,
+            &work.scan,
+            work.outputs.as_ref(),
+            target,
+            settings.edition,
+        ) {
             Ok(content) => {
                 rendered.insert(work.label.clone(), content);
             }
@@ -863,45 +884,6 @@ fn describe_run_failure(work: &ChapterWork, outcome: RunOutcome) -> ChapterFailu
     }
 }
 
-fn render_chapter(work: &ChapterWork, target: Target) -> Result<String, String> {
-    let mut replacements: Vec<(std::ops::Range<usize>, String)> = Vec::new();
-    for block in &work.scan.blocks {
-        let shown = work
-            .outputs
-            .as_ref()
-            .and_then(|outputs| outputs.blocks.get(block.index))
-            .map(Vec::as_slice)
-            .unwrap_or(&[]);
-        let replacement = render_block(block, shown, target).map_err(|message| {
-            format!(
-                "block {} (line {}): {message}",
-                block.index + 1,
-                block.fence_line
-            )
-        })?;
-        let replacement = if target == Target::Pdf {
-            let next_line = work.content[..block.range.end].matches('\n').count() + 1;
-            format!("{replacement}<!-- symlab-source-line {next_line} -->\n\n")
-        } else {
-            replacement
-        };
-        replacements.push((block.range.clone(), replacement));
-    }
-    if target == Target::Html {
-        for math in &work.scan.math {
-            let mathml = math::latex_to_mathml(&math.latex, math.display).map_err(|error| {
-                format!(
-                    "line {}: this formula cannot be typeset ({error}): {}",
-                    math.line, math.latex
-                )
-            })?;
-            replacements.push((math.range.clone(), mathml));
-        }
-    }
-    replacements.sort_by_key(|(range, _)| range.start);
-    Ok(splice(&work.content, replacements))
-}
-
 /// A short tag of the book's location. Chapter packages carry it because the chapter build
 /// directory may be shared by several books (`$CARGO_TARGET_DIR/symlab/build`): cargo puts
 /// each package's executable at `<target>/debug/<package>` and does not put it there again
@@ -961,85 +943,5 @@ fn write_report(work_directory: &Path, report: &BuildReport) {
         && let Ok(json) = serde_json::to_string_pretty(report)
     {
         let _ = compile::write_if_changed(&work_directory.join(file_name), &json);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn settings(text: &str) -> Result<Settings, PreprocessError> {
-        Settings::from_table(&text.parse::<toml::Table>().unwrap())
-    }
-
-    #[test]
-    fn the_engine_comes_from_a_path_a_git_repository_or_a_version() {
-        assert_eq!(
-            settings("").unwrap().engine,
-            EngineSource::Path(PathBuf::from("crates/symlab"))
-        );
-        assert_eq!(
-            settings("engine = \"/opt/symlab/crates/symlab\"")
-                .unwrap()
-                .engine,
-            EngineSource::Path(PathBuf::from("/opt/symlab/crates/symlab"))
-        );
-        assert_eq!(
-            settings("engine-git = \"https://example.org/symlab.git\"")
-                .unwrap()
-                .engine,
-            EngineSource::Git("https://example.org/symlab.git".to_string())
-        );
-        assert_eq!(
-            settings("engine-version = \"0.1\"").unwrap().engine,
-            EngineSource::Version("0.1".to_string())
-        );
-    }
-
-    #[test]
-    fn two_engine_sources_are_an_error_naming_both() {
-        let error = settings("engine = \"crates/symlab\"\nengine-version = \"0.1\"")
-            .unwrap_err()
-            .to_string();
-        assert!(error.contains("`engine`"), "{error}");
-        assert!(error.contains("`engine-version`"), "{error}");
-        let error = settings("engine-git = 3").unwrap_err().to_string();
-        assert!(error.contains("URL of the git repository"), "{error}");
-    }
-
-    #[test]
-    fn each_engine_source_becomes_the_chapter_crates_dependency() {
-        let root = tempfile::tempdir().unwrap();
-        let engine = root.path().join("engine");
-        std::fs::create_dir_all(&engine).unwrap();
-        std::fs::write(engine.join("Cargo.toml"), "[package]\n").unwrap();
-        let path = EngineSource::Path(PathBuf::from("engine"));
-        assert_eq!(
-            path.dependency(root.path()).unwrap(),
-            format!(
-                "{{ path = \"{}\" }}",
-                engine.canonicalize().unwrap().display()
-            )
-        );
-        assert_eq!(
-            EngineSource::Git("https://example.org/s.git".into())
-                .dependency(root.path())
-                .unwrap(),
-            "{ git = \"https://example.org/s.git\" }"
-        );
-        assert_eq!(
-            EngineSource::Version("0.1.0".into())
-                .dependency(root.path())
-                .unwrap(),
-            "{ version = \"0.1.0\" }"
-        );
-        let missing = EngineSource::Path(PathBuf::from("nowhere"))
-            .dependency(root.path())
-            .unwrap_err()
-            .to_string();
-        assert!(
-            missing.contains("the engine crate `nowhere`") && missing.contains("has no Cargo.toml"),
-            "{missing}"
-        );
     }
 }

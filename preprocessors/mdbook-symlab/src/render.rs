@@ -10,8 +10,9 @@
 //! - the code as a fenced block with info string `rust,symlab-source` (the renderer may drop it);
 //! - each output as a fenced block with info string `symlab-typst` whose body is Typst markup,
 //!   calling only `symlab-equation`, `symlab-output`, `symlab-error`, `symlab-table`,
-//!   `symlab-figure` and `symlab-filmstrip` (an animated figure's still frames as an array of
-//!   `(svg, label)` pairs), which the PDF renderer defines;
+//!   `symlab-figure`, `symlab-filmstrip` (an animated figure's still frames as an array of
+//!   `(svg, label)` pairs) and `symlab-figure-removed` (a step of the figure counter where the
+//!   handout left a figure out), which the PDF renderer defines;
 //! - an engine formula inside `md!` prose as the inline HTML comment
 //!   `<!--symlab-typst:MATH-->`, MATH being Typst math with `%`, `-`, `<`, `>` and newlines
 //!   percent-encoded (see [`encode_inline_typst`]);
@@ -27,9 +28,10 @@
 
 use symlab_outputs::{Cell, Formula, Record, math_placeholder, typst_string};
 
-use crate::blocks::{CodeLine, SymlabBlock};
+use crate::blocks::{ChapterScan, CodeLine, SymlabBlock};
 use crate::math::{escape_html, latex_to_mathml};
-use crate::run::Shown;
+use crate::run::{ChapterOutputs, Shown};
+use crate::solutions::Edition;
 
 /// Which output a replacement is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -248,6 +250,158 @@ fn render_record(record: &Record) -> Result<String, String> {
     })
 }
 
+/// The chapter with every block replaced by its code and outputs and the prose math made
+/// MathML (HTML); the handout leaves out the solution blocks and sections (see
+/// [`crate::solutions`]), the full book marks them.
+pub fn render_chapter(
+    content: &str,
+    scan: &ChapterScan,
+    outputs: Option<&ChapterOutputs>,
+    target: Target,
+    edition: Edition,
+) -> Result<String, String> {
+    let handout = edition == Edition::Handout;
+    // What the PDF renderer needs after anything it replaced, to name source lines in errors.
+    let source_line_marker = |end: usize| {
+        if target == Target::Pdf {
+            let next_line = content[..end].matches('\n').count() + 1;
+            format!("<!-- symlab-source-line {next_line} -->\n\n")
+        } else {
+            String::new()
+        }
+    };
+    let mut replacements: Vec<(std::ops::Range<usize>, String)> = Vec::new();
+    let shown_by = |block: &SymlabBlock| -> &[Shown] {
+        outputs
+            .and_then(|outputs| outputs.blocks.get(block.index))
+            .map(Vec::as_slice)
+            .unwrap_or(&[])
+    };
+    for section in &scan.solutions {
+        if handout {
+            let figures: usize = scan
+                .blocks
+                .iter()
+                .filter(|block| section.contains(&block.range))
+                .map(|block| count_figures(shown_by(block)))
+                .sum();
+            let removed = format!(
+                "\n{}{}",
+                removed_figures(figures, target),
+                source_line_marker(section.range.end)
+            );
+            replacements.push((section.range.clone(), removed));
+        } else {
+            replacements.push((section.opening.clone(), solution_opening(target, true)));
+            replacements.push((section.closing.clone(), solution_closing(target)));
+        }
+    }
+    for block in &scan.blocks {
+        let in_section = scan.in_solution_section(&block.range);
+        if handout && in_section {
+            continue;
+        }
+        if handout && block.options.solution {
+            let removed = format!(
+                "\n{}{}",
+                removed_figures(count_figures(shown_by(block)), target),
+                source_line_marker(block.range.end)
+            );
+            replacements.push((block.range.clone(), removed));
+            continue;
+        }
+        let mut replacement = render_block(block, shown_by(block), target).map_err(|message| {
+            format!(
+                "block {} (line {}): {message}",
+                block.index + 1,
+                block.fence_line
+            )
+        })?;
+        if block.options.solution && !in_section {
+            replacement = format!(
+                "{}{replacement}{}",
+                solution_opening(target, false),
+                solution_closing(target)
+            );
+        }
+        replacement.push_str(&source_line_marker(block.range.end));
+        replacements.push((block.range.clone(), replacement));
+    }
+    if target == Target::Html {
+        for math in &scan.math {
+            if handout && scan.in_solution_section(&math.range) {
+                continue;
+            }
+            let mathml = latex_to_mathml(&math.latex, math.display).map_err(|error| {
+                format!(
+                    "line {}: this formula cannot be typeset ({error}): {}",
+                    math.line, math.latex
+                )
+            })?;
+            replacements.push((math.range.clone(), mathml));
+        }
+    }
+    replacements.sort_by_key(|(range, _)| range.start);
+    Ok(splice(content, replacements))
+}
+
+fn count_figures(shown: &[Shown]) -> usize {
+    shown
+        .iter()
+        .filter(|item| {
+            matches!(
+                item,
+                Shown::Record {
+                    record: Record::Figure { .. } | Record::AnimatedFigure { .. }
+                }
+            )
+        })
+        .count()
+}
+
+/// What stands in the handout for `count` figures of left-out solution parts: a step of the
+/// figure counter each, showing nothing, so that every later figure keeps the number it has in
+/// the full book (figures are numbered by counting, in the HTML by the `symlab-figure` CSS
+/// counter, in the PDF by Typst's figure counter).
+pub fn removed_figures(count: usize, target: Target) -> String {
+    if count == 0 {
+        return String::new();
+    }
+    match target {
+        Target::Html => "<div class=\"symlab-figure-removed\"></div>\n\n".repeat(count),
+        Target::Pdf => format!(
+            "```symlab-typst\n{}```\n\n",
+            "#symlab-figure-removed()\n".repeat(count)
+        ),
+        Target::CodeOnly => String::new(),
+    }
+}
+
+/// What replaces the opening of a solution part in the full book: for HTML a
+/// `symlab-solution` box (with a visible "Solution" label for a `::: solution` section, none
+/// for a single `solution` block); for the PDF a section's marker line becomes the line
+/// `**Solution.**`, a single block's a line break, so the lines of the PDF's source stay where
+/// they were.
+pub fn solution_opening(target: Target, labelled: bool) -> String {
+    match (target, labelled) {
+        (Target::Pdf, true) => "**Solution.**\n".to_string(),
+        (Target::Html, true) => {
+            "<div class=\"symlab-solution\"><p class=\"symlab-solution-label\">Solution</p>\n\n"
+                .to_string()
+        }
+        (Target::Html, false) => "\n<div class=\"symlab-solution\">\n".to_string(),
+        _ => "\n".to_string(),
+    }
+}
+
+/// What replaces the end of a solution part in the full book (see [`solution_opening`]).
+pub fn solution_closing(target: Target) -> String {
+    match target {
+        Target::Html => "\n</div>\n\n".to_string(),
+        _ => "\n".to_string(),
+    }
+}
+
 /// The outputs of one block for the PDF renderer: Typst blocks and `md!` prose, in order.
 fn render_pdf_outputs(shown: &[Shown]) -> String {
     let mut out = String::new();
@@ -441,6 +595,140 @@ mod tests {
 
     fn block(source: &str) -> SymlabBlock {
         scan_chapter(source).unwrap().blocks.remove(0)
+    }
+
+    /// A chapter with a given-data block, a solution block, a solution section holding a
+    /// block and math, and a task after it; each block printed one line.
+    fn chapter_with_solutions() -> (String, ChapterScan, ChapterOutputs) {
+        let content = "# Task sheet\n\nGiven $a = 2$.\n\n```rust,symlab\nlet given = 2;\n```\n\n\
+                       ```rust,symlab,solution\nlet answer = given * 21;\n```\n\n\
+                       ::: solution\nThe answer is $a \\cdot 21$.\n\n```rust,symlab\nprintln!(\"{answer}\");\n```\n:::\n\n\
+                       ## Next task\n\nUse $b$.\n"
+            .to_string();
+        let scan = scan_chapter(&content).unwrap();
+        let printed = |text: &str| {
+            vec![Shown::Text {
+                text: format!("{text}\n"),
+            }]
+        };
+        let outputs = ChapterOutputs {
+            blocks: vec![
+                printed("given data"),
+                printed("solution value"),
+                printed("42"),
+            ],
+        };
+        (content, scan, outputs)
+    }
+
+    #[test]
+    fn the_handout_leaves_out_solution_blocks_and_sections_and_keeps_the_task() {
+        let (content, scan, outputs) = chapter_with_solutions();
+        for target in [Target::Html, Target::Pdf] {
+            let handout =
+                render_chapter(&content, &scan, Some(&outputs), target, Edition::Handout).unwrap();
+            for leaked in ["answer", "solution value", "42", "cdot", ":::", "Solution"] {
+                assert!(
+                    !handout.contains(leaked),
+                    "{target:?}: {leaked} in\n{handout}"
+                );
+            }
+            for kept in [
+                "# Task sheet",
+                "let given = 2;",
+                "given data",
+                "## Next task",
+            ] {
+                assert!(
+                    handout.contains(kept),
+                    "{target:?}: {kept} missing in\n{handout}"
+                );
+            }
+        }
+        let pdf = render_chapter(
+            &content,
+            &scan,
+            Some(&outputs),
+            Target::Pdf,
+            Edition::Handout,
+        )
+        .unwrap();
+        // The text after the section is line 20 of the source (a blank line before "## Next task").
+        assert!(
+            pdf.contains("<!-- symlab-source-line 20 -->\n\n\n## Next task"),
+            "{pdf}"
+        );
+    }
+
+    #[test]
+    fn later_figures_keep_their_full_book_numbers_in_the_handout() {
+        let content = "```rust,symlab\ngiven();\n```\n\n```rust,symlab,solution\nsolved();\n```\n\n\
+                       ::: solution\n```rust,symlab\nalso_solved();\n```\n:::\n\n```rust,symlab\nlast();\n```\n";
+        let scan = crate::blocks::scan_chapter(content).unwrap();
+        let figure = |caption: &str| {
+            vec![Shown::Record {
+                record: Record::Figure {
+                    svg: "<svg xmlns=\"http://www.w3.org/2000/svg\"/>".into(),
+                    caption: Some(caption.into()),
+                },
+            }]
+        };
+        let outputs = ChapterOutputs {
+            blocks: vec![
+                figure("given"),
+                figure("solved"),
+                figure("also solved"),
+                figure("last"),
+            ],
+        };
+        // The figures counted before the last one's caption: in the HTML each `<figure` or
+        // counter step, in the PDF each `#symlab-figure` call (a step included).
+        let counted_before_last =
+            |page: &str, mark: &str| page[..page.find("last").unwrap()].matches(mark).count();
+        for (target, marks) in [
+            (Target::Html, &["<figure", "symlab-figure-removed"][..]),
+            (Target::Pdf, &["#symlab-figure"][..]),
+        ] {
+            let full =
+                render_chapter(content, &scan, Some(&outputs), target, Edition::Full).unwrap();
+            let handout =
+                render_chapter(content, &scan, Some(&outputs), target, Edition::Handout).unwrap();
+            assert!(!handout.contains("solved"), "{handout}");
+            let count = |page: &str| -> usize {
+                marks
+                    .iter()
+                    .map(|mark| counted_before_last(page, mark))
+                    .sum()
+            };
+            assert_eq!(count(&full), 3, "{target:?}: {full}");
+            assert_eq!(count(&handout), 3, "{target:?}: {handout}");
+        }
+    }
+
+    #[test]
+    fn the_full_book_keeps_and_marks_every_solution_part() {
+        let (content, scan, outputs) = chapter_with_solutions();
+        let html =
+            render_chapter(&content, &scan, Some(&outputs), Target::Html, Edition::Full).unwrap();
+        for kept in [
+            "let answer = given * 21;",
+            "solution value",
+            "42",
+            "<mo>⋅</mo>",
+        ] {
+            assert!(html.contains(kept), "{kept} missing in\n{html}");
+        }
+        assert_eq!(
+            html.matches("<div class=\"symlab-solution\">").count(),
+            2,
+            "{html}"
+        );
+        assert_eq!(html.matches(">Solution</p>").count(), 1, "{html}");
+        assert!(!html.contains(":::"), "{html}");
+        let pdf =
+            render_chapter(&content, &scan, Some(&outputs), Target::Pdf, Edition::Full).unwrap();
+        assert!(pdf.contains("42") && !pdf.contains(":::"), "{pdf}");
+        assert!(pdf.contains("\n**Solution.**\nThe answer is"), "{pdf}");
     }
 
     #[test]
