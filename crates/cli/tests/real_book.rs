@@ -55,7 +55,7 @@ fn the_lab_book_builds_and_passes_its_self_checks() {
     insta::assert_snapshot!("figures_of_the_lab_book", structure);
 }
 
-/// Every `<figure class="symlab-figure">` of a page: its SVG must parse as XML with an `<svg>`
+/// Every `<figure class="symlab-figure …">` of a page (still or animated): its SVG must parse as XML with an `<svg>`
 /// root that has an accessible name (`<title>` or `aria-label`), and its caption must not be
 /// empty. Returns one line per figure: chapter, number, caption, the SVG's name, the kinds of
 /// element it uses and whether it is animated.
@@ -63,7 +63,7 @@ fn figure_structure(chapter: &str, html: &str) -> String {
     let mut lines = String::new();
     let mut rest = html;
     let mut number = 0;
-    while let Some(start) = rest.find("<figure class=\"symlab-figure\">") {
+    while let Some(start) = rest.find("<figure class=\"symlab-figure") {
         let end = start + rest[start..].find("</figure>").expect("a figure ends");
         let figure = &rest[start..end];
         rest = &rest[end..];
