@@ -31,10 +31,10 @@ built=$(seconds)
 "$CARGO_TARGET_DIR/release/symlab" build --quiet
 finished=$(seconds)
 
-python3 - "$CARGO_TARGET_DIR" "$started" "$fetched" "$built" "$finished" <<'PYTHON'
+python3 - "$CARGO_TARGET_DIR" "$work/clone" "$started" "$fetched" "$built" "$finished" <<'PYTHON'
 import glob, json, re, sys
 
-target, started, fetched, built, finished = sys.argv[1], *map(float, sys.argv[2:])
+target, clone, started, fetched, built, finished = sys.argv[1], sys.argv[2], *map(float, sys.argv[3:])
 report = sorted(glob.glob(f"{target}/cargo-timings/cargo-timing-*.html"))[-1]
 html = open(report, encoding="utf-8").read()
 units = json.loads(re.search(r"const UNIT_DATA = (\[.*?\]);\n", html, re.S).group(1))
@@ -45,7 +45,8 @@ dependencies_done = max(
     if not unit["name"].startswith(ours)
 )
 build = built - fetched
-book = json.load(open(f"{target}/symlab/last-build.json"))
+# The build report lies below the book root, the chapter programs below CARGO_TARGET_DIR.
+book = json.load(open(f"{clone}/target/symlab/last-build.json"))
 chapter_compile = book["compile_seconds"]
 book_total = finished - built
 
@@ -64,4 +65,8 @@ print("| part | wall time |")
 print("|---|---|")
 for name, value in rows:
     print(f"| {name} | {minutes(value)} |")
+print()
+print("Longest dependency units (seconds):")
+for unit in sorted(units, key=lambda unit: -unit["duration"])[:10]:
+    print(f"  {unit['name']} {unit['duration']:.0f}")
 PYTHON

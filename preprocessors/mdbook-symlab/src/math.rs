@@ -10,8 +10,9 @@ use pulldown_latex::{Parser, RenderConfig, Storage, push_mathml};
 
 /// Renders LaTeX math to a `<math>` element; an error names what the LaTeX parser rejected.
 pub fn latex_to_mathml(latex: &str, display: bool) -> Result<String, String> {
+    let latex = group_operator_names_under_scripts(latex);
     let storage = Storage::new();
-    let parser = Parser::new(latex, &storage);
+    let parser = Parser::new(&latex, &storage);
     let mut events = Vec::new();
     for event in parser {
         match event {
@@ -34,6 +35,49 @@ pub fn latex_to_mathml(latex: &str, display: bool) -> Result<String, String> {
     // the no-break space is what was meant.
     let mathml = mathml.replace("&amp;nbsp;", "&#160;");
     Ok(protect_from_markdown(&mathml))
+}
+
+/// Operator names that pulldown-latex sets with a leading thin space of their own.
+const OPERATOR_NAMES: [&str; 16] = [
+    "sin", "cos", "tan", "cot", "sec", "csc", "sinh", "cosh", "tanh", "arcsin", "arccos", "arctan",
+    "log", "ln", "exp", "det",
+];
+
+/// Writes `\cos^{2}` as `{\cos}^{2}` (and so for every name in [`OPERATOR_NAMES`] directly
+/// followed by `^` or `_`). pulldown-latex puts the operator's leading thin space inside the
+/// script element, which then has three children instead of two and shows the exponent as a
+/// second base ("cos2"); in a group the space and the name form one base. LaTeX sets both
+/// spellings alike.
+fn group_operator_names_under_scripts(latex: &str) -> String {
+    let mut grouped = String::with_capacity(latex.len());
+    let mut rest = latex;
+    while let Some(position) = rest.find('\\') {
+        grouped.push_str(&rest[..position]);
+        let after = &rest[position + 1..];
+        let name_length = after
+            .find(|character: char| !character.is_ascii_alphabetic())
+            .unwrap_or(after.len());
+        let name = &after[..name_length];
+        let scripted = after[name_length..].starts_with(['^', '_']);
+        if name_length == 0 {
+            // An escaped symbol such as `\\` or `\{`: copy it whole, so the character after
+            // the backslash is never read as the start of a command.
+            let symbol_length = after.chars().next().map_or(0, char::len_utf8);
+            grouped.push('\\');
+            grouped.push_str(&after[..symbol_length]);
+            rest = &after[symbol_length..];
+            continue;
+        }
+        if scripted && OPERATOR_NAMES.contains(&name) {
+            grouped.push_str(&format!("{{\\{name}}}"));
+        } else {
+            grouped.push('\\');
+            grouped.push_str(name);
+        }
+        rest = &after[name_length..];
+    }
+    grouped.push_str(rest);
+    grouped
 }
 
 /// Replaces Markdown-significant characters in text content by character references and
@@ -80,6 +124,25 @@ pub fn escape_html(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A power of a named function is one superscript with the name as its base.
+    #[test]
+    fn a_power_of_a_named_function_has_the_name_as_its_base() {
+        assert_eq!(
+            super::group_operator_names_under_scripts(
+                "a \\cos^{2}(x) + \\cosh(y) + \\sin_1 \\\\ \\log x"
+            ),
+            "a {\\cos}^{2}(x) + \\cosh(y) + {\\sin}_1 \\\\ \\log x"
+        );
+        let mathml = latex_to_mathml("\\cos^{2}(x)", false).unwrap();
+        let superscript = &mathml[mathml.find("<msup>").unwrap()..mathml.find("</msup>").unwrap()];
+        assert!(superscript.starts_with("<msup><mrow>"), "{mathml}");
+        assert!(
+            superscript.contains("<mi>cos</mi></mrow><mn>2</mn>")
+                || superscript.contains("<mi>cos</mi></mrow><mrow><mn>2</mn>"),
+            "{mathml}"
+        );
+    }
 
     #[test]
     fn fractions_become_mathml_fractions() {
