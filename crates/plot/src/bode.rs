@@ -32,6 +32,8 @@ struct BodeSeries {
     phase_degrees: Vec<f64>,
 }
 
+titled_plot_methods!(BodePlot);
+
 impl BodePlot {
     /// A diagram over `frequencies` (positive, increasing, in rad/s unless
     /// [`frequency_unit`](BodePlot::frequency_unit) says otherwise), 720 × 560 px.
@@ -44,25 +46,6 @@ impl BodePlot {
             series: Vec::new(),
             size: (720, 560),
         }
-    }
-
-    /// The title above the diagram.
-    pub fn title(mut self, title: impl Into<String>) -> BodePlot {
-        self.title = Some(title.into());
-        self
-    }
-
-    /// The title, if one was set.
-    pub fn title_text(&self) -> Option<&str> {
-        self.title.as_deref()
-    }
-
-    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
-    /// title drawn above the plot, still named by it for screen readers.
-    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
-        let mut untitled = self.clone();
-        untitled.title_drawn = false;
-        untitled.to_svg()
     }
 
     /// The unit of the frequency axis.

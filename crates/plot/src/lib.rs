@@ -26,6 +26,35 @@
 //! assert!(svg.contains("A damped oscillation"));
 //! ```
 
+/// The title methods every plot type shares, for a struct with the fields `title:
+/// Option<String>` and `title_drawn: bool`, `Clone`, and a `to_svg` method: `title` (the
+/// builder), `title_text`, and `to_svg_without_title`, the SVG for a figure whose caption
+/// carries the title.
+macro_rules! titled_plot_methods {
+    ($plot:ty) => {
+        impl $plot {
+            /// The title above the plot; a figure made from the plot takes it as its caption.
+            pub fn title(mut self, title: impl Into<String>) -> $plot {
+                self.title = Some(title.into());
+                self
+            }
+
+            /// The title, if one was set.
+            pub fn title_text(&self) -> Option<&str> {
+                self.title.as_deref()
+            }
+
+            /// Draws the plot for a figure whose caption carries the title: the same SVG
+            /// without the title drawn above the plot, still named by it for screen readers.
+            pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
+                let mut untitled = self.clone();
+                untitled.title_drawn = false;
+                untitled.to_svg()
+            }
+        }
+    };
+}
+
 mod bode;
 mod line;
 mod phase_portrait;

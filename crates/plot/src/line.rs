@@ -49,6 +49,8 @@ impl Default for LinePlot {
     }
 }
 
+titled_plot_methods!(LinePlot);
+
 impl LinePlot {
     /// An empty plot, 720 × 420 px.
     pub fn new() -> LinePlot {
@@ -60,12 +62,6 @@ impl LinePlot {
             series: Vec::new(),
             size: (720, 420),
         }
-    }
-
-    /// The title above the plot.
-    pub fn title(mut self, title: impl Into<String>) -> LinePlot {
-        self.title = Some(title.into());
-        self
     }
 
     /// The label of the horizontal axis.
@@ -112,19 +108,6 @@ impl LinePlot {
             stroke,
         });
         self
-    }
-
-    /// The title, if one was set.
-    pub fn title_text(&self) -> Option<&str> {
-        self.title.as_deref()
-    }
-
-    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
-    /// title drawn above the plot, still named by it for screen readers.
-    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
-        let mut untitled = self.clone();
-        untitled.title_drawn = false;
-        untitled.to_svg()
     }
 
     /// What a screen reader announces for the plot (its `<title>`): the title, or the axis

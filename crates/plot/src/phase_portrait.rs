@@ -32,6 +32,8 @@ pub struct PhasePortraitPlot {
 /// Arrows per axis of the direction field.
 const GRID: usize = 17;
 
+titled_plot_methods!(PhasePortraitPlot);
+
 impl PhasePortraitPlot {
     /// An empty portrait of the window `x_range` × `y_range`, 720 × 560 px.
     pub fn new(x_range: (f64, f64), y_range: (f64, f64)) -> PhasePortraitPlot {
@@ -47,25 +49,6 @@ impl PhasePortraitPlot {
             equilibria: Vec::new(),
             size: (720, 560),
         }
-    }
-
-    /// The title above the portrait.
-    pub fn title(mut self, title: impl Into<String>) -> PhasePortraitPlot {
-        self.title = Some(title.into());
-        self
-    }
-
-    /// The title, if one was set.
-    pub fn title_text(&self) -> Option<&str> {
-        self.title.as_deref()
-    }
-
-    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
-    /// title drawn above the plot, still named by it for screen readers.
-    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
-        let mut untitled = self.clone();
-        untitled.title_drawn = false;
-        untitled.to_svg()
     }
 
     /// The labels of the two state axes.

@@ -30,6 +30,8 @@ impl Default for PoleZeroPlot {
     }
 }
 
+titled_plot_methods!(PoleZeroPlot);
+
 impl PoleZeroPlot {
     /// An empty map, 720 × 480 px, with axes in 1/s.
     pub fn new() -> PoleZeroPlot {
@@ -41,25 +43,6 @@ impl PoleZeroPlot {
             unit: "1/s".to_string(),
             size: (720, 480),
         }
-    }
-
-    /// The title above the map.
-    pub fn title(mut self, title: impl Into<String>) -> PoleZeroPlot {
-        self.title = Some(title.into());
-        self
-    }
-
-    /// The title, if one was set.
-    pub fn title_text(&self) -> Option<&str> {
-        self.title.as_deref()
-    }
-
-    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
-    /// title drawn above the plot, still named by it for screen readers.
-    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
-        let mut untitled = self.clone();
-        untitled.title_drawn = false;
-        untitled.to_svg()
     }
 
     /// The unit of both axes (1/s unless set; rad/s reads as well for the imaginary part).

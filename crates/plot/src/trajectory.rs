@@ -40,6 +40,8 @@ impl Default for TrajectoryPlot3 {
     }
 }
 
+titled_plot_methods!(TrajectoryPlot3);
+
 impl TrajectoryPlot3 {
     /// An empty plot, 720 × 560 px, seen from a corner.
     pub fn new() -> TrajectoryPlot3 {
@@ -54,30 +56,11 @@ impl TrajectoryPlot3 {
         }
     }
 
-    /// The title, if one was set.
-    pub fn title_text(&self) -> Option<&str> {
-        self.title.as_deref()
-    }
-
-    /// Draws the plot for a figure whose caption carries the title: the same SVG without the
-    /// title drawn above the plot, still named by it for screen readers.
-    pub fn to_svg_without_title(&self) -> Result<String, PlotError> {
-        let mut untitled = self.clone();
-        untitled.title_drawn = false;
-        untitled.to_svg()
-    }
-
     /// What a screen reader announces: the title, or the axis labels.
     pub fn accessible_name(&self) -> String {
         let labels: Vec<&str> = self.labels.iter().flatten().map(String::as_str).collect();
         let labels = labels.join(", ");
         accessible_name("3-D trajectory", self.title.as_deref(), Some(&labels), None)
-    }
-
-    /// The title above the plot.
-    pub fn title(mut self, title: impl Into<String>) -> TrajectoryPlot3 {
-        self.title = Some(title.into());
-        self
     }
 
     /// The labels of the three axes.
