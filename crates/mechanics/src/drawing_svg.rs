@@ -83,49 +83,22 @@ impl Resolved {
     pub(crate) fn write(&self, page: &Page, ink: &Ink, out: &mut String) {
         let to_page = |point: [f64; 3]| page.map(point);
         match &self.element {
-            Element::Link { .. } => {
-                let (a, b) = (to_page(self.points[0]), to_page(self.points[1]));
-                let _ = write!(
-                    out,
-                    "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"{}/>",
-                    num(a[0]),
-                    num(a[1]),
-                    num(b[0]),
-                    num(b[1]),
-                    ink.link()
-                );
-            }
-            Element::Rope { .. } => {
-                let (a, b) = (to_page(self.points[0]), to_page(self.points[1]));
-                let _ = write!(
-                    out,
-                    "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"{}/>",
-                    num(a[0]),
-                    num(a[1]),
-                    num(b[0]),
-                    num(b[1]),
-                    ink.rope()
-                );
-            }
-            Element::Joint { .. } => {
-                let a = to_page(self.points[0]);
-                let _ = write!(
-                    out,
-                    "<circle cx=\"{}\" cy=\"{}\"{}/>",
-                    num(a[0]),
-                    num(a[1]),
-                    ink.joint()
-                );
-            }
+            Element::Link { .. } => write_line(
+                out,
+                to_page(self.points[0]),
+                to_page(self.points[1]),
+                &ink.link(),
+            ),
+            Element::Rope { .. } => write_line(
+                out,
+                to_page(self.points[0]),
+                to_page(self.points[1]),
+                &ink.rope(),
+            ),
+            Element::Joint { .. } => write_circle(out, to_page(self.points[0]), ink.joint()),
             Element::Mass { label, .. } => {
                 let a = to_page(self.points[0]);
-                let _ = write!(
-                    out,
-                    "<circle cx=\"{}\" cy=\"{}\"{}/>",
-                    num(a[0]),
-                    num(a[1]),
-                    ink.mass()
-                );
+                write_circle(out, a, ink.mass());
                 if let Some(label) = label {
                     write_label(out, [a[0] + 16.0, a[1]], label, "start");
                 }
@@ -177,26 +150,16 @@ impl Resolved {
                         index as f64 / n_hatches as f64
                     };
                     let start = lerp(a, b, along);
-                    let _ = write!(
-                        out,
-                        "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>",
-                        num(start[0]),
-                        num(start[1]),
-                        num(start[0] - 7.0),
-                        num(start[1] + 7.0)
-                    );
+                    write_line(out, start, [start[0] - 7.0, start[1] + 7.0], "");
                 }
                 out.push_str("</g>");
             }
             Element::Reference { .. } => {
-                let (a, b) = (to_page(self.points[0]), to_page(self.points[1]));
-                let _ = write!(
+                write_line(
                     out,
-                    "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"currentColor\" stroke-width=\"1\" stroke-dasharray=\"5 4\"/>",
-                    num(a[0]),
-                    num(a[1]),
-                    num(b[0]),
-                    num(b[1])
+                    to_page(self.points[0]),
+                    to_page(self.points[1]),
+                    " stroke=\"currentColor\" stroke-width=\"1\" stroke-dasharray=\"5 4\"",
                 );
             }
             Element::Frame { name, length, .. } => self.write_frame(page, name, *length, out),
@@ -224,19 +187,9 @@ impl Resolved {
             let label = Label::name(&format!("{letter}_{name}"));
             if page_length < 0.2 * length * page.scale {
                 // Along the line of sight: ⊙ towards the viewer, ⊗ away.
-                let _ = write!(
-                    out,
-                    "<circle cx=\"{}\" cy=\"{}\" r=\"6\" fill=\"none\"/>",
-                    num(o[0]),
-                    num(o[1])
-                );
+                write_circle(out, o, " r=\"6\" fill=\"none\"");
                 if page.projection.depth(direction) > 0.0 {
-                    let _ = write!(
-                        out,
-                        "<circle cx=\"{}\" cy=\"{}\" r=\"1.8\" stroke=\"none\"/>",
-                        num(o[0]),
-                        num(o[1])
-                    );
+                    write_circle(out, o, " r=\"1.8\" stroke=\"none\"");
                 } else {
                     let _ = write!(
                         out,
@@ -256,14 +209,7 @@ impl Resolved {
                 );
                 continue;
             }
-            let _ = write!(
-                out,
-                "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>",
-                num(o[0]),
-                num(o[1]),
-                num(tip[0]),
-                num(tip[1])
-            );
+            write_line(out, o, tip, "");
             write_arrowhead(
                 out,
                 tip,
@@ -453,6 +399,29 @@ fn write_label_coloured(out: &mut String, at: [f64; 2], label: &Label, anchor: &
         num(at[0]),
         num(at[1]),
         label.svg_content()
+    );
+}
+
+/// A straight line from `a` to `b` with further attributes (each with a leading space).
+fn write_line(out: &mut String, a: [f64; 2], b: [f64; 2], attributes: &str) {
+    let _ = write!(
+        out,
+        "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"{attributes}/>",
+        num(a[0]),
+        num(a[1]),
+        num(b[0]),
+        num(b[1])
+    );
+}
+
+/// A circle around `centre` with further attributes (the radius among them, each with a
+/// leading space).
+fn write_circle(out: &mut String, centre: [f64; 2], attributes: &str) {
+    let _ = write!(
+        out,
+        "<circle cx=\"{}\" cy=\"{}\"{attributes}/>",
+        num(centre[0]),
+        num(centre[1])
     );
 }
 
