@@ -9,7 +9,7 @@
 //! with `det M(q_R)` as the one denominator (see Khalil, *Nonlinear Systems*, §2.3, for
 //! linearisation about an equilibrium).
 
-use symlab_cas::{Expr, LinSolution, Matrix, jacobian, linsolve};
+use symlab_cas::{Expr, LinSolution, Matrix, StateSpace, jacobian, linsolve};
 
 use crate::error::MechanicsError;
 use crate::lagrange::{StateSpaceModel, cramer};
@@ -56,7 +56,11 @@ impl OperatingPoint {
     }
 }
 
-/// The linear model `Δẋ = A·Δx + B·Δu`, `Δy = C·Δx + D·Δu` about an equilibrium.
+/// The linear model `Δẋ = A·Δx + B·Δu`, `Δy = C·Δx + D·Δu` about an equilibrium: the engine's
+/// [`StateSpace`] together with the operating point it was taken at.
+///
+/// It dereferences to its [`StateSpace`], so `linear.a`, `linear.b`, `linear.c`, `linear.d`
+/// and the state-space methods (eigenvalues, transfer function, …) work on it directly.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct LinearModel {
     /// The equilibrium state `x_R = [q_R; 0]`.
@@ -67,14 +71,17 @@ pub struct LinearModel {
     pub output_at_rest: Vec<Expr>,
     /// `M(q_R)`, the only matrix that was inverted.
     pub mass_matrix_at_rest: Matrix,
-    /// A = ∂F/∂x at the equilibrium (2n×2n).
-    pub a: Matrix,
-    /// B = ∂F/∂u at the equilibrium (2n×m).
-    pub b: Matrix,
-    /// C = ∂h/∂x at the equilibrium (p×2n).
-    pub c: Matrix,
-    /// D = ∂h/∂u at the equilibrium (p×m).
-    pub d: Matrix,
+    /// A = ∂F/∂x (2n×2n), B = ∂F/∂u (2n×m), C = ∂h/∂x (p×2n) and D = ∂h/∂u (p×m) at the
+    /// equilibrium.
+    pub system: StateSpace,
+}
+
+impl std::ops::Deref for LinearModel {
+    type Target = StateSpace;
+
+    fn deref(&self) -> &StateSpace {
+        &self.system
+    }
 }
 
 impl LinearModel {
@@ -93,10 +100,12 @@ impl LinearModel {
             input_at_rest: values(&self.input_at_rest)?,
             output_at_rest: values(&self.output_at_rest)?,
             mass_matrix_at_rest: matrix(&self.mass_matrix_at_rest)?,
-            a: matrix(&self.a)?,
-            b: matrix(&self.b)?,
-            c: matrix(&self.c)?,
-            d: matrix(&self.d)?,
+            system: StateSpace::new(
+                matrix(&self.a)?,
+                matrix(&self.b)?,
+                matrix(&self.c)?,
+                matrix(&self.d)?,
+            )?,
         })
     }
 }
@@ -265,14 +274,16 @@ pub fn linearise(
         input_at_rest,
         output_at_rest,
         mass_matrix_at_rest,
-        a: Matrix::try_from_rows(a_rows)?,
-        b: if n_inputs == 0 {
-            Matrix::zeros(2 * n, 0)
-        } else {
-            Matrix::try_from_rows(b_rows)?
-        },
-        c: select(&state_cols),
-        d: select(&input_cols),
+        system: StateSpace::new(
+            Matrix::try_from_rows(a_rows)?,
+            if n_inputs == 0 {
+                Matrix::zeros(2 * n, 0)
+            } else {
+                Matrix::try_from_rows(b_rows)?
+            },
+            select(&state_cols),
+            select(&input_cols),
+        )?,
     })
 }
 

@@ -43,12 +43,14 @@
 //! `inv(A)*b` has residuals of order `κ(A)·ε` where the LU solve has order `ε`.
 
 mod compiled;
+mod linear_system;
 mod mass_matrix;
 mod ode;
 mod vpasolve;
 
 pub use compiled::{CompiledFunction, Evaluator};
-pub use mass_matrix::{LinearSystem, MassMatrixModel, solve_mass_matrix};
+pub use linear_system::LinearSystem;
+pub use mass_matrix::{MassMatrixModel, solve_mass_matrix};
 pub use nalgebra;
 pub use nalgebra::{Complex, DMatrix};
 pub use ode::{OdeMethod, OdeOptions, OdeStatistics, Trajectory, integrate_ode, ode23s, ode45};

@@ -1,5 +1,5 @@
-//! Simulation of mechanical models in mass-matrix form `M(q)·q̈ = f(q, q̇, u)` and of linear
-//! models `ẋ = A·x + B·u`, with results as [`Trajectory`] time series for the plots.
+//! Simulation of mechanical models in mass-matrix form `M(q)·q̈ = f(q, q̇, u)`, with results as
+//! [`Trajectory`] time series for the plots (linear models are in [`crate::LinearSystem`]).
 //!
 //! A Lagrange model is kept as `M(q)` and `f` because the symbolic inverse of `M(q)` grows
 //! quickly with the number of coordinates. Here both are compiled once ([`CompiledFunction`]),
@@ -17,9 +17,9 @@ use std::cell::RefCell;
 use nalgebra::{DMatrix, DVector};
 use symlab_cas::{Expr, Matrix};
 
+use crate::NumericError;
 use crate::compiled::{CompiledFunction, Evaluator};
 use crate::ode::{OdeOptions, Trajectory, integrate_ode};
-use crate::{NumericError, to_nalgebra};
 
 /// A mechanical model `M(q)·q̈ = f(q, q̇, u)` compiled for simulation.
 ///
@@ -231,94 +231,6 @@ pub fn solve_mass_matrix(mass_entries: &[f64], forces: &[f64]) -> Result<Vec<f64
     Ok(accelerations.as_slice().to_vec())
 }
 
-/// A linear model `ẋ = A·x + B·u` with numeric matrices, e.g. a linearisation in Δx, Δu.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LinearSystem {
-    a: DMatrix<f64>,
-    b: DMatrix<f64>,
-}
-
-impl LinearSystem {
-    /// The model with `a` (n×n) and `b` (n×m); entries must be numbers.
-    pub fn new(a: &Matrix, b: &Matrix) -> Result<LinearSystem, NumericError> {
-        LinearSystem::from_nalgebra(to_nalgebra(a)?, to_nalgebra(b)?)
-    }
-
-    /// The same from nalgebra matrices.
-    pub fn from_nalgebra(a: DMatrix<f64>, b: DMatrix<f64>) -> Result<LinearSystem, NumericError> {
-        if !a.is_square() {
-            return Err(NumericError::NotSquare {
-                operation: "a linear system ẋ = A·x + B·u",
-                shape: a.shape(),
-            });
-        }
-        if b.nrows() != a.nrows() {
-            return Err(NumericError::ShapeMismatch {
-                a_shape: a.shape(),
-                b_shape: b.shape(),
-            });
-        }
-        Ok(LinearSystem { a, b })
-    }
-
-    /// The number of states.
-    pub fn n_states(&self) -> usize {
-        self.a.nrows()
-    }
-
-    /// The number of inputs.
-    pub fn n_inputs(&self) -> usize {
-        self.b.ncols()
-    }
-
-    /// The system matrix A.
-    pub fn a(&self) -> &DMatrix<f64> {
-        &self.a
-    }
-
-    /// The input matrix B.
-    pub fn b(&self) -> &DMatrix<f64> {
-        &self.b
-    }
-
-    /// Integrates from `initial` over `interval` with the input `input(t, u)`, as
-    /// [`MassMatrixModel::simulate`] does.
-    pub fn simulate(
-        &self,
-        interval: (f64, f64),
-        initial: &[f64],
-        input: impl Fn(f64, &mut [f64]),
-        options: OdeOptions,
-    ) -> Result<Trajectory, NumericError> {
-        let n = self.n_states();
-        if initial.len() != n {
-            return Err(NumericError::OdeProblem(format!(
-                "the initial state has {} entries, the model's state {n}",
-                initial.len()
-            )));
-        }
-        let input_values = RefCell::new(vec![0.0; self.n_inputs()]);
-        integrate_ode(
-            |time, state, derivative| {
-                let mut input_values = input_values.borrow_mut();
-                input(time, &mut input_values);
-                for (row, slot) in derivative.iter_mut().enumerate() {
-                    let free: f64 = (0..n).map(|col| self.a[(row, col)] * state[col]).sum();
-                    let forced: f64 = input_values
-                        .iter()
-                        .enumerate()
-                        .map(|(col, value)| self.b[(row, col)] * value)
-                        .sum();
-                    *slot = free + forced;
-                }
-            },
-            interval,
-            initial,
-            options,
-        )
-    }
-}
-
 #[cfg(test)]
 mod tests {
     //! The simulations against independent solutions: a pendulum on a cart whose right-hand
@@ -447,32 +359,5 @@ mod tests {
                 leaf: "m".to_string()
             }
         );
-    }
-
-    #[test]
-    fn the_linear_simulation_matches_the_closed_form_of_a_forced_oscillator() {
-        // ẋ₁ = x₂, ẋ₂ = −4x₁ + u with u = 1 from x(0) = [1, 0]:
-        // x₁(t) = 1/4 + (3/4)·cos 2t, x₂(t) = −(3/2)·sin 2t.
-        let a = Matrix::try_from_rows(vec![
-            vec![Expr::zero(), Expr::one()],
-            vec![Expr::integer(-4), Expr::zero()],
-        ])
-        .unwrap();
-        let b = Matrix::column([0, 1]);
-        let system = LinearSystem::new(&a, &b).unwrap();
-        assert_eq!((system.n_states(), system.n_inputs()), (2, 1));
-        let trajectory = system
-            .simulate(
-                (0.0, 5.0),
-                &[1.0, 0.0],
-                |_, input| input[0] = 1.0,
-                OdeOptions::default(),
-            )
-            .unwrap();
-        for (time, state) in trajectory.times.iter().zip(&trajectory.states) {
-            let exact = [0.25 + 0.75 * (2.0 * time).cos(), -1.5 * (2.0 * time).sin()];
-            assert!((state[0] - exact[0]).abs() < 1e-7, "t = {time}");
-            assert!((state[1] - exact[1]).abs() < 1e-7, "t = {time}");
-        }
     }
 }

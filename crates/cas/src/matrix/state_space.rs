@@ -12,7 +12,7 @@ use crate::expr::Expr;
 use crate::matrix::{Eigenvalue, Matrix, MatrixError};
 
 /// A linear time-invariant model in state-space form.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct StateSpace {
     /// The system matrix A (n×n).
     pub a: Matrix,

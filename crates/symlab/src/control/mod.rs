@@ -46,9 +46,9 @@ pub use portrait::phase_portrait;
 pub use response::{FrequencyResponse, ResponseKind, TimeResponse, bode, impulse, step};
 pub use transfer::{PoleZeroMap, TransferFunction, pzmap, pzmap_channel, ss2tf};
 
-use symlab_cas::{Matrix, MatrixError, SimplifyError, StateSpace};
+use symlab_cas::{MatrixError, SimplifyError, StateSpace};
 use symlab_mechanics::LinearModel;
-use symlab_numeric::{DMatrix, LinearSystem, NumericError, from_nalgebra, to_nalgebra};
+use symlab_numeric::{LinearSystem, NumericError, from_nalgebra};
 
 /// Why a control-engineering view could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -134,63 +134,32 @@ impl ControlModel for StateSpace {
 
 impl ControlModel for LinearModel {
     fn state_space(&self) -> Result<StateSpace, ControlError> {
-        StateSpace::new(
-            self.a.clone(),
-            self.b.clone(),
-            self.c.clone(),
-            self.d.clone(),
-        )
-        .map_err(|source| ControlError::Matrix {
-            operation: "the linearised model as ss(A, B, C, D)",
-            source,
-        })
+        Ok(self.system.clone())
     }
 }
 
-/// A [`LinearSystem`] has no output equation; its output is the whole state (C = I, D = 0).
 impl ControlModel for LinearSystem {
     fn state_space(&self) -> Result<StateSpace, ControlError> {
-        let numeric = |source| ControlError::Numeric {
-            operation: "the linear system as ss(A, B, I, 0)",
-            source,
-        };
-        let n = self.n_states();
+        let operation = "the linear system as ss(A, B, C, D)";
+        let numeric = |source| ControlError::Numeric { operation, source };
         StateSpace::new(
             from_nalgebra(self.a()).map_err(numeric)?,
             from_nalgebra(self.b()).map_err(numeric)?,
-            Matrix::identity(n),
-            Matrix::zeros(n, self.n_inputs()),
+            from_nalgebra(self.c()).map_err(numeric)?,
+            from_nalgebra(self.d()).map_err(numeric)?,
         )
-        .map_err(|source| ControlError::Matrix {
-            operation: "the linear system as ss(A, B, I, 0)",
-            source,
-        })
+        .map_err(|source| ControlError::Matrix { operation, source })
     }
 }
 
-/// The four matrices of a model as numbers, for the numeric views.
-pub(crate) struct NumericMatrices {
-    pub(crate) a: DMatrix<f64>,
-    pub(crate) b: DMatrix<f64>,
-    pub(crate) c: DMatrix<f64>,
-    pub(crate) d: DMatrix<f64>,
-}
-
-impl NumericMatrices {
-    /// The matrices of `model` as numbers, or an error naming `operation` and the first entry
-    /// that is not a number.
-    pub(crate) fn of(
-        model: &StateSpace,
-        operation: &'static str,
-    ) -> Result<NumericMatrices, ControlError> {
-        let numeric = |source| ControlError::Numeric { operation, source };
-        Ok(NumericMatrices {
-            a: to_nalgebra(&model.a).map_err(numeric)?,
-            b: to_nalgebra(&model.b).map_err(numeric)?,
-            c: to_nalgebra(&model.c).map_err(numeric)?,
-            d: to_nalgebra(&model.d).map_err(numeric)?,
-        })
-    }
+/// The model with numeric matrices, for the numeric views, or an error naming `operation` and
+/// the first entry that is not a number.
+pub(crate) fn numeric_system(
+    model: &StateSpace,
+    operation: &'static str,
+) -> Result<LinearSystem, ControlError> {
+    LinearSystem::from_state_space(model)
+        .map_err(|source| ControlError::Numeric { operation, source })
 }
 
 /// Checks that the channel from `input` to `output` exists in `model`.

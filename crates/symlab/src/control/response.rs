@@ -10,7 +10,7 @@
 use symlab_numeric::{Complex, DMatrix};
 use symlab_plot::{BodePlot, LinePlot};
 
-use super::{ControlError, ControlModel, NumericMatrices, channel_name};
+use super::{ControlError, ControlModel, channel_name, numeric_system};
 
 /// How many grid points a time response has (like MATLAB, enough for a smooth curve).
 const TIME_SAMPLES: usize = 501;
@@ -90,7 +90,7 @@ fn time_response(
         });
     }
     let model = model.state_space()?;
-    let NumericMatrices { a, b, c, d } = NumericMatrices::of(&model, operation)?;
+    let (a, b, c, d) = numeric_system(&model, operation)?.into_matrices();
     let (n, m, p) = (a.nrows(), b.ncols(), c.nrows());
     let h = final_time / (TIME_SAMPLES - 1) as f64;
     // exp([[A, B], [0, 0]]·h) = [[Φ, Γ], [0, I]].
@@ -223,7 +223,7 @@ pub fn bode(
         });
     }
     let model = model.state_space()?;
-    let NumericMatrices { a, b, c, d } = NumericMatrices::of(&model, "bode")?;
+    let (a, b, c, d) = numeric_system(&model, "bode")?.into_matrices();
     let (n, m, p) = (a.nrows(), b.ncols(), c.nrows());
     let complex = |matrix: &DMatrix<f64>| matrix.map(|value| Complex::new(value, 0.0));
     let (a, b, c) = (complex(&a), complex(&b), complex(&c));
