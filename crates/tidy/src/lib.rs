@@ -1,5 +1,6 @@
 //! Repository hygiene checks: no words about how the project was built, a `//!` header on every
-//! Rust module, no source file over 1000 lines without a stated reason.
+//! Rust module, no source file over 1000 lines without a stated reason, and no profile override
+//! in `Cargo.toml` for a package the build does not have.
 //!
 //! The checks are pure functions from a file's repository path and text to [`Finding`]s, each
 //! naming `path:line`; the integration test `tests/repository.rs` feeds them every tracked file
@@ -199,6 +200,35 @@ pub fn file_length(path: &str, text: &str) -> Option<Finding> {
     })
 }
 
+/// One finding per `[profile.<name>.package.<package>]` table of the workspace manifest
+/// `manifest` (at `path`) whose package is not in the lock file `lock`: cargo only warns about
+/// such an override, so a renamed or dropped dependency would silently lose its optimisation
+/// level. The wildcard `"*"` matches any package.
+pub fn unknown_profile_packages(path: &str, manifest: &str, lock: &str) -> Vec<Finding> {
+    let locked: Vec<&str> = lock
+        .lines()
+        .filter_map(|line| line.strip_prefix("name = \""))
+        .filter_map(|rest| rest.strip_suffix('"'))
+        .collect();
+    manifest
+        .lines()
+        .enumerate()
+        .filter_map(|(index, line)| {
+            let table = line.trim().strip_prefix("[profile.")?.strip_suffix(']')?;
+            let (_, package) = table.split_once(".package.")?;
+            let package = package.trim_matches('"');
+            (package != "*" && !locked.contains(&package)).then(|| Finding {
+                path: path.to_owned(),
+                line: index + 1,
+                message: format!(
+                    "the profile override names `{package}`, which is not a package of the \
+                     build (Cargo.lock); remove it or correct the name"
+                ),
+            })
+        })
+        .collect()
+}
+
 /// Findings for [`LONG_FILES`] entries that no longer name a long source file. `line_count`
 /// gives a tracked file's number of lines, or `None` when the repository has no such file.
 pub fn stale_long_files(line_count: impl Fn(&str) -> Option<usize>) -> Vec<Finding> {
@@ -376,6 +406,21 @@ mod tests {
             stale_long_files(|_| Some(MAX_SOURCE_LINES)).len(),
             LONG_FILES.len()
         );
+    }
+
+    #[test]
+    fn a_profile_override_for_a_package_outside_the_lock_file_is_rejected() {
+        let lock = "[[package]]\nname = \"typst-library\"\nversion = \"0.15.1\"\n";
+        let manifest = "[profile.release]\nopt-level = 1\n\n[profile.release.package.typst-library]\nopt-level = 3\n\n[profile.release.package.\"typst-libary\"]\nopt-level = 3\n\n[profile.dev.package.\"*\"]\nopt-level = 2\n";
+        let findings = unknown_profile_packages("Cargo.toml", manifest, lock);
+        assert_eq!(
+            findings
+                .iter()
+                .map(|finding| finding.line)
+                .collect::<Vec<_>>(),
+            vec![7]
+        );
+        assert!(findings[0].message.contains("`typst-libary`"));
     }
 
     #[test]

@@ -70,6 +70,15 @@ fn every_tracked_file_passes_the_hygiene_checks() {
         line_counts.insert(path.clone(), text.lines().count());
         findings.extend(symlab_tidy::check_file(path, &text));
     }
+    let read = |path: &str| {
+        std::fs::read_to_string(root.join(path))
+            .unwrap_or_else(|error| panic!("reading {path}: {error}"))
+    };
+    findings.extend(symlab_tidy::unknown_profile_packages(
+        "Cargo.toml",
+        &read("Cargo.toml"),
+        &read("Cargo.lock"),
+    ));
     findings.extend(symlab_tidy::stale_long_files(|path| {
         line_counts.get(path).copied()
     }));
