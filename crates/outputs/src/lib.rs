@@ -56,6 +56,22 @@ pub enum Cell {
     },
 }
 
+/// What an inline value `{{ expr }}` of the prose shows in place of itself.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(tag = "content", rename_all = "snake_case")]
+pub enum InlineContent {
+    /// A formula set as inline math: an engine value, or a number formatted by its spec.
+    Math {
+        /// The formula.
+        formula: Formula,
+    },
+    /// Text set as prose, escaped by every renderer.
+    Text {
+        /// The text.
+        text: String,
+    },
+}
+
 /// One still frame of an animated figure: what renderers where nothing moves (the PDF) show
 /// instead of the animation, side by side with the other frames.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -158,6 +174,14 @@ pub enum Record {
     },
     /// An `expect_error` block did not fail.
     UnexpectedSuccess,
+    /// The value of an inline expression `{{ expr }}` in the prose after a block: not an
+    /// output of the block, but what replaces the `{{ … }}` in the text.
+    InlineValue {
+        /// 0-based index of the inline value among those of its chapter, in Markdown order.
+        inline: usize,
+        /// What replaces it.
+        content: InlineContent,
+    },
     /// Every block ran; the program is about to exit normally.
     ChapterEnd,
 }

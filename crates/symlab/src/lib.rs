@@ -25,6 +25,7 @@ pub mod control;
 mod engine;
 mod figure;
 mod fplot;
+pub mod inline;
 pub mod report;
 mod table;
 mod typeset;
@@ -32,7 +33,7 @@ mod typeset;
 pub use figure::Figure;
 pub use fplot::{FPLOT_SAMPLES, FplotError, fplot, fplot_add};
 pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_check_line, show_entries};
-pub use symlab_outputs::{Cell, Formula};
+pub use symlab_outputs::{Cell, Formula, InlineContent};
 pub use table::{IntoCell, Table, cell};
 pub use typeset::{Typeset, escape_latex_text, text_formula};
 

@@ -79,6 +79,14 @@ fn readable(record: &Record) -> String {
         Record::Failure { message, .. } => format!("error: {message}\n"),
         Record::ExpectedFailure { message } => format!("expected error: {message}\n"),
         Record::UnexpectedSuccess => "error: the block was expected to fail\n".to_string(),
+        Record::InlineValue { inline, content } => match content {
+            symlab_outputs::InlineContent::Math { formula } => {
+                format!("inline value {inline}: {}\n", formula.text)
+            }
+            symlab_outputs::InlineContent::Text { text } => {
+                format!("inline value {inline}: {text}\n")
+            }
+        },
         Record::ChapterEnd => String::new(),
     }
 }

@@ -9,6 +9,7 @@ use std::ops::Range;
 use pulldown_cmark::{CodeBlockKind, Event, Options, Parser, Tag, TagEnd};
 
 use crate::error::ChapterError;
+use crate::inline_values::{InlineExpression, find_inline_values};
 use crate::solutions::{SolutionSection, find_sections};
 
 /// How a block is run and shown, from the words after `symlab` in its info string.
@@ -73,6 +74,8 @@ pub struct ChapterScan {
     pub math: Vec<ProseMath>,
     /// The `::: solution` sections, in order.
     pub solutions: Vec<SolutionSection>,
+    /// The inline values `{{ expr }}` of the prose, in order.
+    pub inline_values: Vec<InlineExpression>,
 }
 
 impl ChapterScan {
@@ -177,7 +180,8 @@ fn info_words(info: &str) -> Vec<&str> {
         .collect()
 }
 
-/// Finds the symlab blocks, the prose math and the solution sections of a chapter.
+/// Finds the symlab blocks, the prose math, the solution sections and the inline values of a
+/// chapter.
 pub fn scan_chapter(text: &str) -> Result<ChapterScan, ChapterError> {
     let line_starts = line_starts(text);
     let line_of = |offset: usize| line_starts.partition_point(|start| *start <= offset);
@@ -225,6 +229,7 @@ pub fn scan_chapter(text: &str) -> Result<ChapterScan, ChapterError> {
         }
     }
     scan.solutions = find_sections(text)?;
+    scan.inline_values = find_inline_values(text, &scan.blocks)?;
     Ok(scan)
 }
 

@@ -4,7 +4,8 @@
 //! ([`blocks`]), generates one program in which they run in order and share their variables
 //! ([`generate`]), compiles all changed chapters with one cargo build ([`compile`]), runs
 //! them under a time limit ([`run`]), keeps their outputs in a cache under `target/`
-//! ([`cache`]) and replaces each block by its visible code and its outputs ([`render`]).
+//! ([`cache`]) and replaces each block by its visible code and its outputs ([`render`]), and
+//! each inline value `{{ expr }}` of the prose by what it evaluated to ([`inline_values`]).
 //!
 //! It runs inside the `symlab` CLI and, as the `mdbook-symlab` binary, under a stock
 //! `mdbook build`. It knows the record format of `symlab-outputs`, never the engine.
@@ -25,6 +26,7 @@ pub mod cache;
 pub mod compile;
 pub mod error;
 pub mod generate;
+pub mod inline_values;
 pub mod lock;
 pub mod math;
 pub mod render;
@@ -45,7 +47,7 @@ use crate::blocks::{ChapterScan, scan_chapter};
 use crate::cache::{KeyBuilder, OutputCache, engine_digest};
 use crate::compile::{ChapterCrate, CompileOutcome, GeneratedWorkspace, render_diagnostics};
 use crate::error::{ChapterFailure, PreprocessError, io_context};
-use crate::generate::{ChapterProgram, generate_program};
+use crate::generate::{ChapterProgram, generate_chapter_program};
 use crate::render::Target;
 use crate::run::{ChapterOutputs, RunLimits, RunOutcome, run_chapter_program};
 use crate::solutions::Edition;
@@ -516,8 +518,16 @@ pub fn process_book(
                 continue;
             }
         };
+        if let Err(error) = inline_values::check_placement(&scan, settings.edition) {
+            failures.push(ChapterFailure {
+                chapter: label.into(),
+                message: error.message,
+                line: error.line,
+            });
+            continue;
+        }
         let package = unique_package_name(path, &tag, &mut used_packages);
-        let program = generate_program(&label, &scan.blocks);
+        let program = generate_chapter_program(&label, &scan);
         let options = serde_json::to_string(
             &scan
                 .blocks
@@ -808,6 +818,16 @@ fn describe_run_failure(work: &ChapterWork, outcome: RunOutcome) -> ChapterFailu
             Some(block) => format!("block {} (line {})", block.index + 1, block.fence_line),
             None => "before the first block".to_string(),
         };
+    if let RunOutcome::BlockFailed { record, .. } = &outcome
+        && let Some(message) =
+            inline_values::describe_failure(&work.label, &work.scan, &work.program.line_map, record)
+    {
+        return ChapterFailure {
+            chapter: work.label.clone().into(),
+            message,
+            line: None,
+        };
+    }
     let message = match outcome {
         RunOutcome::Completed(_) => String::new(),
         RunOutcome::BlockFailed { block, record } => {

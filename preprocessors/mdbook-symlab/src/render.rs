@@ -87,7 +87,10 @@ pub fn render_block(
         };
         out.push_str(&format!("{fence}{language}\n{code}\n{fence}\n\n"));
     }
-    if target == Target::CodeOnly || shown.is_empty() {
+    let shows_outputs = shown
+        .iter()
+        .any(|item| !crate::inline_values::is_inline_value(item));
+    if target == Target::CodeOnly || !shows_outputs {
         return Ok(out);
     }
     if target == Target::Pdf {
@@ -246,6 +249,7 @@ fn render_record(record: &Record) -> Result<String, String> {
         Record::BlockStart { .. }
         | Record::Failure { .. }
         | Record::UnexpectedSuccess
+        | Record::InlineValue { .. }
         | Record::ChapterEnd => String::new(),
     })
 }
@@ -341,6 +345,7 @@ pub fn render_chapter(
             replacements.push((math.range.clone(), mathml));
         }
     }
+    crate::inline_values::push_replacements(scan, outputs, target, edition, &mut replacements)?;
     replacements.sort_by_key(|(range, _)| range.start);
     Ok(splice(content, replacements))
 }
@@ -512,6 +517,7 @@ fn render_pdf_outputs(shown: &[Shown]) -> String {
             Record::BlockStart { .. }
             | Record::Failure { .. }
             | Record::UnexpectedSuccess
+            | Record::InlineValue { .. }
             | Record::ChapterEnd => {}
         }
     }
