@@ -469,7 +469,12 @@ pub fn is_inline_value(shown: &Shown) -> bool {
 /// Adds the replacement of every inline value of the chapter to `replacements`: inline math
 /// through the engine's printers (MathML for HTML, the engine's Typst for the PDF), text as
 /// escaped text. The handout skips those inside solution sections, which go with the section.
+///
+/// For the PDF, a value that begins its line (after indentation or list and quote markers)
+/// gets a zero-width space before its `<!--symlab-typst:…-->` comment: a line that begins with
+/// `<!--` would be an HTML block, and the rest of the line would be lost with it.
 pub fn push_replacements(
+    chapter_text: &str,
     scan: &ChapterScan,
     outputs: Option<&ChapterOutputs>,
     target: Target,
@@ -514,7 +519,17 @@ pub fn push_replacements(
                 })?
             }
             (InlineContent::Math { formula }, Target::Pdf) => {
-                format!("<!--symlab-typst:{}-->", encode_inline_typst(&formula.typst))
+                let line_start = chapter_text[..value.range.start]
+                    .rfind('\n')
+                    .map_or(0, |newline| newline + 1);
+                let begins_line = chapter_text[line_start..value.range.start]
+                    .chars()
+                    .all(|character| " \t>-*+.)0123456789".contains(character));
+                format!(
+                    "{}<!--symlab-typst:{}-->",
+                    if begins_line { "&#8203;" } else { "" },
+                    encode_inline_typst(&formula.typst)
+                )
             }
             (InlineContent::Math { formula }, Target::CodeOnly) => formula.text.clone(),
             (InlineContent::Text { text }, _) => escape_markdown_text(text),
@@ -774,5 +789,15 @@ mod tests {
         );
         let pdf = render(Target::Pdf);
         assert!(pdf.contains("Value <!--symlab-typst:1/2--> and"), "{pdf}");
+        // At the start of a line the comment would open an HTML block and swallow the line.
+        let text = text.replace("Value {{ x }}", "Value\n{{ x }}");
+        let scan = scan_chapter(&text).unwrap();
+        let pdf =
+            crate::render::render_chapter(&text, &scan, Some(&outputs), Target::Pdf, Edition::Full)
+                .unwrap();
+        assert!(
+            pdf.contains("Value\n&#8203;<!--symlab-typst:1/2--> and"),
+            "{pdf}"
+        );
     }
 }

@@ -345,7 +345,14 @@ pub fn render_chapter(
             replacements.push((math.range.clone(), mathml));
         }
     }
-    crate::inline_values::push_replacements(scan, outputs, target, edition, &mut replacements)?;
+    crate::inline_values::push_replacements(
+        content,
+        scan,
+        outputs,
+        target,
+        edition,
+        &mut replacements,
+    )?;
     replacements.sort_by_key(|(range, _)| range.start);
     Ok(splice(content, replacements))
 }
