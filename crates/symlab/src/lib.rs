@@ -5,7 +5,8 @@
 //! results with [`show!`] (any [`Typeset`] value, a [`Table`] or a [`Figure`], still or
 //! animated) and [`md!`]
 //! (prose with computed values). Those macros write structured records to the output channel
-//! (see [`report`]); the preprocessor turns them into HTML and PDF.
+//! (see [`report`]); the preprocessor turns them into HTML and PDF. Prose between blocks
+//! shows values with `{{ expr }}`, which the preprocessor evaluates through [`inline`].
 //!
 //! ```
 //! use symlab::prelude::*;
