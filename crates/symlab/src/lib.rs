@@ -5,7 +5,8 @@
 //! results with [`show!`] (any [`Typeset`] value, a [`Table`] or a [`Figure`], still or
 //! animated) and [`md!`]
 //! (prose with computed values). Those macros write structured records to the output channel
-//! (see [`report`]); the preprocessor turns them into HTML and PDF.
+//! (see [`report`]); the preprocessor turns them into HTML and PDF. Prose between blocks
+//! shows values with `{{ expr }}`, which the preprocessor evaluates through [`inline`].
 //!
 //! ```
 //! use symlab::prelude::*;
@@ -25,6 +26,7 @@ pub mod control;
 mod engine;
 mod figure;
 mod fplot;
+pub mod inline;
 pub mod report;
 mod table;
 mod typeset;
@@ -32,7 +34,7 @@ mod typeset;
 pub use figure::Figure;
 pub use fplot::{FPLOT_SAMPLES, FplotError, fplot, fplot_add};
 pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_check_line, show_entries};
-pub use symlab_outputs::{Cell, Formula};
+pub use symlab_outputs::{Cell, Formula, InlineContent};
 pub use table::{IntoCell, Table, cell};
 pub use typeset::{Typeset, escape_latex_text, text_formula};
 
