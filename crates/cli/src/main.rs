@@ -287,7 +287,8 @@ fn shown(path: &Path) -> PathBuf {
 ///
 /// As with stock mdBook, `MDBOOK_*` environment variables override `book.toml` (e.g.
 /// `MDBOOK_OUTPUT__HTML__SITE_URL`). The handout is the same book with `handout = true` in
-/// `[preprocessor.symlab]` and `handout/` below the build directory.
+/// `[preprocessor.symlab]`, `handout/` below the build directory and the PDF's
+/// `handout-subtitle` (when given) as its subtitle.
 fn load_book(
     root: &Path,
     edition: Edition,
@@ -305,6 +306,14 @@ fn load_book(
             .set("preprocessor.symlab.handout", true)
             .context("setting `handout` in [preprocessor.symlab]")?;
         config.build.build_dir = config.build.build_dir.join("handout");
+        let handout_subtitle: Option<String> = config
+            .get("output.pdf.handout-subtitle")
+            .context("reading `handout-subtitle` in [output.pdf]")?;
+        if let Some(subtitle) = handout_subtitle {
+            config
+                .set("output.pdf.subtitle", subtitle)
+                .context("setting the handout's subtitle in [output.pdf]")?;
+        }
     }
     if config
         .html_config()

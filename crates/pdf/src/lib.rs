@@ -80,6 +80,9 @@ pub struct PdfOptions {
     pub title: Option<String>,
     /// Title-page subtitle.
     pub subtitle: Option<String>,
+    /// Title-page subtitle of the students' handout (`symlab build --handout` puts it in place of
+    /// `subtitle`); the subtitle by default.
+    pub handout_subtitle: Option<String>,
     /// Title-page authors; the book's authors by default.
     pub authors: Option<Vec<String>>,
     /// Title-page line under the authors (course, institution).
@@ -103,6 +106,7 @@ impl Default for PdfOptions {
             include_code: true,
             title: None,
             subtitle: None,
+            handout_subtitle: None,
             authors: None,
             affiliation: None,
             date: None,
@@ -124,6 +128,7 @@ impl PdfOptions {
             include_code: Option<bool>,
             title: Option<String>,
             subtitle: Option<String>,
+            handout_subtitle: Option<String>,
             authors: Option<Vec<String>>,
             affiliation: Option<String>,
             date: Option<String>,
@@ -144,6 +149,7 @@ impl PdfOptions {
             include_code: partial.include_code.unwrap_or(defaults.include_code),
             title: partial.title,
             subtitle: partial.subtitle,
+            handout_subtitle: partial.handout_subtitle,
             authors: partial.authors,
             affiliation: partial.affiliation,
             date: partial.date,

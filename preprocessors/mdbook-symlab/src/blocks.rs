@@ -10,7 +10,7 @@ use pulldown_cmark::{CodeBlockKind, Event, Options, Parser, Tag, TagEnd};
 
 use crate::error::ChapterError;
 use crate::inline_values::{InlineExpression, find_inline_values};
-use crate::solutions::{SolutionSection, find_sections};
+use crate::solutions::{SectionKind, SolutionSection, find_sections};
 
 /// How a block is run and shown, from the words after `symlab` in its info string.
 #[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize)]
@@ -86,7 +86,9 @@ impl ChapterScan {
 
     /// Whether `range` lies inside a `::: solution` section.
     pub fn in_solution_section(&self, range: &Range<usize>) -> bool {
-        self.solutions.iter().any(|section| section.contains(range))
+        self.solutions
+            .iter()
+            .any(|section| section.kind == SectionKind::Solution && section.contains(range))
     }
 }
 

@@ -83,7 +83,9 @@ fn chapter_profile(chapter_packages: &[String]) -> String {
     let mut profile =
         format!("[profile.dev]\nopt-level = {ENGINE_OPT_LEVEL}\ndebug = 0\nincremental = true\n");
     for package in chapter_packages {
-        profile.push_str(&format!("\n[profile.dev.package.{package}]\nopt-level = 0\n"));
+        profile.push_str(&format!(
+            "\n[profile.dev.package.{package}]\nopt-level = 0\n"
+        ));
     }
     profile
 }

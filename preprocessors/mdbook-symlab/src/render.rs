@@ -31,7 +31,7 @@ use symlab_outputs::{Cell, Formula, Record, math_placeholder, typst_string};
 use crate::blocks::{ChapterScan, CodeLine, SymlabBlock};
 use crate::math::{escape_html, latex_to_mathml};
 use crate::run::{ChapterOutputs, Shown};
-use crate::solutions::Edition;
+use crate::solutions::{Edition, SectionKind};
 
 /// Which output a replacement is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -256,7 +256,7 @@ fn render_record(record: &Record) -> Result<String, String> {
 
 /// The chapter with every block replaced by its code and outputs and the prose math made
 /// MathML (HTML); the handout leaves out the solution blocks and sections (see
-/// [`crate::solutions`]), the full book marks them.
+/// [`crate::solutions`]), the full book marks them and leaves out the `::: handout` sections.
 pub fn render_chapter(
     content: &str,
     scan: &ChapterScan,
@@ -282,6 +282,17 @@ pub fn render_chapter(
             .unwrap_or(&[])
     };
     for section in &scan.solutions {
+        if section.kind == SectionKind::HandoutOnly {
+            if section.kind.is_left_out_of(edition) {
+                let removed = format!("\n{}", source_line_marker(section.range.end));
+                replacements.push((section.range.clone(), removed));
+            } else {
+                replacements.push((section.opening.clone(), "\n".to_string()));
+                let closing = format!("\n{}", source_line_marker(section.closing.end));
+                replacements.push((section.closing.clone(), closing));
+            }
+            continue;
+        }
         if handout {
             let figures: usize = scan
                 .blocks
@@ -608,6 +619,22 @@ mod tests {
 
     fn block(source: &str) -> SymlabBlock {
         scan_chapter(source).unwrap().blocks.remove(0)
+    }
+
+    #[test]
+    fn a_handout_section_is_left_out_of_the_full_book_and_kept_without_markers_in_the_handout() {
+        let content = "# Sheet\n\n::: handout\nThese are the tasks.\n:::\n\n::: solution\nThis is the answer.\n:::\n\nThe end.\n";
+        let scan = scan_chapter(content).unwrap();
+        for target in [Target::Html, Target::Pdf] {
+            let full = render_chapter(content, &scan, None, target, Edition::Full).unwrap();
+            let handout = render_chapter(content, &scan, None, target, Edition::Handout).unwrap();
+            assert!(!full.contains("These are the tasks"), "{full}");
+            assert!(full.contains("This is the answer"), "{full}");
+            assert!(handout.contains("These are the tasks"), "{handout}");
+            assert!(!handout.contains("This is the answer"), "{handout}");
+            assert!(!handout.contains(":::"), "{handout}");
+            assert!(full.contains("The end.") && handout.contains("The end."));
+        }
     }
 
     /// A chapter with a given-data block, a solution block, a solution section holding a

@@ -4,7 +4,10 @@
 //! `rust,symlab` block ([`crate::blocks::BlockOptions::solution`]), and for prose a
 //! Pandoc-style fenced div, a line `::: solution` (or `::: {.solution}`) that opens a solution
 //! section and a line of colons (`:::`) that closes it. The full book keeps every solution
-//! part; the handout ([`Edition::Handout`]) leaves them out when the chapter is rendered.
+//! part; the handout ([`Edition::Handout`]) leaves them out when the chapter is rendered. The
+//! other way round, a `::: handout` section holds prose for the handout only (an introduction
+//! that speaks of tasks rather than of solutions, say): the full book leaves it out. A handout
+//! section holds prose only, no blocks, so both editions run the same program.
 //!
 //! **Invariant:** the handout is the full book minus the solution parts, decided on the source
 //! text: a section's byte range covers both marker lines and everything between them, marker
@@ -29,9 +32,30 @@ pub enum Edition {
     Handout,
 }
 
-/// One `::: solution` … `:::` section of a chapter.
+/// Which edition keeps a section.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SectionKind {
+    /// `::: solution`: the full book only.
+    Solution,
+    /// `::: handout`: the handout only.
+    HandoutOnly,
+}
+
+impl SectionKind {
+    /// Whether `edition` leaves a section of this kind out.
+    pub fn is_left_out_of(self, edition: Edition) -> bool {
+        match self {
+            SectionKind::Solution => edition == Edition::Handout,
+            SectionKind::HandoutOnly => edition == Edition::Full,
+        }
+    }
+}
+
+/// One `::: solution` (or `::: handout`) … `:::` section of a chapter.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SolutionSection {
+    /// Which edition keeps it.
+    pub kind: SectionKind,
     /// Byte range from the start of the opening marker line to the end of the closing one
     /// (its line break included).
     pub range: Range<usize>,
@@ -55,6 +79,8 @@ impl SolutionSection {
 enum Marker {
     /// `::: solution` or `::: {.solution}`.
     OpensSolution,
+    /// `::: handout` or `::: {.handout}`.
+    OpensHandout,
     /// `::: anything-else`: another div, which only matters for nesting inside a solution.
     OpensOther,
     /// A line of three or more colons.
@@ -88,10 +114,10 @@ fn marker(line: &str) -> Option<Marker> {
             .unwrap_or(""),
         None => attributes.split_whitespace().next().unwrap_or(""),
     };
-    Some(if first_class == "solution" {
-        Marker::OpensSolution
-    } else {
-        Marker::OpensOther
+    Some(match first_class {
+        "solution" => Marker::OpensSolution,
+        "handout" => Marker::OpensHandout,
+        _ => Marker::OpensOther,
     })
 }
 
@@ -149,8 +175,9 @@ pub fn find_sections(text: &str) -> Result<Vec<SolutionSection>, ChapterError> {
     };
 
     let mut sections = Vec::new();
-    // The open solution section: its opening line and the depth of divs opened inside it.
-    let mut open: Option<(Range<usize>, usize, usize)> = None;
+    // The open section: its kind, its opening line, the depth of divs opened inside it and
+    // its 1-based line.
+    let mut open: Option<(SectionKind, Range<usize>, usize, usize)> = None;
     for (index, start) in line_starts.iter().copied().enumerate() {
         if start >= text.len() {
             break;
@@ -163,13 +190,19 @@ pub fn find_sections(text: &str) -> Result<Vec<SolutionSection>, ChapterError> {
             continue;
         }
         match (&mut open, kind) {
-            (None, Marker::OpensSolution) => open = Some((start..end, 0, index + 1)),
+            (None, Marker::OpensSolution) => {
+                open = Some((SectionKind::Solution, start..end, 0, index + 1));
+            }
+            (None, Marker::OpensHandout) => {
+                open = Some((SectionKind::HandoutOnly, start..end, 0, index + 1));
+            }
             (None, _) => {}
-            (Some((_, depth, _)), Marker::OpensSolution | Marker::OpensOther) => *depth += 1,
-            (Some((_, depth, _)), Marker::Closes) if *depth > 0 => *depth -= 1,
-            (Some(_), Marker::Closes) => {
-                if let Some((opening, _, line)) = open.take() {
+            (Some((_, _, depth, _)), Marker::Closes) if *depth > 0 => *depth -= 1,
+            (Some((_, _, depth, _)), _) if kind != Marker::Closes => *depth += 1,
+            (Some(_), _) => {
+                if let Some((section_kind, opening, _, line)) = open.take() {
                     sections.push(SolutionSection {
+                        kind: section_kind,
                         range: opening.start..end,
                         opening,
                         closing: start..end,
@@ -179,12 +212,31 @@ pub fn find_sections(text: &str) -> Result<Vec<SolutionSection>, ChapterError> {
             }
         }
     }
-    if let Some((_, _, line)) = open {
+    if let Some((section_kind, _, _, line)) = open {
+        let name = match section_kind {
+            SectionKind::Solution => "solution",
+            SectionKind::HandoutOnly => "handout",
+        };
         return Err(ChapterError::at(
             line,
-            "this `::: solution` section is never closed: add a line `:::` after its last paragraph"
-                .to_string(),
+            format!(
+                "this `::: {name}` section is never closed: add a line `:::` after its last paragraph"
+            ),
         ));
+    }
+    for section in sections
+        .iter()
+        .filter(|section| section.kind == SectionKind::HandoutOnly)
+    {
+        if let Some(block) = code_blocks.iter().find(|block| section.contains(block)) {
+            return Err(ChapterError::at(
+                line_of(block.start),
+                format!(
+                    "a `::: handout` section (line {}) holds prose only, and this is a code block: both editions run the same program, so put the block outside the section",
+                    section.line
+                ),
+            ));
+        }
     }
 
     for section in &sections {
@@ -260,6 +312,8 @@ mod tests {
             Some(Marker::OpensSolution)
         );
         assert_eq!(marker("::: note"), Some(Marker::OpensOther));
+        assert_eq!(marker("::: handout"), Some(Marker::OpensHandout));
+        assert_eq!(marker("::: {.handout}"), Some(Marker::OpensHandout));
         assert_eq!(marker(":::\n"), Some(Marker::Closes));
         assert_eq!(marker("::::::"), Some(Marker::Closes));
         assert_eq!(marker(":: solution"), None);
@@ -312,5 +366,26 @@ mod tests {
     fn a_formula_across_a_marker_is_refused() {
         let error = find_sections("::: solution\n$$a\n:::\nb$$\n").unwrap_err();
         assert!(error.message.contains("crosses"), "{}", error.message);
+    }
+
+    #[test]
+    fn a_handout_section_is_kept_by_the_handout_only_and_holds_no_blocks() {
+        let text = "::: handout\nThe tasks.\n:::\n\n::: solution\nThe answers.\n:::\n";
+        let sections = find_sections(text).unwrap();
+        let kinds: Vec<SectionKind> = sections.iter().map(|section| section.kind).collect();
+        assert_eq!(kinds, [SectionKind::HandoutOnly, SectionKind::Solution]);
+        assert!(sections[0].kind.is_left_out_of(Edition::Full));
+        assert!(!sections[0].kind.is_left_out_of(Edition::Handout));
+        assert!(sections[1].kind.is_left_out_of(Edition::Handout));
+        let error =
+            find_sections("::: handout\n```rust,symlab\nlet a = 1;\n```\n:::\n").unwrap_err();
+        assert_eq!(error.line, Some(2));
+        assert!(error.message.contains("prose only"), "{}", error.message);
+        let unclosed = find_sections("::: handout\ntext\n").unwrap_err();
+        assert!(
+            unclosed.message.contains("`::: handout`"),
+            "{}",
+            unclosed.message
+        );
     }
 }
