@@ -230,6 +230,47 @@ fn the_handout_keeps_the_task_leaks_no_solution_and_both_sites_work_under_a_sub_
     let stylesheet = server.first_stylesheet("/course/index.html");
     let (status, _) = server.get(&format!("/{stylesheet}"));
     assert_eq!(status, 404, "/{stylesheet} is outside the prefix");
+
+    // `symlab serve --handout` serves the handout, not the full book.
+    let _guard = one_build_at_a_time();
+    let port = TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let mut serving = book
+        .command("serve")
+        .args(["--handout", "--port", &port.to_string()])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let served = PrefixServer {
+        address: std::net::SocketAddr::from(([127, 0, 0, 1], port)),
+    };
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
+    let page = loop {
+        if TcpStream::connect(served.address).is_ok() {
+            let (status, body) = served.get("/sheet.html");
+            if status == 200 {
+                break body;
+            }
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "symlab serve --handout did not serve /sheet.html within 300 s"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(200));
+    };
+    serving.kill().unwrap();
+    serving.wait().unwrap();
+    assert!(page.contains("Compute the product of the given factors"));
+    for text in SOLUTION {
+        assert!(
+            !page.contains(text),
+            "symlab serve --handout serves {text:?}"
+        );
+    }
 }
 
 /// A static file server on localhost that serves directories under URL prefixes and answers a
