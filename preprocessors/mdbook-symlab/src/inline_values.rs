@@ -147,28 +147,51 @@ fn skipped_ranges(text: &str) -> Vec<Range<usize>> {
     ranges
 }
 
+/// Where a left-to-right scan of Rust expression text stands with respect to string literals,
+/// so that braces, colons and quotes inside a literal are not read as syntax.
+#[derive(Default)]
+struct StringLiteral {
+    inside: bool,
+    escaped: bool,
+}
+
+impl StringLiteral {
+    /// A `"` outside a literal was read: a literal starts.
+    fn open(&mut self) {
+        self.inside = true;
+    }
+
+    /// Whether `character` belongs to a literal (its closing quote included), updating the
+    /// state; `false` means the scan reads it as expression syntax.
+    fn skips(&mut self, character: char) -> bool {
+        if !self.inside {
+            return false;
+        }
+        match character {
+            _ if self.escaped => self.escaped = false,
+            '\\' => self.escaped = true,
+            '"' => self.inside = false,
+            _ => {}
+        }
+        true
+    }
+}
+
 /// The length of the text before the `}}` that closes an inline value, on the same line;
 /// braces and string literals of the expression are skipped.
 fn closing_braces(rest: &str) -> Option<usize> {
     let mut depth = 0usize;
-    let mut in_string = false;
-    let mut escaped = false;
+    let mut string_literal = StringLiteral::default();
     let mut characters = rest.char_indices().peekable();
     while let Some((offset, character)) = characters.next() {
         if character == '\n' {
             return None;
         }
-        if in_string {
-            match character {
-                _ if escaped => escaped = false,
-                '\\' => escaped = true,
-                '"' => in_string = false,
-                _ => {}
-            }
+        if string_literal.skips(character) {
             continue;
         }
         match character {
-            '"' => in_string = true,
+            '"' => string_literal.open(),
             '{' => depth += 1,
             '}' if depth > 0 => depth -= 1,
             '}' if characters.peek().map(|(_, next)| *next) == Some('}') => return Some(offset),
@@ -183,21 +206,14 @@ fn closing_braces(rest: &str) -> Option<usize> {
 pub fn split_spec(inner: &str) -> (&str, Option<&str>) {
     let bytes = inner.as_bytes();
     let mut depth = 0usize;
-    let mut in_string = false;
-    let mut escaped = false;
+    let mut string_literal = StringLiteral::default();
     let mut candidate = None;
     for (offset, character) in inner.char_indices() {
-        if in_string {
-            match character {
-                _ if escaped => escaped = false,
-                '\\' => escaped = true,
-                '"' => in_string = false,
-                _ => {}
-            }
+        if string_literal.skips(character) {
             continue;
         }
         match character {
-            '"' => in_string = true,
+            '"' => string_literal.open(),
             '(' | '[' | '{' => depth += 1,
             ')' | ']' | '}' => depth = depth.saturating_sub(1),
             ':' if depth == 0 => {
