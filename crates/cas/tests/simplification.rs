@@ -503,3 +503,26 @@ fn regression_equal_arguments_of_undefined_functions_are_not_reported_nonzero() 
     let unprovable = symlab_cas::func("f", log(x * y)) - symlab_cas::func("f", log(x) + log(y));
     assert_eq!(is_zero(unprovable), ZeroTest::Unknown);
 }
+
+#[test]
+fn simplify_collects_a_common_factor() {
+    let [x, t] = [sym("x"), sym("t")];
+    // d/dx (x³ sin x) = x³ cos x + 3x² sin x; both terms carry x².
+    check(
+        "common_power",
+        simplify(x.pow(3) * cos(x) + 3 * x.pow(2) * sin(x)).unwrap(),
+        x.pow(2) * (x * cos(x) + 3 * sin(x)),
+    );
+    // ∫ x log x dx = x²/2 log x − x²/4 = x²/4 (2 log x − 1): content 1/4 and x² in common.
+    check(
+        "common_power_and_content",
+        simplify(rat(1, 2) * x.pow(2) * symlab_cas::log(x) - rat(1, 4) * x.pow(2)).unwrap(),
+        rat(1, 4) * x.pow(2) * (2 * symlab_cas::log(x) - 1),
+    );
+    // t e^(−t) − 2 e^(−t) = (t − 2) e^(−t), kept by the kernels as (t − 2)/e^t.
+    check(
+        "common_exponential",
+        simplify(t * exp(-t) - 2 * exp(-t)).unwrap(),
+        (t - 2) / exp(t),
+    );
+}

@@ -45,8 +45,14 @@
 //! 7. Candidate F: numerator and denominator of the best candidate so far
 //!    factorised over Q (`factor`), when that gives at least two non-trivial
 //!    factors (counted with multiplicity) on one side.
-//! 8. Choose the candidate of least [`expression_size`]; ties go to the
-//!    earlier candidate in the order A, B, C, D, E, F. If even the best is
+//! 8. Candidate G: the terms of the best candidate's numerator collected
+//!    over their common factor: the rational content (with either sign) and
+//!    the common monomial in the kernels (powers of symbols, exponentials,
+//!    sines and cosines) taken out of the sum, when the numerator has at
+//!    least two terms (`x³·cos x + 3x²·sin x = x²·(x·cos x + 3·sin x)`,
+//!    `t·e^(−t) − 2·e^(−t) = (t − 2)·e^(−t)`).
+//! 9. Choose the candidate of least [`expression_size`]; ties go to the
+//!    earlier candidate in the order A, B, C, D, E, F, G. If even the best is
 //!    more than [`MAX_GROWTH_RATIO`] times the size of the input after step 1,
 //!    the input (after step 1) is returned instead, as SymPy's `simplify`
 //!    does with its `ratio` parameter. A candidate whose polynomial form
@@ -84,7 +90,7 @@ use crate::trig::{
     contract_pair, expand_to_base_angles, expand_with_base_angles, reduce_fraction,
 };
 
-/// Step 8: a simplified form larger than this many times the input is
+/// Step 9: a simplified form larger than this many times the input is
 /// rejected in favour of the input.
 pub const MAX_GROWTH_RATIO: f64 = 1.7;
 
@@ -485,6 +491,10 @@ fn best_form(inner: Expr) -> Result<Expr, SimplifyError> {
         candidates.push(factored);
     }
     let best = shortest(&candidates);
+    if let Some(collected) = within_budget(collected_candidates(best.value))? {
+        candidates.extend(collected);
+    }
+    let best = shortest(&candidates);
     let input_size = expression_size(inner);
     if best.size as f64 > MAX_GROWTH_RATIO * input_size as f64 {
         return Ok(inner);
@@ -710,6 +720,61 @@ fn factored_candidate(value: Expr) -> Result<Option<Candidate>, SimplifyError> {
         factorisation_to_expr(&ring, &denominator)?,
     )?;
     Ok(Some(Candidate::new(product)))
+}
+
+/// Step 8: candidate G, the numerator of `value` written as its content
+/// (taken with each sign) times its common monomial times the remaining sum,
+/// over the denominator. Empty when the numerator has fewer than two terms
+/// or nothing in common.
+fn collected_candidates(value: Expr) -> Result<Vec<Candidate>, SimplifyError> {
+    let (ring, fraction) = top_level_fraction(value)?;
+    let numerator = &fraction.numerator;
+    if numerator.n_terms() < 2 {
+        return Ok(Vec::new());
+    }
+    let n_vars = numerator.n_vars();
+    let mut common = vec![u32::MAX; n_vars];
+    for (exponents, _) in numerator.terms() {
+        for (least, &exponent) in common.iter_mut().zip(exponents) {
+            *least = (*least).min(exponent);
+        }
+    }
+    let content = numerator.content();
+    if common.iter().all(|&exponent| exponent == 0) && content.abs().is_one() {
+        return Ok(Vec::new());
+    }
+    let Some(inverse) = Rational::one().checked_div(&content) else {
+        return Ok(Vec::new());
+    };
+    let rest = symlab_poly::Poly::from_terms(
+        n_vars,
+        numerator
+            .terms()
+            .map(|(exponents, coefficient)| {
+                let reduced = exponents
+                    .iter()
+                    .zip(&common)
+                    .map(|(exponent, least)| exponent - least)
+                    .collect();
+                let mut scaled = coefficient.clone();
+                scaled *= &inverse;
+                (reduced, scaled)
+            })
+            .collect(),
+    );
+    let monomial = symlab_poly::Poly::monomial(&common, Rational::one(), n_vars);
+    let monomial = ring.poly_to_expr(&monomial)?;
+    let denominator = ring.poly_to_expr(&fraction.denominator)?;
+    let mut candidates = Vec::with_capacity(2);
+    for sign in [1, -1] {
+        let scaled = rest.scale(&Rational::from(sign));
+        let mut signed_content = content.clone();
+        signed_content *= Rational::from(sign);
+        let factor = Expr::rational(signed_content);
+        let product = canonical::mul(&[factor, monomial, ring.poly_to_expr(&scaled)?])?;
+        candidates.push(Candidate::new(canonical::div(product, denominator)?));
+    }
+    Ok(candidates)
 }
 
 /// Step 1 for a rational exponent: factors of `base` that are perfect
