@@ -526,3 +526,14 @@ fn simplify_collects_a_common_factor() {
         (t - 2) / exp(t),
     );
 }
+
+#[test]
+fn simplify_collects_a_common_factor_of_the_denominator() {
+    let [a, b, c] = [sym("a"), sym("b"), sym("c")];
+    // 1/(a² b + a² c): the denominator's terms share a².
+    check(
+        "common_factor_below",
+        simplify(1 / (a.pow(2) * b + a.pow(2) * c)).unwrap(),
+        1 / (a.pow(2) * (b + c)),
+    );
+}

@@ -45,11 +45,11 @@
 //! 7. Candidate F: numerator and denominator of the best candidate so far
 //!    factorised over Q (`factor`), when that gives at least two non-trivial
 //!    factors (counted with multiplicity) on one side.
-//! 8. Candidate G: the terms of the best candidate's numerator collected
-//!    over their common factor: the rational content (with either sign) and
-//!    the common monomial in the kernels (powers of symbols, exponentials,
-//!    sines and cosines) taken out of the sum, when the numerator has at
-//!    least two terms (`x³·cos x + 3x²·sin x = x²·(x·cos x + 3·sin x)`,
+//! 8. Candidate G: the terms of the best candidate's numerator and of its
+//!    denominator collected over their common factor: the rational content
+//!    (the numerator's with either sign) and the common monomial in the
+//!    kernels (powers of symbols, exponentials, sines and cosines) taken out
+//!    of each sum of at least two terms (`x³·cos x + 3x²·sin x = x²·(x·cos x + 3·sin x)`,
 //!    `t·e^(−t) − 2·e^(−t) = (t − 2)·e^(−t)`).
 //! 9. Choose the candidate of least [`expression_size`]; ties go to the
 //!    earlier candidate in the order A, B, C, D, E, F, G. If even the best is
@@ -722,34 +722,69 @@ fn factored_candidate(value: Expr) -> Result<Option<Candidate>, SimplifyError> {
     Ok(Some(Candidate::new(product)))
 }
 
-/// Step 8: candidate G, the numerator of `value` written as its content
-/// (taken with each sign) times its common monomial times the remaining sum,
-/// over the denominator. Empty when the numerator has fewer than two terms
-/// or nothing in common.
+/// Step 8: candidate G, numerator and denominator of `value` each written as
+/// its content times its common monomial times the remaining sum (the
+/// numerator's content taken with each sign). Empty when neither side has
+/// two terms with something in common.
 fn collected_candidates(value: Expr) -> Result<Vec<Candidate>, SimplifyError> {
     let (ring, fraction) = top_level_fraction(value)?;
-    let numerator = &fraction.numerator;
-    if numerator.n_terms() < 2 {
+    let numerator = collected_polynomial(&fraction.numerator);
+    let denominator = collected_polynomial(&fraction.denominator);
+    if numerator.is_none() && denominator.is_none() {
         return Ok(Vec::new());
     }
-    let n_vars = numerator.n_vars();
+    let denominator = match denominator {
+        Some((content, monomial, rest)) => canonical::mul(&[
+            Expr::rational(content),
+            ring.poly_to_expr(&monomial)?,
+            ring.poly_to_expr(&rest)?,
+        ])?,
+        None => ring.poly_to_expr(&fraction.denominator)?,
+    };
+    let Some((content, monomial, rest)) = numerator else {
+        let numerator = ring.poly_to_expr(&fraction.numerator)?;
+        return Ok(vec![Candidate::new(canonical::div(
+            numerator,
+            denominator,
+        )?)]);
+    };
+    let monomial = ring.poly_to_expr(&monomial)?;
+    let mut candidates = Vec::with_capacity(2);
+    for sign in [1, -1] {
+        let scaled = rest.scale(&Rational::from(sign));
+        let mut signed_content = content.clone();
+        signed_content *= Rational::from(sign);
+        let factor = Expr::rational(signed_content);
+        let product = canonical::mul(&[factor, monomial, ring.poly_to_expr(&scaled)?])?;
+        candidates.push(Candidate::new(canonical::div(product, denominator)?));
+    }
+    Ok(candidates)
+}
+
+/// A polynomial of at least two terms as (content, common monomial, rest)
+/// with `poly = content · monomial · rest`; `None` if it has fewer terms or
+/// its content is ±1 and its terms have no variable in common.
+fn collected_polynomial(
+    poly: &symlab_poly::Poly,
+) -> Option<(Rational, symlab_poly::Poly, symlab_poly::Poly)> {
+    if poly.n_terms() < 2 {
+        return None;
+    }
+    let n_vars = poly.n_vars();
     let mut common = vec![u32::MAX; n_vars];
-    for (exponents, _) in numerator.terms() {
+    for (exponents, _) in poly.terms() {
         for (least, &exponent) in common.iter_mut().zip(exponents) {
             *least = (*least).min(exponent);
         }
     }
-    let content = numerator.content();
+    let content = poly.content();
     if common.iter().all(|&exponent| exponent == 0) && content.abs().is_one() {
-        return Ok(Vec::new());
+        return None;
     }
-    let Some(inverse) = Rational::one().checked_div(&content) else {
-        return Ok(Vec::new());
-    };
+    let inverse = Rational::one().checked_div(&content)?;
     let rest = symlab_poly::Poly::from_terms(
         n_vars,
-        numerator
-            .terms()
+        poly.terms()
             .map(|(exponents, coefficient)| {
                 let reduced = exponents
                     .iter()
@@ -763,18 +798,7 @@ fn collected_candidates(value: Expr) -> Result<Vec<Candidate>, SimplifyError> {
             .collect(),
     );
     let monomial = symlab_poly::Poly::monomial(&common, Rational::one(), n_vars);
-    let monomial = ring.poly_to_expr(&monomial)?;
-    let denominator = ring.poly_to_expr(&fraction.denominator)?;
-    let mut candidates = Vec::with_capacity(2);
-    for sign in [1, -1] {
-        let scaled = rest.scale(&Rational::from(sign));
-        let mut signed_content = content.clone();
-        signed_content *= Rational::from(sign);
-        let factor = Expr::rational(signed_content);
-        let product = canonical::mul(&[factor, monomial, ring.poly_to_expr(&scaled)?])?;
-        candidates.push(Candidate::new(canonical::div(product, denominator)?));
-    }
-    Ok(candidates)
+    Some((content, monomial, rest))
 }
 
 /// Step 1 for a rational exponent: factors of `base` that are perfect
