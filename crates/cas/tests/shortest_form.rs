@@ -1,7 +1,8 @@
 //! symlab's results against SymPy's `simplify()`: is each result printed in its shortest form?
 //!
 //! The corpus `tests/reference/shortest_form_corpus.json` holds results in the engine's
-//! plain-text output (`plain`) and its ASCII input form (`input`): the book's printed results,
+//! plain-text output (`plain`) and its ASCII input form (`input`): 16 of the book's printed
+//! results,
 //! re-derived here with the chapters' calls, and the engine's own results for the Laplace pairs
 //! and initial value problems of `laplace_pairs.json` and `odes.json`. Rewrite it with
 //! `SYMLAB_WRITE_SHORTEST_FORM_CORPUS=1 cargo test -p symlab-cas --test shortest_form`; the test
