@@ -2,9 +2,8 @@
 //!
 //! The corpus `tests/reference/shortest_form_corpus.json` holds results in the engine's
 //! plain-text output (`plain`) and its ASCII input form (`input`): 16 of the book's printed
-//! results,
-//! re-derived here with the chapters' calls, and the engine's own results for the Laplace pairs
-//! and initial value problems of `laplace_pairs.json` and `odes.json`. Rewrite it with
+//! results, re-derived here with the chapters' calls, and the engine's own results for the
+//! Laplace pairs and initial value problems of `laplace_pairs.json` and `odes.json`. Rewrite it with
 //! `SYMLAB_WRITE_SHORTEST_FORM_CORPUS=1 cargo test -p symlab-cas --test shortest_form`; the test
 //! `corpus_is_current` fails while it is stale. `tests/reference/shortest_form_reference.py`
 //! parses each `input` with SymPy and writes `shortest_form_reference.json`: SymPy's
