@@ -103,6 +103,10 @@ pub enum Record {
         label: Option<Formula>,
         /// The formula.
         formula: Formula,
+        /// The cross-reference label (`eq-…`) that numbers the display and lets prose refer
+        /// to it as `@eq-…`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        reference_label: Option<String>,
     },
     /// Text shown as preformatted output.
     Text {
@@ -124,6 +128,10 @@ pub enum Record {
         rows: Vec<Vec<Cell>>,
         /// Optional caption shown under the table.
         caption: Option<String>,
+        /// The cross-reference label (`tbl-…`) that numbers the table and lets prose refer to
+        /// it as `@tbl-…`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        reference_label: Option<String>,
     },
     /// A figure given as a complete SVG document.
     Figure {
@@ -131,6 +139,10 @@ pub enum Record {
         svg: String,
         /// Optional caption shown under the figure.
         caption: Option<String>,
+        /// The cross-reference label (`fig-…`) that lets prose refer to the figure as
+        /// `@fig-…` (every figure is numbered, labelled or not).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        reference_label: Option<String>,
     },
     /// An animated figure: an SVG document that moves by itself (CSS or SMIL, no script), and
     /// still frames of it for renderers where nothing moves.
@@ -141,6 +153,10 @@ pub enum Record {
         still_frames: Vec<FilmstripFrame>,
         /// Optional caption shown under the figure.
         caption: Option<String>,
+        /// The cross-reference label (`fig-…`) that lets prose refer to the figure as
+        /// `@fig-…` (every figure is numbered, labelled or not).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        reference_label: Option<String>,
     },
     /// The current block failed; the program stops after this record.
     Failure {
@@ -160,6 +176,50 @@ pub enum Record {
     UnexpectedSuccess,
     /// Every block ran; the program is about to exit normally.
     ChapterEnd,
+}
+
+impl Record {
+    /// The record with the cross-reference label `reference_label`, or `None` when it is a
+    /// kind of record that prose cannot refer to (text, prose, failures). Whether the label's
+    /// prefix suits the record (`eq-` for formulas, `fig-` for figures, `tbl-` for tables) is
+    /// the preprocessor's check, so that a wrong one is reported at the author's line.
+    pub fn with_reference_label(mut self, label: &str) -> Option<Record> {
+        match &mut self {
+            Record::Math {
+                reference_label, ..
+            }
+            | Record::Table {
+                reference_label, ..
+            }
+            | Record::Figure {
+                reference_label, ..
+            }
+            | Record::AnimatedFigure {
+                reference_label, ..
+            } => *reference_label = Some(label.to_string()),
+            _ => return None,
+        }
+        Some(self)
+    }
+
+    /// The cross-reference label the record carries, if any.
+    pub fn reference_label(&self) -> Option<&str> {
+        match self {
+            Record::Math {
+                reference_label, ..
+            }
+            | Record::Table {
+                reference_label, ..
+            }
+            | Record::Figure {
+                reference_label, ..
+            }
+            | Record::AnimatedFigure {
+                reference_label, ..
+            } => reference_label.as_deref(),
+            _ => None,
+        }
+    }
 }
 
 /// One piece of a chapter program's standard output.
@@ -327,11 +387,27 @@ mod tests {
                 },
             ],
             caption: Some("A swing".into()),
+            reference_label: Some("fig-swing".into()),
         };
         let line = encode_record(&record);
         assert_eq!(line.matches('\n').count(), 1, "one line: {line}");
         assert!(line.contains("\"kind\":\"animated_figure\""));
+        assert!(line.contains("\"reference_label\":\"fig-swing\""));
         assert_eq!(split_stream(&line), vec![StreamItem::Record(record)]);
+    }
+
+    #[test]
+    fn a_record_without_a_reference_label_reads_as_before_and_writes_no_field() {
+        let line = "{\"kind\":\"figure\",\"svg\":\"<svg/>\",\"caption\":null}";
+        let record: Record = serde_json::from_str(line).unwrap();
+        assert_eq!(record.reference_label(), None);
+        assert!(!encode_record(&record).contains("reference_label"));
+        let labelled = record.with_reference_label("fig-a").unwrap();
+        assert_eq!(labelled.reference_label(), Some("fig-a"));
+        assert_eq!(
+            Record::Text { text: "t".into() }.with_reference_label("eq-a"),
+            None
+        );
     }
 
     #[test]

@@ -4,9 +4,12 @@
 //! `preprocessors/mdbook-symlab/src/render.rs` for the exchange format): block code as
 //! `rust,symlab-source` fences, outputs as `symlab-typst` fences of ready Typst, engine formulas
 //! in prose as `<!--symlab-typst:…-->` comments, and `<!-- symlab-source-line N -->` markers
-//! after blocks. Everything else is ordinary CommonMark with GitHub's tables, footnotes,
-//! strikethrough, task lists and admonitions, and `$…$`/`$$…$$` LaTeX math, which
-//! the `latex` module converts.
+//! after blocks. Cross-references arrive resolved: a reference as a Markdown link to
+//! `symlab-ref:LABEL` (its text the number, as in the HTML), which becomes a link to the Typst
+//! label `<LABEL>`, and an author's labelled display as `$$…$$<!--symlab-equation:LABEL:(N)-->`,
+//! which becomes the numbered display with that label. Everything else is ordinary CommonMark
+//! with GitHub's tables, footnotes, strikethrough, task lists and admonitions, and
+//! `$…$`/`$$…$$` LaTeX math, which the `latex` module converts.
 //!
 //! **Invariant:** text of the book never becomes Typst syntax. Prose is escaped character by
 //! character, code and strings go through Typst string literals, and every element is written
@@ -287,6 +290,9 @@ struct Converter<'a> {
     /// The `<span>`s open inside self-check lines (`<span class="symlab-check">`), innermost
     /// last: true for a check line, false for a span inside one.
     open_spans: Vec<bool>,
+    /// The label and number of the display math being converted, read from the
+    /// `<!--symlab-equation:…-->` marker right after it.
+    display_label: Option<(String, String)>,
 }
 
 /// Converts one chapter, or says what in it cannot be converted (with source lines).
@@ -309,6 +315,7 @@ pub fn convert_chapter(
         links: Vec::new(),
         in_image: 0,
         open_spans: Vec::new(),
+        display_label: None,
     };
     // Footnote definitions are collected first, so a reference can carry its text.
     converter.collect_footnotes();
@@ -325,6 +332,9 @@ pub fn convert_chapter(
                 continue;
             }
             _ if footnote_depth > 0 => continue,
+            Event::DisplayMath(_) => {
+                converter.display_label = display_label_after(&input.content[range.end..]);
+            }
             _ => {}
         }
         converter.event(event, range.start);
@@ -451,7 +461,14 @@ impl Converter<'_> {
             Event::DisplayMath(latex) => match latex_to_typst(&latex) {
                 Ok(typst) => {
                     self.block_break();
-                    self.push(&format!("#symlab-display-math($ {typst} $)\n\n"));
+                    let markup = match self.display_label.take() {
+                        Some((label, number)) => format!(
+                            "#metadata(none) <{label}>\n#symlab-numbered-math({}, $ {typst} $)\n\n",
+                            typst_string(&number)
+                        ),
+                        None => format!("#symlab-display-math($ {typst} $)\n\n"),
+                    };
+                    self.push(&markup);
                 }
                 Err(error) => self.problem(
                     offset,
@@ -778,6 +795,9 @@ impl Converter<'_> {
     }
 
     fn link_markup(&mut self, destination: &str, text: &str, offset: usize) -> String {
+        if let Some(label) = destination.strip_prefix(REFERENCE_SCHEME) {
+            return format!("#link(<{label}>)[{text}];");
+        }
         let is_external = destination.contains("://") || destination.starts_with("mailto:");
         if is_external {
             return format!("#link({})[{text}];", typst_string(destination));
@@ -957,6 +977,18 @@ pub fn escape_markup(text: &str) -> String {
     escaped
 }
 
+/// The scheme of a resolved cross-reference's link destination (`symlab-ref:eq-name`).
+const REFERENCE_SCHEME: &str = "symlab-ref:";
+
+/// The label and number of the marker `<!--symlab-equation:LABEL:(N)-->` at the start of
+/// `text`, which follows an author's labelled display.
+fn display_label_after(text: &str) -> Option<(String, String)> {
+    let marker = text.strip_prefix("<!--symlab-equation:")?;
+    let marker = &marker[..marker.find("-->")?];
+    let (label, number) = marker.split_once(':')?;
+    Some((label.to_string(), number.to_string()))
+}
+
 /// How a self-check line starts in the Markdown the preprocessor made (the `symlab` crate's
 /// `CHECK_LINE_START`; this crate does not link it).
 const CHECK_LINE_START: &str = "<span class=\"symlab-check\">";
@@ -1029,6 +1061,31 @@ mod tests {
         );
         let numbered = convert("# 1.3 Title\n").unwrap();
         assert!(numbered.contains("[1.3 Title]"), "{numbered}");
+    }
+
+    #[test]
+    fn resolved_references_link_to_their_labels_and_a_labelled_display_carries_one() {
+        let markup = convert(concat!(
+            "Then\n$$y = 2$$<!--symlab-equation:eq-y:(1.3.1)-->\nholds, by ",
+            "[(1.3.1)](symlab-ref:eq-y) and [Figure 2.1](symlab-ref:fig-box).\n",
+        ))
+        .unwrap();
+        assert!(
+            markup.contains(
+                "#metadata(none) <eq-y>\n#symlab-numbered-math(\"(1.3.1)\", $ y = 2 $)\n\n"
+            ),
+            "{markup}"
+        );
+        assert!(
+            markup.contains("by #link(<eq-y>)[(1.3.1)]; and #link(<fig-box>)[Figure 2.1];."),
+            "{markup}"
+        );
+        assert!(!markup.contains("symlab-equation:"), "{markup}");
+        let unlabelled = convert("$$y = 2$$\n").unwrap();
+        assert!(
+            unlabelled.contains("#symlab-display-math($ y = 2 $)"),
+            "{unlabelled}"
+        );
     }
 
     #[test]

@@ -52,6 +52,18 @@
   }
 }
 
+// A numbered display (a labelled equation): the formula centred, its number at the right margin,
+// the same number the HTML page shows. A reference links to the label placed before it.
+#let symlab-numbered(number, body) = grid(
+  columns: (4.5em, 1fr, 4.5em),
+  align: (left, center + horizon, right + horizon),
+  [], body, number,
+)
+
+#let symlab-numbered-math(number, body) = symlab-numbered(number, symlab-fit-math(body))
+
+#let symlab-numbered-equation(number, label, formula) = symlab-numbered(number, symlab-equation(label, formula))
+
 // Text a block printed.
 #let symlab-output(text) = block(
   width: 100%,
@@ -110,8 +122,9 @@
   ))
 }
 
-// A table a block showed: header cells and rows of strings or math.
-#let symlab-table(header, rows, caption: none) = {
+// A table a block showed: header cells and rows of strings or math; a labelled table has a
+// number ("1.5.2"), shown before its caption as in the HTML.
+#let symlab-table(header, rows, caption: none, number: none) = {
   let n = calc.max(header.len(), ..rows.map(row => row.len()))
   let columns = if n > 4 { (auto,) * n } else { n }
   let body = rows.map(row => row + ([],) * (n - row.len())).flatten()
@@ -120,10 +133,12 @@
   show figure: set block(breakable: true)
   figure(
     symlab-table-style(columns, start + horizon, header, body),
-    caption: caption,
+    caption: if number == none { caption } else if caption == none {
+      figure.caption(separator: [], [])
+    } else { caption },
     kind: table,
-    supplement: none,
-    numbering: none,
+    supplement: if number == none { none } else { [Table] },
+    numbering: if number == none { none } else { _ => number },
   )
 }
 
@@ -134,16 +149,16 @@
 }
 
 // A figure a block drew: the same SVG as in HTML, as wide as the text, numbered within its
-// chapter as the HTML page numbers it.
-#let symlab-figure(svg, caption: none) = figure(
+// chapter as the HTML page numbers it, after the chapter's number ("1.5.") if it has one.
+#let symlab-figure(svg, caption: none, chapter: "") = figure(
   image(bytes(svg), format: "svg", width: 100%),
   caption: caption,
-  numbering: "1",
+  numbering: n => chapter + str(n),
   supplement: [Figure],
 )
 
 // An animated figure in print: its still frames side by side, each with its time under it.
-#let symlab-filmstrip(frames, caption: none) = figure(
+#let symlab-filmstrip(frames, caption: none, chapter: "") = figure(
   grid(
     columns: calc.min(frames.len(), 3),
     column-gutter: 0.8em,
@@ -155,7 +170,7 @@
     )),
   ),
   caption: caption,
-  numbering: "1",
+  numbering: n => chapter + str(n),
   supplement: [Figure],
 )
 

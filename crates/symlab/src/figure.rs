@@ -89,12 +89,14 @@ impl Figure {
             Record::Figure {
                 svg,
                 caption: self.caption.clone(),
+                reference_label: None,
             }
         } else {
             Record::AnimatedFigure {
                 svg,
                 still_frames: self.still_frames.clone(),
                 caption: self.caption.clone(),
+                reference_label: None,
             }
         }
     }

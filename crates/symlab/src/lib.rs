@@ -31,7 +31,10 @@ mod typeset;
 
 pub use figure::Figure;
 pub use fplot::{FPLOT_SAMPLES, FplotError, fplot, fplot_add};
-pub use report::{BlockError, BlockResult, InlineMath, Show, math, show_check_line, show_entries};
+pub use report::{
+    BlockError, BlockResult, InlineMath, Show, math, show_check_line, show_entries,
+    show_entries_labelled,
+};
 pub use symlab_outputs::{Cell, Formula};
 pub use table::{IntoCell, Table, cell};
 pub use typeset::{Typeset, escape_latex_text, text_formula};
@@ -48,7 +51,7 @@ pub use symlab_mechanics as mechanics;
 pub mod prelude {
     pub use crate::{
         BlockError, BlockResult, Figure, Formula, FplotError, Show, Table, Typeset, cell, checked,
-        fplot, fplot_add, math, md, show, show_entries,
+        fplot, fplot_add, math, md, show, show_entries, show_entries_labelled,
     };
     // Partial fractions and an ODE as a first-order system.
     pub use symlab_cas::{
@@ -126,10 +129,27 @@ pub mod prelude {
 /// formula), a string (shown as text), a [`Table`], a [`Figure`] or the `Check` of a
 /// `*_verified` result (shown as a "checked: …" line, like [`checked!`]). With a label the formula is
 /// shown as `label = value`.
+///
+/// A last argument `label = "eq-name"` numbers the display within its chapter, so that prose
+/// refers to it as `@eq-name` (Quarto's labels: `eq-` for a formula, `fig-` for a figure,
+/// `tbl-` for a table):
+///
+/// ```
+/// use symlab::prelude::*;
+///
+/// let x = sym("x");
+/// show!("f", x * x, label = "eq-square");
+/// ```
 #[macro_export]
 macro_rules! show {
     ($value:expr $(,)?) => {
         $crate::report::show_value(None, &$value)
+    };
+    ($value:expr, label = $reference:expr $(,)?) => {
+        $crate::report::show_labelled_value(None, &$value, $reference)
+    };
+    ($label:expr, $value:expr, label = $reference:expr $(,)?) => {
+        $crate::report::show_labelled_value(Some(&$label), &$value, $reference)
     };
     ($label:expr, $value:expr $(,)?) => {
         $crate::report::show_value(Some(&$label), &$value)

@@ -55,10 +55,12 @@ fn readable(record: &Record) -> String {
         Record::Math {
             label: Some(label),
             formula,
+            ..
         } => format!("{} = {}\n", label.text, formula.text),
         Record::Math {
             label: None,
             formula,
+            ..
         } => format!("{}\n", formula.text),
         Record::Text { text } => format!("{text}\n"),
         Record::Markdown {
@@ -180,6 +182,7 @@ impl<T: Typeset + ?Sized> Show for T {
         Record::Math {
             label: label.map(label_formula),
             formula: self.typeset_display(),
+            reference_label: None,
         }
     }
 }
@@ -249,6 +252,7 @@ fn plot_record(drawn: Result<String, symlab_plot::PlotError>, caption: String) -
         Ok(svg) => Record::Figure {
             svg,
             caption: Some(caption),
+            reference_label: None,
         },
         Err(error) => Record::Failure {
             failure: FailureKind::Returned,
@@ -263,17 +267,53 @@ pub fn show_value<T: Show + ?Sized>(label: Option<&dyn AsRef<str>>, value: &T) {
     emit(&value.to_record(label.map(|label| label.as_ref())));
 }
 
+/// What `show!(…, label = "eq-name")` calls: shows the value with a cross-reference label, so
+/// that it is numbered and prose can refer to it as `@eq-name` (`fig-…` for a figure, `tbl-…`
+/// for a table). A value shown as text or prose cannot carry one; the block fails saying so.
+pub fn show_labelled_value<T: Show + ?Sized>(
+    label: Option<&dyn AsRef<str>>,
+    value: &T,
+    reference_label: &str,
+) {
+    let record = value.to_record(label.map(|label| label.as_ref()));
+    emit(&labelled_record(record, reference_label));
+}
+
+/// `record` with `reference_label`, or the failure that says why it cannot carry one.
+fn labelled_record(record: Record, reference_label: &str) -> Record {
+    record
+        .with_reference_label(reference_label)
+        .unwrap_or_else(|| Record::Failure {
+            failure: FailureKind::Returned,
+            message: format!(
+                "`label = \"{reference_label}\"` is on a value shown as text; only formulas, figures and tables are numbered and can be referred to"
+            ),
+            location: None,
+        })
+}
+
 /// Shows the entries of `matrix` as one display of aligned equations `name_ij = entry`
 /// (`name_i` for a column or a row), for matrices too wide to read as one formula: the equals
 /// signs stand under one another and a long entry continues on indented lines, broken at + or
 /// −. Zero entries are left out, and a last line says so when there were any.
 pub fn show_entries(name: &str, matrix: &symlab_cas::Matrix) {
+    show_entries_of(name, matrix, None);
+}
+
+/// [`show_entries`] with a cross-reference label (`eq-…`) on the display of the entries, which
+/// numbers it so that prose can refer to it as `@eq-…`.
+pub fn show_entries_labelled(name: &str, matrix: &symlab_cas::Matrix, reference_label: &str) {
+    show_entries_of(name, matrix, Some(reference_label));
+}
+
+fn show_entries_of(name: &str, matrix: &symlab_cas::Matrix, reference_label: Option<&str>) {
     let labelled = labelled_entries(name, matrix);
     let n_zero = matrix.n_rows() * matrix.n_cols() - labelled.len();
     if !labelled.is_empty() {
         emit(&Record::Math {
             label: None,
             formula: aligned_entries_formula(&labelled),
+            reference_label: reference_label.map(str::to_string),
         });
     }
     if n_zero > 0 {
@@ -518,6 +558,23 @@ pub fn escape_markdown(text: &str) -> String {
 #[doc(hidden)]
 pub fn check_failed(message: String) -> ! {
     panic!("self-check failed: {message}")
+}
+
+#[cfg(test)]
+mod reference_label_tests {
+    use super::{Show, labelled_record};
+    use symlab_outputs::Record;
+
+    #[test]
+    fn a_formula_carries_its_label_and_text_cannot() {
+        let record = labelled_record(47.to_record(Some("x")), "eq-x");
+        assert_eq!(record.reference_label(), Some("eq-x"));
+        let Record::Failure { message, .. } = labelled_record("words".to_record(None), "eq-w")
+        else {
+            panic!("text cannot be numbered");
+        };
+        assert!(message.contains("`label = \"eq-w\"`"), "{message}");
+    }
 }
 
 #[cfg(test)]

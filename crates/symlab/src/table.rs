@@ -110,6 +110,7 @@ impl Table {
             header: self.header.clone(),
             rows: self.rows.clone(),
             caption: self.caption.clone(),
+            reference_label: None,
         }
     }
 }

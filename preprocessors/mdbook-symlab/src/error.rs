@@ -51,12 +51,43 @@ impl fmt::Display for ChapterFailure {
     }
 }
 
+/// A problem at a line and column of a chapter file: a label or a reference the book cannot
+/// resolve (see [`crate::cross_references`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct LocatedProblem {
+    /// The chapter file relative to the book root, e.g. `book/intro.md`.
+    pub file: PathBuf,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column, in characters.
+    pub column: usize,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for LocatedProblem {
+    fn fmt(&self, formatter: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            formatter,
+            "{}:{}:{}: {}",
+            self.file.display(),
+            self.line,
+            self.column,
+            self.message
+        )
+    }
+}
+
 /// Why the preprocessor could not produce the book.
 #[derive(Debug, thiserror::Error)]
 pub enum PreprocessError {
     /// One or more chapters failed; each failure is listed.
     #[error("{} chapter(s) failed:\n\n{}", .0.len(), join_failures(.0))]
     Chapters(Vec<ChapterFailure>),
+    /// Labels or references of the book cannot be resolved; each problem is listed at its
+    /// place.
+    #[error("{} problem(s) with labels and references:\n\n{}", .0.len(), join_problems(.0))]
+    References(Vec<LocatedProblem>),
     /// The book's `[preprocessor.symlab]` table is malformed.
     #[error("book.toml, [preprocessor.symlab]: {0}")]
     Config(String),
@@ -76,6 +107,14 @@ fn join_failures(failures: &[ChapterFailure]) -> String {
         .map(ToString::to_string)
         .collect::<Vec<_>>()
         .join("\n\n")
+}
+
+fn join_problems(problems: &[LocatedProblem]) -> String {
+    problems
+        .iter()
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// Attaches what was being done to an I/O error.

@@ -23,6 +23,7 @@
 pub mod blocks;
 pub mod cache;
 pub mod compile;
+pub mod cross_references;
 pub mod error;
 pub mod generate;
 pub mod lock;
@@ -464,6 +465,7 @@ struct ChapterWork {
     status: ChapterStatus,
     run_seconds: f64,
     memory_limit_mib: u64,
+    place: cross_references::ChapterPlace,
 }
 
 /// Runs the whole pipeline on `book` for `renderer`, telling `progress` what it does.
@@ -541,7 +543,7 @@ pub fn process_book(
             ChapterStatus::Ran
         };
         works.push(ChapterWork {
-            label,
+            label: label.clone(),
             content: chapter.content.clone(),
             scan,
             package,
@@ -551,6 +553,11 @@ pub fn process_book(
             status,
             run_seconds: 0.0,
             memory_limit_mib: settings.memory_limit_mib,
+            place: cross_references::ChapterPlace::new(
+                label,
+                path.clone(),
+                chapter.number.as_ref().map(ToString::to_string),
+            ),
         });
     }
 
@@ -665,16 +672,31 @@ pub fn process_book(
         }
     }
 
+    // Labels are numbered once every chapter has run, so references work across chapters.
+    let (labels, reference_problems) = cross_references::BookLabels::collect(
+        &works
+            .iter()
+            .map(|work| cross_references::ChapterSource {
+                place: &work.place,
+                content: &work.content,
+                scan: &work.scan,
+                outputs: work.outputs.as_ref(),
+            })
+            .collect::<Vec<_>>(),
+        settings.edition,
+    );
     let mut rendered: BTreeMap<String, String> = BTreeMap::new();
     for work in &works {
-        match render::render_chapter(
+        match render::render_numbered_chapter(
             &work.content,
             &work.scan,
             work.outputs.as_ref(),
             target,
             settings.edition,
+            &labels.chapter(&work.label),
         ) {
             Ok(content) => {
+                let content = labels.link_references(&content, &work.place, target);
                 rendered.insert(work.label.clone(), content);
             }
             Err(message) => failures.push(ChapterFailure {
@@ -701,6 +723,9 @@ pub fn process_book(
     write_report(&work_directory, &report);
     if !failures.is_empty() {
         return Err(PreprocessError::Chapters(failures));
+    }
+    if !reference_problems.is_empty() {
+        return Err(PreprocessError::References(reference_problems));
     }
     book.for_each_chapter_mut(|chapter| {
         let Some(path) = chapter.source_path.as_ref().or(chapter.path.as_ref()) else {

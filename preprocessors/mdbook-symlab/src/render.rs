@@ -11,8 +11,13 @@
 //! - each output as a fenced block with info string `symlab-typst` whose body is Typst markup,
 //!   calling only `symlab-equation`, `symlab-output`, `symlab-error`, `symlab-table`,
 //!   `symlab-figure`, `symlab-filmstrip` (an animated figure's still frames as an array of
-//!   `(svg, label)` pairs) and `symlab-figure-removed` (a step of the figure counter where the
-//!   handout left a figure out), which the PDF renderer defines;
+//!   `(svg, label)` pairs), `symlab-figure-removed` (a step of the figure counter where the
+//!   handout left a figure out) and `symlab-numbered-equation` (a labelled formula with its
+//!   number), which the PDF renderer defines, and `#metadata(none) <LABEL>` before a labelled
+//!   output, the target of references;
+//! - an author's labelled display as `$$…$$<!--symlab-equation:LABEL:(NUMBER)-->`, and a
+//!   reference as the Markdown link `[NUMBER TEXT](symlab-ref:LABEL)` (see
+//!   [`crate::cross_references`]);
 //! - an engine formula inside `md!` prose as the inline HTML comment
 //!   `<!--symlab-typst:MATH-->`, MATH being Typst math with `%`, `-`, `<`, `>` and newlines
 //!   percent-encoded (see [`encode_inline_typst`]);
@@ -29,6 +34,7 @@
 use symlab_outputs::{Cell, Formula, Record, math_placeholder, typst_string};
 
 use crate::blocks::{ChapterScan, CodeLine, SymlabBlock};
+use crate::cross_references::{self as references, ChapterNumbers, Numbered};
 use crate::math::{escape_html, latex_to_mathml};
 use crate::run::{ChapterOutputs, Shown};
 use crate::solutions::Edition;
@@ -74,6 +80,17 @@ pub fn render_block(
     shown: &[Shown],
     target: Target,
 ) -> Result<String, String> {
+    render_numbered_block(block, shown, target, &ChapterNumbers::default())
+}
+
+/// [`render_block`] with the chapter's numbers: labelled formulas and tables get their number
+/// and an anchor, figures their chapter's number (see [`crate::cross_references`]).
+pub fn render_numbered_block(
+    block: &SymlabBlock,
+    shown: &[Shown],
+    target: Target,
+    numbers: &ChapterNumbers,
+) -> Result<String, String> {
     let mut out = String::from("\n");
     let code = visible_code(block);
     let show_code = !block.options.hide || target == Target::CodeOnly;
@@ -91,19 +108,23 @@ pub fn render_block(
         return Ok(out);
     }
     if target == Target::Pdf {
-        out.push_str(&render_pdf_outputs(shown));
+        out.push_str(&render_pdf_outputs(shown, block.index, numbers));
         return Ok(out);
     }
-    out.push_str("<div class=\"symlab-outputs\">\n\n");
+    out.push_str(&format!(
+        "<div class=\"symlab-outputs\"{}>\n\n",
+        references::figure_chapter_style(&numbers.prefix)
+    ));
     let mut pending_text = String::new();
-    for item in shown {
+    for (position, item) in shown.iter().enumerate() {
         if let Shown::Text { text } = item {
             pending_text.push_str(text);
             continue;
         }
         flush_text(&mut out, &mut pending_text);
         if let Shown::Record { record } = item {
-            out.push_str(&render_record(record)?);
+            let numbered = numbers.records.get(&(block.index, position));
+            out.push_str(&render_numbered_record(record, numbered)?);
             out.push_str("\n\n");
         }
     }
@@ -153,9 +174,17 @@ fn mathml(formula: &Formula, display: bool) -> Result<String, String> {
     })
 }
 
+/// The HTML of a record without a number (what the tests look at).
+#[cfg(test)]
 fn render_record(record: &Record) -> Result<String, String> {
+    render_numbered_record(record, None)
+}
+
+/// The HTML of `record`; `numbered` is its number and label.
+fn render_numbered_record(record: &Record, numbered: Option<&Numbered>) -> Result<String, String> {
+    let anchor = || references::html_anchor(numbered);
     Ok(match record {
-        Record::Math { label, formula } => {
+        Record::Math { label, formula, .. } => {
             let formula = match label {
                 Some(label) => Formula {
                     latex: format!("{} = {}", label.latex, formula.latex),
@@ -164,10 +193,15 @@ fn render_record(record: &Record) -> Result<String, String> {
                 },
                 None => formula.clone(),
             };
-            format!(
-                "<div class=\"symlab-math\">{}</div>",
-                mathml(&formula, true)?
-            )
+            match numbered {
+                Some(numbered) => {
+                    references::numbered_display_html("div", numbered, &mathml(&formula, true)?)
+                }
+                None => format!(
+                    "<div class=\"symlab-math\">{}</div>",
+                    mathml(&formula, true)?
+                ),
+            }
         }
         Record::Text { text } => format!("<pre class=\"symlab-text\">{}</pre>", escape_pre(text)),
         Record::Markdown {
@@ -184,8 +218,9 @@ fn render_record(record: &Record) -> Result<String, String> {
             header,
             rows,
             caption,
+            ..
         } => {
-            let mut html = String::from("<div class=\"symlab-table\"><table><thead><tr>");
+            let mut html = format!("<div class=\"symlab-table\"{}><table><thead><tr>", anchor());
             for cell in header {
                 html.push_str(&format!("<th>{}</th>", render_cell(cell)?));
             }
@@ -198,18 +233,20 @@ fn render_record(record: &Record) -> Result<String, String> {
                 html.push_str("</tr>");
             }
             html.push_str("</tbody></table>");
-            if let Some(caption) = caption {
-                html.push_str(&format!(
-                    "<p class=\"symlab-caption\">{}</p>",
-                    escape_html(caption)
-                ));
-            }
+            html.push_str(&references::table_caption_html(
+                numbered,
+                caption.as_deref(),
+            ));
             html.push_str("</div>");
             html
         }
-        Record::Figure { svg, caption } => {
+        Record::Figure { svg, caption, .. } => {
             let svg: Vec<&str> = svg.lines().filter(|line| !line.trim().is_empty()).collect();
-            let mut html = format!("<figure class=\"symlab-figure\">{}", svg.join("\n"));
+            let mut html = format!(
+                "<figure class=\"symlab-figure\"{}>{}",
+                anchor(),
+                svg.join("\n")
+            );
             if let Some(caption) = caption {
                 html.push_str(&format!(
                     "<figcaption>{}</figcaption>",
@@ -224,8 +261,9 @@ fn render_record(record: &Record) -> Result<String, String> {
             // the figure while it is checked, without a script.
             let svg: Vec<&str> = svg.lines().filter(|line| !line.trim().is_empty()).collect();
             let mut html = format!(
-                "<figure class=\"symlab-figure symlab-animated\">\
+                "<figure class=\"symlab-figure symlab-animated\"{}>\
                  <label class=\"symlab-pause\"><input type=\"checkbox\"> <span>pause</span></label>\n{}",
+                anchor(),
                 svg.join("\n")
             );
             if let Some(caption) = caption {
@@ -259,6 +297,27 @@ pub fn render_chapter(
     outputs: Option<&ChapterOutputs>,
     target: Target,
     edition: Edition,
+) -> Result<String, String> {
+    render_numbered_chapter(
+        content,
+        scan,
+        outputs,
+        target,
+        edition,
+        &ChapterNumbers::default(),
+    )
+}
+
+/// [`render_chapter`] with the chapter's numbers (see [`crate::cross_references`]): labelled
+/// displays and tables show their number, figures their chapter's, and the author's
+/// `{#eq-…}` after displayed math becomes the display's number and anchor.
+pub fn render_numbered_chapter(
+    content: &str,
+    scan: &ChapterScan,
+    outputs: Option<&ChapterOutputs>,
+    target: Target,
+    edition: Edition,
+    numbers: &ChapterNumbers,
 ) -> Result<String, String> {
     let handout = edition == Edition::Handout;
     // What the PDF renderer needs after anything it replaced, to name source lines in errors.
@@ -310,13 +369,14 @@ pub fn render_chapter(
             replacements.push((block.range.clone(), removed));
             continue;
         }
-        let mut replacement = render_block(block, shown_by(block), target).map_err(|message| {
-            format!(
-                "block {} (line {}): {message}",
-                block.index + 1,
-                block.fence_line
-            )
-        })?;
+        let mut replacement = render_numbered_block(block, shown_by(block), target, numbers)
+            .map_err(|message| {
+                format!(
+                    "block {} (line {}): {message}",
+                    block.index + 1,
+                    block.fence_line
+                )
+            })?;
         if block.options.solution && !in_section {
             replacement = format!(
                 "{}{replacement}{}",
@@ -327,18 +387,31 @@ pub fn render_chapter(
         replacement.push_str(&source_line_marker(block.range.end));
         replacements.push((block.range.clone(), replacement));
     }
-    if target == Target::Html {
-        for math in &scan.math {
-            if handout && scan.in_solution_section(&math.range) {
-                continue;
+    for (index, math) in scan.math.iter().enumerate() {
+        if target == Target::CodeOnly || handout && scan.in_solution_section(&math.range) {
+            continue;
+        }
+        let label = numbers.math.get(&index);
+        if target == Target::Pdf {
+            // The PDF renderer converts the author's math itself; a marker after it says
+            // which number and anchor the display gets.
+            if let Some(label) = label {
+                replacements.push((label.range.clone(), references::pdf_display_marker(label)));
             }
-            let mathml = latex_to_mathml(&math.latex, math.display).map_err(|error| {
-                format!(
-                    "line {}: this formula cannot be typeset ({error}): {}",
-                    math.line, math.latex
-                )
-            })?;
-            replacements.push((math.range.clone(), mathml));
+            continue;
+        }
+        let mathml = latex_to_mathml(&math.latex, math.display).map_err(|error| {
+            format!(
+                "line {}: this formula cannot be typeset ({error}): {}",
+                math.line, math.latex
+            )
+        })?;
+        match label {
+            Some(label) => replacements.push((
+                math.range.start..label.range.end,
+                references::numbered_display_html("span", &label.numbered, &mathml),
+            )),
+            None => replacements.push((math.range.clone(), mathml)),
         }
     }
     replacements.sort_by_key(|(range, _)| range.start);
@@ -402,8 +475,10 @@ pub fn solution_closing(target: Target) -> String {
     }
 }
 
-/// The outputs of one block for the PDF renderer: Typst blocks and `md!` prose, in order.
-fn render_pdf_outputs(shown: &[Shown]) -> String {
+/// The outputs of block `block_index` for the PDF renderer: Typst blocks and `md!` prose, in
+/// order; a labelled output is preceded by its Typst label (`#metadata(none) <eq-…>`), which
+/// references link to.
+fn render_pdf_outputs(shown: &[Shown], block_index: usize, numbers: &ChapterNumbers) -> String {
     let mut out = String::new();
     let mut typst = String::new();
     let mut pending_text = String::new();
@@ -414,7 +489,7 @@ fn render_pdf_outputs(shown: &[Shown]) -> String {
             typst.clear();
         }
     };
-    for item in shown {
+    for (position, item) in shown.iter().enumerate() {
         if let Shown::Text { text } = item {
             pending_text.push_str(text);
             continue;
@@ -427,14 +502,26 @@ fn render_pdf_outputs(shown: &[Shown]) -> String {
         let Shown::Record { record } = item else {
             continue;
         };
+        let numbered = numbers.records.get(&(block_index, position));
+        if let Some(label) = numbered.and_then(|numbered| numbered.label.as_ref()) {
+            typst.push_str(&format!("#metadata(none) <{label}>\n"));
+        }
         match record {
-            Record::Math { label, formula } => {
+            Record::Math { label, formula, .. } => {
                 let label = match label {
                     Some(label) => format!("$ {} $", label.typst),
                     None => "none".to_string(),
                 };
+                let number = numbered.map_or(String::new(), |numbered| {
+                    format!("{}, ", typst_string(&format!("({})", numbered.number)))
+                });
+                let function = if numbered.is_some() {
+                    "symlab-numbered-equation"
+                } else {
+                    "symlab-equation"
+                };
                 typst.push_str(&format!(
-                    "#symlab-equation({label}, $ {} $)\n",
+                    "#{function}({number}{label}, $ {} $)\n",
                     formula.typst
                 ));
             }
@@ -461,14 +548,18 @@ fn render_pdf_outputs(shown: &[Shown]) -> String {
                 header,
                 rows,
                 caption,
+                ..
             } => {
                 let cells = |cells: &[Cell]| {
                     let cells: Vec<String> = cells.iter().map(pdf_cell).collect();
                     format!("({},)", cells.join(", "))
                 };
                 let rows: Vec<String> = rows.iter().map(|row| cells(row)).collect();
+                let number = numbered
+                    .map(|numbered| format!(", number: {}", typst_string(&numbered.number)))
+                    .unwrap_or_default();
                 typst.push_str(&format!(
-                    "#symlab-table({}, ({}), caption: {})\n",
+                    "#symlab-table({}, ({}), caption: {}{number})\n",
                     cells(header),
                     if rows.is_empty() {
                         String::new()
@@ -478,11 +569,12 @@ fn render_pdf_outputs(shown: &[Shown]) -> String {
                     optional_string(caption.as_deref())
                 ));
             }
-            Record::Figure { svg, caption } => {
+            Record::Figure { svg, caption, .. } => {
                 typst.push_str(&format!(
-                    "#symlab-figure({}, caption: {})\n",
+                    "#symlab-figure({}, caption: {}{})\n",
                     typst_string(svg),
-                    optional_string(caption.as_deref())
+                    optional_string(caption.as_deref()),
+                    references::figure_chapter_argument(&numbers.prefix)
                 ));
             }
             Record::AnimatedFigure {
@@ -501,9 +593,10 @@ fn render_pdf_outputs(shown: &[Shown]) -> String {
                     })
                     .collect();
                 typst.push_str(&format!(
-                    "#symlab-filmstrip(({},), caption: {})\n",
+                    "#symlab-filmstrip(({},), caption: {}{})\n",
                     frames.join(", "),
-                    optional_string(caption.as_deref())
+                    optional_string(caption.as_deref()),
+                    references::figure_chapter_argument(&numbers.prefix)
                 ));
             }
             Record::ExpectedFailure { message } => {
@@ -670,6 +763,7 @@ mod tests {
                 record: Record::Figure {
                     svg: "<svg xmlns=\"http://www.w3.org/2000/svg\"/>".into(),
                     caption: Some(caption.into()),
+                    reference_label: None,
                 },
             }]
         };
@@ -757,6 +851,7 @@ mod tests {
                     typst: "1".into(),
                     text: "1".into(),
                 },
+                reference_label: None,
             },
         }];
         let html = render_block(&block, &shown, Target::Html).unwrap();
@@ -790,6 +885,7 @@ mod tests {
                 },
             ],
             caption: Some("Two <swings>".into()),
+            reference_label: None,
         };
         let html = render_record(&record).unwrap();
         assert!(html.contains("@keyframes a-f"), "{html}");
@@ -825,6 +921,7 @@ mod tests {
             }],
             rows: vec![],
             caption: None,
+            reference_label: None,
         };
         let html = render_record(&record).unwrap();
         assert!(!html.contains("<script>"), "{html}");
@@ -847,6 +944,7 @@ mod tests {
                         text: "x1".into(),
                     }),
                     formula: formula.clone(),
+                    reference_label: None,
                 },
             },
             Shown::Text {
