@@ -102,7 +102,7 @@ fn references_across_chapters_are_links_with_the_same_number_in_html_and_pdf() {
     );
     // The figure's caption counts with the page's CSS counter, after the chapter's number.
     assert!(
-        motion.contains("<div class=\"symlab-outputs\" style=\"--symlab-chapter: '1.'\">"),
+        motion.contains("<div class=\"symlab-outputs\" style=\"--symlab-chapter: &#39;1.&#39;\">"),
         "{motion}"
     );
 
