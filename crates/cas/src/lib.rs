@@ -36,7 +36,7 @@
 //! operators, parsing, errors), `simplification/` (substitution and expansion, the bridge to
 //! polynomials in `kernels.rs`, rational forms, `simplify`, trigonometry, partial fractions),
 //! `calculus/` (derivatives, integrals, limits, series, vector calculus), `solve/` (algebraic
-//! equations, `dsolve/`, `vector_field.rs`), `transforms/` (Laplace and z), `matrix/` (linear
+//! equations, `dsolve/`, `vector_field.rs`), `transforms/` (Laplace, Fourier and z), `matrix/` (linear
 //! algebra, `expm`, state-space models), `evaluation/` (numbers, `vpa`, the checks every result
 //! passes) and `print/` (one layout step, four back ends).
 
@@ -54,8 +54,8 @@ mod transforms;
 use calculus::{integrate, limit, series, vector_calculus};
 use evaluation::{spot_check, verify, vpa};
 use expression::{
-    arena, assume, canonical, constant, equation, error, expr, number, ops, order, parse, rebuild,
-    sign, stack,
+    arena, assume, canonical, constant, equation, error, expr, number, ops, order, parse,
+    piecewise, rebuild, sign, stack,
 };
 use matrix::state_space;
 use simplification::{
@@ -63,7 +63,7 @@ use simplification::{
     trig,
 };
 use solve::{dsolve, vector_field};
-use transforms::{laplace, ztransform};
+use transforms::{fourier, laplace, ztransform};
 
 pub use crate::transform::{MAX_EXPANDED_TERMS, expanded_power_terms};
 
@@ -163,6 +163,16 @@ pub use crate::vector_calculus::{curl, divergence, gradient, hessian};
 
 // arbitrary-precision numbers
 pub use crate::vpa::{MAX_VPA_DIGITS, VpaError, VpaValue, vpa};
+
+// Fourier transforms, as real and imaginary parts
+pub use crate::fourier::{
+    FourierError, FourierTransform, fourier, fourier_verified, ifourier, ifourier_verified,
+};
+
+// piecewise values
+pub use crate::piecewise::{
+    Condition, Piecewise, PiecewiseError, Relation, ge, gt, le, lt, piecewise,
+};
 
 // z-transforms
 pub use crate::ztransform::{ZTransformError, iztrans, ztrans};

@@ -24,7 +24,12 @@ macro_rules! typeset_through_printers {
     )*};
 }
 
-typeset_through_printers!(Expr, Equation);
+typeset_through_printers!(
+    Expr,
+    Equation,
+    symlab_cas::FourierTransform,
+    symlab_cas::Piecewise
+);
 
 impl Typeset for Rational {
     fn typeset(&self) -> Formula {

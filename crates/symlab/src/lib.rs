@@ -81,6 +81,11 @@ pub mod prelude {
         limit_directed, numden, rewrite, series, series_at_infinity, taylor, vpa,
     };
     pub use symlab_cas::{ZTransformError, iztrans, ztrans};
+    // Fourier transforms (real and imaginary parts) and piecewise values.
+    pub use symlab_cas::{
+        Condition, FourierError, FourierTransform, Piecewise, PiecewiseError, Relation, fourier,
+        ge, gt, ifourier, le, lt, piecewise,
+    };
     pub use symlab_numeric::{
         CompiledFunction, DMatrix, LinearSystem, MassMatrixModel, NumericError, NumericMethod,
         NumericSolution, OdeMethod, OdeOptions, OdeStatistics, Trajectory, condition_number,

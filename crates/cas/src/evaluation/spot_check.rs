@@ -114,7 +114,7 @@ impl Expr {
 
 /// A value for `leaf` inside its assumed range, from `unit` in [0, 1) (see
 /// [`Expr::spot_check_zero`]).
-fn sample_value(leaf: Expr, unit: f64) -> f64 {
+pub(crate) fn sample_value(leaf: Expr, unit: f64) -> f64 {
     let Some(symbol) = leaf.as_symbol() else {
         return 0.1 + unit;
     };

@@ -40,6 +40,11 @@ pub enum CheckMethod {
     EigenvectorEquation,
     /// `expm`: d/dt e^{At} − A·e^{At} = 0 and e^{A·0} = I.
     MatrixExponential,
+    /// `fourier`: the transform minus a numeric quadrature of ∫ f(t)·e^{−iωt} dt at sample
+    /// frequencies and parameter values.
+    Quadrature,
+    /// `ifourier`: the forward transform of the result minus the given transform, F{f} − F.
+    ForwardFourierTransform,
 }
 
 impl CheckMethod {
@@ -57,6 +62,8 @@ impl CheckMethod {
             CheckMethod::CharacteristicPolynomial => "det(A − λI) at each eigenvalue",
             CheckMethod::EigenvectorEquation => "A·v − λ·v for each eigenvector",
             CheckMethod::MatrixExponential => "d/dt e^{At} − A·e^{At} and e^{A·0} − I",
+            CheckMethod::Quadrature => "F(ω) − ∫ f(t)·e^{−iωt} dt by quadrature",
+            CheckMethod::ForwardFourierTransform => "F{f} − F",
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The core expression and its canonical rules: the `Expr` handle and its arena, numbers,
 //! constants, symbols with assumptions and sign queries, the construction rules, the total
-//! order, rebuilding, operators, equations, parsing and the engine's error enums.
+//! order, rebuilding, operators, equations, parsing, piecewise values and the engine's error
+//! enums.
 //!
 //! Invariant: every expression is built through `canonical.rs`, whose numbered rules are the
 //! only normalisation that happens without being asked for.
@@ -16,6 +17,7 @@ pub(crate) mod number;
 pub(crate) mod ops;
 pub(crate) mod order;
 pub(crate) mod parse;
+pub(crate) mod piecewise;
 pub(crate) mod rebuild;
 pub(crate) mod sign;
 pub(crate) mod stack;

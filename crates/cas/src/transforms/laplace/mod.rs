@@ -324,7 +324,7 @@ fn unknown_functions_of(value: Expr) -> Vec<(String, u32)> {
 }
 
 /// The Laplace transform by the table, unchecked.
-fn laplace_unverified(f: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
+pub(crate) fn laplace_unverified(f: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
     let mut parts = Vec::new();
     for term in terms_of(f.expand()?) {
         parts.push(laplace_term(term, t, s)?);
@@ -601,7 +601,7 @@ pub(crate) fn check_inverse_transform(
 }
 
 /// The inverse transform by partial fractions, unchecked.
-fn ilaplace_unverified(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
+pub(crate) fn ilaplace_unverified(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
     let mut parts = Vec::new();
     for term in terms_of(image) {
         // A numerator that mixes delayed and undelayed parts, (1 − e^{−Ts})/D, is split
