@@ -1,7 +1,10 @@
 """Times the toolbox comparison's operations in SymPy: the same operations, on the same inputs,
 that crates/cas/benches/toolbox.rs times in symlab (taylor, series, limit, hessian, a polynomial
 system, a first-order linear ODE, partial fractions, an integral by parts, a 3x3 matrix
-exponential, 50 digits of a constant).
+exponential, 50 digits of a constant, a Fourier pair both ways, the Laplace transform of a
+piecewise ramp, gradient, divergence and curl, a z-transform, rewrite, numden, coeffs, and
+separable, Bernoulli, exact and Euler-Cauchy ODEs). The inverse z-transform has no SymPy call
+and is listed without a time.
 
 Each call is timed cold: SymPy's cache is cleared before the inputs are built and again before
 the one timed call; the time is the best of N repeats. Prints one JSON object per operation,
@@ -15,8 +18,14 @@ import sys
 import time
 
 import sympy
-from sympy import (Eq, Function, Matrix, N, apart, cos, dsolve, exp, hessian, integrate, limit,
-                   log, pi, series, sin, solve, sqrt, symbols)
+from sympy import (Abs, Eq, Function, Heaviside, Matrix, N, Piecewise, Poly, Rational, apart, cos,
+                   dsolve, exp, fourier_transform, fraction, hessian, integrate,
+                   inverse_fourier_transform, laplace_transform, limit, log, oo, pi, series, sin,
+                   solve, sqrt, summation, symbols, tan, together)
+from sympy.vector import CoordSys3D
+from sympy.vector import curl as vector_curl
+from sympy.vector import divergence as vector_divergence
+from sympy.vector import gradient as vector_gradient
 from sympy.core.cache import clear_cache
 
 
@@ -71,6 +80,88 @@ def vpa_50_digits():
     return N(exp(sqrt(2)) * pi, 50)
 
 
+# SymPy's transforms use the ordinary frequency k (e^(-2 pi i k x)); the inputs are the same
+# functions, with w = 2 pi k.
+def fourier_two_sided_exponential():
+    x, k = symbols("x k", real=True)
+    return fourier_transform(exp(-2 * Abs(x)), x, k)
+
+
+def ifourier_lorentzian():
+    x, k = symbols("x k", real=True)
+    return inverse_fourier_transform(4 / ((2 * pi * k) ** 2 + 4), k, x)
+
+
+def piecewise_ramp_laplace():
+    t, s = symbols("t s")
+    ramp = Piecewise((0, t < 0), (t, t < 1), (1, True))
+    return laplace_transform(ramp.rewrite(Heaviside), t, s, noconds=True)
+
+
+def gradient_3():
+    c = CoordSys3D("C")
+    return vector_gradient(c.x**2 * c.y * sin(c.z))
+
+
+def divergence_3():
+    c = CoordSys3D("C")
+    return vector_divergence(c.x * c.y * c.i + c.y * c.z * c.j + c.z * c.x * c.k)
+
+
+def curl_3():
+    c = CoordSys3D("C")
+    return vector_curl(-c.y * c.z * c.i + c.x * c.z * c.j + c.x * c.y * c.k)
+
+
+def ztrans_geometric_ramp():
+    # The defining sum; SymPy has no z-transform of its own.
+    n = symbols("n", integer=True, nonnegative=True)
+    z = symbols("z", positive=True)
+    return summation(n * Rational(1, 2) ** n * z ** (-n), (n, 0, oo)).rewrite(Piecewise)
+
+
+def rewrite_tan_sin_cos():
+    x = symbols("x")
+    return (tan(x) ** 2).rewrite(sin)
+
+
+def numden_sum():
+    x = symbols("x")
+    return fraction(together(1 / x + x / (x + 1)))
+
+
+def coeffs_binomial():
+    x = symbols("x")
+    return Poly((x + 2) ** 5, x).all_coeffs()
+
+
+def dsolve_separable():
+    t = symbols("t")
+    y = Function("y")
+    return dsolve(Eq(y(t).diff(t), t * (1 + y(t) ** 2)), y(t), ics={y(0): 0})
+
+
+def dsolve_bernoulli():
+    t = symbols("t")
+    y = Function("y")
+    return dsolve(Eq(y(t).diff(t) + y(t), y(t) ** 2), y(t), ics={y(0): Rational(1, 2)})
+
+
+def dsolve_exact():
+    t = symbols("t")
+    y = Function("y")
+    ode = Eq(2 * t * y(t) + 1 + (t**2 + 2 * y(t)) * y(t).diff(t), 0)
+    # Without the hint SymPy tries every class and takes minutes on this equation.
+    return dsolve(ode, y(t), ics={y(1): 1}, hint="1st_exact")
+
+
+def dsolve_euler_cauchy():
+    t = symbols("t")
+    y = Function("y")
+    ode = Eq(t**2 * y(t).diff(t, 2) - 2 * t * y(t).diff(t) + 2 * y(t), 0)
+    return dsolve(ode, y(t), ics={y(1): 1, y(t).diff(t).subs(t, 1): 0})
+
+
 OPERATIONS = [
     taylor_exp_sin,
     series_laurent,
@@ -82,7 +173,24 @@ OPERATIONS = [
     integrate_polynomial_log,
     expm_3x3_complex,
     vpa_50_digits,
+    fourier_two_sided_exponential,
+    ifourier_lorentzian,
+    piecewise_ramp_laplace,
+    gradient_3,
+    divergence_3,
+    curl_3,
+    ztrans_geometric_ramp,
+    rewrite_tan_sin_cos,
+    numden_sum,
+    coeffs_binomial,
+    dsolve_separable,
+    dsolve_bernoulli,
+    dsolve_exact,
+    dsolve_euler_cauchy,
 ]
+
+# Operations that SymPy has no call for: listed with no time, so the table shows a dash.
+WITHOUT_COUNTERPART = ["iztrans_two_poles"]
 
 
 def best_cold(operation, repeats):
@@ -103,6 +211,8 @@ def main():
             "sympy": sympy.__version__,
             "cold_s": best_cold(operation, repeats),
         }), flush=True)
+    for name in WITHOUT_COUNTERPART:
+        print(json.dumps({"operation": name, "sympy": sympy.__version__, "cold_s": None}), flush=True)
 
 
 if __name__ == "__main__":

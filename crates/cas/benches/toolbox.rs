@@ -12,8 +12,10 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use divan::Bencher;
 use symlab_cas::{
-    Expr, InitialValues, Matrix, dsolve_classified, eq, exp, func, func_derivative, hessian,
-    integrate, limit, log, partfrac, pi, series, sin, solve, sqrt, sym, taylor, vpa,
+    Expr, InitialValues, Matrix, RewriteTarget, abs, coeffs, curl, divergence, dsolve_classified,
+    eq, exp, fourier, func, func_derivative, gradient, hessian, ifourier, integrate, iztrans,
+    limit, log, lt, numden, partfrac, pi, piecewise, rat, rewrite, series, sin, solve, sqrt, sym,
+    tan, taylor, vpa, ztrans,
 };
 
 fn main() {
@@ -118,4 +120,159 @@ fn expm_3x3_complex(bencher: Bencher) {
 #[divan::bench(sample_count = 30, sample_size = 1)]
 fn vpa_50_digits(bencher: Bencher) {
     bencher.bench(|| vpa(exp(sqrt(Expr::from(2))) * pi(), 50).expect("evaluates"));
+}
+
+/// fourier(e^{−2|x|}, x, w) = 4/(w² + 4), checked by quadrature.
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn fourier_two_sided_exponential(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["x", "w"]))
+        .bench_values(|[x, w]| fourier(exp(-2 * abs(x)), x, w).expect("transforms"));
+}
+
+/// ifourier(4/(w² + 4), w, x) = e^{−2|x|}, checked by the forward transform.
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn ifourier_lorentzian(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["x", "w"]))
+        .bench_values(|[x, w]| ifourier(4 / (w.pow(2) + 4), w, x).expect("inverts"));
+}
+
+/// laplace of piecewise(t < 0, 0, t < 1, t, 1), a ramp that saturates.
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn piecewise_ramp_laplace(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["t", "s"]))
+        .bench_values(|[t, s]| {
+            piecewise(&[(lt(t, 0), Expr::zero()), (lt(t, 1), t)], 1)
+                .laplace(t, s)
+                .expect("transforms")
+        });
+}
+
+/// gradient(x²·y·sin z, [x, y, z]).
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn gradient_3(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["x", "y", "z"]))
+        .bench_values(|[x, y, z]| {
+            gradient(x.pow(2) * y * sin(z), &[x, y, z]).expect("differentiates")
+        });
+}
+
+/// divergence([x·y, y·z, z·x], [x, y, z]).
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn divergence_3(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["x", "y", "z"]))
+        .bench_values(|[x, y, z]| {
+            divergence(&[x * y, y * z, z * x], &[x, y, z]).expect("differentiates")
+        });
+}
+
+/// curl([−y·z, x·z, x·y], [x, y, z]).
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn curl_3(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["x", "y", "z"]))
+        .bench_values(|[x, y, z]| {
+            curl(&[-y * z, x * z, x * y], &[x, y, z]).expect("differentiates")
+        });
+}
+
+/// ztrans(n·(1/2)ⁿ, n, z) = 2z/(2z − 1)².
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn ztrans_geometric_ramp(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["n", "z"]))
+        .bench_values(|[n, z]| ztrans(n * rat(1, 2).pow(n), n, z).expect("transforms"));
+}
+
+/// iztrans(z/((z − 1)(z − 1/2)), z, n) = 2 − 2·(1/2)ⁿ.
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn iztrans_two_poles(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["n", "z"]))
+        .bench_values(|[n, z]| iztrans(z / ((z - 1) * (z - rat(1, 2))), z, n).expect("inverts"));
+}
+
+/// rewrite(tan(x)², sin/cos).
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn rewrite_tan_sin_cos(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["x"]))
+        .bench_values(|[x]| rewrite(tan(x).pow(2), RewriteTarget::SinCos).expect("rewrites"));
+}
+
+/// numden(1/x + x/(x + 1)).
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn numden_sum(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["x"]))
+        .bench_values(|[x]| numden(1 / x + x / (x + 1)).expect("splits"));
+}
+
+/// coeffs((x + 2)⁵, x).
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn coeffs_binomial(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["x"]))
+        .bench_values(|[x]| coeffs((x + 2).pow(5), x).expect("has coefficients"));
+}
+
+/// dsolve(y' = t·(1 + y²), y(0) = 0): separable, y = tan(t²/2).
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn dsolve_separable(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["t"]))
+        .bench_values(|[t]| {
+            let ode = eq(func_derivative("y", 1, t), t * (1 + func("y", t).pow(2)));
+            dsolve_classified(&ode, "y", t, &InitialValues::at(0, &[(0, 0.into())]))
+                .expect("solves")
+        });
+}
+
+/// dsolve(y' + y = y², y(0) = 1/2): Bernoulli.
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn dsolve_bernoulli(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["t"]))
+        .bench_values(|[t]| {
+            let y = func("y", t);
+            let ode = eq(func_derivative("y", 1, t) + y, y.pow(2));
+            dsolve_classified(&ode, "y", t, &InitialValues::at(0, &[(0, rat(1, 2))]))
+                .expect("solves")
+        });
+}
+
+/// dsolve(2ty + 1 + (t² + 2y)·y' = 0, y(1) = 1): exact.
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn dsolve_exact(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["t"]))
+        .bench_values(|[t]| {
+            let y = func("y", t);
+            let ode = eq(
+                2 * t * y + 1 + (t.pow(2) + 2 * y) * func_derivative("y", 1, t),
+                0,
+            );
+            dsolve_classified(&ode, "y", t, &InitialValues::at(1, &[(0, 1.into())]))
+                .expect("solves")
+        });
+}
+
+/// dsolve(t²y'' − 2t·y' + 2y = 0, y(1) = 1, y'(1) = 0): Euler–Cauchy.
+#[divan::bench(sample_count = 30, sample_size = 1)]
+fn dsolve_euler_cauchy(bencher: Bencher) {
+    bencher
+        .with_inputs(|| fresh_symbols(["t"]))
+        .bench_values(|[t]| {
+            let ode = eq(
+                t.pow(2) * func_derivative("y", 2, t) - 2 * t * func_derivative("y", 1, t)
+                    + 2 * func("y", t),
+                0,
+            );
+            let initial = InitialValues::at(1, &[(0, 1.into()), (1, 0.into())]);
+            dsolve_classified(&ode, "y", t, &initial).expect("solves")
+        });
 }

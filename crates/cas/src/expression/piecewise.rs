@@ -294,7 +294,8 @@ impl Piecewise {
             };
             sum = sum + value * indicator;
         }
-        Ok(crate::laplace::laplace(sum, t, s)?)
+        let image = crate::laplace::laplace(sum, t, s)?;
+        Ok(crate::simplify::simplify(image).unwrap_or(image))
     }
 
     /// Each branch's value with its region of `x`, `otherwise` last; empty regions left out.
