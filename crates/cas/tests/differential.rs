@@ -1,5 +1,6 @@
 //! The differential suite: symlab against SymPy and mpmath on hundreds of random problems per
-//! class (laplace, ilaplace, dsolve, integrate, linsolve, eig, expm, limit, taylor).
+//! class (laplace, ilaplace, dsolve, integrate, linsolve, eig, expm, limit, taylor, fourier,
+//! ifourier, polynomial systems).
 //!
 //! The problems and their reference values are in `tests/differential/<class>.json`, written by
 //! `tests/differential/generate.py` (seeded; it records the SymPy and mpmath versions). Every
@@ -25,9 +26,9 @@ use std::time::Instant;
 
 use serde_json::Value;
 use symlab_cas::{
-    Approach, Expr, Limit, LinSolution, Matrix, Parsed, RootValue, diff,
-    dsolve_with_initial_values, ilaplace, integrate, integrate_definite, laplace, limit,
-    limit_directed, linsolve, parse_with, sym, taylor, time,
+    Approach, Expr, FourierTransform, Limit, LinSolution, Matrix, Parsed, RootValue, SolveOutcome,
+    diff, dsolve_with_initial_values, fourier, ifourier, ilaplace, integrate, integrate_definite,
+    laplace, limit, limit_directed, linsolve, parse_with, solve, sym, taylor, time,
 };
 
 /// The largest accepted |symlab − reference| / max(1, |reference|) at a sample point. The
@@ -123,6 +124,33 @@ fn taylor_agrees_with_the_reference() {
     );
 }
 
+#[test]
+fn fourier_agrees_with_the_reference() {
+    run_class(
+        "fourier",
+        include_str!("differential/fourier.json"),
+        fourier_case,
+    );
+}
+
+#[test]
+fn ifourier_agrees_with_the_reference() {
+    run_class(
+        "ifourier",
+        include_str!("differential/ifourier.json"),
+        ifourier_case,
+    );
+}
+
+#[test]
+fn polynomial_systems_agree_with_the_reference() {
+    run_class(
+        "polynomial_system",
+        include_str!("differential/polynomial_system.json"),
+        polynomial_system_case,
+    );
+}
+
 /// The classifier itself: hand-made cases with a wrong reference (e^{−t} ↦ 1/(s + 1) is 0.5 at
 /// s = 1, not 0.6) or a wrong expectation must come out wrong, and right ones ok.
 #[test]
@@ -166,6 +194,25 @@ fn a_disagreeing_reference_is_classified_as_wrong() {
     ))));
     assert!(wrong(limit_case(&case(
         r#"{"input": "sin(x)/x", "point": "0", "approach": "both", "limit": "oo"}"#
+    ))));
+    let transform = r#"{"input": "exp(-abs(x))", "points": [[1.0, VALUE, 0.0]]}"#;
+    assert!(ok(fourier_case(&case(&transform.replace("VALUE", "1.0")))));
+    assert!(wrong(fourier_case(&case(
+        &transform.replace("VALUE", "1.1")
+    ))));
+    let inverse = r#"{"real": "2/(w^2 + 1)", "imaginary": "0", "points": [[1.0, VALUE]]}"#;
+    assert!(ok(ifourier_case(&case(
+        &inverse.replace("VALUE", "0.36787944117144233")
+    ))));
+    assert!(wrong(ifourier_case(&case(
+        &inverse.replace("VALUE", "0.5")
+    ))));
+    let system = r#"{"equations": ["x^2 + y^2 - 5 = 0", "x - y - 1 = 0"], "unknowns": ["x", "y"], "solutions": [[-1.0, -2.0], [2.0, SECOND]]}"#;
+    assert!(ok(polynomial_system_case(&case(
+        &system.replace("SECOND", "1.0")
+    ))));
+    assert!(wrong(polynomial_system_case(&case(
+        &system.replace("SECOND", "1.5")
     ))));
 }
 
@@ -715,6 +762,132 @@ fn taylor_case(case: &Value) -> Result<Outcome, String> {
         Err(error) => return Ok(Outcome::Declined(error.to_string())),
     };
     Ok(compare_at_points(polynomial, x, points(case)?))
+}
+
+fn fourier_case(case: &Value) -> Result<Outcome, String> {
+    let (x, w) = (sym("x"), sym("w"));
+    let input = expression(text(case, "input")?, &[])?;
+    let transform = match fourier(input, x, w) {
+        Ok(transform) => transform,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    for point in points(case)? {
+        let (Some(at), Some(real), Some(imaginary)) =
+            (point[0].as_f64(), point[1].as_f64(), point[2].as_f64())
+        else {
+            return Err(format!("a malformed point {point}"));
+        };
+        let values = HashMap::from([(w, at)]);
+        for (part, reference, what) in [
+            (transform.real, real, "the real part"),
+            (transform.imaginary, imaginary, "the imaginary part"),
+        ] {
+            if let Outcome::Wrong(message) = compare(part, &values, reference, what) {
+                return Ok(Outcome::Wrong(format!("at w = {at}: {message}")));
+            }
+        }
+    }
+    Ok(Outcome::Ok)
+}
+
+fn ifourier_case(case: &Value) -> Result<Outcome, String> {
+    let (x, w) = (sym("x"), sym("w"));
+    let transform = FourierTransform::new(
+        expression(text(case, "real")?, &[])?,
+        expression(text(case, "imaginary")?, &[])?,
+    );
+    let signal = match ifourier(transform, w, x) {
+        Ok(signal) => signal,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    Ok(compare_at_points(signal, x, points(case)?))
+}
+
+fn polynomial_system_case(case: &Value) -> Result<Outcome, String> {
+    let equations = case["equations"]
+        .as_array()
+        .ok_or("no `equations`")?
+        .iter()
+        .map(|equation| {
+            match parse_with(equation.as_str().ok_or("an equation is not text")?, &[]) {
+                Ok(Parsed::Equation(equation)) => Ok(equation),
+                _ => Err(format!("{equation} is not an equation")),
+            }
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let unknowns: Vec<Expr> = case["unknowns"]
+        .as_array()
+        .ok_or("no `unknowns`")?
+        .iter()
+        .map(|name| name.as_str().map(sym).ok_or("an unknown is not text"))
+        .collect::<Result<_, _>>()?;
+    let mut expected: Vec<Vec<f64>> = case["solutions"]
+        .as_array()
+        .ok_or("no `solutions`")?
+        .iter()
+        .map(|solution| {
+            solution
+                .as_array()
+                .ok_or("a solution is not a list")?
+                .iter()
+                .map(|value| value.as_f64().ok_or("a value is not a number"))
+                .collect::<Result<Vec<f64>, _>>()
+        })
+        .collect::<Result<_, _>>()?;
+    let system = match solve(&equations, &unknowns) {
+        Ok(SolveOutcome::PolynomialSystem(system)) => system,
+        Ok(other) => {
+            return Ok(Outcome::Declined(format!(
+                "not solved as a system: {other:?}"
+            )));
+        }
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    let mut found = Vec::new();
+    for solution in &system.solutions {
+        let mut values = Vec::new();
+        for unknown in &unknowns {
+            let Some((_, value)) = solution.values.iter().find(|(name, _)| name == unknown) else {
+                return Ok(Outcome::Wrong(format!(
+                    "a solution without {}",
+                    unknown.to_input()
+                )));
+            };
+            match value.eval_f64(&HashMap::new()) {
+                Ok(number) => values.push(number),
+                Err(error) => {
+                    return Ok(Outcome::Wrong(format!(
+                        "the value {} does not evaluate: {error}",
+                        value.to_input()
+                    )));
+                }
+            }
+        }
+        found.push(values);
+    }
+    let close = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .all(|(a, b)| (a - b).abs() <= RELATIVE_TOLERANCE * b.abs().max(1.0))
+    };
+    // Solutions are compared as sets (a repeated root counts once).
+    let mut distinct: Vec<Vec<f64>> = Vec::new();
+    for solution in found {
+        if !distinct.iter().any(|known| close(known, &solution)) {
+            distinct.push(solution);
+        }
+    }
+    expected.dedup_by(|a, b| close(a, b));
+    let all_expected_found = expected
+        .iter()
+        .all(|reference| distinct.iter().any(|solution| close(solution, reference)));
+    if all_expected_found && distinct.len() == expected.len() {
+        Ok(Outcome::Ok)
+    } else {
+        Ok(Outcome::Wrong(format!(
+            "the real solutions {distinct:?}, the reference {expected:?}"
+        )))
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -67,6 +67,13 @@ pub struct LongFile {
 /// so a module's length includes its `mod tests`.
 pub const LONG_FILES: &[LongFile] = &[
     LongFile {
+        path: "crates/cas/tests/differential/generate.py",
+        reason: "one generator function per class of the differential suite with its seed and \
+                 description beside the others, so that a class is added in one place and \
+                 the shared printers and numeric routes stay one copy. To be split (the \
+                 numeric routes into a module of their own) when it grows further.",
+    },
+    LongFile {
         path: "crates/cas/src/calculus/series.rs",
         reason: "truncated Laurent-series arithmetic: the series type, its products, quotients \
                  and compositions with exp, log, sin, cos, atan and powers, and the check by \

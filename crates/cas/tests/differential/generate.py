@@ -23,6 +23,10 @@ numbers at sample points, computed independently of any symbolic answer:
   checked where it is finite by mpmath at 10^-30 from the point (or at ±10^30).
 - taylor: the Taylor polynomial's values at order + 1 points, from mpmath's numeric
   derivatives checked against SymPy's exact ones.
+- fourier: F(w) at sample frequencies by Gauss-Legendre quadrature (two rules that must agree).
+- ifourier: f(x) of known pairs, the transform from SymPy, checked by quadrature.
+- ode_classes: y(t) by mpmath's Taylor-series ODE integrator, checked by RK4.
+- polynomial_system: the real solutions from SymPy's solve, checked by substitution.
 
 Each class has its own generator function and its own seed, so adding a class leaves the data
 of the others unchanged. Run from the repository root (about three minutes of CPU):
@@ -35,6 +39,7 @@ file): no clock, no unseeded randomness.
 """
 
 import json
+import math
 import pathlib
 import random
 import sys
@@ -64,6 +69,9 @@ class InputFormPrinter(StrPrinter):
 
     def _print_DiracDelta(self, expr):
         return "dirac(%s)" % self._print(expr.args[0])
+
+    def _print_Abs(self, expr):
+        return "abs(%s)" % self._print(expr.args[0])
 
     def _print_Exp1(self, expr):
         return "exp(1)"
@@ -880,6 +888,425 @@ def taylor_case(rng, index):
 
 
 # ---------------------------------------------------------------------------------------------
+# fourier and ifourier (MATLAB's convention F(w) = integral of f(x) e^(-i w x) dx)
+
+
+w_real = sp.Symbol("w", real=True)
+FOURIER_FREQUENCIES = [mp.mpf("0.6"), mp.mpf("1.7"), mp.mpf("3.1")]
+
+
+def heaviside_value(u, *_):
+    return 1 if u > 0 else (0 if u < 0 else mp.mpf(1) / 2)
+
+
+def gauss_legendre_rule(points):
+    """Nodes and weights of the Gauss-Legendre rule with `points` nodes on [−1, 1] (Newton's
+    iteration on the Legendre polynomial from the Chebyshev guesses)."""
+    nodes, weights = [], []
+    for i in range(1, points + 1):
+        z = math.cos(math.pi * (i - 0.25) / (points + 0.5))
+        for _ in range(100):
+            p1, p2 = 1.0, 0.0
+            for j in range(1, points + 1):
+                p1, p2 = ((2 * j - 1) * z * p1 - (j - 1) * p2) / j, p1
+            derivative = points * (z * p1 - p2) / (z * z - 1)
+            step = p1 / derivative
+            z -= step
+            if abs(step) < 1e-16:
+                break
+        nodes.append(z)
+        weights.append(2 / ((1 - z * z) * derivative * derivative))
+    return nodes, weights
+
+
+GAUSS_RULES = {points: gauss_legendre_rule(points) for points in (20, 30)}
+
+
+def fourier_integral(function, breakpoints, omega, points):
+    """(Re, Im) of the integral of function(u)·e^(−iωu) over [−64, 64] by the Gauss-Legendre
+    rule with `points` nodes on each piece of length at most 1 between the breakpoints (every
+    signal here decays at least like e^(−|u|/2), so the rest of the line is below 1e-12)."""
+    nodes, weights = GAUSS_RULES[points]
+    cuts = sorted(set([float(p) for p in breakpoints] + [k / 1.0 for k in range(-64, 65)]))
+    real = imaginary = 0.0
+    for low, high in zip(cuts, cuts[1:]):
+        half, middle = (high - low) / 2, (high + low) / 2
+        for node, weight in zip(nodes, weights):
+            u = middle + half * node
+            value = weight * half * function(u)
+            real += value * math.cos(omega * u)
+            imaginary -= value * math.sin(omega * u)
+    return real, imaginary
+
+
+def random_fourier_term(rng):
+    """One term of a signal in x: (sympy expr, numeric function or None, breakpoints, impulse)."""
+    kind = rng.choice(["two-sided", "causal", "causal", "anticausal", "pulse", "gaussian", "impulse"])
+    c = small_rational(rng)
+    a = rng.choice([1, 2, R(1, 2), R(3, 2)])
+    b = rng.randint(1, 3)
+    if kind == "two-sided":
+        x0 = rng.choice([0, 0, 0, 1, R(-1, 2)])
+        oscillation = rng.choice([None, None, "cos"])
+        expr = c * sp.exp(-a * sp.Abs(x - x0)) * (sp.cos(b * x) if oscillation else 1)
+        return expr, [x0], None
+    if kind in ("causal", "anticausal"):
+        n = rng.choice([0, 0, 1, 2])
+        oscillation = rng.choice([None, None, "cos", "sin"])
+        shift = rng.choice([0, 0, 1, -1, R(1, 2)])
+        if kind == "causal":
+            u = x - shift
+            step = sp.Heaviside(x - shift)
+        else:
+            u = shift - x
+            step = sp.Heaviside(shift - x)
+        expr = c * u**n * sp.exp(-a * u) * step
+        if oscillation == "cos":
+            expr *= sp.cos(b * u)
+        elif oscillation == "sin":
+            expr *= sp.sin(b * u)
+        return expr, [shift], None
+    if kind == "pulse":
+        low = rng.choice([-2, -1, 0, R(1, 2)])
+        high = low + rng.choice([1, 2, R(3, 2)])
+        ramp = x if rng.random() < 0.3 else 1
+        expr = c * ramp * (sp.Heaviside(x - low) - sp.Heaviside(x - high))
+        return expr, [low, high], None
+    if kind == "gaussian":
+        x0 = rng.choice([0, 0, 1, R(-1, 2)])
+        power = rng.choice([0, 0, 1])
+        expr = c * x**power * sp.exp(-a * (x - x0) ** 2)
+        return expr, [], None
+    shift = rng.choice([0, 1, -1, R(3, 2)])
+    return c * sp.DiracDelta(x - shift), [], (c, shift)
+
+
+def fourier_case(rng, index):
+    smooth = 0
+    impulses = []
+    breakpoints = set()
+    text_terms = []
+    for _ in range(rng.randint(1, 3)):
+        expr, points, impulse = random_fourier_term(rng)
+        text_terms.append(expr)
+        if impulse is None:
+            smooth += expr
+            breakpoints.update(points)
+        else:
+            impulses.append(impulse)
+    signal = sp.Add(*text_terms)
+    function = sp.lambdify(x, smooth, modules=[{"Heaviside": heaviside_value}, "math"])
+    points = []
+    for omega in FOURIER_FREQUENCIES:
+        values = []
+        # Two Gauss-Legendre rules (30 and 20 nodes a piece) must agree.
+        for points_per_piece in (30, 20):
+            real, imaginary = fourier_integral(function, breakpoints, float(omega), points_per_piece)
+            for c, shift in impulses:
+                real += mp.mpf(c) * mp.cos(omega * shift)
+                imaginary -= mp.mpf(c) * mp.sin(omega * shift)
+            values.append((real, imaginary))
+        (re1, im1), (re2, im2) = values[0], values[-1]
+        if relative_difference(re1, re2) > 1e-10 or relative_difference(im1, im2) > 1e-10:
+            # The two quadratures disagree: the draw is replaced, not recorded.
+            return fourier_case(rng, index)
+        points.append([number(omega), number(re1), number(im1)])
+    return {
+        "name": "fourier-%03d" % index,
+        "input": to_input(signal),
+        "points": points,
+    }
+
+
+def causal_image(c, n, a, oscillation, b, s_value):
+    """L{c·τⁿ·e^{−aτ}·osc(bτ)}(s) for a sympy (possibly complex) s."""
+    if oscillation is None:
+        return c * sp.factorial(n) / (s_value + a) ** (n + 1)
+    plus = 1 / (s_value + a - sp.I * b) ** (n + 1)
+    minus = 1 / (s_value + a + sp.I * b) ** (n + 1)
+    if oscillation == "cos":
+        return c * sp.factorial(n) * (plus + minus) / 2
+    return c * sp.factorial(n) * (plus - minus) / (2 * sp.I)
+
+
+def real_and_imaginary(value):
+    """The real and imaginary parts of a rational function of the real w (exact)."""
+    numerator, denominator = sp.fraction(sp.cancel(sp.together(value)))
+    conjugate = sp.expand(sp.conjugate(denominator))
+    top = sp.expand(numerator * conjugate)
+    bottom = sp.expand(denominator * conjugate)
+    re_top, im_top = top.as_real_imag()
+    return sp.cancel(re_top / bottom), sp.cancel(im_top / bottom)
+
+
+def ifourier_case(rng, index):
+    transform = 0
+    gaussian_real = 0
+    signal_parts = []  # functions of a float u
+    for _ in range(rng.randint(1, 2)):
+        kind = rng.choice(["causal", "causal", "anticausal", "two-sided", "gaussian"])
+        c = small_rational(rng)
+        a = rng.choice([1, 2, R(1, 2), 3])
+        b = rng.randint(1, 3)
+        n = rng.choice([0, 0, 1])
+        oscillation = rng.choice([None, None, "cos", "sin"])
+        if kind == "gaussian":
+            k = rng.choice([1, R(1, 4), 2])
+            gaussian_real += c * sp.exp(-k * w_real**2)
+            signal_parts.append(lambda u, c=c, k=k: mp.mpf(c) / (2 * mp.sqrt(mp.pi * k)) * mp.exp(-u**2 / (4 * mp.mpf(k))))
+            continue
+
+        def g(u, c=c, n=n, a=a, oscillation=oscillation, b=b):
+            value = mp.mpf(c) * u**n * mp.exp(-mp.mpf(a) * u)
+            if oscillation == "cos":
+                value *= mp.cos(b * u)
+            elif oscillation == "sin":
+                value *= mp.sin(b * u)
+            return value
+
+        if kind in ("causal", "two-sided"):
+            transform += causal_image(c, n, a, oscillation, b, sp.I * w_real)
+            signal_parts.append(lambda u, g=g: g(u) if u > 0 else 0)
+        if kind in ("anticausal", "two-sided"):
+            # h(x) = g(−x)·u(−x) has the transform G(−iω).
+            transform += causal_image(c, n, a, oscillation, b, -sp.I * w_real)
+            signal_parts.append(lambda u, g=g: g(-u) if u < 0 else 0)
+    real, imaginary = (0, 0) if transform == 0 else real_and_imaginary(transform)
+    real = real + gaussian_real
+
+    def signal(u):
+        return sum(part(u) for part in signal_parts)
+
+    # The pair is checked by quadrature of the forward transform at one frequency.
+    omega = mp.mpf("1.1")
+    forward_re, forward_im = fourier_integral(lambda u: float(signal(u)), [0], float(omega), 30)
+    given_re = sp.lambdify(w_real, real, "mpmath")(omega)
+    given_im = sp.lambdify(w_real, imaginary, "mpmath")(omega)
+    if relative_difference(forward_re, given_re) > 1e-10 or relative_difference(forward_im, given_im) > 1e-10:
+        raise AssertionError("the pair disagrees for %s: %s %s against %s %s" % (transform, forward_re, forward_im, given_re, given_im))
+    times = [mp.mpf(value) for value in ("-1.3", "-0.4", "0.7", "1.9")]
+    return {
+        "name": "ifourier-%03d" % index,
+        "real": to_input(real),
+        "imaginary": to_input(imaginary),
+        "points": [[number(u), number(signal(u))] for u in times],
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# ODE classes: first order (linear, separable, Bernoulli, exact) and Euler–Cauchy
+
+
+Y0, Y1, Y2 = sp.symbols("YY0 YY1 YY2")
+ODE_OFFSETS = [mp.mpf(value) for value in ("0.2", "0.45", "0.7")]
+
+
+def ode_text(difference):
+    text = to_input(sp.expand(difference))
+    return text.replace("YY2", "y''(t)").replace("YY1", "y'(t)").replace("YY0", "y(t)") + " = 0"
+
+
+def random_first_order(rng, family):
+    """(difference in t, YY0, YY1 = 0; t0; y0)."""
+    c = small_rational(rng)
+    k = rng.choice([1, 2, 3, -1, -2])
+    if family == "linear":
+        q = c * t ** rng.choice([0, 1, 2, 3])
+        if rng.random() < 0.5:
+            return t * Y1 + k * Y0 - q, 1, small_rational(rng, allow_zero=True)
+        return Y1 + k * t * Y0 - c * t, 0, small_rational(rng, allow_zero=True)
+    if family == "separable":
+        choice = rng.choice(["tan", "sqrt", "square", "exp"])
+        if choice == "tan":
+            return Y1 - rng.choice([R(1, 2), 1]) * (1 + Y0**2), 0, rng.choice([0, R(1, 2), -1])
+        if choice == "sqrt":
+            return Y1 - rng.choice([1, 2, R(1, 2)]) * t / Y0, 0, rng.choice([1, 2, 3])
+        if choice == "square":
+            return Y1 - rng.choice([-1, -2, R(1, 2)]) * t * Y0**2, 0, rng.choice([R(1, 2), 1, -1])
+        return Y1 - rng.choice([-1, R(1, 2)]) * Y0**2 * sp.exp(t), 0, rng.choice([R(1, 2), 1])
+    if family == "bernoulli":
+        b = rng.choice([1, -1, R(1, 2), 2])
+        choice = rng.choice(["logistic", "over-t", "cubic"])
+        if choice == "logistic":
+            return Y1 + k * Y0 - b * Y0**2, 0, rng.choice([R(1, 2), 1, 2])
+        if choice == "over-t":
+            return Y1 + Y0 / t - b * Y0**2, 1, rng.choice([R(1, 2), 1, -1])
+        return Y1 - Y0 - b * t * Y0**3, 0, rng.choice([R(1, 2), 1])
+    # exact: M + N·y' = 0 with M = F_t, N = F_y.
+    d = rng.choice([0, 1, -1])
+    if rng.random() < 0.5:
+        potential = t**2 * Y0 + c * t + k * Y0**2 + d * t**3
+    else:
+        potential = t * Y0 + k * Y0**3 / 3 + c * t**2
+    m_part = sp.diff(potential, t)
+    n_part = sp.diff(potential, Y0)
+    while True:
+        y0 = rng.choice([1, 2, -1, 3])
+        if n_part.subs({t: 1, Y0: y0}) != 0:
+            return m_part + n_part * Y1, 1, y0
+
+
+def euler_cauchy(rng):
+    kind = rng.choice(["distinct", "distinct", "repeated", "complex"])
+    if kind == "distinct":
+        r1, r2 = rng.sample([-2, -1, 0, 1, 2, 3], 2)
+        total, product = r1 + r2, r1 * r2
+        roots = [r1, r2]
+    elif kind == "repeated":
+        r = rng.choice([-1, 1, 2, R(1, 2)])
+        total, product = 2 * r, r * r
+        roots = [r]
+    else:
+        alpha = rng.choice([0, R(-1, 2), 1])
+        beta = rng.choice([1, 2])
+        total, product = 2 * alpha, alpha**2 + beta**2
+        roots = []
+    # r(r − 1) + β r + γ = r² − (r1 + r2) r + r1 r2: β = 1 − (r1 + r2), γ = r1 r2.
+    beta_coefficient = 1 - total
+    forcing = 0
+    if rng.random() < 0.5:
+        m = rng.choice([m for m in (0, 1, 2, 3) if m not in roots])
+        forcing = small_rational(rng) * t**m
+    difference = t**2 * Y2 + beta_coefficient * t * Y1 + product * Y0 - forcing
+    return difference, 1, [rng.randint(-3, 3), rng.randint(-3, 3)]
+
+
+def ode_values(difference, t0, initial, order):
+    """y at t0 + offsets by mpmath's Taylor-series integrator, checked by a fine RK4 (run
+    first, in floats, so that a solution that blows up is replaced before mpmath meets it)."""
+    highest = Y1 if order == 1 else Y2
+    solved = sp.solve(sp.Eq(difference, 0), highest)
+    if len(solved) != 1:
+        raise ValueError("not solvable for the highest derivative")
+    right = sp.lambdify((t, Y0, Y1), solved[0], "mpmath")
+    right_float = sp.lambdify((t, Y0, Y1), solved[0], "math")
+
+    def derivative(u, state):
+        if order == 1:
+            return [right_float(u, state[0], 0)]
+        return [state[1], right_float(u, state[0], state[1])]
+
+    steps = 2000
+    h = float(ODE_OFFSETS[-1]) / steps
+    state = [float(v) for v in (initial if order == 2 else [initial])]
+    u = float(t0)
+    for _ in range(steps):
+        k1 = derivative(u, state)
+        k2 = derivative(u + h / 2, [s + h / 2 * k for s, k in zip(state, k1)])
+        k3 = derivative(u + h / 2, [s + h / 2 * k for s, k in zip(state, k2)])
+        k4 = derivative(u + h, [s + h * k for s, k in zip(state, k3)])
+        state = [s + h / 6 * (a + 2 * b + 2 * c + d) for s, a, b, c, d in zip(state, k1, k2, k3, k4)]
+        u += h
+        if not all(abs(s) < 1e4 for s in state) or not all(abs(k) < 1e3 for k in k1):
+            # Near a blow-up or a vertical tangent the Taylor integrator would crawl.
+            raise ValueError("the solution or its derivative grows too large")
+    if order == 1:
+        def field(u, y):
+            return right(u, y, 0)
+        start = mp.mpf(initial)
+    else:
+        def field(u, y):
+            return [y[1], right(u, y[0], y[1])]
+        start = [mp.mpf(v) for v in initial]
+    with mp.workdps(17):
+        solution = mp.odefun(field, t0, start)
+        values = []
+        for offset in ODE_OFFSETS:
+            value = solution(t0 + offset)
+            values.append(value if order == 1 else value[0])
+    if relative_difference(state[0], float(values[-1])) > 1e-8:
+        raise AssertionError("odefun and RK4 disagree for %s" % difference)
+    return values
+
+
+ODE_FAMILIES = ["linear", "separable", "bernoulli", "exact", "euler-cauchy"]
+
+
+def ode_class_case(rng, index):
+    family = ODE_FAMILIES[index % len(ODE_FAMILIES)]
+    while True:
+        if family == "euler-cauchy":
+            difference, t0, initial = euler_cauchy(rng)
+            order = 2
+        else:
+            difference, t0, initial = random_first_order(rng, family)
+            order = 1
+        try:
+            values = ode_values(difference, t0, initial, order)
+        except Exception:  # a draw whose solution misbehaves is replaced
+            continue
+        if all(abs(v) < 1e4 for v in values):
+            break
+    initial_list = [[0, to_input(initial)]] if order == 1 else [[j, to_input(v)] for j, v in enumerate(initial)]
+    return {
+        "name": "ode-%s-%03d" % (family, index),
+        "family": family,
+        "equation": ode_text(difference),
+        "point": to_input(t0),
+        "initial": initial_list,
+        "points": [[number(t0 + offset), number(value)] for offset, value in zip(ODE_OFFSETS, values)],
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# polynomial systems
+
+
+y_unknown = sp.Symbol("y")
+z_unknown = sp.Symbol("z")
+
+
+def polynomial_system_case(rng, index):
+    kind = rng.choice(["circle-line", "hyperbola", "conics", "product", "symmetric"])
+    unknowns = [x, y_unknown]
+    if kind == "circle-line":
+        a, b = rng.choice([(1, 1), (1, -1), (2, 1), (1, 3)])
+        px, py = rng.randint(-3, 3), rng.randint(-3, 3)
+        radius = rng.choice([px**2 + py**2, px**2 + py**2 + rng.randint(1, 4)])
+        equations = [x**2 + y_unknown**2 - radius, a * x + b * y_unknown - (a * px + b * py)]
+    elif kind == "hyperbola":
+        p, q = rng.randint(-6, 6), rng.randint(-5, 5)
+        equations = [x * y_unknown - p, x + y_unknown - q]
+    elif kind == "conics":
+        r1, r2 = rng.randint(1, 9), rng.randint(-3, 3)
+        equations = [x**2 + y_unknown**2 - r1, x**2 - y_unknown - r2]
+    elif kind == "product":
+        a, b, c = rng.randint(-3, 3), rng.randint(-3, 3), rng.randint(-4, 4)
+        equations = [sp.expand((x - a) * (y_unknown - b)), x + y_unknown - c]
+    else:
+        roots = [rng.randint(-3, 3) for _ in range(3)]
+        unknowns = [x, y_unknown, z_unknown]
+        e1 = sum(roots)
+        e2 = roots[0] * roots[1] + roots[1] * roots[2] + roots[0] * roots[2]
+        e3 = roots[0] * roots[1] * roots[2]
+        equations = [
+            x + y_unknown + z_unknown - e1,
+            x * y_unknown + y_unknown * z_unknown + x * z_unknown - e2,
+            x * y_unknown * z_unknown - e3,
+        ]
+    found = sp.solve(equations, unknowns, dict=True)
+    real_solutions = []
+    for solution in found:
+        values = [sp.N(solution[u], 30) for u in unknowns]
+        if any(abs(sp.im(v)) > 1e-25 for v in values):
+            continue
+        numeric = [mp.mpf(sp.re(v)) for v in values]
+        # Substitution checks SymPy's solution.
+        for equation in equations:
+            residual = sp.lambdify(unknowns, equation, "mpmath")(*numeric)
+            if abs(residual) > mp.mpf(10) ** -20:
+                raise AssertionError("SymPy's solution %s does not solve %s" % (solution, equations))
+        real_solutions.append([number(v) for v in numeric])
+    real_solutions.sort()
+    return {
+        "name": "polysystem-%03d" % index,
+        "equations": [to_input(e) + " = 0" for e in equations],
+        "unknowns": [str(u) for u in unknowns],
+        "solutions": real_solutions,
+    }
+
+
+# ---------------------------------------------------------------------------------------------
 
 
 CLASSES = {
@@ -944,6 +1371,34 @@ CLASSES = {
         "taylor: 'input' in x, 'point' a, 'order' n (the terms of degree below n, MATLAB's "
         "meaning); 'points' are [x, the Taylor polynomial at x] from mpmath's numeric "
         "derivatives (checked against SymPy's exact derivatives), order + 1 of them.",
+    ),
+    "fourier": (
+        fourier_case,
+        1410,
+        "fourier: 'input' f(x), sums of c*exp(-a*abs(x - x0))(*cos), causal and anticausal "
+        "exponential polynomials cut by heaviside, pulses, Gaussians and Dirac deltas; 'points' "
+        "are [w, Re F(w), Im F(w)] with F(w) the integral of f(x) e^(-i w x) dx by "
+        "Gauss-Legendre quadrature in pieces of length 1 on [-64, 64], 30 nodes checked by 20.",
+    ),
+    "ifourier": (
+        ifourier_case,
+        1411,
+        "ifourier: 'real' and 'imaginary' parts of F(w), transforms of causal, anticausal "
+        "and two-sided exponential polynomials (SymPy, exact) and Gaussians; 'points' are "
+        "[x, f(x)], the pair checked by quadrature of the forward transform at w = 1.1.",
+    ),
+    "ode_classes": (
+        ode_class_case,
+        1412,
+        "ode_classes: 'equation' for y(t) of a 'family' (first-order linear with variable "
+        "coefficients, separable, Bernoulli, exact; Euler-Cauchy), initial values at 'point'; "
+        "'points' are [t, y(t)] by mpmath's Taylor-series integrator, checked by RK4.",
+    ),
+    "polynomial_system": (
+        polynomial_system_case,
+        1413,
+        "polynomial_system: 'equations' (each = 0) in 'unknowns'; 'solutions' are every "
+        "real solution (SymPy's solve, to 30 digits, checked by substitution in mpmath).",
     ),
 }
 

@@ -178,11 +178,13 @@ fn inverse_rational(transform: Parts, w: Expr, t: Expr) -> Result<Expr, FourierE
             impulse = impulse + term;
             continue;
         }
-        let denominator =
-            crate::rational_function::denom(term).map_err(|error| fail(error.to_string()))?;
-        let bases: Vec<Expr> = factors_of(denominator)
+        // The pole factors are the bases with negative exponents (a partial fraction keeps its
+        // power of one linear or quadratic factor).
+        let bases: Vec<Expr> = factors_of(term)
             .into_iter()
-            .filter(|(base, _)| base.has(s))
+            .filter(|(base, exponent)| {
+                base.has(s) && exponent.as_i64().is_some_and(|power| power < 0)
+            })
             .map(|(base, _)| base)
             .collect();
         let [base] = bases[..] else {

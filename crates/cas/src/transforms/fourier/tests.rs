@@ -200,3 +200,14 @@ fn the_checks_reject_a_wrong_transform() {
         Err(FourierError::Unverified { .. })
     ));
 }
+
+#[test]
+fn a_repeated_complex_pole_pair_inverts() {
+    // t·e^{−t}·sin(t)·u(t) has the repeated poles −1 ± i; its transform, checked by quadrature,
+    // must invert back to it.
+    let (t, w) = symbols();
+    let signal = t * exp(-t) * sin(t) * heaviside(t);
+    let transform = fourier(signal, t, w).unwrap();
+    let back = ifourier(transform, w, t).unwrap();
+    assert_eq!(is_zero(back - signal), ZeroTest::Proved(true));
+}
