@@ -133,14 +133,8 @@ impl Resolved {
             }
             Element::Ground { .. } => {
                 let (a, b) = (to_page(self.points[0]), to_page(self.points[1]));
-                let _ = write!(
-                    out,
-                    "<g stroke=\"currentColor\" stroke-width=\"1.2\"><line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke-width=\"2\"/>",
-                    num(a[0]),
-                    num(a[1]),
-                    num(b[0]),
-                    num(b[1])
-                );
+                out.push_str("<g stroke=\"currentColor\" stroke-width=\"1.2\">");
+                write_line(out, a, b, " stroke-width=\"2\"");
                 let length = distance(a, b);
                 let n_hatches = (length / 12.0).floor() as usize;
                 for index in 0..=n_hatches {
