@@ -59,8 +59,8 @@ use expression::{
 };
 use matrix::state_space;
 use simplification::{
-    kernels, partial_fractions, polynomial_parts, rational_function, rewrite, simplify, transform,
-    trig,
+    kernels, partial_fractions, polynomial_parts, rational_function, rewrite, shortest_form,
+    simplify, transform, trig,
 };
 use solve::{dsolve, vector_field};
 use transforms::{fourier, laplace, ztransform};
@@ -145,6 +145,7 @@ pub use crate::integrate::{
 pub use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
 pub use crate::partial_fractions::{PartialFractionError, partfrac};
 pub use crate::rational_function::{cancel, denom, factor, numer, numer_denom, together};
+pub use crate::shortest_form::{operation_count, shortest_form};
 pub use crate::simplify::{
     MAX_AUTOMATIC_FACTOR_DEGREE, MAX_EXPANSION_GROWTH, MAX_GROWTH_RATIO, SIMPLIFY_TERM_BUDGET,
     ZeroTest, expression_size, is_zero, prove_equal, simplify,

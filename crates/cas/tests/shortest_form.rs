@@ -10,8 +10,9 @@
 //! `count_ops` of the result as parsed (`printed_ops`) and of `simplify()` of it
 //! (`simplified_ops`).
 //!
-//! The measure is [`operation_count`], SymPy's `count_ops` rule written once on symlab's tree.
-//! It is checked by hand on a few trees and against SymPy's `printed_ops` on every entry.
+//! The measure is the engine's [`operation_count`], SymPy's `count_ops` rule written once on
+//! symlab's tree (the measure `shortest_form` minimises). It is checked here by hand on a few
+//! trees and against SymPy's `printed_ops` on every entry.
 //!
 //! The goal is symlab's count ≤ SymPy's simplified count on at least 95 % of the entries and
 //! never more than 1.5 times it. Where the engine is not there yet, the test reports the
@@ -22,216 +23,22 @@ use std::collections::HashMap;
 
 use serde_json::{Value, json};
 use symlab_cas::{
-    Expr, FunctionKind, OdeCheck, Parsed, Rational, View, cos, diff, dsolve,
-    dsolve_with_initial_values, eq, exp, factor, func, func_derivative, ilaplace, in_open,
-    integrate, laplace, log, parse_with, positive, print_input, print_plain, rat, simplify, sin,
-    sym, syms, time, together,
+    Expr, OdeCheck, Parsed, cos, diff, dsolve, dsolve_with_initial_values, eq, exp, factor, func,
+    func_derivative, ilaplace, in_open, integrate, laplace, log, operation_count, parse_with,
+    positive, print_input, print_plain, rat, simplify, sin, sym, syms, time, together,
 };
 
 /// How many entries have a count at most SymPy's today (the goal is 95 % of the corpus).
-const MINIMUM_ENTRIES_AT_MOST_SYMPY: usize = 71;
+const MINIMUM_ENTRIES_AT_MOST_SYMPY: usize = 94;
 
 /// The largest symlab count / SymPy count over the corpus today (the goal is 1.5).
-const MAXIMUM_RATIO: f64 = 47.0 / 15.0;
+const MAXIMUM_RATIO: f64 = 6.0 / 2.0;
 
 const CORPUS_PATH: &str = "tests/reference/shortest_form_corpus.json";
 const CORPUS: &str = include_str!("reference/shortest_form_corpus.json");
 const REFERENCE: &str = include_str!("reference/shortest_form_reference.json");
 const LAPLACE_PAIRS: &str = include_str!("reference/laplace_pairs.json");
 const ODES: &str = include_str!("reference/odes.json");
-
-/// SymPy's `count_ops` (non-visual) on symlab's tree.
-///
-/// The rule: a rational number costs one for a minus sign and one for a denominator; a symbol
-/// or a float costs nothing; a function (including `exp`, `abs`, an undefined function) costs
-/// one plus its arguments (`heaviside` one more, for SymPy's second argument 1/2), a derivative of an undefined function one more; a power costs one
-/// plus base and exponent, except `b^(−1)`, which costs one (a division) plus `b`. A sum of `n`
-/// terms costs `n − 1` (each `+` or `−`), one more if every term is negative, plus each term
-/// without its sign; a term `±b^k` is a power, a term `c·b^k` with `|c| ≠ 1` a product. A product costs one for a negative coefficient; then it is split, as
-/// SymPy's `fraction` does, into a numerator and a denominator (the factors of negative
-/// exponent, `exp` of a negative argument, the rational coefficient's denominator): a
-/// denominator costs one (the division) plus the numerator and the denominator, each as a
-/// product, a bare integer costing nothing; without a denominator, `k` factors (the
-/// coefficient counted as one if it is not 1) cost `k − 1` plus each factor.
-pub fn operation_count(value: Expr) -> usize {
-    match value.view() {
-        View::Number(number) => number_count(number.as_exact()),
-        View::Symbol(_) => 0,
-        View::Applied {
-            derivative_order,
-            argument,
-            ..
-        } => 1 + usize::from(derivative_order > 0) + operation_count(argument),
-        // SymPy's Heaviside carries its value at zero, 1/2, as a second argument: a division.
-        View::Function {
-            kind: FunctionKind::Heaviside,
-            args,
-        } => 2 + operation_count(args[0]),
-        View::Function { args, .. } => {
-            1 + args.iter().map(|&arg| operation_count(arg)).sum::<usize>()
-        }
-        View::Pow { base, exponent } => power_count(base, exponent),
-        View::Mul {
-            coefficient,
-            factors,
-        } => {
-            let pairs: Vec<(Expr, Expr)> = factors
-                .iter()
-                .map(|pair| (pair.rest, pair.coefficient))
-                .collect();
-            product_count(coefficient.as_exact(), coefficient.is_negative(), &pairs)
-        }
-        View::Add { constant, terms } => {
-            // Each argument of the sum as (is negative, count without its sign).
-            let mut arguments: Vec<(bool, usize)> = Vec::new();
-            if !constant.is_exact_zero() {
-                let magnitude = constant.as_exact().map(|r| r.abs());
-                arguments.push((constant.is_negative(), number_count(magnitude.as_ref())));
-            }
-            for term in terms {
-                arguments.push(term_count(term.rest, term.coefficient));
-            }
-            let all_negative = arguments.iter().all(|(negative, _)| *negative);
-            arguments.len().saturating_sub(1)
-                + usize::from(all_negative)
-                + arguments.iter().map(|(_, count)| count).sum::<usize>()
-        }
-    }
-}
-
-fn number_count(rational: Option<&Rational>) -> usize {
-    rational.map_or(0, |rational| {
-        usize::from(rational.is_negative()) + usize::from(!rational.is_integer())
-    })
-}
-
-fn power_count(base: Expr, exponent: Expr) -> usize {
-    if is_minus_one(exponent) {
-        1 + operation_count(base)
-    } else {
-        1 + operation_count(base) + operation_count(exponent)
-    }
-}
-
-fn is_minus_one(value: Expr) -> bool {
-    matches!(value.view(), View::Number(number) if number.as_i64() == Some(-1))
-}
-
-fn is_one(value: Expr) -> bool {
-    matches!(value.view(), View::Number(number) if number.is_exact_one())
-}
-
-/// A term `coefficient · rest` of a sum: whether it is negative, and its count without the sign.
-fn term_count(rest: Expr, coefficient: Expr) -> (bool, usize) {
-    let View::Number(number) = coefficient.view() else {
-        return (
-            false,
-            operation_count(rest) + 1 + operation_count(coefficient),
-        );
-    };
-    let magnitude_one = number
-        .as_exact()
-        .is_some_and(|r| r.abs() == Rational::from(1));
-    let pairs: Vec<(Expr, Expr)> = match rest.view() {
-        // SymPy keeps `b^k` with the coefficient ±1 a power, otherwise a factor of a product.
-        View::Pow { base, exponent } if magnitude_one => {
-            return (number.is_negative(), power_count(base, exponent));
-        }
-        View::Pow { base, exponent } => vec![(base, exponent)],
-        View::Mul {
-            coefficient: inner,
-            factors,
-        } if inner.is_exact_one() => factors
-            .iter()
-            .map(|pair| (pair.rest, pair.coefficient))
-            .collect(),
-        _ => vec![(rest, Expr::from(1))],
-    };
-    (
-        number.is_negative(),
-        product_count(number.as_exact(), false, &pairs),
-    )
-}
-
-/// Whether an exponent (or the argument of `exp`) carries a minus sign in SymPy's sense: a
-/// negative number or a product with a negative coefficient.
-fn has_minus_sign(value: Expr) -> bool {
-    match value.view() {
-        View::Number(number) => number.is_negative(),
-        View::Mul { coefficient, .. } => coefficient.is_negative(),
-        _ => false,
-    }
-}
-
-/// One factor `base^exponent` of a product; `flip` counts it as a factor of the denominator,
-/// with the sign of its exponent (or of its `exp` argument) removed.
-fn factor_count(base: Expr, exponent: Expr, flip: bool) -> usize {
-    if !flip {
-        return if is_one(exponent) {
-            operation_count(base)
-        } else {
-            power_count(base, exponent)
-        };
-    }
-    if let View::Function {
-        kind: FunctionKind::Exp,
-        args,
-    } = base.view()
-        && is_one(exponent)
-    {
-        return 1 + operation_count(-args[0]);
-    }
-    let positive = -exponent;
-    if is_one(positive) {
-        operation_count(base)
-    } else {
-        1 + operation_count(base) + operation_count(positive)
-    }
-}
-
-/// A product of a coefficient and factors; `negative` is the coefficient's sign, which costs
-/// one (the coefficient's magnitude is what is split into numerator and denominator).
-fn product_count(
-    coefficient: Option<&Rational>,
-    negative: bool,
-    factors: &[(Expr, Expr)],
-) -> usize {
-    let magnitude = coefficient.map(|r| r.abs());
-    let numerator_integer = magnitude
-        .as_ref()
-        .is_some_and(|r| r.numer().to_string() != "1");
-    let denominator_integer = magnitude.as_ref().is_some_and(|r| !r.is_integer());
-    let in_denominator = |(base, exponent): &(Expr, Expr)| -> bool {
-        if is_one(*exponent) {
-            matches!(
-                base.view(),
-                View::Function { kind: FunctionKind::Exp, args } if has_minus_sign(args[0])
-            )
-        } else {
-            has_minus_sign(*exponent)
-        }
-    };
-    let numerator: Vec<usize> = factors
-        .iter()
-        .filter(|factor| !in_denominator(factor))
-        .map(|(base, exponent)| factor_count(*base, *exponent, false))
-        .collect();
-    let denominator: Vec<usize> = factors
-        .iter()
-        .filter(|factor| in_denominator(factor))
-        .map(|(base, exponent)| factor_count(*base, *exponent, true))
-        .collect();
-    // A product of counted factors, with one more argument for an integer other than 1.
-    let product = |counts: &[usize], integer: bool| -> usize {
-        let arguments = counts.len() + usize::from(integer);
-        arguments.saturating_sub(1) + counts.iter().sum::<usize>()
-    };
-    let sign = usize::from(negative);
-    if denominator.is_empty() && !denominator_integer {
-        return sign + product(&numerator, numerator_integer);
-    }
-    sign + 1 + product(&numerator, numerator_integer) + product(&denominator, denominator_integer)
-}
 
 /// One corpus entry computed now: its name, where it comes from, its parameters and its value.
 struct Entry {
@@ -495,6 +302,16 @@ fn operation_count_follows_sympy_count_ops_by_hand() {
     // 1 − cos(x)²: subtraction, cos, power; sin(x)² is two.
     assert_eq!(operation_count(parsed("1 - cos(x)^2")), 3);
     assert_eq!(operation_count(parsed("sin(x)^2")), 2);
+    // SymPy's fraction() rebuilds the numerator 2·(3s² − 1) as 6s² − 2 (subtraction,
+    // multiplication, power), then the division and (s² + 1)³ (power, addition, power).
+    assert_eq!(operation_count(parsed("2*(3*s^2 - 1)/(s^2 + 1)^3")), 7);
+    // e^(−T·a − T·s) has more negative terms than positive ones, so it is the denominator
+    // e^(T·a + T·s) (exp, addition, two multiplications), times s + a: the division, one
+    // multiplication, the addition.
+    assert_eq!(operation_count(parsed("exp(-T*a - T*s)/(s + a)")), 7);
+    // e^(−T·(a + s)): exp, the product T·(a + s) and its sum; the division, the multiplication
+    // and s + a.
+    assert_eq!(operation_count(parsed("exp(-T*(a + s))/(s + a)")), 6);
 }
 
 /// One measured entry: name, symlab's count, SymPy's count of the parsed result and of its

@@ -10,6 +10,7 @@ pub(crate) mod partial_fractions;
 pub(crate) mod polynomial_parts;
 pub(crate) mod rational_function;
 pub(crate) mod rewrite;
+pub(crate) mod shortest_form;
 pub(crate) mod simplify;
 pub(crate) mod transform;
 pub(crate) mod trig;

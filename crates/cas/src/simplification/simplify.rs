@@ -59,6 +59,10 @@
 //!    would exceed [`SIMPLIFY_TERM_BUDGET`] terms is skipped (if that is
 //!    candidate A, the input after step 1 is returned).
 //!
+//! [`shortest_form`](crate::shortest_form::shortest_form) chooses among the
+//! same candidates plus candidate H, the best one with its numerator's terms
+//! grouped by their functions (`shortest_form.rs`), by operation count.
+//!
 //! Sources: the candidate-and-measure strategy and the growth ratio follow
 //! SymPy's `simplify`; the rewriting of products of sines and cosines by
 //! trial application of identities, kept when shorter, follows the spirit of
@@ -83,6 +87,7 @@ use crate::canonical;
 use crate::expr::{Expr, FunctionKind, Node, View};
 use crate::kernels::{KernelRing, PolyFraction, SimplifyError, reduce_root_powers};
 use crate::rational_function::{KernelPartsNormaliser, factorisation_to_expr};
+use crate::shortest_form::function_grouped_candidates;
 use crate::sign::{SignOutcome, is_real, sign_of};
 use crate::spot_check::SpotCheck;
 use crate::trig::{
@@ -456,15 +461,50 @@ impl KernelPartsNormaliser for Simplifier {
     }
 }
 
-/// Steps 2–8 for an expression whose parts are already simplified.
+/// Steps 2–9 for an expression whose parts are already simplified.
 fn best_form(inner: Expr) -> Result<Expr, SimplifyError> {
+    let candidates = match candidate_forms(inner, false)? {
+        Forms::Settled(value) => return Ok(value),
+        Forms::Candidates(candidates) => candidates,
+    };
+    let best = shortest(&candidates);
+    let input_size = expression_size(inner);
+    if best.size as f64 > MAX_GROWTH_RATIO * input_size as f64 {
+        return Ok(inner);
+    }
+    Ok(best.value)
+}
+
+/// What steps 2–8 find: a number or the input itself (step 2, or over the budget), or the
+/// candidates to choose from.
+enum Forms {
+    Settled(Expr),
+    Candidates(Vec<Candidate>),
+}
+
+/// `value` after step 1 and every candidate of steps 2–8 for it, candidate H included (in
+/// the order of the steps): the forms [`crate::shortest_form::shortest_form`] chooses from.
+pub(crate) fn simplify_candidates(value: Expr) -> Result<Vec<Expr>, SimplifyError> {
+    let inner = Simplifier::default().normalise_kernels(value)?;
+    let mut forms = vec![inner];
+    match candidate_forms(inner, true)? {
+        Forms::Settled(settled) => forms.push(settled),
+        Forms::Candidates(candidates) => {
+            forms.extend(candidates.iter().map(|candidate| candidate.value));
+        }
+    }
+    Ok(forms)
+}
+
+/// Steps 2–8 without the final choice; candidate H (for `shortest_form`) if `grouped`.
+fn candidate_forms(inner: Expr, grouped: bool) -> Result<Forms, SimplifyError> {
     if let Ok(normal_form) = zero_normal_form(inner)
         && normal_form.is_number()
     {
-        return Ok(normal_form);
+        return Ok(Forms::Settled(normal_form));
     }
     let Some((ring, fraction)) = within_budget(top_level_fraction(inner))? else {
-        return Ok(inner);
+        return Ok(Forms::Settled(inner));
     };
     let normal_form = Candidate::new(ring.fraction_to_expr(&fraction)?);
     let mut candidates = vec![normal_form];
@@ -495,11 +535,10 @@ fn best_form(inner: Expr) -> Result<Expr, SimplifyError> {
         candidates.extend(collected);
     }
     let best = shortest(&candidates);
-    let input_size = expression_size(inner);
-    if best.size as f64 > MAX_GROWTH_RATIO * input_size as f64 {
-        return Ok(inner);
+    if grouped && let Some(grouped) = within_budget(function_grouped_candidates(best.value))? {
+        candidates.extend(grouped.into_iter().map(Candidate::new));
     }
-    Ok(best.value)
+    Ok(Forms::Candidates(candidates))
 }
 
 /// Step 6: candidates D and E from the base-angle rewrite; E (the costly

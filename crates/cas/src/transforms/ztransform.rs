@@ -110,7 +110,9 @@ pub fn iztrans(image: Expr, z: Expr, n: Expr) -> Result<Expr, ZTransformError> {
     let t = crate::assume::sym("t_iztrans").assume(crate::assume::positive());
     let divided = image.try_div(z).map_err(|error| fail(error.to_string()))?;
     let time_function =
-        crate::laplace::ilaplace(divided, z, t).map_err(|error| fail(error.to_string()))?;
+        // The terms c·tᵏ·e^{at} are read one by one, so the form as computed is wanted.
+        crate::laplace::ilaplace_as_computed(divided, z, t)
+            .map_err(|error| fail(error.to_string()))?;
     let expanded = time_function
         .expand()
         .map_err(|error| fail(error.to_string()))?;

@@ -28,7 +28,9 @@
 //! **Invariant:** a returned solution has been substituted back into the equation and its
 //! initial values; the [`OdeCheck`] says whether the residuals were proved zero by normal form
 //! or only found zero numerically at sample points, and a solution that fails is
-//! [`DsolveError::Unverified`], never returned.
+//! [`DsolveError::Unverified`], never returned. The solution is returned in its shortest form
+//! (`shortest_form.rs`) when that form passes the same check (exactly, if the computed form
+//! does).
 
 mod classified;
 #[cfg(test)]
@@ -642,8 +644,10 @@ impl Prepared {
             solution = combine_all(&constant_values)? + particular;
             remaining_constants.retain(|constant| solution.has(*constant));
         }
-        let check = check_by_substitution(operator, solution, t)?;
-        let check = check_initial_values(check, solution, t, initial)?;
+        let (solution, check) = checked_in_shortest_form(solution, |candidate| {
+            let check = check_by_substitution(operator, candidate, t)?;
+            check_initial_values(check, candidate, t, initial)
+        })?;
         let stability = stability_of(&characteristic_roots.roots);
         Ok(OdeSolution {
             equation: self.equation,
@@ -658,6 +662,34 @@ impl Prepared {
             check,
             function: self.function,
         })
+    }
+}
+
+/// `computed` in its [`shortest_form`](crate::shortest_form::shortest_form) with the check
+/// `check` gives it; the computed form with its own check if the shorter form cannot be found
+/// or does not pass.
+fn checked_in_shortest_form(
+    computed: Expr,
+    check: impl Fn(Expr) -> Result<OdeCheck, DsolveError>,
+) -> Result<(Expr, OdeCheck), DsolveError> {
+    let Ok(shorter) = crate::shortest_form::shortest_form(computed) else {
+        return Ok((computed, check(computed)?));
+    };
+    let shorter_check = if shorter == computed {
+        None
+    } else {
+        check(shorter)
+            .ok()
+            .filter(|passed| !matches!(passed, OdeCheck::Failed { .. }))
+    };
+    match shorter_check {
+        Some(OdeCheck::Proved) => Ok((shorter, OdeCheck::Proved)),
+        // Numeric evidence for the shorter form: the computed form is kept if it is proved.
+        Some(numeric) => match check(computed)? {
+            OdeCheck::Proved => Ok((computed, OdeCheck::Proved)),
+            _ => Ok((shorter, numeric)),
+        },
+        None => Ok((computed, check(computed)?)),
     }
 }
 

@@ -20,7 +20,10 @@
 //! check their result before returning it (`ilaplace`: L{f} − F = 0; `laplace`: L⁻¹{F} − f = 0,
 //! and the derivative rule on a test function); a result that fails is
 //! [`LaplaceError::Unverified`]. Internal recursion calls the unchecked `*_unverified`
-//! functions, which the outer check covers.
+//! functions, which the outer check covers. The public directions return their result in its
+//! shortest form (`shortest_form.rs`; the image of each term, or of the terms of one delay,
+//! on its own) and check that form; if it fails the check, or passes only numerically where
+//! the computed form passes exactly, the computed form is returned.
 
 mod denominator;
 pub(crate) mod terms;
@@ -139,12 +142,19 @@ pub fn laplace_verified(f: Expr, t: Expr, s: Expr) -> Result<Verified<Expr>, Lap
     let plain = crate::ops::try_sum(&plain)?;
     let with_unknowns = crate::ops::try_sum(&with_unknowns)?;
     let plain_image = laplace_unverified(plain, t, s)?;
+    let mut check = None;
+    let plain_image = if !plain.is_zero() || with_unknowns.is_zero() {
+        let shorter = shortest_image(plain, t, s).unwrap_or(plain_image);
+        let checked = checked_preferring(plain_image, shorter, |image| {
+            check_forward_transform(plain, image, t, s)
+        })?;
+        check = Some(checked.check);
+        checked.value
+    } else {
+        plain_image
+    };
     let unknowns_image = laplace_unverified(with_unknowns, t, s)?;
     let value = crate::ops::try_sum(&[plain_image, unknowns_image])?;
-    let mut check = None;
-    if !plain.is_zero() || with_unknowns.is_zero() {
-        check = Some(check_forward_transform(plain, plain_image, t, s)?);
-    }
     if !with_unknowns.is_zero() {
         let rule = check_derivative_rule(with_unknowns, unknowns_image, t, s)?;
         check = Some(match check {
@@ -354,19 +364,29 @@ fn laplace_term(term: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
     };
     let classified = classify(term, t).ok_or_else(outside)?;
     let shifted = s - classified.rate;
-    let base = match classified.oscillation {
-        Oscillation::None => {
-            let factorial = Expr::from(factorial(classified.power));
-            return Ok(
-                classified.coefficient * factorial / shifted.pow(classified.power as i32 + 1)
-            );
-        }
-        Oscillation::Cos(frequency) => shifted / (shifted.pow(2) + frequency.pow(2)),
-        Oscillation::Sin(frequency) => frequency / (shifted.pow(2) + frequency.pow(2)),
+    if classified.oscillation == Oscillation::None {
+        let factorial = Expr::from(factorial(classified.power));
+        return Ok(classified.coefficient * factorial / shifted.pow(classified.power as i32 + 1));
+    }
+    // By the frequency shift L{e^{at} g(t)}(s) = G(s − a), the image of tⁿ cos/sin(bt) is
+    // differentiated in its own variable u and brought to its shortest form there, then u is
+    // replaced by s − a: ((s + a)² − ω²)/((s + a)² + ω²)² keeps s + a as one unit.
+    let unshifted = if classified.power == 0 {
+        shifted
+    } else {
+        sym("laplace_unshifted_variable")
     };
-    let mut transform = base;
-    for _ in 0..classified.power {
-        transform = -diff(transform, s)?;
+    let mut transform = match classified.oscillation {
+        Oscillation::Cos(frequency) => unshifted / (unshifted.pow(2) + frequency.pow(2)),
+        Oscillation::Sin(frequency) => frequency / (unshifted.pow(2) + frequency.pow(2)),
+        Oscillation::None => unreachable!("handled above"),
+    };
+    if classified.power > 0 {
+        for _ in 0..classified.power {
+            transform = -diff(transform, unshifted)?;
+        }
+        let shortest = crate::shortest_form::shortest_form(transform).unwrap_or(transform);
+        transform = shortest.subs(unshifted, shifted)?;
     }
     Ok(classified.coefficient * transform)
 }
@@ -579,9 +599,71 @@ pub fn ilaplace(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
 /// assert_eq!(back.check.to_string(), "checked: L{f} − F simplifies to 0");
 /// ```
 pub fn ilaplace_verified(image: Expr, s: Expr, t: Expr) -> Result<Verified<Expr>, LaplaceError> {
-    let value = ilaplace_unverified(image, s, t)?;
-    let check = check_inverse_transform(image, value, s, t)?;
-    Ok(Verified { value, check })
+    let computed = ilaplace_unverified(image, s, t)?;
+    let shorter = crate::shortest_form::shortest_form(computed).unwrap_or(computed);
+    checked_preferring(computed, shorter, |value| {
+        check_inverse_transform(image, value, s, t)
+    })
+}
+
+/// The inverse transform as computed (not brought to its shortest form), checked like
+/// [`ilaplace`]: for callers that read the result term by term.
+pub(crate) fn ilaplace_as_computed(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
+    let computed = ilaplace_unverified(image, s, t)?;
+    check_inverse_transform(image, computed, s, t)?;
+    Ok(computed)
+}
+
+/// The image of `f` (without unknown functions) in a short form: the terms of `f` delayed by
+/// one heaviside(t − T) transformed together, every other term alone, and each image in its
+/// [`shortest_form`](crate::shortest_form::shortest_form). The images of different terms are
+/// not brought over one denominator: that is rarely shorter, and costly for long sums.
+fn shortest_image(f: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
+    let mut groups: Vec<(Option<Expr>, Vec<Expr>)> = Vec::new();
+    for term in terms_of(f) {
+        let delay = factors_of(term).into_iter().find_map(|(base, _)| {
+            matches!(base.view(), View::Function { kind: FunctionKind::Heaviside, args } if args[0].has(t))
+                .then_some(base)
+        });
+        match groups
+            .iter_mut()
+            .find(|(known, _)| delay.is_some() && *known == delay)
+        {
+            Some((_, members)) => members.push(term),
+            None => groups.push((delay, vec![term])),
+        }
+    }
+    let mut images = Vec::with_capacity(groups.len());
+    for (_, members) in groups {
+        let image = laplace_unverified(crate::ops::try_sum(&members)?, t, s)?;
+        images.push(crate::shortest_form::shortest_form(image).unwrap_or(image));
+    }
+    Ok(crate::ops::try_sum(&images)?)
+}
+
+/// `shorter` (an equal form of `computed`) with the check `check` passed on it, unless it
+/// does not pass or passes only numerically where `computed` passes exactly: then `computed`
+/// with its own check.
+fn checked_preferring(
+    computed: Expr,
+    shorter: Expr,
+    check: impl Fn(Expr) -> Result<Check, LaplaceError>,
+) -> Result<Verified<Expr>, LaplaceError> {
+    let verified = |value: Expr, check: Check| Verified { value, check };
+    let shorter_check = if shorter == computed {
+        None
+    } else {
+        check(shorter).ok()
+    };
+    match shorter_check {
+        Some(passed @ Check::Exact { .. }) => Ok(verified(shorter, passed)),
+        // Numeric evidence for the shorter form: the computed form is kept if it is exact.
+        Some(numeric) => match check(computed)? {
+            exact @ Check::Exact { .. } => Ok(verified(computed, exact)),
+            _ => Ok(verified(shorter, numeric)),
+        },
+        None => Ok(verified(computed, check(computed)?)),
+    }
 }
 
 /// Confirms that `f` is the inverse transform of `image`: L{f} − image = 0.
@@ -655,23 +737,26 @@ fn ilaplace_term(term: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
     // A delay e^{−Ts}: the inverse of the rest, shifted and switched on at T. A factor
     // e^{c} without s is a constant of the term, not a delay. A bare e^{−Ts} is a delay of
     // the constant 1, whose inverse is δ(t − T).
-    let factors = match term.view() {
-        View::Mul { .. } => term.children(),
-        _ => vec![term],
-    };
-    for factor in factors {
+    // A power e^{(…)k} counts as the exponential e^{k(…)}.
+    for (base, power) in factors_of(term) {
         if let View::Function {
             kind: FunctionKind::Exp,
             args,
-        } = factor.view()
+        } = base.view()
             && args[0].has(s)
         {
-            let exponent = args[0].expand()?;
-            let shift = (-exponent.coeff(s, 1)?).expand()?;
-            if (exponent + shift * s).expand()?.has(s) || shift.has(s) {
+            if power.as_i64().is_none() {
                 return Err(not_rational());
             }
-            let rest = (term / factor).expand()?;
+            let factor = base.pow(power);
+            let exponent = (power * args[0]).expand()?;
+            let shift = (-exponent.coeff(s, 1)?).expand()?;
+            let constant_part = (exponent + shift * s).expand()?;
+            if constant_part.has(s) || shift.has(s) {
+                return Err(not_rational());
+            }
+            // e^{c − Ts} = e^{c}·e^{−Ts}: the factor e^{c} stays with the rest.
+            let rest = (term / factor * exp(constant_part)).expand()?;
             let shifted = ilaplace_unverified(rest, s, t)?.subs(t, t - shift)?;
             // An impulse δ(t − T) is already zero before T; every other term is switched on
             // at T.

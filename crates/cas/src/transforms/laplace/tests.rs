@@ -278,7 +278,7 @@ fn a_repeated_complex_pair_with_a_real_pole() {
 fn a_constant_exponential_factor_is_kept_beside_a_delay() {
     // Regression: e^{−aT} was taken for a delay of 0 and dropped. L{H(t − T)e^{−at}} =
     // e^{−Ts}L{e^{−a(t + T)}} = e^{−aT}e^{−Ts}/(s + a), whose inverse is H(t − T)e^{−at};
-    // and L⁻¹{e^{−2}/(s + 1)} = e^{−2}e^{−t}.
+    // and L⁻¹{e^{−2}/(s + 1)} = e^{−2}e^{−t}, printed in its shorter form e^{−t−2}.
     let t = time();
     let (a, delay) = (sym("a").assume(positive()), sym("T").assume(positive()));
     let image = exp(-a * delay) * exp(-delay * s()) / (s() + a);
@@ -289,7 +289,7 @@ fn a_constant_exponential_factor_is_kept_beside_a_delay() {
         back.to_plain()
     );
     let back = ilaplace(exp(Expr::from(-2)) / (s() + 1), s(), t).unwrap();
-    assert_eq!(back, exp(Expr::from(-2)) * exp(-t));
+    assert_eq!(back, exp(-t - 2));
 }
 
 #[test]
