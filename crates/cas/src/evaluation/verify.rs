@@ -254,8 +254,9 @@ impl Mismatch {
 const MAX_NORMAL_FORM_SIZE: usize = 4000;
 
 /// Decides that `residual` (the relation of `method`) is zero: by expansion, then by the
-/// rational normal form (for residuals up to [`MAX_NORMAL_FORM_SIZE`] nodes), then by the
-/// numeric spot check at a dozen sample points.
+/// rational normal form (for residuals up to [`MAX_NORMAL_FORM_SIZE`] nodes; with the kernels
+/// as they are, then with the exponentials of one argument in one base), then by the numeric
+/// spot check at a dozen sample points.
 pub(crate) fn residual_vanishes(residual: Expr, method: CheckMethod) -> Result<Evidence, Mismatch> {
     let failed =
         |reason: String| Mismatch::new(format!("{} is not 0: {reason}", method.relation()));
@@ -276,6 +277,15 @@ pub(crate) fn residual_vanishes(residual: Expr, method: CheckMethod) -> Result<E
         }
         if let Some(value) = normal_form.as_rational() {
             return Err(failed(format!("it is the number {value}")));
+        }
+        // Exponentials of one argument as powers of one kernel (e^(3t) = (e^t)³), so that a
+        // result written with (e^t − 1)³ cancels against e^(3t): an identity over independent
+        // kernels stays one after this substitution, so nothing proved before is lost.
+        if let Ok(in_one_base) = crate::shortest_form::exponentials_in_one_base(expanded)
+            && in_one_base != expanded
+            && crate::rational_function::cancel(in_one_base).is_ok_and(|form| form.is_zero())
+        {
+            return Ok(Evidence::Exact);
         }
     }
     if let Some(kernel) = first_step_kernel(expanded) {

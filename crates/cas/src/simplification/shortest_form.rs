@@ -527,7 +527,7 @@ fn fewest_operations(options: &[Expr]) -> Expr {
 /// `value` with every `exp(k·u)` (k rational, `u` not a product with a numeric coefficient)
 /// written `exp(u/L)^(k·L)`, `L` the least common denominator of the `k` of one `u`: the
 /// exponentials of one `u` become powers of one kernel.
-fn exponentials_in_one_base(value: Expr) -> Result<Expr, SimplifyError> {
+pub(crate) fn exponentials_in_one_base(value: Expr) -> Result<Expr, SimplifyError> {
     let mut found: Vec<(Expr, Rational, Expr)> = Vec::new();
     let mut stack = vec![value];
     while let Some(current) = stack.pop() {
