@@ -23,9 +23,10 @@ use std::collections::HashMap;
 
 use serde_json::{Value, json};
 use symlab_cas::{
-    Expr, OdeCheck, Parsed, cos, diff, dsolve, dsolve_with_initial_values, eq, exp, factor, func,
-    func_derivative, ilaplace, in_open, integrate, laplace, log, operation_count, parse_with,
-    positive, print_input, print_plain, rat, simplify, sin, sym, syms, time, together,
+    Expr, OdeCheck, Parsed, ZeroTest, cos, diff, dsolve, dsolve_with_initial_values, eq, exp,
+    factor, func, func_derivative, ilaplace, in_open, integrate, laplace, log, operation_count,
+    parse_with, positive, print_input, print_plain, prove_equal, rat, shortest_form, simplify, sin,
+    sym, syms, time, together,
 };
 
 /// How many entries have a count at most SymPy's today (the goal is 95 % of the corpus).
@@ -418,4 +419,28 @@ fn results_are_as_short_as_sympy_simplify() {
         maximum <= MAXIMUM_RATIO + 1e-12,
         "the largest ratio {maximum} exceeds the bound {MAXIMUM_RATIO}"
     );
+}
+
+#[test]
+fn shortest_form_keeps_each_value_and_never_lengthens_it() {
+    // Every corpus result, once more through `shortest_form`: the form it returns has at most
+    // as many operations and is proved equal to the result by the normal form of `is_zero`.
+    for entry in all_entries() {
+        let shortest = shortest_form(entry.value).expect("shortest_form");
+        assert!(
+            operation_count(shortest) <= operation_count(entry.value),
+            "{}: {} is longer than {}",
+            entry.name,
+            print_plain(shortest),
+            print_plain(entry.value)
+        );
+        assert_eq!(
+            prove_equal(shortest, entry.value),
+            ZeroTest::Proved(true),
+            "{}: {} against {}",
+            entry.name,
+            print_plain(shortest),
+            print_plain(entry.value)
+        );
+    }
 }

@@ -482,3 +482,25 @@ fn impulses_and_late_steps_are_checked_by_their_coefficients() {
         crate::spot_check::SpotCheck::Undecided
     );
 }
+
+#[test]
+fn a_derivative_of_the_table_comes_out_over_one_denominator() {
+    // L{t·cos(bt)} = −d/ds s/(s² + b²) = (s² − b²)/(s² + b²)², here with b = 2.
+    let t = time();
+    assert_eq!(
+        laplace(t * cos(2 * t), t, s()).unwrap(),
+        (s().pow(2) - 4) / (s().pow(2) + 4).pow(2)
+    );
+    // With e^{−at} the frequency shift s → s + a keeps s + a as one unit:
+    // L{t·e^{−at}·cos(ωt)} = ((s + a)² − ω²)/((s + a)² + ω²)².
+    let (a, omega) = (sym("a").assume(positive()), sym("omega").assume(positive()));
+    let image = laplace(t * exp(-a * t) * cos(omega * t), t, s()).unwrap();
+    let shifted = s() + a;
+    let by_hand = (shifted.pow(2) - omega.pow(2)) / (shifted.pow(2) + omega.pow(2)).pow(2);
+    assert!(crate::is_zero(image - by_hand) == crate::ZeroTest::Proved(true));
+    assert!(
+        crate::operation_count(image) <= crate::operation_count(by_hand) + 1,
+        "{}",
+        image.to_plain()
+    );
+}
