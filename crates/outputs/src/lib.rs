@@ -22,6 +22,8 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod pdf_exchange;
+
 /// The ASCII record-separator character that starts every record line.
 pub const RECORD_MARKER: char = '\u{1e}';
 

@@ -5,9 +5,11 @@
 //! preprocessor's Typst calls), then every chapter in the order of `SUMMARY.md`, each starting
 //! on a new page.
 //!
-//! **Invariant:** every byte of the generated source belongs to the preamble or to exactly one
+//! **Invariants:** every byte of the generated source belongs to the preamble or to exactly one
 //! chapter, and [`TypstDocument`] remembers which, so a Typst diagnostic names the chapter it
-//! comes from.
+//! comes from. Nothing here reads the file system, the environment or the clock: what the
+//! document takes from outside the book comes in a [`BuildEnvironment`] (the `disk` module
+//! makes the real one), so the PDF is a function of the book and that value.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -30,6 +32,21 @@ const TEMPLATE: &str = include_str!("template.typ");
 /// Environment variable that fixes the title page's date (and makes builds reproducible).
 pub const DATE_ENV: &str = "SYMLAB_PDF_DATE";
 
+/// What a document takes from outside the processed book.
+#[derive(Debug, Clone)]
+pub struct BuildEnvironment {
+    /// A fixed title-page date (`SYMLAB_PDF_DATE`), which beats the `date` option.
+    pub fixed_date: Option<String>,
+    /// The build's time in seconds since 1970 (UTC), whose day is the date when nothing fixes
+    /// one (`SOURCE_DATE_EPOCH`, else the clock).
+    pub build_seconds: i64,
+    /// What identifies the program that compiles the document, for [`TypstDocument::digest`]:
+    /// any rebuild of the program must change it.
+    pub program_identity: String,
+    /// Reads a file of the book (an image), given its path.
+    pub read_file: fn(&Path) -> std::io::Result<Vec<u8>>,
+}
+
 /// A generated Typst document, ready to compile.
 #[derive(Debug, Clone)]
 pub struct TypstDocument {
@@ -41,15 +58,18 @@ pub struct TypstDocument {
     files: BTreeMap<String, Vec<u8>>,
     /// The date `datetime.today()` gives.
     today: Datetime,
+    /// The compiling program's identity (see [`BuildEnvironment::program_identity`]).
+    program_identity: String,
 }
 
 /// Turns a processed book into one Typst document.
 pub fn book_to_typst(
     context: &RenderContext,
     options: &PdfOptions,
+    environment: &BuildEnvironment,
 ) -> Result<TypstDocument, PdfError> {
     let config = &context.config;
-    let (date_text, today) = resolve_date(options.date.as_deref())?;
+    let (date_text, today) = resolve_date(options.date.as_deref(), environment);
     let title = options
         .title
         .clone()
@@ -133,7 +153,7 @@ pub fn book_to_typst(
             Ok(converted) => {
                 for image in &converted.images {
                     let file = source_directory.join(&image.source);
-                    match std::fs::read(&file) {
+                    match (environment.read_file)(&file) {
                         Ok(bytes) => {
                             files.insert(image.virtual_path.clone(), bytes);
                         }
@@ -172,6 +192,7 @@ pub fn book_to_typst(
         chapters: ranges,
         files,
         today,
+        program_identity: environment.program_identity.clone(),
     })
 }
 
@@ -181,8 +202,7 @@ fn chapter_path(chapter: &mdbook_renderer::book::Chapter) -> Option<PathBuf> {
 
 impl TypstDocument {
     /// A digest of everything the PDF is made from — the source, the images, the date, and
-    /// the program that compiles it (its size and modification time, so that any rebuild of
-    /// the program counts as a change) — for deciding whether a PDF on disk is current.
+    /// the program that compiles it — for deciding whether a PDF on disk is current.
     pub fn digest(&self) -> String {
         use std::hash::{DefaultHasher, Hash, Hasher};
         // The hasher's output is only compared with digests written by the same program, so it
@@ -191,14 +211,7 @@ impl TypstDocument {
         self.source.hash(&mut hasher);
         self.files.hash(&mut hasher);
         format!("{:?}", self.today).hash(&mut hasher);
-        let program = std::env::current_exe()
-            .and_then(std::fs::metadata)
-            .map(|metadata| (metadata.len(), metadata.modified().ok()));
-        match program {
-            Ok(identity) => format!("{identity:?}").hash(&mut hasher),
-            // Without a program identity a stored PDF can never be trusted as current.
-            Err(_) => std::time::SystemTime::now().hash(&mut hasher),
-        }
+        self.program_identity.hash(&mut hasher);
         format!("{:016x}", hasher.finish())
     }
 
@@ -276,24 +289,15 @@ impl TypstDocument {
     }
 }
 
-/// The title page's date text and Typst's "today": `SYMLAB_PDF_DATE`, else the `date` option,
-/// else the day of the build (from `SOURCE_DATE_EPOCH` when set, else the system clock, UTC).
-fn resolve_date(option: Option<&str>) -> Result<(String, Datetime), PdfError> {
-    let fixed = std::env::var(DATE_ENV)
-        .ok()
+/// The title page's date text and Typst's "today": the environment's fixed date, else the
+/// `date` option, else the day of the build.
+fn resolve_date(option: Option<&str>, environment: &BuildEnvironment) -> (String, Datetime) {
+    let fixed = environment
+        .fixed_date
+        .clone()
         .filter(|date| !date.trim().is_empty())
         .or_else(|| option.map(str::to_string));
-    let seconds = match std::env::var("SOURCE_DATE_EPOCH") {
-        Ok(epoch) => epoch.trim().parse::<i64>().map_err(|_| {
-            PdfError::Config(format!(
-                "SOURCE_DATE_EPOCH={epoch:?} is not a number of seconds"
-            ))
-        })?,
-        Err(_) => std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |duration| duration.as_secs() as i64),
-    };
-    let (year, month, day) = civil_from_days(seconds.div_euclid(86_400));
+    let (year, month, day) = civil_from_days(environment.build_seconds.div_euclid(86_400));
     let build_day = Datetime::from_ymd(year as i32, month as u8, day as u8)
         .expect("a civil date is a valid date");
     match fixed {
@@ -303,12 +307,12 @@ fn resolve_date(option: Option<&str>) -> Result<(String, Datetime), PdfError> {
                 Some(_) => long_date(&text),
                 None => text.clone(),
             };
-            Ok((shown, today))
+            (shown, today)
         }
-        None => Ok((
+        None => (
             format!("{day} {} {year}", MONTHS[(month - 1) as usize]),
             build_day,
-        )),
+        ),
     }
 }
 
@@ -388,5 +392,25 @@ mod tests {
         assert_eq!(long_date("2026-12-12"), "12 December 2026");
         assert_eq!(long_date("Winter term"), "Winter term");
         assert!(parse_iso_date("2026-02-30").is_none());
+    }
+
+    #[test]
+    fn the_date_comes_from_the_environment_then_the_option_then_the_build_day() {
+        let environment = |fixed: Option<&str>| BuildEnvironment {
+            fixed_date: fixed.map(str::to_string),
+            // 2000-03-01, one hour after midnight (the day number is checked above).
+            build_seconds: 11_017 * 86_400 + 3_600,
+            program_identity: String::new(),
+            read_file: |_| Err(std::io::ErrorKind::NotFound.into()),
+        };
+        let shown =
+            |option: Option<&str>, fixed: Option<&str>| resolve_date(option, &environment(fixed)).0;
+        assert_eq!(
+            shown(Some("Winter term"), Some("2026-12-12")),
+            "12 December 2026"
+        );
+        assert_eq!(shown(Some("Winter term"), None), "Winter term");
+        assert_eq!(shown(None, None), "1 March 2000");
+        assert_eq!(shown(None, Some("  ")), "1 March 2000");
     }
 }

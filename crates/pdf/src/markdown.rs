@@ -25,6 +25,7 @@ use pulldown_cmark::{
     Alignment, BlockQuoteKind, CodeBlockKind, Event, HeadingLevel, Options, Parser, Tag, TagEnd,
 };
 
+use symlab_outputs::pdf_exchange::{self, CHECK_LINE_START};
 pub use symlab_outputs::typst_string;
 
 use crate::latex::latex_to_typst;
@@ -199,33 +200,16 @@ struct SourceLines {
     anchors: Vec<(usize, usize)>,
 }
 
-const LINE_MARKER: &str = "<!-- symlab-source-line ";
-
 impl SourceLines {
     fn new(content: &str) -> SourceLines {
         let newlines = content
             .match_indices('\n')
             .map(|(offset, _)| offset)
             .collect();
-        let mut anchors = Vec::new();
-        let mut search = 0;
-        while let Some(found) = content[search..].find(LINE_MARKER) {
-            let start = search + found + LINE_MARKER.len();
-            let Some(end) = content[start..].find("-->") else {
-                break;
-            };
-            let number = content[start..start + end].trim().parse::<usize>();
-            // The line belongs to the first character after the marker's line and the blank
-            // line the preprocessor puts after it.
-            let after = start + end + "-->".len();
-            let after =
-                after + (content[after..].len() - content[after..].trim_start_matches('\n').len());
-            if let Ok(number) = number {
-                anchors.push((after, number));
-            }
-            search = start + end;
+        SourceLines {
+            newlines,
+            anchors: pdf_exchange::source_line_markers(content),
         }
-        SourceLines { newlines, anchors }
     }
 
     fn processed_line(&self, offset: usize) -> usize {
@@ -333,7 +317,8 @@ pub fn convert_chapter(
             }
             _ if footnote_depth > 0 => continue,
             Event::DisplayMath(_) => {
-                converter.display_label = display_label_after(&input.content[range.end..]);
+                converter.display_label =
+                    pdf_exchange::labelled_display_after(&input.content[range.end..]);
             }
             _ => {}
         }
@@ -496,11 +481,7 @@ impl Converter<'_> {
 
     fn html(&mut self, html: &str, block: bool) {
         let trimmed = html.trim();
-        if let Some(encoded) = trimmed
-            .strip_prefix("<!--symlab-typst:")
-            .and_then(|rest| rest.strip_suffix("-->"))
-        {
-            let typst = decode_inline_typst(encoded);
+        if let Some(typst) = pdf_exchange::inline_typst_in_comment(trimmed) {
             self.push(&format!("${}$", typst.trim()));
             return;
         }
@@ -767,13 +748,15 @@ impl Converter<'_> {
     }
 
     fn code_block(&mut self, language: &str, flags: &[String], text: &str) {
-        if language == "symlab-typst" {
+        if language == pdf_exchange::TYPST_FENCE_INFO {
             self.block_break();
             self.push(text);
             self.push("\n");
             return;
         }
-        let from_block = flags.iter().any(|flag| flag == "symlab-source");
+        let from_block = flags
+            .iter()
+            .any(|flag| flag == pdf_exchange::SOURCE_FENCE_FLAG);
         if from_block && !self.input.include_code {
             return;
         }
@@ -795,7 +778,7 @@ impl Converter<'_> {
     }
 
     fn link_markup(&mut self, destination: &str, text: &str, offset: usize) -> String {
-        if let Some(label) = destination.strip_prefix(REFERENCE_SCHEME) {
+        if let Some(label) = pdf_exchange::reference_label(destination) {
             return format!("#link(<{label}>)[{text}];");
         }
         let is_external = destination.contains("://") || destination.starts_with("mailto:");
@@ -975,53 +958,6 @@ pub fn escape_markup(text: &str) -> String {
         }
     }
     escaped
-}
-
-/// The scheme of a resolved cross-reference's link destination (`symlab-ref:eq-name`).
-const REFERENCE_SCHEME: &str = "symlab-ref:";
-
-/// The label and number of the marker `<!--symlab-equation:LABEL:(N)-->` at the start of
-/// `text`, which follows an author's labelled display.
-fn display_label_after(text: &str) -> Option<(String, String)> {
-    let marker = text.strip_prefix("<!--symlab-equation:")?;
-    let marker = &marker[..marker.find("-->")?];
-    let (label, number) = marker.split_once(':')?;
-    Some((label.to_string(), number.to_string()))
-}
-
-/// How a self-check line starts in the Markdown the preprocessor made (the `symlab` crate's
-/// `CHECK_LINE_START`; this crate does not link it).
-const CHECK_LINE_START: &str = "<span class=\"symlab-check\">";
-
-/// Reverses the preprocessor's percent-encoding of inline Typst math.
-fn decode_inline_typst(encoded: &str) -> String {
-    let mut decoded = String::with_capacity(encoded.len());
-    let mut rest = encoded;
-    while let Some(position) = rest.find('%') {
-        decoded.push_str(&rest[..position]);
-        let code = rest.get(position + 1..position + 3).unwrap_or("");
-        let character = match code {
-            "25" => Some('%'),
-            "2D" => Some('-'),
-            "3C" => Some('<'),
-            "3E" => Some('>'),
-            "0A" => Some('\n'),
-            "0D" => Some('\r'),
-            _ => None,
-        };
-        match character {
-            Some(character) => {
-                decoded.push(character);
-                rest = &rest[position + 3..];
-            }
-            None => {
-                decoded.push('%');
-                rest = &rest[position + 1..];
-            }
-        }
-    }
-    decoded.push_str(rest);
-    decoded
 }
 
 #[cfg(test)]

@@ -512,12 +512,9 @@ impl fmt::Display for InlineMath {
     }
 }
 
-/// The HTML element that marks a self-check line in `md!` prose; the PDF renderer turns the
-/// same element into its `symlab-check` box, so no record kind of its own is needed.
-pub const CHECK_LINE_START: &str = "<span class=\"symlab-check\">";
-
-/// The end of a self-check line (see [`CHECK_LINE_START`]).
-pub const CHECK_LINE_END: &str = "</span>";
+/// The HTML element that marks a self-check line in `md!` prose, and its end; the PDF renderer
+/// turns the same element into its `symlab-check` box, so no record kind of its own is needed.
+pub use symlab_outputs::pdf_exchange::{CHECK_LINE_END, CHECK_LINE_START};
 
 /// Shows `what` as a self-check line below the block: "checked: …" set apart from the prose.
 ///

@@ -1,6 +1,7 @@
 //! Repository hygiene checks: no words about how the project was built, a `//!` header on every
-//! Rust module, no source file over 1000 lines without a stated reason, and no profile override
-//! in `Cargo.toml` for a package the build does not have.
+//! Rust module, no source file over 1000 lines without a stated reason, no file-system,
+//! environment or process access in the core crates outside their edge modules, and no profile
+//! override in `Cargo.toml` for a package the build does not have.
 //!
 //! The checks are pure functions from a file's repository path and text to [`Finding`]s, each
 //! naming `path:line`; the integration test `tests/repository.rs` feeds them every tracked file
@@ -155,6 +156,70 @@ pub fn check_file(path: &str, text: &str) -> Vec<Finding> {
     }
     findings.extend(module_header(path, text));
     findings.extend(file_length(path, text));
+    findings.extend(input_output_outside_the_edge(path, text));
+    findings
+}
+
+/// The source folders of the core crates, which compute and do no I/O.
+pub const CORE_SOURCE_FOLDERS: &[&str] = &[
+    "crates/poly/src/",
+    "crates/cas/src/",
+    "crates/numeric/src/",
+    "crates/mechanics/src/",
+    "crates/plot/src/",
+    "crates/outputs/src/",
+    "crates/pdf/src/",
+];
+
+/// The modules of core crates where their I/O lives: a binary's `main.rs`, and the PDF
+/// renderer's `disk` module (images, the environment, the PDF and its stamp).
+pub const EDGE_MODULES: &[&str] = &["crates/pdf/src/disk.rs"];
+
+/// What a core module must not call: the file system, the environment, the clock, processes.
+const INPUT_OUTPUT_CALLS: &[&str] = &[
+    "std::fs",
+    "std::env::var",
+    "std::env::current_exe",
+    "std::process::Command",
+    "SystemTime::now",
+    "File::open",
+    "File::create",
+];
+
+/// One finding per line of a core crate's module (see [`CORE_SOURCE_FOLDERS`]) outside its
+/// edge ([`EDGE_MODULES`], `main.rs`) that calls the file system, the environment, the clock or
+/// a process. Comments and the module's unit tests (after `#[cfg(test)]`) are not checked.
+pub fn input_output_outside_the_edge(path: &str, text: &str) -> Vec<Finding> {
+    let is_core = CORE_SOURCE_FOLDERS
+        .iter()
+        .any(|folder| path.starts_with(folder));
+    if !is_core
+        || !path.ends_with(".rs")
+        || path.ends_with("/main.rs")
+        || EDGE_MODULES.contains(&path)
+    {
+        return Vec::new();
+    }
+    let mut findings = Vec::new();
+    for (index, line) in text.lines().enumerate() {
+        let code = line.trim_start();
+        if code.starts_with("#[cfg(test)]") {
+            break;
+        }
+        if code.starts_with("//") {
+            continue;
+        }
+        if let Some(call) = INPUT_OUTPUT_CALLS.iter().find(|call| code.contains(**call)) {
+            findings.push(Finding {
+                path: path.to_owned(),
+                line: index + 1,
+                message: format!(
+                    "`{call}` in a core crate: I/O belongs at the edge (a binary, the CLI, or a \
+                     module listed in EDGE_MODULES); pass the data in instead"
+                ),
+            });
+        }
+    }
     findings
 }
 
@@ -428,6 +493,24 @@ mod tests {
             vec![7]
         );
         assert!(findings[0].message.contains("`typst-libary`"));
+    }
+
+    #[test]
+    fn input_output_in_a_core_module_is_rejected_outside_the_edge() {
+        let text = "//! Owns x.\n// std::fs in a comment is fine.\nlet bytes = std::fs::read(path)?;\n#[cfg(test)]\nmod tests { fn f() { std::fs::read(\"x\"); } }\n";
+        let findings = input_output_outside_the_edge("crates/cas/src/x.rs", text);
+        assert_eq!(
+            findings
+                .iter()
+                .map(|finding| finding.line)
+                .collect::<Vec<_>>(),
+            vec![3]
+        );
+        assert!(findings[0].message.contains("`std::fs`"));
+        assert!(input_output_outside_the_edge("crates/pdf/src/disk.rs", text).is_empty());
+        assert!(input_output_outside_the_edge("crates/pdf/src/main.rs", text).is_empty());
+        assert!(input_output_outside_the_edge("crates/cli/src/build.rs", text).is_empty());
+        assert!(input_output_outside_the_edge("crates/cas/tests/x.rs", text).is_empty());
     }
 
     #[test]

@@ -335,7 +335,9 @@ impl BookLabels {
                     )),
                     escape_html(&text)
                 ),
-                Target::Pdf => format!("[{text}](symlab-ref:{})", reference.label),
+                Target::Pdf => {
+                    symlab_outputs::pdf_exchange::reference_link(&text, &reference.label)
+                }
                 Target::CodeOnly => text,
             };
             replacements.push((reference.range, replacement));
@@ -734,10 +736,9 @@ pub fn figure_chapter_argument(prefix: &str) -> String {
 /// What replaces an author's ` {#eq-…}` for the PDF renderer, right after the `$$`:
 /// `<!--symlab-equation:LABEL:(NUMBER)-->`.
 pub fn pdf_display_marker(label: &MathLabel) -> String {
-    format!(
-        "<!--symlab-equation:{}:({})-->",
+    symlab_outputs::pdf_exchange::labelled_display_marker(
         label.numbered.label.as_deref().unwrap_or_default(),
-        label.numbered.number
+        &label.numbered.number,
     )
 }
 

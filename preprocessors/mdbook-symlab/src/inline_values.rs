@@ -26,7 +26,7 @@ use crate::blocks::{ChapterScan, CodeLine, SymlabBlock};
 use crate::error::ChapterError;
 use crate::generate::LineMap;
 use crate::math::latex_to_mathml;
-use crate::render::{Target, encode_inline_typst};
+use crate::render::Target;
 use crate::run::{ChapterOutputs, Shown};
 use crate::solutions::Edition;
 
@@ -542,9 +542,9 @@ pub fn push_replacements(
                     .chars()
                     .all(|character| " \t>-*+.)0123456789".contains(character));
                 format!(
-                    "{}<!--symlab-typst:{}-->",
+                    "{}{}",
                     if begins_line { "&#8203;" } else { "" },
-                    encode_inline_typst(&formula.typst)
+                    symlab_outputs::pdf_exchange::inline_typst_comment(&formula.typst)
                 )
             }
             (InlineContent::Math { formula }, Target::CodeOnly) => formula.text.clone(),

@@ -6,7 +6,8 @@
 //! it with rustdoc.
 //!
 //! For the `pdf` renderer (`crates/pdf`) outputs become Typst, written here from the records'
-//! Typst forms (the engine's own Typst printer, never converted from LaTeX). The exchange format:
+//! Typst forms (the engine's own Typst printer, never converted from LaTeX). The exchange format
+//! (its markers written and read by `symlab_outputs::pdf_exchange`, for both sides):
 //! - the code as a fenced block with info string `rust,symlab-source` (the renderer may drop it);
 //! - each output as a fenced block with info string `symlab-typst` whose body is Typst markup,
 //!   calling only `symlab-equation`, `symlab-output`, `symlab-error`, `symlab-table`,
@@ -20,7 +21,7 @@
 //!   [`crate::cross_references`]);
 //! - an engine formula inside `md!` prose as the inline HTML comment
 //!   `<!--symlab-typst:MATH-->`, MATH being Typst math with `%`, `-`, `<`, `>` and newlines
-//!   percent-encoded (see [`encode_inline_typst`]);
+//!   percent-encoded;
 //! - after each block, an HTML comment `<!-- symlab-source-line N -->` saying that the text after
 //!   it is line N of the chapter's file, so that the renderer can name lines of the Markdown
 //!   source in its errors.
@@ -31,6 +32,7 @@
 //! line, raw HTML blocks contain no blank lines, and nothing a block printed can open or close
 //! an element of the page.
 
+use symlab_outputs::pdf_exchange::{self, longest_backtick_run};
 use symlab_outputs::{Cell, Formula, Record, math_placeholder, typst_string};
 
 use crate::blocks::{ChapterScan, CodeLine, SymlabBlock};
@@ -95,14 +97,12 @@ pub fn render_numbered_block(
     let code = visible_code(block);
     let show_code = !block.options.hide || target == Target::CodeOnly;
     if show_code && !code.trim().is_empty() {
-        let fence = longest_backtick_run(&code).max(2) + 1;
-        let fence = "`".repeat(fence);
-        let language = match target {
-            Target::Html => "rust,noplayground",
-            Target::Pdf => "rust,symlab-source",
-            Target::CodeOnly => "rust,ignore",
-        };
-        out.push_str(&format!("{fence}{language}\n{code}\n{fence}\n\n"));
+        let fence = "`".repeat(longest_backtick_run(&code).max(2) + 1);
+        match target {
+            Target::Html => out.push_str(&format!("{fence}rust,noplayground\n{code}\n{fence}\n\n")),
+            Target::Pdf => out.push_str(&pdf_exchange::source_fence(&code)),
+            Target::CodeOnly => out.push_str(&format!("{fence}rust,ignore\n{code}\n{fence}\n\n")),
+        }
     }
     let shows_outputs = shown
         .iter()
@@ -152,20 +152,6 @@ fn flush_text(out: &mut String, pending_text: &mut String) {
 /// only at `</pre>`, but `</pre>` itself in the text must not end it early: escaping `<` does that.
 fn escape_pre(text: &str) -> String {
     escape_html(text)
-}
-
-fn longest_backtick_run(text: &str) -> usize {
-    let mut longest = 0;
-    let mut current = 0;
-    for character in text.chars() {
-        if character == '`' {
-            current += 1;
-            longest = longest.max(current);
-        } else {
-            current = 0;
-        }
-    }
-    longest
 }
 
 fn mathml(formula: &Formula, display: bool) -> Result<String, String> {
@@ -327,8 +313,7 @@ pub fn render_numbered_chapter(
     // What the PDF renderer needs after anything it replaced, to name source lines in errors.
     let source_line_marker = |end: usize| {
         if target == Target::Pdf {
-            let next_line = content[..end].matches('\n').count() + 1;
-            format!("<!-- symlab-source-line {next_line} -->\n\n")
+            pdf_exchange::source_line_marker(content[..end].matches('\n').count() + 1)
         } else {
             String::new()
         }
@@ -465,10 +450,7 @@ pub fn removed_figures(count: usize, target: Target) -> String {
     }
     match target {
         Target::Html => "<div class=\"symlab-figure-removed\"></div>\n\n".repeat(count),
-        Target::Pdf => format!(
-            "```symlab-typst\n{}```\n\n",
-            "#symlab-figure-removed()\n".repeat(count)
-        ),
+        Target::Pdf => pdf_exchange::typst_fence(&"#symlab-figure-removed()\n".repeat(count)),
         Target::CodeOnly => String::new(),
     }
 }
@@ -507,8 +489,7 @@ fn render_pdf_outputs(shown: &[Shown], block_index: usize, numbers: &ChapterNumb
     let mut pending_text = String::new();
     let flush_typst = |out: &mut String, typst: &mut String| {
         if !typst.is_empty() {
-            let fence = "`".repeat(longest_backtick_run(typst).max(2) + 1);
-            out.push_str(&format!("{fence}symlab-typst\n{typst}{fence}\n\n"));
+            out.push_str(&pdf_exchange::typst_fence(typst));
             typst.clear();
         }
     };
@@ -558,10 +539,7 @@ fn render_pdf_outputs(shown: &[Shown], block_index: usize, numbers: &ChapterNumb
                 flush_typst(&mut out, &mut typst);
                 let mut text = markdown.clone();
                 for (index, formula) in inline_math.iter().enumerate() {
-                    let comment = format!(
-                        "<!--symlab-typst:{}-->",
-                        encode_inline_typst(&formula.typst)
-                    );
+                    let comment = pdf_exchange::inline_typst_comment(&formula.typst);
                     text = text.replace(&math_placeholder(index), &comment);
                 }
                 out.push_str(&text);
@@ -649,24 +627,6 @@ fn pdf_cell(cell: &Cell) -> String {
 
 fn optional_string(text: Option<&str>) -> String {
     text.map(typst_string).unwrap_or_else(|| "none".to_string())
-}
-
-/// Percent-encodes the characters that could end an HTML comment or a line (`%`, `-`, `<`,
-/// `>`, newlines), so Typst math can travel inside `<!--symlab-typst:…-->`.
-pub fn encode_inline_typst(typst: &str) -> String {
-    let mut encoded = String::with_capacity(typst.len());
-    for character in typst.chars() {
-        match character {
-            '%' => encoded.push_str("%25"),
-            '-' => encoded.push_str("%2D"),
-            '<' => encoded.push_str("%3C"),
-            '>' => encoded.push_str("%3E"),
-            '\n' => encoded.push_str("%0A"),
-            '\r' => encoded.push_str("%0D"),
-            other => encoded.push(other),
-        }
-    }
-    encoded
 }
 
 fn render_cell(cell: &Cell) -> Result<String, String> {

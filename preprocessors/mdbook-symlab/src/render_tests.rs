@@ -311,7 +311,10 @@ fn the_pdf_renderer_gets_the_engines_typst_and_no_latex() {
 #[test]
 fn typst_strings_hold_any_text() {
     assert_eq!(typst_string("a\"b\\c\nd"), "\"a\\\"b\\\\c\\nd\"");
-    assert_eq!(encode_inline_typst("50% <-->\n"), "50%25 %3C%2D%2D%3E%0A");
+    assert_eq!(
+        symlab_outputs::pdf_exchange::inline_typst_comment("50% <-->\n"),
+        "<!--symlab-typst:50%25 %3C%2D%2D%3E%0A-->"
+    );
 }
 
 #[test]
