@@ -1,6 +1,6 @@
 //! The differential suite: symlab against SymPy and mpmath on hundreds of random problems per
 //! class (laplace, ilaplace, dsolve, integrate, linsolve, eig, expm, limit, taylor, fourier,
-//! ifourier, polynomial systems).
+//! ifourier, polynomial systems, the first-order ODE classes and Euler–Cauchy).
 //!
 //! The problems and their reference values are in `tests/differential/<class>.json`, written by
 //! `tests/differential/generate.py` (seeded; it records the SymPy and mpmath versions). Every
@@ -11,24 +11,27 @@
 //! - **ok**: the answer agrees with the reference at every sample point to
 //!   |symlab − reference| ≤ [`RELATIVE_TOLERANCE`]·max(1, |reference|), or a problem that must be
 //!   refused (a non-elementary integral) was refused with an error;
-//! - **declined**: symlab returned an error on a problem that has an answer;
+//! - **declined**: symlab returned an error on a problem that has an answer, or a right answer
+//!   short of the one asked for (numeric eigenvalues where closed forms exist, an implicit
+//!   solution F(t, y) = C of an ODE where y(t) was asked for);
 //! - **wrong**: an answer that disagrees with the reference, or an answer where there is none;
 //! - **panic**: caught per case, so one panic does not hide the others.
 //!
 //! A class fails on any wrong answer or panic, or when an input does not parse; the counts per
-//! class and every decline are printed (`cargo test -p symlab-cas --test differential --
+//! class (and per family, where the cases name one) and every decline are printed (`cargo test -p symlab-cas --test differential --
 //! --nocapture` shows them) and recorded in RELIABILITY.md.
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::Instant;
 
 use serde_json::Value;
 use symlab_cas::{
-    Approach, Expr, FourierTransform, Limit, LinSolution, Matrix, Parsed, RootValue, SolveOutcome,
-    diff, dsolve_with_initial_values, fourier, ifourier, ilaplace, integrate, integrate_definite,
-    laplace, limit, limit_directed, linsolve, parse_with, solve, sym, taylor, time,
+    Approach, Expr, FourierTransform, InitialValues, Limit, LinSolution, Matrix, OdeSolutionForm,
+    Parsed, RootValue, SolveOutcome, diff, dsolve_classified, dsolve_with_initial_values, fourier,
+    func, ifourier, ilaplace, integrate, integrate_definite, laplace, limit, limit_directed,
+    linsolve, parse_with, solve, sym, taylor, time,
 };
 
 /// The largest accepted |symlab − reference| / max(1, |reference|) at a sample point. The
@@ -151,70 +154,18 @@ fn polynomial_systems_agree_with_the_reference() {
     );
 }
 
-/// The classifier itself: hand-made cases with a wrong reference (e^{−t} ↦ 1/(s + 1) is 0.5 at
-/// s = 1, not 0.6) or a wrong expectation must come out wrong, and right ones ok.
 #[test]
-fn a_disagreeing_reference_is_classified_as_wrong() {
-    let case = |text: &str| serde_json::from_str::<Value>(text).expect("a hand-made case");
-    let wrong = |outcome: Result<Outcome, String>| matches!(outcome, Ok(Outcome::Wrong(_)));
-    let ok = |outcome: Result<Outcome, String>| matches!(outcome, Ok(Outcome::Ok));
-    assert!(ok(laplace_case(&case(
-        r#"{"input": "exp(-t)", "points": [[1.0, 0.5]]}"#
-    ))));
-    assert!(wrong(laplace_case(&case(
-        r#"{"input": "exp(-t)", "points": [[1.0, 0.6]]}"#
-    ))));
-    assert!(wrong(ilaplace_case(&case(
-        r#"{"input": "1/(s + 1)", "points": [[0.0, 2.0]]}"#
-    ))));
-    // x has an elementary antiderivative, so answering it when told "must decline" is wrong.
-    let integral = r#"{"integrand": "x", "kind": "KIND", "interval": ["0", "1"], "definite": 0.5, "points": [[0.5, 0.5]]}"#;
-    assert!(ok(integrate_case(&case(
-        &integral.replace("KIND", "elementary")
-    ))));
-    assert!(wrong(integrate_case(&case(
-        &integral.replace("KIND", "nonelementary")
-    ))));
-    let system = r#"{"a": [["1", "1"], ["1", "-1"]], "b": ["2", "0"], "kind": "KIND", "rank_a": 2, "rank_augmented": 2, "points": [{"x": [1.0, 1.0]}]}"#;
-    assert!(ok(linsolve_case(&case(&system.replace("KIND", "unique")))));
-    assert!(wrong(linsolve_case(&case(&system.replace("KIND", "none")))));
-    let matrix = r#"{"matrix": [["2", "0"], ["0", "3"]], "exact": true, "eigenvalues": [{"re": 2.0, "im": 0.0, "multiplicity": 1, "geometric": 1}, {"re": THREE, "im": 0.0, "multiplicity": 1, "geometric": 1}]}"#;
-    assert!(ok(eig_case(&case(&matrix.replace("THREE", "3.0")))));
-    assert!(wrong(eig_case(&case(&matrix.replace("THREE", "3.001")))));
-    let ode =
-        r#"{"equation": "y'(t) + y(t) = 0", "initial": [[0, "1"]], "points": [[1.0, VALUE]]}"#;
-    assert!(ok(dsolve_case(&case(
-        &ode.replace("VALUE", "0.36787944117144233")
-    ))));
-    assert!(wrong(dsolve_case(&case(&ode.replace("VALUE", "0.5")))));
-    let series = r#"{"input": "exp(x)", "point": "0", "order": 2, "points": [[0.5, VALUE]]}"#;
-    assert!(ok(taylor_case(&case(&series.replace("VALUE", "1.5")))));
-    assert!(wrong(taylor_case(&case(
-        &series.replace("VALUE", "1.6487212707001282")
-    ))));
-    assert!(wrong(limit_case(&case(
-        r#"{"input": "sin(x)/x", "point": "0", "approach": "both", "limit": "oo"}"#
-    ))));
-    let transform = r#"{"input": "exp(-abs(x))", "points": [[1.0, VALUE, 0.0]]}"#;
-    assert!(ok(fourier_case(&case(&transform.replace("VALUE", "1.0")))));
-    assert!(wrong(fourier_case(&case(
-        &transform.replace("VALUE", "1.1")
-    ))));
-    let inverse = r#"{"real": "2/(w^2 + 1)", "imaginary": "0", "points": [[1.0, VALUE]]}"#;
-    assert!(ok(ifourier_case(&case(
-        &inverse.replace("VALUE", "0.36787944117144233")
-    ))));
-    assert!(wrong(ifourier_case(&case(
-        &inverse.replace("VALUE", "0.5")
-    ))));
-    let system = r#"{"equations": ["x^2 + y^2 - 5 = 0", "x - y - 1 = 0"], "unknowns": ["x", "y"], "solutions": [[-1.0, -2.0], [2.0, SECOND]]}"#;
-    assert!(ok(polynomial_system_case(&case(
-        &system.replace("SECOND", "1.0")
-    ))));
-    assert!(wrong(polynomial_system_case(&case(
-        &system.replace("SECOND", "1.5")
-    ))));
+fn ode_classes_agree_with_the_reference() {
+    run_class(
+        "ode_classes",
+        include_str!("differential/ode_classes.json"),
+        ode_class_case,
+    );
 }
+
+/// The classifier's own cases, in `differential/classifier.rs`.
+#[path = "differential/classifier.rs"]
+mod classifier;
 
 /// Runs every case of one class file, prints the tally and fails on a wrong answer or a panic.
 fn run_class(class: &str, text: &str, check: fn(&Value) -> Result<Outcome, String>) {
@@ -232,13 +183,27 @@ fn run_class(class: &str, text: &str, check: fn(&Value) -> Result<Outcome, Strin
     let started = Instant::now();
     let mut tally = Tally::default();
     let mut broken = Vec::new();
+    // ok, declined, wrong, panics per family, for the class files whose cases name one.
+    let mut families: BTreeMap<&str, [usize; 4]> = BTreeMap::new();
     for case in cases {
         let name = case["name"].as_str().unwrap_or("(unnamed)");
-        match catch_unwind(AssertUnwindSafe(|| check(case))) {
-            Ok(Ok(Outcome::Ok)) => tally.ok += 1,
-            Ok(Ok(Outcome::Declined(message))) => tally.declined.push(format!("{name}: {message}")),
-            Ok(Ok(Outcome::Wrong(message))) => tally.wrong.push(format!("{name}: {message}")),
-            Ok(Err(problem)) => broken.push(format!("{name}: {problem}")),
+        let column = match catch_unwind(AssertUnwindSafe(|| check(case))) {
+            Ok(Ok(Outcome::Ok)) => {
+                tally.ok += 1;
+                Some(0)
+            }
+            Ok(Ok(Outcome::Declined(message))) => {
+                tally.declined.push(format!("{name}: {message}"));
+                Some(1)
+            }
+            Ok(Ok(Outcome::Wrong(message))) => {
+                tally.wrong.push(format!("{name}: {message}"));
+                Some(2)
+            }
+            Ok(Err(problem)) => {
+                broken.push(format!("{name}: {problem}"));
+                None
+            }
             Err(payload) => {
                 let message = payload
                     .downcast_ref::<String>()
@@ -246,7 +211,11 @@ fn run_class(class: &str, text: &str, check: fn(&Value) -> Result<Outcome, Strin
                     .or_else(|| payload.downcast_ref::<&str>().map(|text| text.to_string()))
                     .unwrap_or_else(|| "a panic without a message".into());
                 tally.panicked.push(format!("{name}: {message}"));
+                Some(3)
             }
+        };
+        if let (Some(family), Some(column)) = (case["family"].as_str(), column) {
+            families.entry(family).or_default()[column] += 1;
         }
     }
     let mut report = format!(
@@ -258,6 +227,13 @@ fn run_class(class: &str, text: &str, check: fn(&Value) -> Result<Outcome, Strin
         tally.panicked.len(),
         started.elapsed().as_secs_f64()
     );
+    for (family, [ok, declined, wrong, panics]) in &families {
+        let cases = ok + declined + wrong + panics;
+        let _ = write!(
+            report,
+            "\n  {family}: {cases} cases: {ok} ok, {declined} declined, {wrong} wrong, {panics} panics"
+        );
+    }
     for (label, list) in [
         ("declined", &tally.declined),
         ("wrong", &tally.wrong),
@@ -300,29 +276,73 @@ fn ilaplace_case(case: &Value) -> Result<Outcome, String> {
 
 fn dsolve_case(case: &Value) -> Result<Outcome, String> {
     let t = time();
-    let Parsed::Equation(equation) = parse_with(text(case, "equation")?, &[])
-        .map_err(|error| format!("the equation does not parse: {error}"))?
-    else {
-        return Err("the equation has no `=`".into());
-    };
-    let initial = case["initial"]
-        .as_array()
-        .ok_or("no `initial` array")?
-        .iter()
-        .map(|pair| {
-            let order = pair[0].as_u64().ok_or("an initial order is not a number")?;
-            let value = expression(pair[1].as_str().ok_or("an initial value is not text")?, &[])?;
-            Ok((
-                u32::try_from(order).map_err(|error| error.to_string())?,
-                value,
-            ))
-        })
-        .collect::<Result<Vec<_>, String>>()?;
+    let equation = ode_equation(case)?;
+    let initial = initial_values(case)?;
     let solution = match dsolve_with_initial_values(&equation, "y", t, &initial) {
         Ok(solution) => solution,
         Err(error) => return Ok(Outcome::Declined(error.to_string())),
     };
     Ok(compare_at_points(solution.solution, t, points(case)?))
+}
+
+/// An equation of one of the first-order classes (linear with variable coefficients,
+/// separable, Bernoulli, exact) or Euler–Cauchy, with initial values at `point`. Every explicit
+/// branch returned must agree with the reference y(t); an implicit answer F(t, y(t)) = C must
+/// hold with the reference's y(t) at every point, and then counts as declined (y(t) was asked
+/// for).
+fn ode_class_case(case: &Value) -> Result<Outcome, String> {
+    let t = time();
+    let equation = ode_equation(case)?;
+    let point = expression(text(case, "point")?, &[])?;
+    let initial = InitialValues::at(point, &initial_values(case)?);
+    let solved = match dsolve_classified(&equation, "y", t, &initial) {
+        Ok(solved) => solved,
+        Err(error) => return Ok(Outcome::Declined(error.to_string())),
+    };
+    let class = solved.class;
+    let relation = match solved.form {
+        OdeSolutionForm::Explicit(branches) => {
+            if branches.is_empty() {
+                return Ok(Outcome::Wrong(format!("solved as {class}, with no branch")));
+            }
+            for branch in branches {
+                if let Outcome::Wrong(message) = compare_at_points(branch, t, points(case)?) {
+                    return Ok(Outcome::Wrong(format!("solved as {class}: {message}")));
+                }
+            }
+            return Ok(Outcome::Ok);
+        }
+        OdeSolutionForm::Implicit(relation) => relation,
+    };
+    let unknown = func("y", t);
+    for point in points(case)? {
+        let (Some(at), Some(reference)) = (point[0].as_f64(), point[1].as_f64()) else {
+            return Err(format!("a malformed point {point}"));
+        };
+        let values = HashMap::from([(t, at)]);
+        let side = |side: Expr| -> Option<f64> {
+            let value = Expr::float(reference).ok()?;
+            side.subs(unknown, value).ok()?.eval_f64(&values).ok()
+        };
+        let agrees = match (side(relation.lhs), side(relation.rhs)) {
+            (Some(left), Some(right)) => {
+                (left - right).abs() <= RELATIVE_TOLERANCE * left.abs().max(right.abs()).max(1.0)
+            }
+            _ => false,
+        };
+        if !agrees {
+            return Ok(Outcome::Wrong(format!(
+                "solved as {class}, the implicit solution {} = {} does not hold with the reference y({at}) = {reference}",
+                relation.lhs.to_input(),
+                relation.rhs.to_input()
+            )));
+        }
+    }
+    Ok(Outcome::Declined(format!(
+        "solved as {class} only implicitly, {} = {} (it holds at the reference points)",
+        relation.lhs.to_input(),
+        relation.rhs.to_input()
+    )))
 }
 
 fn integrate_case(case: &Value) -> Result<Outcome, String> {
@@ -890,72 +910,7 @@ fn polynomial_system_case(case: &Value) -> Result<Outcome, String> {
     }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Helpers.
-
-/// Compares `value(variable = point)` with the reference at every `[point, reference]` pair.
-fn compare_at_points(value: Expr, variable: Expr, points: &[Value]) -> Outcome {
-    for point in points {
-        let (Some(at), Some(reference)) = (point[0].as_f64(), point[1].as_f64()) else {
-            return Outcome::Wrong(format!("a malformed point {point}"));
-        };
-        let values = HashMap::from([(variable, at)]);
-        if let Outcome::Wrong(message) = compare(value, &values, reference, "the answer") {
-            return Outcome::Wrong(format!("at {} = {at}: {message}", variable.to_input()));
-        }
-    }
-    Outcome::Ok
-}
-
-/// Compares one value with its reference to [`RELATIVE_TOLERANCE`].
-fn compare(value: Expr, values: &HashMap<Expr, f64>, reference: f64, what: &str) -> Outcome {
-    match value.eval_f64(values) {
-        Ok(number)
-            if (number - reference).abs() <= RELATIVE_TOLERANCE * reference.abs().max(1.0) =>
-        {
-            Outcome::Ok
-        }
-        Ok(number) => Outcome::Wrong(format!(
-            "{what} {} = {number}, the reference {reference}",
-            value.to_input()
-        )),
-        Err(error) => Outcome::Wrong(format!(
-            "{what} {} does not evaluate: {error}",
-            value.to_input()
-        )),
-    }
-}
-
-/// The largest absolute value of a matrix's entries at the given values.
-fn matrix_scale(matrix: &Matrix, values: &HashMap<Expr, f64>) -> Result<f64, String> {
-    matrix.entries().iter().try_fold(0.0_f64, |largest, entry| {
-        Ok(largest.max(
-            entry
-                .eval_f64(values)
-                .map_err(|error| error.to_string())?
-                .abs(),
-        ))
-    })
-}
-
-fn points(case: &Value) -> Result<&[Value], String> {
-    match case["points"].as_array() {
-        Some(points) if !points.is_empty() => Ok(points),
-        _ => Err("no sample points".into()),
-    }
-}
-
-/// Parses an expression of the input; a text that does not parse is a broken case.
-fn expression(input: &str, symbols: &[Expr]) -> Result<Expr, String> {
-    match parse_with(input, symbols) {
-        Ok(Parsed::Expr(value)) => Ok(value),
-        Ok(Parsed::Equation(_)) => Err(format!("{input} is an equation, not an expression")),
-        Err(error) => Err(format!("{input} does not parse: {error}")),
-    }
-}
-
-fn text<'a>(case: &'a Value, field: &str) -> Result<&'a str, String> {
-    case[field]
-        .as_str()
-        .ok_or_else(|| format!("no text field `{field}`"))
-}
+/// Reading cases and comparing answers, in `differential/helpers.rs`.
+#[path = "differential/helpers.rs"]
+mod helpers;
+use helpers::*;

@@ -25,17 +25,18 @@ numbers at sample points, computed independently of any symbolic answer:
   derivatives checked against SymPy's exact ones.
 - fourier: F(w) at sample frequencies by Gauss-Legendre quadrature (two rules that must agree).
 - ifourier: f(x) of known pairs, the transform from SymPy, checked by quadrature.
-- ode_classes: y(t) by mpmath's Taylor-series ODE integrator, checked by RK4.
+- ode_classes: y(t) by scipy's DOP853 Runge-Kutta integrator, checked by LSODA.
 - polynomial_system: the real solutions from SymPy's solve, checked by substitution.
 
 Each class has its own generator function and its own seed, so adding a class leaves the data
 of the others unchanged. Run from the repository root (about three minutes of CPU):
 
-    python3 -m venv venv && venv/bin/pip install sympy==1.14.0 mpmath==1.3.0
+    python3 -m venv venv
+    venv/bin/pip install sympy==1.14.0 mpmath==1.3.0 numpy==2.4.6 scipy==1.17.1
     venv/bin/python crates/cas/tests/differential/generate.py
 
 The output depends only on the seeds and the SymPy and mpmath versions (recorded in every
-file): no clock, no unseeded randomness.
+file; the ode_classes file also records scipy's and numpy's): no clock, no unseeded randomness.
 """
 
 import json
@@ -45,7 +46,10 @@ import random
 import sys
 
 import mpmath as mp
+import numpy
+import scipy
 import sympy as sp
+from scipy.integrate import solve_ivp
 from sympy.printing.str import StrPrinter
 
 OUT = pathlib.Path(__file__).resolve().parent
@@ -1172,50 +1176,44 @@ def euler_cauchy(rng):
 
 
 def ode_values(difference, t0, initial, order):
-    """y at t0 + offsets by mpmath's Taylor-series integrator, checked by a fine RK4 (run
-    first, in floats, so that a solution that blows up is replaced before mpmath meets it)."""
+    """y at t0 + offsets by scipy's DOP853 (explicit Runge-Kutta of order 8, rtol 1e-12,
+    atol 1e-14), checked by LSODA (ODEPACK's Adams/BDF multistep method, rtol 1e-11, atol
+    1e-13): the two must agree to 1e-9 relative at every point, and a draw whose solution
+    grows large or which an integrator cannot follow (a blow-up or a vertical tangent near the
+    interval) is replaced. Both integrate the equation solved for its highest derivative; no
+    symbolic solution is involved."""
     highest = Y1 if order == 1 else Y2
     solved = sp.solve(sp.Eq(difference, 0), highest)
     if len(solved) != 1:
         raise ValueError("not solvable for the highest derivative")
-    right = sp.lambdify((t, Y0, Y1), solved[0], "mpmath")
-    right_float = sp.lambdify((t, Y0, Y1), solved[0], "math")
+    right = sp.lambdify((t, Y0, Y1), solved[0], "math")
 
-    def derivative(u, state):
+    def field(u, state):
         if order == 1:
-            return [right_float(u, state[0], 0)]
-        return [state[1], right_float(u, state[0], state[1])]
+            return [right(u, state[0], 0.0)]
+        return [state[1], right(u, state[0], state[1])]
 
-    steps = 2000
-    h = float(ODE_OFFSETS[-1]) / steps
-    state = [float(v) for v in (initial if order == 2 else [initial])]
-    u = float(t0)
-    for _ in range(steps):
-        k1 = derivative(u, state)
-        k2 = derivative(u + h / 2, [s + h / 2 * k for s, k in zip(state, k1)])
-        k3 = derivative(u + h / 2, [s + h / 2 * k for s, k in zip(state, k2)])
-        k4 = derivative(u + h, [s + h * k for s, k in zip(state, k3)])
-        state = [s + h / 6 * (a + 2 * b + 2 * c + d) for s, a, b, c, d in zip(state, k1, k2, k3, k4)]
-        u += h
-        if not all(abs(s) < 1e4 for s in state) or not all(abs(k) < 1e3 for k in k1):
-            # Near a blow-up or a vertical tangent the Taylor integrator would crawl.
-            raise ValueError("the solution or its derivative grows too large")
-    if order == 1:
-        def field(u, y):
-            return right(u, y, 0)
-        start = mp.mpf(initial)
-    else:
-        def field(u, y):
-            return [y[1], right(u, y[0], y[1])]
-        start = [mp.mpf(v) for v in initial]
-    with mp.workdps(17):
-        solution = mp.odefun(field, t0, start)
+    start = [float(initial)] if order == 1 else [float(v) for v in initial]
+    begin = float(t0)
+    # Each point is integrated to as an end point, so no dense-output interpolation enters.
+    ends = [float(t0 + offset) for offset in ODE_OFFSETS]
+
+    def values_by(method, rtol, atol):
         values = []
-        for offset in ODE_OFFSETS:
-            value = solution(t0 + offset)
-            values.append(value if order == 1 else value[0])
-    if relative_difference(state[0], float(values[-1])) > 1e-8:
-        raise AssertionError("odefun and RK4 disagree for %s" % difference)
+        for end in ends:
+            result = solve_ivp(field, (begin, end), start, method=method, rtol=rtol, atol=atol)
+            if not result.success:
+                raise ValueError("%s: %s" % (method, result.message))
+            values.append(float(result.y[0, -1]))
+        return values
+
+    values = values_by("DOP853", 1e-12, 1e-14)
+    check = values_by("LSODA", 1e-11, 1e-13)
+    for value, other in zip(values, check):
+        if not math.isfinite(value) or abs(value) >= 1e4:
+            raise ValueError("the solution grows too large")
+        if relative_difference(value, other) > 1e-9:
+            raise ValueError("DOP853 and LSODA disagree for %s" % difference)
     return values
 
 
@@ -1392,7 +1390,8 @@ CLASSES = {
         1412,
         "ode_classes: 'equation' for y(t) of a 'family' (first-order linear with variable "
         "coefficients, separable, Bernoulli, exact; Euler-Cauchy), initial values at 'point'; "
-        "'points' are [t, y(t)] by mpmath's Taylor-series integrator, checked by RK4.",
+        "'points' are [t, y(t)] by scipy's DOP853 (rtol 1e-12, atol 1e-14), checked by LSODA "
+        "(rtol 1e-11, atol 1e-13) to 1e-9 relative.",
     ),
     "polynomial_system": (
         polynomial_system_case,
@@ -1403,14 +1402,21 @@ CLASSES = {
 }
 
 
+# The classes whose references also use scipy's integrators, which record its version too.
+USES_SCIPY = {"ode_classes"}
+
+
 def write(name, cases, seed, description):
     document = {
         "generator": "crates/cas/tests/differential/generate.py",
         "sympy_version": sp.__version__,
         "mpmath_version": mp.__version__,
-        "seed": seed,
-        "description": description,
     }
+    if name in USES_SCIPY:
+        document["scipy_version"] = scipy.__version__
+        document["numpy_version"] = numpy.__version__
+    document["seed"] = seed
+    document["description"] = description
     lines = [json.dumps(case, ensure_ascii=False) for case in cases]
     head = json.dumps(document, indent=1, ensure_ascii=False)[:-2]
     text = head + ',\n "cases": [\n  ' + ",\n  ".join(lines) + "\n ]\n}\n"
