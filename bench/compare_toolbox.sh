@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The toolbox comparison: symlab against SymPy on this machine. Runs the divan
-# benchmarks crates/cas/benches/toolbox.rs and bench/sympy_toolbox.py, the same
+# benchmarks crates/cas/benches/toolbox.rs and crates/numeric/benches/vpasolve.rs
+# (vpasolve lives in symlab-numeric) and bench/sympy_toolbox.py, the same
 # operations on the same inputs, one after the other in one run, and prints a
 # table of symlab's median time, SymPy's best time and the ratio SymPy / symlab.
 #
@@ -9,4 +10,5 @@
 # where <target> is $CARGO_TARGET_DIR or target/; raw outputs are kept in
 # <target>/bench-toolbox/ (divan.txt, sympy.jsonl).
 set -euo pipefail
-exec "$(dirname "${BASH_SOURCE[0]}")/compare_with_sympy.sh" toolbox bench/sympy_toolbox.py bench/toolbox_table.py
+exec "$(dirname "${BASH_SOURCE[0]}")/compare_with_sympy.sh" toolbox bench/sympy_toolbox.py bench/toolbox_table.py \
+    symlab-numeric:vpasolve

@@ -3,14 +3,16 @@ that crates/cas/benches/toolbox.rs times in symlab (taylor, series, limit, hessi
 system, a first-order linear ODE, partial fractions, an integral by parts, a 3x3 matrix
 exponential, 50 digits of a constant, a Fourier pair both ways, the Laplace transform of a
 piecewise ramp, gradient, divergence and curl, a z-transform, rewrite, numden, coeffs, and
-separable, Bernoulli, exact and Euler-Cauchy ODEs). The inverse z-transform has no SymPy call
-and is listed without a time.
+separable, Bernoulli, exact and Euler-Cauchy ODEs, and a numeric root of a nonlinear system,
+whose symlab side is crates/numeric/benches/vpasolve.rs). The inverse z-transform has no SymPy
+call and is listed without a time.
 
 Each call is timed cold: SymPy's cache is cleared before the inputs are built and again before
 the one timed call; the time is the best of N repeats. Prints one JSON object per operation,
 times in seconds.
 
-Run by bench/compare_toolbox.sh; by hand: python3 bench/sympy_toolbox.py [--quick]
+Run by bench/compare_toolbox.sh; by hand: python3 bench/sympy_toolbox.py [--quick] [operation ...]
+(with operation names, only those are timed).
 """
 
 import json
@@ -20,8 +22,8 @@ import time
 import sympy
 from sympy import (Abs, Eq, Function, Heaviside, Matrix, N, Piecewise, Poly, Rational, apart, cos,
                    dsolve, exp, fourier_transform, fraction, hessian, integrate,
-                   inverse_fourier_transform, laplace_transform, limit, log, oo, pi, series, sin,
-                   solve, sqrt, summation, symbols, tan, together)
+                   inverse_fourier_transform, laplace_transform, limit, log, nsolve, oo, pi, series,
+                   sin, solve, sqrt, summation, symbols, tan, together)
 from sympy.vector import CoordSys3D
 from sympy.vector import curl as vector_curl
 from sympy.vector import divergence as vector_divergence
@@ -162,6 +164,13 @@ def dsolve_euler_cauchy():
     return dsolve(ode, y(t), ics={y(1): 1, y(t).diff(t).subs(t, 1): 0})
 
 
+def vpasolve_circle_exponential():
+    # nsolve is SymPy's counterpart of vpasolve: Newton's method (mpmath's findroot) with the
+    # Jacobian derived symbolically, at 15 digits, with the root's residual verified.
+    x, y = symbols("x y")
+    return nsolve([x**2 + y**2 - 4, exp(x) + y - 1], [x, y], [1, -1.7])
+
+
 OPERATIONS = [
     taylor_exp_sin,
     series_laurent,
@@ -187,6 +196,7 @@ OPERATIONS = [
     dsolve_bernoulli,
     dsolve_exact,
     dsolve_euler_cauchy,
+    vpasolve_circle_exponential,
 ]
 
 # Operations that SymPy has no call for: listed with no time, so the table shows a dash.
@@ -205,13 +215,18 @@ def best_cold(operation, repeats):
 
 def main():
     repeats = 1 if "--quick" in sys.argv else 5
+    selected = [argument for argument in sys.argv[1:] if not argument.startswith("--")]
     for operation in OPERATIONS:
+        if selected and operation.__name__ not in selected:
+            continue
         print(json.dumps({
             "operation": operation.__name__,
             "sympy": sympy.__version__,
             "cold_s": best_cold(operation, repeats),
         }), flush=True)
     for name in WITHOUT_COUNTERPART:
+        if selected and name not in selected:
+            continue
         print(json.dumps({"operation": name, "sympy": sympy.__version__, "cold_s": None}), flush=True)
 
 
