@@ -34,7 +34,7 @@
 //! Layout of the crate, one folder per concept: `expression/` (the handle, the arena, numbers,
 //! assumptions and signs, the canonical rules in `canonical.rs` as numbered steps, order,
 //! operators, parsing, errors), `simplification/` (substitution and expansion, the bridge to
-//! polynomials in `kernels.rs`, rational forms, `simplify`, trigonometry, partial fractions),
+//! polynomials in `kernels.rs`, rational forms, `simplify`, trigonometry, the trig normal form, partial fractions),
 //! `calculus/` (derivatives, integrals, limits, series, vector calculus), `solve/` (algebraic
 //! equations, `dsolve/`, `vector_field.rs`), `transforms/` (Laplace, Fourier and z), `matrix/` (linear
 //! algebra, `expm`, state-space models), `evaluation/` (numbers, `vpa`, the checks every result
@@ -60,7 +60,7 @@ use expression::{
 use matrix::state_space;
 use simplification::{
     kernels, partial_fractions, polynomial_parts, rational_function, rewrite, simplify, transform,
-    trig,
+    trig, trig_normal_form,
 };
 use solve::{dsolve, vector_field};
 use transforms::{fourier, laplace, ztransform};
@@ -148,6 +148,12 @@ pub use crate::rational_function::{cancel, denom, factor, numer, numer_denom, to
 pub use crate::simplify::{
     MAX_AUTOMATIC_FACTOR_DEGREE, MAX_EXPANSION_GROWTH, MAX_GROWTH_RATIO, SIMPLIFY_TERM_BUDGET,
     ZeroTest, expression_size, is_zero, prove_equal, simplify,
+};
+
+// the trig normal form and its polynomial representation
+pub use crate::trig_normal_form::{
+    MAX_ANGLE_MULTIPLE, TrigKernelId, TrigKernelTable, TrigMonomial, TrigNormaliser,
+    TrigPolynomial, trig_normal_form,
 };
 
 // series and limits

@@ -6,12 +6,13 @@
 //! `q̇(t)` in the trig normal form of [`trig_normal_form`], all vectors in inertial coordinates
 //! unless a function says otherwise. Gravity acts along −z_i, as the sheet assumes in (1.24).
 
-use symlab_cas::{Expr, Matrix, Rational, dt, jacobian, matrix, rat};
+use symlab_cas::{
+    Expr, Matrix, Rational, TrigKernelTable, TrigPolynomial, dt, jacobian, matrix, rat,
+};
 
 use crate::error::MechanicsError;
 use crate::frames::{Frame, require_column, require_shape, translational_velocity};
 use crate::normal_form::{shared_trig_normal_form, trig_normal_form};
-use crate::trig_polynomial::{KernelTable, TrigPolynomial};
 
 /// The symmetric inertia tensor (1.21) from its six entries.
 pub fn inertia_tensor([j_xx, j_yy, j_zz]: [Expr; 3], [j_xy, j_xz, j_yz]: [Expr; 3]) -> Matrix {
@@ -240,7 +241,7 @@ impl RigidBody {
         &self,
         coordinates: &[Expr],
     ) -> Result<Option<Expr>, MechanicsError> {
-        let mut table = KernelTable::new();
+        let mut table = TrigKernelTable::new();
         let position = self.centre_position()?;
         let mut rates = Vec::with_capacity(coordinates.len());
         for &q in coordinates {
@@ -285,14 +286,15 @@ impl RigidBody {
     /// `S + Sᵀ` is exactly zero, and `J_i = R·J·Rᵀ`. `None` if an entry does not fit the
     /// polynomials or `S + Sᵀ` is not exactly zero (the expression route then decides, and
     /// reports a matrix that is not a rotation).
-    fn rotational_energy_polynomial(&self, table: &mut KernelTable) -> Option<TrigPolynomial> {
-        let entries = |matrix: &Matrix, table: &mut KernelTable| -> Option<Vec<TrigPolynomial>> {
-            matrix
-                .entries()
-                .iter()
-                .map(|&entry| table.polynomial_of(entry).map(|p| (*p).clone()))
-                .collect()
-        };
+    fn rotational_energy_polynomial(&self, table: &mut TrigKernelTable) -> Option<TrigPolynomial> {
+        let entries =
+            |matrix: &Matrix, table: &mut TrigKernelTable| -> Option<Vec<TrigPolynomial>> {
+                matrix
+                    .entries()
+                    .iter()
+                    .map(|&entry| table.polynomial_of(entry).map(|p| (*p).clone()))
+                    .collect()
+            };
         let rotation = entries(self.frame.orientation(), table)?;
         let body_inertia = entries(&self.inertia, table)?;
         let rate: Vec<TrigPolynomial> = rotation.iter().map(|r| table.time_derivative(r)).collect();

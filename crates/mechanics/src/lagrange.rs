@@ -18,13 +18,10 @@
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
-use symlab_cas::{Equation, Expr, Matrix, dt, eq};
+use symlab_cas::{Equation, Expr, Matrix, TrigKernelId, TrigKernelTable, TrigPolynomial, dt, eq};
 
 use crate::error::MechanicsError;
 use crate::normal_form::{linear_parts, shared_trig_normal_form, trig_normal_form};
-use crate::trig_polynomial::{
-    KernelId, KernelTable, TrigPolynomial, exponent_in, monomial_without,
-};
 
 /// A mechanical system in generalized coordinates, ready for the Lagrange formalism.
 ///
@@ -384,7 +381,7 @@ impl LagrangeModel {
     /// accelerations, or a part depends on an acceleration (the expression path then reports
     /// it).
     fn derive_by_polynomials(&self) -> Result<Option<EquationsOfMotion>, MechanicsError> {
-        let mut table = KernelTable::new();
+        let mut table = TrigKernelTable::new();
         // T and V one by one, so that the acceleration check below sees both even where a
         // term of theirs cancels in T − V.
         let (Some(kinetic), Some(potential)) = (
@@ -417,7 +414,7 @@ impl LagrangeModel {
             };
             prescribed.push((motion, value));
         }
-        let mut ids = |expressions: Vec<Expr>| -> Option<Vec<KernelId>> {
+        let mut ids = |expressions: Vec<Expr>| -> Option<Vec<TrigKernelId>> {
             expressions.into_iter().map(|e| table.atom_id(e)).collect()
         };
         let (Some(coordinates), Some(velocities), Some(accelerations)) = (
@@ -447,13 +444,13 @@ impl LagrangeModel {
             let mut rest = TrigPolynomial::zero();
             for (monomial, coefficient) in residual.terms() {
                 let mut found = accelerations.iter().enumerate().filter_map(|(j, &a)| {
-                    let exponent = exponent_in(monomial, a);
+                    let exponent = monomial.exponent_of(a);
                     (exponent != 0).then_some((j, a, exponent))
                 });
                 match (found.next(), found.next()) {
                     (None, _) => rest.add_term(monomial.clone(), -coefficient),
                     (Some((j, a, 1)), None) => {
-                        row[j].add_term(monomial_without(monomial, a), coefficient.clone())
+                        row[j].add_term(monomial.without(a), coefficient.clone())
                     }
                     _ => return Ok(None),
                 }

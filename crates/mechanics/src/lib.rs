@@ -44,8 +44,8 @@
 //! # Ok::<(), MechanicsError>(())
 //! ```
 //!
-//! Layout: `normal_form` (the canonical trig form results are kept in; zero tests by the engine),
-//! `trig_polynomial` (the fast representation of that form: derivation and energies run on it), `rotation`,
+//! Layout: `normal_form` (the engine's trig normal form as this crate uses it: zero tests, linear
+//! parts, relative angles; derivation and energies run on the engine's `TrigPolynomial`), `rotation`,
 //! `frames` (frames, points, velocities), `energy`, `lagrange`, `elimination` (the accelerations factored, for large models),
 //! `linearise`, `pendulum` (the
 //! n-link pendulum on a cart), `drawing` and `drawing_svg` (a model drawn from its own frames as
@@ -63,7 +63,6 @@ mod linearise;
 mod normal_form;
 mod pendulum;
 mod rotation;
-mod trig_polynomial;
 
 pub use crate::animation::{
     AnimationOptions, MAX_ANIMATION_BYTES, MAX_ANIMATION_FRAMES, ModelAnimation, Motion, StillFrame,

@@ -1,48 +1,18 @@
-//! A canonical expanded form for polynomials in sines and cosines (the form in which this
-//! crate keeps positions, energies, mass matrices and forces), the zero test of the crate's
-//! checks (RᵀR = I, det R = 1, S + Sᵀ = 0, energies equal to the sheet's), which is the
-//! engine's `is_zero`, and a readable form in relative angles (cos(φ₂ − φ₁) instead of its
+//! The crate's use of the engine's trig normal form ([`symlab_cas::trig_normal_form`], the
+//! canonical expanded form in which this crate keeps positions, energies, mass matrices and
+//! forces): the zero test of the crate's checks (RᵀR = I, det R = 1, S + Sᵀ = 0, energies equal
+//! to the sheet's), which is the engine's `is_zero`, the split of a residual into the parts
+//! linear in unknowns, and a readable form in relative angles (cos(φ₂ − φ₁) instead of its
 //! expansion) for display.
 //!
-//! Invariant: [`trig_normal_form`] never changes the value of an expression, and for a
-//! polynomial in `sin(aⱼ)`, `cos(aⱼ)` and other kernels, where every angle is an integer
-//! combination of independent atoms `aⱼ` (coordinates such as φ₁(t), symbols), the result is
-//! unique: two such expressions are equal exactly when their normal forms are the same handle.
-//! So a normal form equal to 0 is a proof, not a sample.
-//!
-//! The reduction (the classical basis of the ring `Q[sin a, cos a]/(sin²a + cos²a − 1)`, see
-//! Cox, Little and O'Shea, *Ideals, Varieties, and Algorithms*, §5.2):
-//!
-//! 1. angles that are sums are split by the addition theorems
-//!    `sin(a + b) = sin a cos b + cos a sin b`, `cos(a + b) = cos a cos b − sin a sin b`, and
-//!    integer multiples `n·a` (|n| ≤ [`MAX_ANGLE_MULTIPLE`]) as `(n − 1)·a + a`;
-//! 2. the result is expanded ([`Expr::expand`]);
-//! 3. every power `sinᵏ(a)` with `k ≥ 2` becomes `sin^(k mod 2)(a)·(1 − cos²a)^⌊k/2⌋`, and the
-//!    result is expanded again, so that every monomial has degree ≤ 1 in each sine.
-//!
-//! Two implementations give this form. [`trig_normal_form`] first converts the expression to a
-//! [`TrigPolynomial`](crate::trig_polynomial) (the steps on flat term tables, fast); what that
-//! representation cannot hold (listed in its module) goes through the rewrite of the
-//! expression graph, steps 1–3 as written. The form is unique, so both give the same expression (a tested claim).
-//!
-//! Why this stays beside the engine's `simplify`: `simplify` returns the *shortest* of several
-//! equal forms, which is good for reading but not canonical, while the Lagrange steps need a
-//! canonical expanded polynomial (coefficients of q̈ are read off by differentiation, the mass
-//! matrix is compared entry by entry, `det M` must be the same handle each time). Quotients are
-//! not brought to a common denominator here; the crate only builds polynomials in sines and
-//! cosines. Deciding whether something is zero is the engine's job: [`zero_check`] calls
-//! [`symlab_cas::is_zero`], which also handles quotients and roots.
+//! Invariant: nothing here changes the value of an expression; every part it returns is in the
+//! trig normal form (or, for [`relative_angle_form`], is meant for display only). The normal
+//! form itself, its steps and its two routes live in the engine; this crate only re-exports
+//! [`trig_normal_form`] and [`MAX_ANGLE_MULTIPLE`], so that its public names stay.
 
-use std::collections::HashMap;
+use symlab_cas::{Expr, MathError, TrigNormaliser, ZeroTest};
 
-use symlab_cas::{Expr, FunctionKind, MathError, View, ZeroTest, cos, sin, try_function, try_sum};
-
-use crate::trig_polynomial::KernelTable;
-
-/// The largest integer multiple `n` in `sin(n·a)` that step 1 expands; larger multiples stay
-/// kernels of their own (the normal form is then unique only among expressions that use them
-/// in the same way).
-pub const MAX_ANGLE_MULTIPLE: i64 = 12;
+pub use symlab_cas::{MAX_ANGLE_MULTIPLE, trig_normal_form};
 
 /// Which normal form proved an identity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -89,57 +59,11 @@ impl ZeroCheck {
     }
 }
 
-/// The normal form of `value` described in the module documentation.
-///
-/// ```
-/// use symlab_cas::{coord, cos, sin};
-/// use symlab_mechanics::trig_normal_form;
-/// let [a, b] = [coord("phi_1"), coord("phi_2")];
-/// let left = cos(b - a);
-/// let right = cos(a) * cos(b) + sin(a) * sin(b);
-/// assert_eq!(trig_normal_form(left - right).unwrap(), 0.into());
-/// assert_eq!(trig_normal_form(sin(a).pow(2) + cos(a).pow(2)).unwrap(), 1.into());
-/// ```
-pub fn trig_normal_form(value: Expr) -> Result<Expr, MathError> {
-    TrigNormaliser::default().normal_form(value)
-}
-
 /// [`trig_normal_form`] for many expressions that share parts (the entries of one matrix),
 /// converting the shared parts once: use it as `matrix.map(shared_trig_normal_form())`.
 pub(crate) fn shared_trig_normal_form() -> impl FnMut(Expr) -> Result<Expr, MathError> {
-    let mut normaliser = TrigNormaliser::default();
+    let mut normaliser = TrigNormaliser::new();
     move |value| normaliser.normal_form(value)
-}
-
-/// The normal form through one [`KernelTable`], falling back to the expression rewrite.
-#[derive(Default)]
-struct TrigNormaliser {
-    table: KernelTable,
-}
-
-impl TrigNormaliser {
-    fn normal_form(&mut self, value: Expr) -> Result<Expr, MathError> {
-        if matches!(
-            value.view(),
-            View::Number(_) | View::Symbol(_) | View::Applied { .. }
-        ) {
-            return Ok(value);
-        }
-        match self.table.polynomial_of(value) {
-            Some(polynomial) => self.table.to_expr(&polynomial),
-            None => generic_trig_normal_form(value),
-        }
-    }
-}
-
-/// The normal form by rewriting the expression graph (steps 1–3 above), for what the
-/// polynomial representation of [`crate::trig_polynomial`] cannot hold; it gives the same
-/// result wherever both apply (a tested claim).
-pub(crate) fn generic_trig_normal_form(value: Expr) -> Result<Expr, MathError> {
-    let split = TrigRewriter::new(Rewrite::SplitAngles).rewrite(value)?;
-    let expanded = split.expand()?;
-    let reduced = TrigRewriter::new(Rewrite::ReduceSinePowers).rewrite(expanded)?;
-    reduced.expand()
 }
 
 /// Whether `value` is zero, decided by the engine's [`is_zero`](symlab_cas::is_zero) (a
@@ -221,193 +145,10 @@ pub fn relative_angle_form(
     let in_atoms = trig_normal_form(value.subs_many(&forward)?)?;
     in_atoms.subs_many(&backward)
 }
-
-/// The rewrite a [`TrigRewriter`] applies at each node.
-#[derive(Clone, Copy)]
-enum Rewrite {
-    /// Step 1: addition theorems on the angles of sin and cos.
-    SplitAngles,
-    /// Step 3: `sinᵏ = sin^(k mod 2)·(1 − cos²)^⌊k/2⌋`.
-    ReduceSinePowers,
-}
-
-/// A bottom-up rebuild of an expression with one rewrite, memoised per node.
-struct TrigRewriter {
-    rewrite: Rewrite,
-    memo: HashMap<Expr, Expr>,
-}
-
-impl TrigRewriter {
-    fn new(rewrite: Rewrite) -> TrigRewriter {
-        TrigRewriter {
-            rewrite,
-            memo: HashMap::new(),
-        }
-    }
-
-    fn rewrite(&mut self, value: Expr) -> Result<Expr, MathError> {
-        if let Some(&known) = self.memo.get(&value) {
-            return Ok(known);
-        }
-        let result = match value.view() {
-            View::Number(_) | View::Symbol(_) | View::Applied { .. } => value,
-            View::Add { constant, terms } => {
-                let mut parts = vec![Expr::number(constant.clone())];
-                for term in terms {
-                    parts.push(self.rewrite(term.rest)?.try_mul(term.coefficient)?);
-                }
-                try_sum(&parts)?
-            }
-            View::Mul {
-                coefficient,
-                factors,
-            } => {
-                let mut product = Expr::number(coefficient.clone());
-                for factor in factors {
-                    product = product.try_mul(self.power(factor.rest, factor.coefficient)?)?;
-                }
-                product
-            }
-            View::Pow { base, exponent } => self.power(base, exponent)?,
-            View::Function { kind, args } => {
-                let args = args
-                    .iter()
-                    .map(|&argument| self.rewrite(argument))
-                    .collect::<Result<Vec<_>, _>>()?;
-                match (self.rewrite, kind) {
-                    (Rewrite::SplitAngles, FunctionKind::Sin) => split_sine(args[0])?,
-                    (Rewrite::SplitAngles, FunctionKind::Cos) => split_cosine(args[0])?,
-                    _ => rebuild_function(kind, &args, value)?,
-                }
-            }
-        };
-        self.memo.insert(value, result);
-        Ok(result)
-    }
-
-    /// `base^exponent` with both parts rewritten, and step 3 applied to sine powers.
-    fn power(&mut self, base: Expr, exponent: Expr) -> Result<Expr, MathError> {
-        let base = self.rewrite(base)?;
-        let exponent = self.rewrite(exponent)?;
-        if let (Rewrite::ReduceSinePowers, Some(power)) = (self.rewrite, exponent.as_i64())
-            && power >= 2
-            && let View::Function {
-                kind: FunctionKind::Sin,
-                args,
-            } = base.view()
-        {
-            let cosine_squared = cos(args[0]).try_pow(Expr::integer(2))?;
-            let one_minus = Expr::one().try_sub(cosine_squared)?;
-            return base
-                .try_pow(Expr::integer(power % 2))?
-                .try_mul(one_minus.try_pow(Expr::integer(power / 2))?);
-        }
-        base.try_pow(exponent)
-    }
-}
-
-/// A known function rebuilt on new arguments (the original if the arity does not fit, which
-/// cannot happen for arguments taken from a canonical node).
-fn rebuild_function(kind: FunctionKind, args: &[Expr], original: Expr) -> Result<Expr, MathError> {
-    try_function(kind, args).unwrap_or(Ok(original))
-}
-
-/// An angle split into a first part and the rest, `angle = first + rest`, or `None` if it is
-/// an atom for step 1.
-fn split_angle(angle: Expr) -> Result<Option<(Expr, Expr)>, MathError> {
-    match angle.view() {
-        View::Add { constant, terms } => {
-            let first = if constant.is_zero() && !terms.is_empty() {
-                terms[0].rest.try_mul(terms[0].coefficient)?
-            } else {
-                Expr::number(constant.clone())
-            };
-            Ok(Some((first, angle.try_sub(first)?)))
-        }
-        View::Mul {
-            coefficient,
-            factors,
-        } => {
-            let Some(multiple) = Expr::number(coefficient.clone()).as_i64() else {
-                return Ok(None);
-            };
-            if multiple.abs() < 2 || multiple.abs() > MAX_ANGLE_MULTIPLE || factors.is_empty() {
-                return Ok(None);
-            }
-            let unit = angle.try_div(Expr::integer(multiple))?;
-            let step = if multiple > 0 {
-                unit
-            } else {
-                unit.try_mul(Expr::integer(-1))?
-            };
-            Ok(Some((step, angle.try_sub(step)?)))
-        }
-        _ => Ok(None),
-    }
-}
-
-/// Step 1 for `sin(angle)`.
-fn split_sine(angle: Expr) -> Result<Expr, MathError> {
-    match split_angle(angle)? {
-        None => Ok(sin(angle)),
-        Some((first, rest)) => {
-            let (sin_first, cos_first) = (split_sine(first)?, split_cosine(first)?);
-            let (sin_rest, cos_rest) = (split_sine(rest)?, split_cosine(rest)?);
-            sin_first
-                .try_mul(cos_rest)?
-                .try_add(cos_first.try_mul(sin_rest)?)
-        }
-    }
-}
-
-/// Step 1 for `cos(angle)`.
-fn split_cosine(angle: Expr) -> Result<Expr, MathError> {
-    match split_angle(angle)? {
-        None => Ok(cos(angle)),
-        Some((first, rest)) => {
-            let (sin_first, cos_first) = (split_sine(first)?, split_cosine(first)?);
-            let (sin_rest, cos_rest) = (split_sine(rest)?, split_cosine(rest)?);
-            cos_first
-                .try_mul(cos_rest)?
-                .try_sub(sin_first.try_mul(sin_rest)?)
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use symlab_cas::{coord, sym};
-
-    /// Identities that the normal form must prove, one per line: `left => right`.
-    #[test]
-    fn proves_the_trig_identities_the_checks_need() {
-        let [a, b, c] = [coord("phi_1"), coord("phi_2"), sym("c")];
-        let cases: Vec<(&str, Expr, Expr)> = vec![
-            ("pythagoras", sin(a).pow(2) + cos(a).pow(2), 1.into()),
-            (
-                "difference angle",
-                cos(b - a),
-                cos(a) * cos(b) + sin(a) * sin(b),
-            ),
-            ("odd difference", sin(a - b), -sin(b - a)),
-            ("double angle", sin(2 * a), 2 * sin(a) * cos(a)),
-            (
-                "triple sum",
-                cos(a + b + c),
-                cos(a) * cos(b + c) - sin(a) * sin(b + c),
-            ),
-            ("fourth power", sin(a).pow(4), (1 - cos(a).pow(2)).pow(2)),
-            ("negative multiple", cos(-3 * a), cos(3 * a)),
-        ];
-        for (name, left, right) in cases {
-            assert_eq!(
-                trig_normal_form(left - right).unwrap(),
-                Expr::zero(),
-                "{name}"
-            );
-        }
-    }
+    use symlab_cas::{coord, cos, sin, sym};
 
     #[test]
     fn relative_angles_give_back_the_difference_kernels_of_a_chain() {

@@ -113,12 +113,6 @@ pub const LONG_FILES: &[LongFile] = &[
                  is its unit tests.",
     },
     LongFile {
-        path: "crates/mechanics/src/trig_polynomial.rs",
-        reason: "the trig-polynomial normal form and its kernel table; the code is under the \
-                 limit, the rest (about 220 lines) is its unit tests. To be split when the \
-                 normal form moves into the engine.",
-    },
-    LongFile {
         path: "crates/poly/src/rational.rs",
         reason: "the rational number type with its machine-word fast path and every operator \
                  on both representations; the code is under the limit, the rest (about 240 \

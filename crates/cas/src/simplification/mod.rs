@@ -3,7 +3,10 @@
 //! normal form, partial fractions, coefficients and rewriting.
 //!
 //! Invariant: every transformation returns an expression equal in value to its input;
-//! `kernels.rs` is the one place an expression becomes a polynomial.
+//! `kernels.rs` is the one place an expression becomes a polynomial over Q in general kernels,
+//! and `trig_normal_form/` the one place it becomes a sparse polynomial in sines, cosines and
+//! atoms (the trig normal form, whose reduction modulo `sin² + cos² = 1` `trig.rs` applies to
+//! the former).
 
 pub(crate) mod kernels;
 pub(crate) mod partial_fractions;
@@ -13,3 +16,4 @@ pub(crate) mod rewrite;
 pub(crate) mod simplify;
 pub(crate) mod transform;
 pub(crate) mod trig;
+pub(crate) mod trig_normal_form;

@@ -6,19 +6,19 @@
 //! of the kernels (addition theorems, de Moivre's formula, the Pythagorean
 //! identity), so no function here changes the value of an expression.
 //!
-//! The reduction is a normal form: with `s = sin u` and `c = cos u` as two
-//! kernels of the polynomial ring, the quotient ring `Q[…, s, c]/(s² + c² − 1)`
-//! has the basis of monomials in which `c` has degree at most 1, so replacing
+//! The reduction is step 3 of the trig normal form (`trig_normal_form/`, the one
+//! statement of the rule), applied to the numerator and denominator over a
+//! [`KernelRing`] with the eliminated function chosen per angle
+//! ([`ReducedForm`]): with `s = sin u` and `c = cos u` as two kernels, replacing
 //! `c^(2k+r)` by `c^r (1 − s²)^k` gives the same polynomial for any two
-//! representatives of one element (the reduction by the one-element Gröbner
-//! basis `{c² + s² − 1}`, Cox, Little, O'Shea, *Ideals, Varieties, and
-//! Algorithms*, §2.6; the ideal is prime, so a reduced numerator that is zero
-//! proves the expression zero). Applied after [`expand_to_base_angles`],
-//! which writes every `sin`, `cos`, `tan` and `exp` in terms of functions of
-//! independent base angles, it decides zero-equivalence for the rational
-//! functions of sines, cosines and exponentials of linear combinations of
-//! the atoms (Geddes, Czapor, Labahn, *Algorithms for Computer Algebra*,
-//! ch. 3, on normal forms for expressions with transcendental kernels).
+//! representatives of one element of `Q[…, s, c]/(s² + c² − 1)` (the ideal is
+//! prime, so a reduced numerator that is zero proves the expression zero).
+//! Applied after [`expand_to_base_angles`], which writes every `sin`, `cos`,
+//! `tan` and `exp` in terms of functions of independent base angles, it
+//! decides zero-equivalence for the rational functions of sines, cosines and
+//! exponentials of linear combinations of the atoms (Geddes, Czapor, Labahn,
+//! *Algorithms for Computer Algebra*, ch. 3, on normal forms for expressions
+//! with transcendental kernels).
 
 use std::collections::{BTreeMap, HashMap};
 
@@ -27,8 +27,9 @@ use symlab_poly::{Poly, Rational};
 
 use crate::canonical;
 use crate::expr::{Expr, FunctionKind, Node};
-use crate::kernels::{KernelRing, MAX_REDUCTION_TERMS, PolyFraction, SimplifyError};
+use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
 use crate::number::Number;
+use crate::trig_normal_form::{exceeds_reduction_bound, pythagorean_reduction};
 
 /// Integer multiples of a base angle above this are not expanded by de
 /// Moivre's formula (the expansion has about `n` terms per power).
@@ -88,31 +89,29 @@ pub(crate) fn angles_of(ring: &KernelRing) -> Vec<Angle> {
         .collect()
 }
 
-/// `poly` with every power `x_eliminate^(2k+r)` replaced by
-/// `x_eliminate^r · (1 − x_keep²)^k`.
+/// `poly` with every power `x_eliminate^k` replaced by step 3 of the trig normal form
+/// ([`pythagorean_reduction`]): `x_eliminate^(k mod 2) · (1 − x_keep²)^⌊k/2⌋`, written out.
+/// Left as it is when that reduction would exceed its bound.
 pub(crate) fn reduce_squares(poly: &Poly, eliminate: usize, keep: usize) -> Poly {
-    let degree = f64::from(poly.degree(eliminate));
-    if degree < 2.0 || degree / 2.0 + 1.0 > MAX_REDUCTION_TERMS {
+    let degree = poly.degree(eliminate);
+    if degree < 2 || exceeds_reduction_bound(u64::from(degree)) {
         return poly.clone();
     }
     let n_vars = poly.n_vars().max(eliminate + 1).max(keep + 1);
-    let mut groups: BTreeMap<u32, Vec<(Vec<u32>, Rational)>> = BTreeMap::new();
+    let mut reduced_terms = Vec::with_capacity(poly.terms().len());
     for (exponents, coefficient) in poly.terms() {
         let mut reduced = exponents.to_vec();
-        let power = reduced[eliminate];
-        reduced[eliminate] = power % 2;
-        groups
-            .entry(power / 2)
-            .or_default()
-            .push((reduced, coefficient.clone()));
+        reduced.resize(n_vars, 0);
+        let (remainder, terms) = pythagorean_reduction(reduced[eliminate]);
+        reduced[eliminate] = remainder;
+        let kept_power = reduced[keep];
+        for (extra_power, factor) in terms {
+            let mut term = reduced.clone();
+            term[keep] = kept_power + extra_power;
+            reduced_terms.push((term, coefficient * &factor));
+        }
     }
-    let one_minus_square = &Poly::one(n_vars) - &Poly::var(keep, n_vars).pow(2);
-    let mut result = Poly::zero(n_vars);
-    for (half, terms) in groups {
-        let part = Poly::from_terms(n_vars, terms);
-        result = &result + &(&part * &one_minus_square.pow(half));
-    }
-    result
+    Poly::from_terms(n_vars, reduced_terms)
 }
 
 /// The fraction with numerator and denominator reduced for `angle` in

@@ -1,46 +1,89 @@
-//! Sparse polynomials in sines, cosines and atoms with rational coefficients: the fast
-//! representation behind [`trig_normal_form`](crate::trig_normal_form) and the Lagrange
-//! derivation, so that expanding, reducing sine powers, differentiating and reading off
-//! coefficients work on flat term tables instead of rebuilding expression graphs.
+//! The polynomial route of the trig normal form: sparse polynomials in sines, cosines and
+//! atoms with rational coefficients, so that expanding, reducing sine powers, differentiating,
+//! substituting and reading off coefficients work on flat term tables instead of rebuilding
+//! expression graphs (the Lagrange derivation of `symlab-mechanics` runs on them).
 //!
-//! Invariant: a [`TrigPolynomial`] is always in the trig normal form of
-//! [`normal_form`](crate::normal_form): fully expanded, like terms collected, no zero
-//! coefficient, every monomial of degree ≤ 1 in the sine of each atom. Its kernels are atoms
-//! (symbols and undefined functions such as φ₁(t), φ̇₁(t)), and `sin a`, `cos a` of an atom
-//! `a`. Because that form is unique, [`KernelTable::to_expr`] gives exactly the expression the
-//! generic rewrite of `normal_form` gives for the same value. What cannot be represented
-//! (floats, fractional powers, functions other than sin and cos, angles that are not integer
-//! combinations of atoms with multiples up to
-//! [`MAX_ANGLE_MULTIPLE`](crate::normal_form::MAX_ANGLE_MULTIPLE), exponents past
-//! [`MAX_EXPONENT`], powers past the engine's bound for multiplying out) makes
-//! [`KernelTable::polynomial_of`] return `None`, and callers fall back to the generic path,
-//! which computes the result or refuses it with the engine's error.
+//! Invariant: a [`TrigPolynomial`] is always in the trig normal form of the [module
+//! documentation](super): fully expanded, like terms collected, no zero coefficient, every
+//! monomial of degree ≤ 1 in the sine of each atom. Its kernels are atoms (symbols and
+//! undefined functions such as φ₁(t), φ̇₁(t)), and `sin a`, `cos a` of an atom `a`. Because
+//! that form is unique, [`TrigKernelTable::to_expr`] gives exactly the expression the
+//! expression route gives for the same value. What cannot be represented (floats, fractional
+//! powers, functions other than sin and cos, angles that are not integer combinations of atoms
+//! with multiples up to [`MAX_ANGLE_MULTIPLE`], exponents past [`MAX_EXPONENT`], powers past
+//! the engine's bounds for multiplying out and for step 3) makes
+//! [`TrigKernelTable::polynomial_of`] return `None`, and callers fall back to the expression
+//! route, which computes the result or refuses it with the engine's error.
 //!
-//! The steps of the normal form (numbered in [`normal_form`](crate::normal_form)) on monomials
-//! `c·Π kᵢ^eᵢ`, kept as kernel-sorted exponent lists: step 1 when a sine or cosine is read
-//! (multiple-angle and addition theorems as polynomial products), step 2 as the product of
-//! monomials (exponents added kernel by kernel, like terms collected in a hash table, zero
-//! coefficients dropped), and step 3 on every monomial made (`sin^k a` with `k ≥ 2` written out
-//! by the binomial theorem as `sin^(k mod 2) a · (1 − cos² a)^⌊k/2⌋`).
+//! The steps on monomials `c·Π kᵢ^eᵢ`, kept as kernel-sorted exponent lists: step 1 when a
+//! sine or cosine is read (multiple-angle and addition theorems as polynomial products),
+//! step 2 as the product of monomials (exponents added kernel by kernel, like terms collected
+//! in a hash table, zero coefficients dropped), and step 3 on every monomial made (a sine
+//! power reduced by [`pythagorean_reduction`]).
+//!
+//! Polynomials and kernel ids of one table must not be used with another table.
 
 use std::collections::HashMap;
 use std::hash::BuildHasherDefault;
 use std::rc::Rc;
 
 use rustc_hash::FxHasher;
-use symlab_cas::{
-    Expr, FunctionKind, MathError, Rational, View, cos, sin, time, try_product, try_sum,
-};
+use symlab_poly::Rational;
 
-use crate::normal_form::MAX_ANGLE_MULTIPLE;
+use crate::calculus::time;
+use crate::error::MathError;
+use crate::expr::{Expr, FunctionKind, Pair, View};
+use crate::ops::{cos, sin, try_product, try_sum};
+use crate::transform::{MAX_EXPANDED_TERMS, expanded_power_terms};
+
+use super::{MAX_ANGLE_MULTIPLE, exceeds_reduction_bound, pythagorean_reduction};
 
 type FastMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
 
-/// The index of a kernel in its [`KernelTable`].
-pub(crate) type KernelId = u32;
+/// The index of a kernel in its [`TrigKernelTable`].
+pub type TrigKernelId = u32;
 
-/// A monomial's kernels with their nonzero exponents, sorted by kernel.
-pub(crate) type Monomial = Vec<(KernelId, i32)>;
+/// A monomial of a [`TrigPolynomial`]: its kernels with their nonzero exponents, sorted by
+/// kernel. Monomials are made by a table only; read them with [`TrigMonomial::exponent_of`]
+/// or as a slice.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
+pub struct TrigMonomial(Vec<(TrigKernelId, i32)>);
+
+impl TrigMonomial {
+    /// The exponent of the kernel `id` (0 if it does not occur).
+    pub fn exponent_of(&self, id: TrigKernelId) -> i32 {
+        exponent_in(self, id)
+    }
+
+    /// The monomial without the kernel `id` (still reduced: removing a factor keeps every
+    /// sine power ≤ 1).
+    pub fn without(&self, id: TrigKernelId) -> TrigMonomial {
+        TrigMonomial(
+            self.0
+                .iter()
+                .copied()
+                .filter(|&(kernel, _)| kernel != id)
+                .collect(),
+        )
+    }
+}
+
+impl std::ops::Deref for TrigMonomial {
+    type Target = [(TrigKernelId, i32)];
+
+    fn deref(&self) -> &[(TrigKernelId, i32)] {
+        &self.0
+    }
+}
+
+impl<'a> IntoIterator for &'a TrigMonomial {
+    type Item = &'a (TrigKernelId, i32);
+    type IntoIter = std::slice::Iter<'a, (TrigKernelId, i32)>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter()
+    }
+}
 
 /// What a kernel is.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -48,9 +91,9 @@ enum Kernel {
     /// A symbol or an undefined function value, e.g. `m`, `φ₁(t)`, `φ̇₁(t)`.
     Atom(Expr),
     /// `sin` of the atom with this id.
-    Sin(KernelId),
+    Sin(TrigKernelId),
     /// `cos` of the atom with this id.
-    Cos(KernelId),
+    Cos(TrigKernelId),
 }
 
 /// How an atom changes in time.
@@ -62,10 +105,10 @@ enum TimeDependence {
     Time,
     /// A function of time, φ₁(t); its derivative φ̇₁(t) is the atom with this id once it
     /// has been asked for.
-    Moving(Option<KernelId>),
+    Moving(Option<TrigKernelId>),
 }
 
-/// One entry of a [`KernelTable`].
+/// One entry of a [`TrigKernelTable`].
 #[derive(Clone, Debug)]
 struct KernelEntry {
     kernel: Kernel,
@@ -74,33 +117,33 @@ struct KernelEntry {
     /// For an atom, how it depends on time (not used for sin and cos: their atom says).
     time: TimeDependence,
     /// For an atom: its `Sin` and `Cos` kernels once made.
-    sine_and_cosine: Option<(KernelId, KernelId)>,
+    sine_and_cosine: Option<(TrigKernelId, TrigKernelId)>,
 }
 
-/// How the derivative of one kernel is formed in [`KernelTable::differentiate`].
+/// How the derivative of one kernel is formed in [`TrigKernelTable::differentiate`].
 #[derive(Clone, Copy, Default)]
 struct ChainFactor {
     /// For `sin a` or `cos a`: the atom `a` (the derivative is `cos a` or `−sin a`).
-    trig_of: Option<KernelId>,
+    trig_of: Option<TrigKernelId>,
     /// The inner derivative of the chain rule, as an atom (φ̇₁ for d/dt of φ₁), if any.
-    rate: Option<KernelId>,
+    rate: Option<TrigKernelId>,
 }
 
-/// A polynomial in the kernels of one [`KernelTable`], in the trig normal form.
+/// A polynomial in the kernels of one [`TrigKernelTable`], in the trig normal form.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub(crate) struct TrigPolynomial {
-    terms: FastMap<Monomial, Rational>,
+pub struct TrigPolynomial {
+    terms: FastMap<TrigMonomial, Rational>,
 }
 
 /// The kernels that the polynomials of one computation share, with the conversions from and
 /// to expressions. Polynomials from different tables must not be mixed.
 #[derive(Default)]
-pub(crate) struct KernelTable {
+pub struct TrigKernelTable {
     entries: Vec<KernelEntry>,
-    index: FastMap<Kernel, KernelId>,
+    index: FastMap<Kernel, TrigKernelId>,
     converted: FastMap<Expr, Rc<TrigPolynomial>>,
     /// Set once an exponent passed [`MAX_EXPONENT`]: every polynomial of the table is then
-    /// suspect, and [`KernelTable::overflowed`] tells callers to take the expression path.
+    /// suspect, and [`TrigKernelTable::overflowed`] tells callers to take the expression path.
     overflow: std::cell::Cell<bool>,
 }
 
@@ -111,35 +154,35 @@ const MAX_EXPONENT: i64 = 1 << 20;
 
 impl TrigPolynomial {
     /// The zero polynomial.
-    pub(crate) fn zero() -> TrigPolynomial {
+    pub fn zero() -> TrigPolynomial {
         TrigPolynomial::default()
     }
 
     /// The constant `value`.
-    pub(crate) fn constant(value: Rational) -> TrigPolynomial {
+    pub fn constant(value: Rational) -> TrigPolynomial {
         let mut result = TrigPolynomial::zero();
-        result.add_term(Vec::new(), value);
+        result.add_term(TrigMonomial::default(), value);
         result
     }
 
     /// The number of terms.
-    pub(crate) fn len(&self) -> usize {
+    pub fn n_terms(&self) -> usize {
         self.terms.len()
     }
 
     /// Whether this is the zero polynomial (no terms).
-    pub(crate) fn is_zero(&self) -> bool {
+    pub fn is_zero(&self) -> bool {
         self.terms.is_empty()
     }
 
     /// The terms, in no particular order.
-    pub(crate) fn terms(&self) -> impl Iterator<Item = (&Monomial, &Rational)> {
+    pub fn terms(&self) -> impl Iterator<Item = (&TrigMonomial, &Rational)> {
         self.terms.iter()
     }
 
     /// Adds `coefficient · monomial`, where the monomial has no sine power above 1 (one
     /// taken from a polynomial of the same table, or a part of one).
-    pub(crate) fn add_term(&mut self, monomial: Monomial, coefficient: Rational) {
+    pub fn add_term(&mut self, monomial: TrigMonomial, coefficient: Rational) {
         if coefficient.is_zero() {
             return;
         }
@@ -157,7 +200,7 @@ impl TrigPolynomial {
     }
 
     /// `self += factor · other`.
-    pub(crate) fn add_scaled(&mut self, other: &TrigPolynomial, factor: &Rational) {
+    pub fn add_scaled(&mut self, other: &TrigPolynomial, factor: &Rational) {
         if factor.is_zero() {
             return;
         }
@@ -167,31 +210,31 @@ impl TrigPolynomial {
     }
 
     /// `self + other`.
-    pub(crate) fn plus(&self, other: &TrigPolynomial) -> TrigPolynomial {
+    pub fn plus(&self, other: &TrigPolynomial) -> TrigPolynomial {
         let mut result = self.clone();
         result.add_scaled(other, &Rational::one());
         result
     }
 
     /// `self − other`.
-    pub(crate) fn minus(&self, other: &TrigPolynomial) -> TrigPolynomial {
+    pub fn minus(&self, other: &TrigPolynomial) -> TrigPolynomial {
         let mut result = self.clone();
         result.add_scaled(other, &-Rational::one());
         result
     }
 }
 
-impl KernelTable {
+impl TrigKernelTable {
     /// An empty table.
-    pub(crate) fn new() -> KernelTable {
-        KernelTable::default()
+    pub fn new() -> TrigKernelTable {
+        TrigKernelTable::default()
     }
 
-    fn kernel(&mut self, kernel: Kernel, expr: Expr, time: TimeDependence) -> KernelId {
+    fn kernel(&mut self, kernel: Kernel, expr: Expr, time: TimeDependence) -> TrigKernelId {
         if let Some(&id) = self.index.get(&kernel) {
             return id;
         }
-        let id = self.entries.len() as KernelId;
+        let id = self.entries.len() as TrigKernelId;
         self.entries.push(KernelEntry {
             kernel,
             expr,
@@ -203,7 +246,7 @@ impl KernelTable {
     }
 
     /// The kernel of an atom, or `None` if `atom` is not one this representation handles.
-    fn atom(&mut self, atom: Expr) -> Option<KernelId> {
+    fn atom(&mut self, atom: Expr) -> Option<TrigKernelId> {
         if let Some(&id) = self.index.get(&Kernel::Atom(atom)) {
             return Some(id);
         }
@@ -233,19 +276,19 @@ impl KernelTable {
     }
 
     /// Whether the atom is a kernel of this table (it occurred in something converted, or
-    /// was asked for by [`KernelTable::atom_id`]).
-    pub(crate) fn has_atom(&self, atom: Expr) -> bool {
+    /// was asked for by [`TrigKernelTable::atom_id`]).
+    pub fn has_atom(&self, atom: Expr) -> bool {
         self.index.contains_key(&Kernel::Atom(atom))
     }
 
     /// The kernel id of an atom expression (a symbol or undefined function), for
     /// differentiation; `None` if it is not an atom.
-    pub(crate) fn atom_id(&mut self, atom: Expr) -> Option<KernelId> {
+    pub fn atom_id(&mut self, atom: Expr) -> Option<TrigKernelId> {
         self.atom(atom)
     }
 
     /// The ids of `sin a` and `cos a` for the atom `a`.
-    fn sine_and_cosine(&mut self, atom: KernelId) -> (KernelId, KernelId) {
+    fn sine_and_cosine(&mut self, atom: TrigKernelId) -> (TrigKernelId, TrigKernelId) {
         if let Some(pair) = self.entries[atom as usize].sine_and_cosine {
             return pair;
         }
@@ -258,14 +301,14 @@ impl KernelTable {
 
     /// `value` as a polynomial, or `None` if it has a part this representation cannot hold
     /// (see the module documentation). Conversions are remembered per node.
-    pub(crate) fn polynomial_of(&mut self, value: Expr) -> Option<Rc<TrigPolynomial>> {
+    pub fn polynomial_of(&mut self, value: Expr) -> Option<Rc<TrigPolynomial>> {
         let result = self.convert(value);
         if self.overflowed() { None } else { result }
     }
 
-    /// Whether an exponent of some polynomial of this table passed [`MAX_EXPONENT`] (its
-    /// results must not be used).
-    pub(crate) fn overflowed(&self) -> bool {
+    /// Whether an exponent of some polynomial of this table passed the largest one a monomial
+    /// holds, 2²⁰ (then its results must not be used).
+    pub fn overflowed(&self) -> bool {
         self.overflow.get()
     }
 
@@ -279,12 +322,12 @@ impl KernelTable {
     }
 
     /// Adds `extra` to the exponent of `id` in a sorted monomial.
-    fn add_exponent(&self, monomial: &mut Monomial, id: KernelId, extra: i64) {
+    fn add_exponent(&self, monomial: &mut TrigMonomial, id: TrigKernelId, extra: i64) {
         let exponent = self.checked_exponent(i64::from(exponent_in(monomial, id)) + extra);
         set_exponent(monomial, id, exponent);
     }
 
-    /// [`KernelTable::polynomial_of`] without the overflow check, for the recursion.
+    /// [`TrigKernelTable::polynomial_of`] without the overflow check, for the recursion.
     fn convert(&mut self, value: Expr) -> Option<Rc<TrigPolynomial>> {
         if let Some(known) = self.converted.get(&value) {
             return Some(Rc::clone(known));
@@ -293,7 +336,7 @@ impl KernelTable {
             View::Number(number) => TrigPolynomial::constant(number.as_exact()?.clone()),
             View::Symbol(_) | View::Applied { .. } => {
                 let id = self.atom(value)?;
-                self.monomial_polynomial(vec![(id, 1)])
+                self.monomial_polynomial(TrigMonomial(vec![(id, 1)]))
             }
             View::Add { constant, terms } => {
                 let mut sum = TrigPolynomial::constant(constant.as_exact()?.clone());
@@ -338,8 +381,8 @@ impl KernelTable {
 
     /// The monomial of a product whose factors are all kernels (atoms, or sin and cos of
     /// atoms) to integer powers, negative ones only on atoms; `None` otherwise.
-    fn kernel_monomial(&mut self, factors: &[symlab_cas::Pair]) -> Option<Monomial> {
-        let mut monomial: Monomial = Vec::with_capacity(factors.len());
+    fn kernel_monomial(&mut self, factors: &[Pair]) -> Option<TrigMonomial> {
+        let mut monomial = TrigMonomial(Vec::with_capacity(factors.len()));
         for factor in factors {
             let exponent = factor.coefficient.as_i64()?;
             if exponent.abs() > MAX_EXPONENT {
@@ -372,11 +415,11 @@ impl KernelTable {
     }
 
     /// The polynomial `1·kernel` of one kernel.
-    pub(crate) fn monomial(&self, id: KernelId) -> TrigPolynomial {
-        self.monomial_polynomial(vec![(id, 1)])
+    pub fn monomial(&self, id: TrigKernelId) -> TrigPolynomial {
+        self.monomial_polynomial(TrigMonomial(vec![(id, 1)]))
     }
 
-    fn monomial_polynomial(&self, monomial: Monomial) -> TrigPolynomial {
+    fn monomial_polynomial(&self, monomial: TrigMonomial) -> TrigPolynomial {
         let mut result = TrigPolynomial::zero();
         self.add_reduced(&mut result, monomial, Rational::one());
         result
@@ -393,17 +436,16 @@ impl KernelTable {
                 View::Symbol(_) | View::Applied { .. } => self.atom(base)?,
                 _ => return None,
             };
-            return Some(self.monomial_polynomial(vec![(id, exponent as i32)]));
+            return Some(self.monomial_polynomial(TrigMonomial(vec![(id, exponent as i32)])));
         }
         let base = self.convert(base)?;
         // The engine's bounds on multiplying out powers: beyond them the expression path
         // refuses with an error that says so.
-        let too_large = if base.len() >= 2 {
-            symlab_cas::expanded_power_terms(base.len(), exponent)
-                > symlab_cas::MAX_EXPANDED_TERMS as f64
+        let too_large = if base.n_terms() >= 2 {
+            expanded_power_terms(base.n_terms(), exponent) > MAX_EXPANDED_TERMS as f64
         } else {
             base.terms()
-                .flat_map(|(monomial, _)| monomial)
+                .flat_map(|(monomial, _)| monomial.iter())
                 .any(|&(id, power)| {
                     matches!(self.entries[id as usize].kernel, Kernel::Sin(_))
                         && exceeds_sine_reduction_bound(i64::from(power) * exponent)
@@ -450,8 +492,8 @@ impl KernelTable {
             }
             let id = self.atom(atom)?;
             let (sine_id, cosine_id) = self.sine_and_cosine(id);
-            let unit_sine = self.monomial_polynomial(vec![(sine_id, 1)]);
-            let unit_cosine = self.monomial_polynomial(vec![(cosine_id, 1)]);
+            let unit_sine = self.monomial_polynomial(TrigMonomial(vec![(sine_id, 1)]));
+            let unit_cosine = self.monomial_polynomial(TrigMonomial(vec![(cosine_id, 1)]));
             let unit = (unit_sine, unit_cosine);
             let mut multiple_angle = unit.clone();
             for _ in 1..multiple.abs() {
@@ -482,12 +524,12 @@ impl KernelTable {
     }
 
     /// `left · right` (steps 2 and 3 of the normal form).
-    pub(crate) fn multiply(&self, left: &TrigPolynomial, right: &TrigPolynomial) -> TrigPolynomial {
+    pub fn multiply(&self, left: &TrigPolynomial, right: &TrigPolynomial) -> TrigPolynomial {
         let mut result = TrigPolynomial::zero();
         if left.terms.is_empty() || right.terms.is_empty() {
             return result;
         }
-        result.terms.reserve(left.len().max(right.len()));
+        result.terms.reserve(left.n_terms().max(right.n_terms()));
         for (left_monomial, left_coefficient) in &left.terms {
             for (right_monomial, right_coefficient) in &right.terms {
                 let monomial = self.multiply_monomials(left_monomial, right_monomial);
@@ -498,8 +540,8 @@ impl KernelTable {
     }
 
     /// The product of two monomials: exponents added kernel by kernel (step 2 of the normal form).
-    fn multiply_monomials(&self, left: &Monomial, right: &Monomial) -> Monomial {
-        let mut result = Vec::with_capacity(left.len() + right.len());
+    fn multiply_monomials(&self, left: &TrigMonomial, right: &TrigMonomial) -> TrigMonomial {
+        let mut result: Vec<(TrigKernelId, i32)> = Vec::with_capacity(left.len() + right.len());
         let (mut i, mut j) = (0, 0);
         while i < left.len() && j < right.len() {
             let (left_id, left_exponent) = left[i];
@@ -526,12 +568,12 @@ impl KernelTable {
         }
         result.extend_from_slice(&left[i..]);
         result.extend_from_slice(&right[j..]);
-        result
+        TrigMonomial(result)
     }
 
     /// Adds `coefficient · monomial` to `sum` after step 3, for a monomial whose exponents
     /// may include a sine power above 1.
-    fn add_reduced(&self, sum: &mut TrigPolynomial, monomial: Monomial, coefficient: Rational) {
+    fn add_reduced(&self, sum: &mut TrigPolynomial, monomial: TrigMonomial, coefficient: Rational) {
         let high_sine = monomial.iter().position(|&(id, exponent)| {
             exponent >= 2 && matches!(self.entries[id as usize].kernel, Kernel::Sin(_))
         });
@@ -547,34 +589,21 @@ impl KernelTable {
             .sine_and_cosine
             .expect("a sine kernel's atom knows its cosine")
             .1;
-        let half = exponent / 2;
-        let mut reduced = monomial.clone();
-        set_exponent(&mut reduced, sine_id, exponent % 2);
-        // (1 − cos²)^half = Σ_j C(half, j)·(−1)^j·cos^(2j).
-        let mut binomial = Rational::one();
-        for j in 0..=half {
+        // Step 3: sin^exponent = sin^remainder · Σ coefficient·cos^cosine_power.
+        let (remainder, terms) = pythagorean_reduction(exponent.unsigned_abs());
+        let mut reduced = monomial;
+        set_exponent(&mut reduced, sine_id, remainder as i32);
+        for (cosine_power, factor) in terms {
             let mut term = reduced.clone();
-            self.add_exponent(&mut term, cosine_id, 2 * i64::from(j));
-            let sign = if j % 2 == 0 {
-                Rational::one()
-            } else {
-                -Rational::one()
-            };
-            self.add_reduced(sum, term, &coefficient * &binomial * sign);
-            binomial = binomial
-                * Rational::from(i64::from(half - j))
-                * Rational::new(1, i64::from(j + 1)).expect("j + 1 > 0");
+            self.add_exponent(&mut term, cosine_id, i64::from(cosine_power));
+            self.add_reduced(sum, term, &coefficient * &factor);
         }
     }
 
     /// `∂value/∂variable` for the atom `variable`: a partial derivative, in which every other
-    /// atom is independent of it (φ̇₁ of φ₁, and φ₁(t) of `t` too; [`KernelTable::time_derivative`]
+    /// atom is independent of it (φ̇₁ of φ₁, and φ₁(t) of `t` too; [`TrigKernelTable::time_derivative`]
     /// is the total derivative in time).
-    pub(crate) fn derivative(
-        &mut self,
-        value: &TrigPolynomial,
-        variable: KernelId,
-    ) -> TrigPolynomial {
+    pub fn derivative(&mut self, value: &TrigPolynomial, variable: TrigKernelId) -> TrigPolynomial {
         let trig = self.entries[variable as usize].sine_and_cosine;
         self.differentiate(value, |_, id| {
             if id == variable {
@@ -591,7 +620,7 @@ impl KernelTable {
     }
 
     /// The total time derivative `d value/dt` (chain rule through every moving atom).
-    pub(crate) fn time_derivative(&mut self, value: &TrigPolynomial) -> TrigPolynomial {
+    pub fn time_derivative(&mut self, value: &TrigPolynomial) -> TrigPolynomial {
         self.differentiate(value, |table, id| {
             let (atom, is_trig) = match table.entries[id as usize].kernel {
                 Kernel::Atom(_) => (id, false),
@@ -617,7 +646,7 @@ impl KernelTable {
     fn differentiate(
         &mut self,
         value: &TrigPolynomial,
-        mut factor_rule: impl FnMut(&mut KernelTable, KernelId) -> Option<ChainFactor>,
+        mut factor_rule: impl FnMut(&mut TrigKernelTable, TrigKernelId) -> Option<ChainFactor>,
     ) -> TrigPolynomial {
         let mut result = TrigPolynomial::zero();
         for (monomial, coefficient) in &value.terms {
@@ -650,7 +679,7 @@ impl KernelTable {
 
     /// The kernel of the time derivative of a moving atom (φ₁(t) → φ̇₁(t)), made and
     /// remembered on first use.
-    fn rate_of(&mut self, atom: KernelId) -> KernelId {
+    fn rate_of(&mut self, atom: TrigKernelId) -> TrigKernelId {
         let expr = self.entries[atom as usize].expr;
         let rate_expr = expr.dot();
         let rate = self
@@ -664,12 +693,12 @@ impl KernelTable {
     /// once (like the engine's `subs_many`). `None` where that cannot be done on polynomials:
     /// a negative power of a replaced atom, or a replaced atom inside a sine or cosine (that
     /// would need the sine of its replacement).
-    pub(crate) fn substitute(
+    pub fn substitute(
         &self,
         value: &TrigPolynomial,
-        replacements: &[(KernelId, Rc<TrigPolynomial>)],
+        replacements: &[(TrigKernelId, Rc<TrigPolynomial>)],
     ) -> Option<TrigPolynomial> {
-        let trig_of_replaced: Vec<KernelId> = replacements
+        let trig_of_replaced: Vec<TrigKernelId> = replacements
             .iter()
             .filter_map(|&(atom, _)| self.entries[atom as usize].sine_and_cosine)
             .flat_map(|(sine, cosine)| [sine, cosine])
@@ -705,7 +734,7 @@ impl KernelTable {
     }
 
     /// The polynomial as an expression, in the trig normal form.
-    pub(crate) fn to_expr(&self, value: &TrigPolynomial) -> Result<Expr, MathError> {
+    pub fn to_expr(&self, value: &TrigPolynomial) -> Result<Expr, MathError> {
         let mut terms = Vec::with_capacity(value.terms.len());
         let mut factors = Vec::new();
         for (monomial, coefficient) in &value.terms {
@@ -726,20 +755,11 @@ impl KernelTable {
 }
 
 /// The exponent of the kernel `id` in a monomial (0 if it does not occur).
-pub(crate) fn exponent_in(monomial: &Monomial, id: KernelId) -> i32 {
+fn exponent_in(monomial: &TrigMonomial, id: TrigKernelId) -> i32 {
     monomial
         .iter()
         .find(|&&(kernel, _)| kernel == id)
         .map_or(0, |&(_, exponent)| exponent)
-}
-
-/// The monomial without the kernel `id`.
-pub(crate) fn monomial_without(monomial: &Monomial, id: KernelId) -> Monomial {
-    monomial
-        .iter()
-        .copied()
-        .filter(|&(kernel, _)| kernel != id)
-        .collect()
 }
 
 /// The time `t`, made once (building a symbol looks its name up).
@@ -787,7 +807,8 @@ fn linear_combination(angle: Expr, scale: i64, combination: &mut Vec<(Expr, i64)
 }
 
 /// Sets the exponent of `id` in a sorted monomial (0 removes it).
-fn set_exponent(monomial: &mut Monomial, id: KernelId, exponent: i32) {
+fn set_exponent(monomial: &mut TrigMonomial, id: TrigKernelId, exponent: i32) {
+    let monomial = &mut monomial.0;
     match monomial.binary_search_by_key(&id, |&(kernel, _)| kernel) {
         Ok(position) if exponent == 0 => {
             monomial.remove(position);
@@ -798,229 +819,8 @@ fn set_exponent(monomial: &mut Monomial, id: KernelId, exponent: i32) {
     }
 }
 
-/// Whether `sin^power` is beyond the engine's bound for multiplying out: step 3 writes it
-/// with `(1 − cos²)^⌊power/2⌋`, which the expression path refuses to expand past
-/// [`MAX_EXPANDED_TERMS`](symlab_cas::MAX_EXPANDED_TERMS) terms.
+/// Whether step 3 for `sin^power` is beyond its bound ([`exceeds_reduction_bound`]), where
+/// the expression route refuses with an error.
 fn exceeds_sine_reduction_bound(power: i64) -> bool {
-    symlab_cas::expanded_power_terms(2, power / 2) > symlab_cas::MAX_EXPANDED_TERMS as f64
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::normal_form::generic_trig_normal_form;
-    use proptest::prelude::*;
-    use proptest::test_runner::{Config, RngSeed};
-    use symlab_cas::{coord, diff, dt, rat, sym};
-
-    /// The atoms of the random expressions: two angles, a cart position and its rate, a
-    /// parameter, and the time.
-    fn atoms() -> [Expr; 6] {
-        let y = coord("y");
-        [coord("phi_1"), coord("phi_2"), y, y.dot(), sym("m"), time()]
-    }
-
-    /// A random expression in the atoms, built from what the normal form handles: sums,
-    /// products, small integer powers, 1/atom, and sin and cos of integer combinations.
-    #[derive(Clone, Debug)]
-    enum Tree {
-        Atom(usize),
-        Integer(i32),
-        Half,
-        Add(Box<Tree>, Box<Tree>),
-        Mul(Box<Tree>, Box<Tree>),
-        Pow(Box<Tree>, u32),
-        Reciprocal(usize),
-        Sin(Vec<(usize, i8)>),
-        Cos(Vec<(usize, i8)>),
-    }
-
-    impl Tree {
-        fn build(&self) -> Expr {
-            let atoms = atoms();
-            let angle = |parts: &[(usize, i8)]| {
-                parts.iter().fold(Expr::zero(), |sum, &(atom, multiple)| {
-                    sum + Expr::integer(i64::from(multiple)) * atoms[atom % 3]
-                })
-            };
-            match self {
-                Tree::Atom(index) => atoms[index % atoms.len()],
-                Tree::Integer(value) => Expr::integer(i64::from(*value)),
-                Tree::Half => rat(1, 2),
-                Tree::Add(left, right) => left.build() + right.build(),
-                Tree::Mul(left, right) => left.build() * right.build(),
-                Tree::Pow(base, exponent) => base.build().pow(*exponent as i64),
-                Tree::Reciprocal(index) => atoms[index % 5].pow(-1),
-                Tree::Sin(parts) => symlab_cas::sin(angle(parts)),
-                Tree::Cos(parts) => symlab_cas::cos(angle(parts)),
-            }
-        }
-    }
-
-    fn tree() -> impl Strategy<Value = Tree> {
-        let angle = proptest::collection::vec((0usize..3, -3i8..=3), 1..3);
-        let leaf = prop_oneof![
-            (0usize..6).prop_map(Tree::Atom),
-            (-3i32..=3).prop_map(Tree::Integer),
-            Just(Tree::Half),
-            (0usize..5).prop_map(Tree::Reciprocal),
-            angle.clone().prop_map(Tree::Sin),
-            angle.prop_map(Tree::Cos),
-        ];
-        leaf.prop_recursive(4, 24, 2, |inner| {
-            prop_oneof![
-                (inner.clone(), inner.clone())
-                    .prop_map(|(a, b)| Tree::Add(Box::new(a), Box::new(b))),
-                (inner.clone(), inner.clone())
-                    .prop_map(|(a, b)| Tree::Mul(Box::new(a), Box::new(b))),
-                (inner, 0u32..4).prop_map(|(a, k)| Tree::Pow(Box::new(a), k)),
-            ]
-        })
-    }
-
-    fn config() -> Config {
-        Config {
-            cases: 512,
-            rng_seed: RngSeed::Fixed(0x7819_2026),
-            failure_persistence: None,
-            ..Config::default()
-        }
-    }
-
-    proptest! {
-        #![proptest_config(config())]
-
-        /// The polynomial route and the expression rewrite give the same handle: the
-        /// normal form is unique, and the two are independent implementations of it.
-        #[test]
-        fn the_polynomial_route_gives_the_rewrite_normal_form(tree in tree()) {
-            let value = tree.build();
-            let mut table = KernelTable::new();
-            let polynomial = table.polynomial_of(value);
-            prop_assert!(polynomial.is_some(), "not representable: {}", value.to_input());
-            let fast = table.to_expr(&polynomial.unwrap()).unwrap();
-            prop_assert_eq!(fast, generic_trig_normal_form(value).unwrap(), "{}", value.to_input());
-        }
-
-        /// Partial and time derivatives on polynomials agree with the engine's `diff` and
-        /// `dt` brought into the normal form. (The engine's `diff` by `t` is the total
-        /// derivative, so `t` is left out of the partial ones.)
-        #[test]
-        fn derivatives_agree_with_the_engine(tree in tree(), which in 0usize..5) {
-            let value = tree.build();
-            let variable = atoms()[which];
-            let mut table = KernelTable::new();
-            let polynomial = table.polynomial_of(value).unwrap();
-            let id = table.atom_id(variable).unwrap();
-            let partial = table.derivative(&polynomial, id);
-            prop_assert_eq!(
-                table.to_expr(&partial).unwrap(),
-                generic_trig_normal_form(diff(value, variable).unwrap()).unwrap()
-            );
-            let rate = table.time_derivative(&polynomial);
-            prop_assert_eq!(
-                table.to_expr(&rate).unwrap(),
-                generic_trig_normal_form(dt(value).unwrap()).unwrap()
-            );
-        }
-
-        /// Substituting two atoms at once agrees with the engine's simultaneous `subs_many`
-        /// (a replacement may contain the other replaced atom).
-        #[test]
-        fn substitution_agrees_with_the_engine(
-            tree in tree(),
-            first in tree(),
-            second in tree(),
-        ) {
-            let (value, first, second) = (tree.build(), first.build(), second.build());
-            let [rate, mass] = [coord("y").dot(), sym("m")];
-            let mut table = KernelTable::new();
-            let polynomial = table.polynomial_of(value).unwrap();
-            let replacements = [
-                (table.atom_id(rate).unwrap(), table.polynomial_of(first).unwrap()),
-                (table.atom_id(mass).unwrap(), table.polynomial_of(second).unwrap()),
-            ];
-            let Some(substituted) = table.substitute(&polynomial, &replacements) else {
-                // Only a negative power of a replaced atom has no polynomial substitution.
-                let replaced = [replacements[0].0, replacements[1].0];
-                let negative_power = polynomial.terms().any(|(monomial, _)| {
-                    monomial.iter().any(|&(id, exponent)| exponent < 0 && replaced.contains(&id))
-                });
-                prop_assert!(negative_power, "{}", value.to_input());
-                return Ok(());
-            };
-            let expected = value.subs_many(&[(rate, first), (mass, second)]).unwrap();
-            // The rewrite bounds expansions by the terms of unreduced sums, so it may refuse
-            // what the polynomials, which reduce as they go, can still hold: compare where
-            // both give a result.
-            let Ok(expected) = generic_trig_normal_form(expected) else {
-                return Ok(());
-            };
-            prop_assert_eq!(table.to_expr(&substituted).unwrap(), expected);
-        }
-    }
-
-    #[test]
-    fn an_atom_inside_a_sine_is_not_substituted_on_polynomials() {
-        let phi = coord("phi_1");
-        let mut table = KernelTable::new();
-        let value = table.polynomial_of(phi * symlab_cas::cos(phi)).unwrap();
-        let zero = table.polynomial_of(Expr::zero()).unwrap();
-        let id = table.atom_id(phi).unwrap();
-        assert!(table.substitute(&value, &[(id, zero)]).is_none());
-    }
-
-    #[test]
-    fn exponents_too_large_for_the_polynomials_are_refused() {
-        let x = sym("x");
-        let mut table = KernelTable::new();
-        assert!(table.polynomial_of(x.pow(1i64 << 40)).is_none());
-        // Each factor is small; their product's exponent is not.
-        let factor = table.polynomial_of(x.pow(1 << 18) + 1).unwrap();
-        let square = table.multiply(&factor, &factor);
-        let fourth = table.multiply(&square, &square);
-        assert!(!table.overflowed());
-        let _eighth = table.multiply(&fourth, &fourth);
-        assert!(table.overflowed(), "x^(2^21) was made without notice");
-        assert!(
-            table.polynomial_of(x).is_none(),
-            "an overflowed table still converts"
-        );
-    }
-
-    #[test]
-    fn what_the_polynomials_cannot_hold_is_refused() {
-        let x = sym("x");
-        let refused = [
-            Expr::float(0.5).unwrap() * x,
-            x.pow(rat(1, 2)),
-            symlab_cas::exp(x),
-            symlab_cas::sin(rat(1, 2) * x),
-            symlab_cas::sin(x + 1),
-            symlab_cas::sin(13 * x),
-            symlab_cas::sin(x * sym("y")),
-            (x + 1).pow(-1),
-            symlab_cas::sin(x).pow(-1),
-            symlab_cas::pi() * x,
-            (x + sym("y") + sym("z")).pow(200),
-            symlab_cas::sin(x).pow(1_000_000),
-            sym("m") * symlab_cas::sin(x).pow(1_000_000),
-            (sym("m") * symlab_cas::sin(x)).pow(1_000_000),
-            symlab_cas::sin(x - Expr::integer(i64::MIN) * sym("y")),
-        ];
-        for value in refused {
-            assert!(
-                KernelTable::new().polynomial_of(value).is_none(),
-                "{}",
-                value.to_input()
-            );
-        }
-    }
-
-    #[test]
-    fn a_power_too_large_to_multiply_out_is_an_error_not_a_stall() {
-        let [x, y, z] = [sym("x"), sym("y"), sym("z")];
-        let error = crate::trig_normal_form((x + y + symlab_cas::sin(z)).pow(300)).unwrap_err();
-        assert!(matches!(error, MathError::TooLarge { .. }), "{error}");
-    }
+    exceeds_reduction_bound(power.unsigned_abs())
 }
