@@ -136,7 +136,8 @@ pub struct TrigPolynomial {
 }
 
 /// The kernels that the polynomials of one computation share, with the conversions from and
-/// to expressions. Polynomials from different tables must not be mixed.
+/// to expressions. Polynomials and kernel ids from different tables must not be mixed: an id
+/// the table did not make panics, like an index out of bounds.
 #[derive(Default)]
 pub struct TrigKernelTable {
     entries: Vec<KernelEntry>,

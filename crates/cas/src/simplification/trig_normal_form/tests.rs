@@ -293,3 +293,19 @@ fn a_sine_power_past_the_reduction_bound_is_an_error_on_both_routes() {
     let error = trig_normal_form_by_rewriting(value).unwrap_err();
     assert!(matches!(error, MathError::TooLarge { .. }), "{error}");
 }
+
+/// The rule serves both conventions of `trig.rs`: with `s = x₀`, `c = x₁`,
+/// `c⁵·s = c·s·(1 − s²)² = c·s − 2c·s³ + c·s⁵` when cosines are eliminated, and
+/// `s³·c² = s·(1 − c²)·c² = s·c² − s·c⁴` when sines are.
+#[test]
+fn the_poly_reduction_of_simplify_and_is_zero_uses_the_rule_in_both_directions() {
+    use crate::trig::reduce_squares;
+    use symlab_poly::Poly;
+    let [s, c] = [Poly::var(0, 2), Poly::var(1, 2)];
+    let cosine_eliminated = reduce_squares(&(&c.pow(5) * &s), 1, 0);
+    let twice = Rational::from(2);
+    let by_hand = &(&(&c * &s) - &(&c * &s.pow(3)).scale(&twice)) + &(&c * &s.pow(5));
+    assert_eq!(cosine_eliminated, by_hand);
+    let sine_eliminated = reduce_squares(&(&s.pow(3) * &c.pow(2)), 0, 1);
+    assert_eq!(sine_eliminated, &(&s * &c.pow(2)) - &(&s * &c.pow(4)));
+}
