@@ -1,6 +1,10 @@
 //! The `mdbook-symlab` binary speaks mdBook's preprocessor protocol: `supports <renderer>`
 //! answers by exit code, and a `[context, book]` JSON pair on standard input comes back as the
 //! processed book on standard output. This is what a stock `mdbook build` does with it.
+//!
+//! The test pipes the book through the binary as mdBook would, instead of running a stock
+//! `mdbook build`: mdBook is not installed in CI, since its release build would cost more than
+//! this test needs.
 
 use std::io::Write;
 use std::path::Path;

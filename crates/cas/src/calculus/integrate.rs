@@ -1,5 +1,5 @@
 //! Symbolic integration: `integrate` (indefinite) and `integrate_definite`
-//! for the two classes of integrands the lab needs, and a precise error for
+//! for the classes of integrands listed below, and a precise error for
 //! everything else.
 //!
 //! Invariant: an antiderivative returned from here differentiates back to

@@ -1,11 +1,12 @@
 //! The mathematical constant π and the exact values of functions at rational
-//! multiples of it (rules 1a–1c of the function rules in `canonical.rs`).
+//! multiples of it (rules 1b–1d of the function rules in `canonical.rs`).
 //!
 //! Invariant: π is one arena node, the symbol `pi` flagged as
 //! [`Constant::Pi`] with the assumption `π ∈ (3.1415926, 3.1415927)`, so sign
 //! queries and interval reasoning know `π > 0` (and `π − 3 > 0`) without any
-//! special case. Every value returned here is exact and equal to the function
-//! value it replaces; nothing here rounds.
+//! special case, and polynomial code treats it, like any symbol, as the
+//! transcendental indeterminate it is. Every value returned here is exact and
+//! equal to the function value it replaces; nothing here rounds.
 
 use symlab_poly::Rational;
 

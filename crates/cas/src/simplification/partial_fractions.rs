@@ -1,7 +1,7 @@
 //! Integration of rational functions of one variable `x` whose coefficients
 //! are rational functions of the other kernels (parameters): polynomial
 //! division, partial fractions, and the classical antiderivatives of the
-//! partial fractions.
+//! partial fractions; and the decomposition itself as MATLAB's [`partfrac`].
 //!
 //! Invariant: the antiderivative returned differentiates back to the
 //! integrand as an identity of rational functions, for generic values of the
