@@ -1,4 +1,4 @@
-//! The records a chapter program writes and the preprocessor reads: the one output format of a symlab block.
+//! The records a chapter program writes and the preprocessor reads, and the Markdown dialect the preprocessor hands the PDF renderer: the output formats of a symlab block.
 //!
 //! A chapter program writes everything it shows to its standard output. Plain `println!` text
 //! goes there unchanged; every structured output is one [`Record`] serialised as JSON on a line
