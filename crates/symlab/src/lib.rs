@@ -69,7 +69,7 @@ pub mod prelude {
     };
     pub use symlab_cas::{
         IntegrationError, SimplifyError, ZeroTest, cancel, factor, integrate, integrate_definite,
-        is_zero, prove_equal, simplify, together,
+        is_zero, prove_equal, shortest_form, simplify, together,
     };
     pub use symlab_cas::{
         PartialFractionError, VectorField, VectorFieldError, ode_to_vector_field, partfrac,
