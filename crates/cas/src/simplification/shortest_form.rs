@@ -28,7 +28,9 @@ use crate::canonical;
 use crate::expr::{Expr, FunctionKind, Node, View};
 use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
 use crate::rational_function::factorisation_to_expr;
-use crate::simplify::{SIMPLIFY_TERM_BUDGET, expression_size, simplify, simplify_candidates};
+use crate::simplify::{
+    SIMPLIFY_TERM_BUDGET, collected_polynomial, expression_size, simplify, simplify_candidates,
+};
 
 /// SymPy's `count_ops` (not visual) on symlab's tree: the number of operations needed to
 /// write the expression.
@@ -382,7 +384,7 @@ fn shortest_polynomial(ring: &KernelRing, poly: &Poly) -> Result<Expr, SimplifyE
     if poly.n_terms() > 1 && factorable(poly) {
         options.push(factorisation_to_expr(ring, &factor_poly(poly))?);
     }
-    if let Some((content, monomial, rest)) = collected(poly) {
+    if let Some((content, monomial, rest)) = collected_polynomial(poly) {
         let monomial = ring.poly_to_expr(&monomial)?;
         // The content taken out, or left in the sum: 2·(3s² − 1) or (t + 1/2)·t.
         options.push(canonical::mul(&[
@@ -407,7 +409,7 @@ fn shortest_numerator(ring: &KernelRing, poly: &Poly) -> Result<Expr, SimplifyEr
         .iter()
         .map(|kernel| matches!(kernel.node(), Node::Function(..)))
         .collect();
-    let (content, monomial, rest) = collected(poly)
+    let (content, monomial, rest) = collected_polynomial(poly)
         .unwrap_or_else(|| (Rational::one(), Poly::one(poly.n_vars()), poly.clone()));
     let monomial = ring.poly_to_expr(&monomial)?;
     // The content taken out with either sign, or left in the sum.
@@ -461,46 +463,6 @@ fn grouped_by_functions(
         terms.push(canonical::mul(&[coefficient, monomial])?);
     }
     Ok(canonical::add(&terms)?)
-}
-
-/// A polynomial of at least two terms as (content, common monomial, rest) with
-/// `poly = content · monomial · rest`; `None` if it has fewer terms or nothing in common.
-fn collected(poly: &Poly) -> Option<(Rational, Poly, Poly)> {
-    if poly.n_terms() < 2 {
-        return None;
-    }
-    let n_vars = poly.n_vars();
-    let mut common = vec![u32::MAX; n_vars];
-    for (exponents, _) in poly.terms() {
-        for (least, &exponent) in common.iter_mut().zip(exponents) {
-            *least = (*least).min(exponent);
-        }
-    }
-    let content = poly.content();
-    if common.iter().all(|&exponent| exponent == 0) && content.abs().is_one() {
-        return None;
-    }
-    let inverse = Rational::one().checked_div(&content)?;
-    let rest = Poly::from_terms(
-        n_vars,
-        poly.terms()
-            .map(|(exponents, coefficient)| {
-                let reduced = exponents
-                    .iter()
-                    .zip(&common)
-                    .map(|(exponent, least)| exponent - least)
-                    .collect();
-                let mut scaled = coefficient.clone();
-                scaled *= &inverse;
-                (reduced, scaled)
-            })
-            .collect(),
-    );
-    Some((
-        content,
-        Poly::monomial(&common, Rational::one(), n_vars),
-        rest,
-    ))
 }
 
 /// True if `poly` is of low enough degree in every kernel for automatic factorisation.

@@ -803,7 +803,7 @@ fn collected_candidates(value: Expr) -> Result<Vec<Candidate>, SimplifyError> {
 /// A polynomial of at least two terms as (content, common monomial, rest)
 /// with `poly = content · monomial · rest`; `None` if it has fewer terms or
 /// its content is ±1 and its terms have no variable in common.
-fn collected_polynomial(
+pub(crate) fn collected_polynomial(
     poly: &symlab_poly::Poly,
 ) -> Option<(Rational, symlab_poly::Poly, symlab_poly::Poly)> {
     if poly.n_terms() < 2 {
