@@ -30,7 +30,7 @@ use symlab_cas::{
 };
 
 /// How many entries have a count at most SymPy's today (the goal is 95 % of the corpus).
-const MINIMUM_ENTRIES_AT_MOST_SYMPY: usize = 95;
+const MINIMUM_ENTRIES_AT_MOST_SYMPY: usize = 98;
 
 /// The largest symlab count / SymPy count over the corpus today (the goal is 1.5).
 const MAXIMUM_RATIO: f64 = 6.0 / 2.0;

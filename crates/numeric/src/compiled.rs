@@ -431,6 +431,8 @@ impl ApplyUnary for FunctionKind {
                 }
             }
             FunctionKind::Atan => value.atan(),
+            FunctionKind::Sinh => value.sinh(),
+            FunctionKind::Cosh => value.cosh(),
             FunctionKind::Atan2 | FunctionKind::Dirac => {
                 unreachable!("compile emits no Unary instruction for {self:?}")
             }
@@ -636,7 +638,9 @@ impl Compiler {
                     | FunctionKind::Abs
                     | FunctionKind::Sign
                     | FunctionKind::Heaviside
-                    | FunctionKind::Atan => unary(kind),
+                    | FunctionKind::Atan
+                    | FunctionKind::Sinh
+                    | FunctionKind::Cosh => unary(kind),
                     FunctionKind::Atan2 => Instruction::Atan2 {
                         target,
                         y: register(self, args[0]),
@@ -740,7 +744,7 @@ fn number_of(expression: Expr) -> f64 {
 mod tests {
     use super::*;
     use std::collections::HashMap as Map;
-    use symlab_cas::{atan, atan2, coord, cos, exp, pi, rat, sin, sqrt, sym};
+    use symlab_cas::{atan, atan2, coord, cos, cosh, exp, pi, rat, sin, sinh, sqrt, sym};
 
     fn check(expression: Expr, inputs: &[Expr], points: &[&[f64]]) {
         let compiled = CompiledFunction::compile(&[expression], inputs).unwrap();
@@ -768,9 +772,20 @@ mod tests {
             (x + 1).pow(y) + x.pow(rat(3, 2)).pow(2),
             x.pow(-3) + 2.5 * y,
             atan(x * y) + pi() * x,
+            sinh(x * y) - 2 * cosh(x + y),
         ] {
             check(expression, &[x, y], points);
         }
+    }
+
+    #[test]
+    fn hyperbolic_functions_compile_to_their_f64_values() {
+        // sinh(0.3·(−1.2)) and cosh(0.3 − 1.2) by the standard library directly.
+        let [x, y] = [sym("x"), sym("y")];
+        let compiled = CompiledFunction::compile(&[sinh(x * y), cosh(x + y)], &[x, y]).unwrap();
+        let values = compiled.eval(&[0.3, -1.2]).unwrap();
+        assert!((values[0] - (-0.36f64).sinh()).abs() < 1e-15);
+        assert!((values[1] - (-0.9f64).cosh()).abs() < 1e-15);
     }
 
     #[test]

@@ -15,7 +15,8 @@
 //! term must be one of:
 //!
 //! 1. **Exponential–trigonometric–polynomial**: `c · xⁿ · Π exp(uᵢ) ·
-//!    Π sin/cos(vⱼ)^kⱼ` with `c` free of `x`, `n ≥ 0` an integer and all `uᵢ`,
+//!    Π sin/cos(vⱼ)^kⱼ` (`sinh` and `cosh` written as exponentials first, and
+//!    written back in the result where that is shorter) with `c` free of `x`, `n ≥ 0` an integer and all `uᵢ`,
 //!    `vⱼ` linear in `x` (coefficients may be symbolic). The exponentials are
 //!    merged into one `exp(αx + β)`, the trigonometric product is turned
 //!    into a sum of single sines and cosines by the product-to-sum formulas,
@@ -158,15 +159,19 @@ pub fn integrate(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> 
 /// ```
 pub fn integrate_verified(value: Expr, variable: Expr) -> Result<Verified<Expr>, IntegrationError> {
     let antiderivative = integrate_unverified(value, variable)?;
-    let check = crate::verify::check_antiderivative(value, antiderivative, variable).map_err(
-        |mismatch| IntegrationError::Unverified {
-            operation: "integrate",
-            detail: mismatch.detail,
-        },
-    )?;
-    Ok(Verified {
-        value: antiderivative,
-        check,
+    // sinh and cosh were integrated as exponentials: their pairs are written back if shorter.
+    let shorter = if crate::rewrite::has_hyperbolic(value) {
+        crate::shortest_form::shortest_form(antiderivative).unwrap_or(antiderivative)
+    } else {
+        antiderivative
+    };
+    crate::verify::checked_preferring(antiderivative, shorter, |candidate| {
+        crate::verify::check_antiderivative(value, candidate, variable).map_err(|mismatch| {
+            IntegrationError::Unverified {
+                operation: "integrate",
+                detail: mismatch.detail,
+            }
+        })
     })
 }
 
@@ -308,6 +313,8 @@ impl Integrator {
     }
 
     fn integrate(&self, value: Expr) -> Result<Expr, IntegrationError> {
+        // sinh and cosh are integrated as the exponentials they are (class 1).
+        let value = crate::rewrite::hyperbolic_as_exponentials(value)?;
         let expanded = value.expand()?;
         let mut results = Vec::new();
         let mut rational_terms = Vec::new();

@@ -425,6 +425,17 @@ impl LimitFinder {
             | (FunctionKind::Sin | FunctionKind::Cos, Extended::MinusInfinity) => {
                 Ok(Extended::Oscillating)
             }
+            (FunctionKind::Sinh, Extended::PlusInfinity)
+            | (FunctionKind::Cosh, Extended::PlusInfinity | Extended::MinusInfinity) => {
+                Ok(Extended::PlusInfinity)
+            }
+            (FunctionKind::Sinh, Extended::MinusInfinity) => Ok(Extended::MinusInfinity),
+            (FunctionKind::Sinh, Extended::Finite(value)) => {
+                Ok(Extended::Finite(crate::ops::sinh(value)))
+            }
+            (FunctionKind::Cosh, Extended::Finite(value)) => {
+                Ok(Extended::Finite(crate::ops::cosh(value)))
+            }
             (FunctionKind::Sin, Extended::Finite(value)) => Ok(Extended::Finite(sin(value))),
             (FunctionKind::Cos, Extended::Finite(value)) => Ok(Extended::Finite(cos(value))),
             (FunctionKind::Tan, Extended::Finite(value)) => {

@@ -260,6 +260,8 @@ impl Differentiator {
                 canonical::pow(canonical::function(F::Tan, &[argument])?, Expr::integer(2))?,
             ])?,
             F::Exp => canonical::function(F::Exp, &[argument])?,
+            F::Sinh => canonical::function(F::Cosh, &[argument])?,
+            F::Cosh => canonical::function(F::Sinh, &[argument])?,
             F::Log => canonical::pow(argument, Expr::integer(-1))?,
             // d atan(u) = u' / (1 + u²).
             F::Atan => canonical::pow(

@@ -22,7 +22,7 @@ use thiserror::Error;
 
 use crate::calculus::diff_n;
 use crate::expr::{Expr, FunctionKind, View};
-use crate::ops::{atan, cos, exp, log, sin};
+use crate::ops::{atan, cos, cosh, exp, log, sin, sinh};
 use crate::print::{print_latex, print_plain, print_typst};
 use crate::sign::{SignOutcome, sign_of};
 use crate::simplify::{ZeroTest, is_zero, simplify};
@@ -687,7 +687,9 @@ impl Expander {
             | FunctionKind::Sin
             | FunctionKind::Cos
             | FunctionKind::Tan
-            | FunctionKind::Atan => {
+            | FunctionKind::Atan
+            | FunctionKind::Sinh
+            | FunctionKind::Cosh => {
                 if inner.valuation < 0 {
                     return Err(self.no_expansion(
                         f,
@@ -700,6 +702,25 @@ impl Expander {
                     FunctionKind::Exp => {
                         let unit = self.exp_of_small(&rest)?;
                         self.scale(&unit, exp(constant))
+                    }
+                    FunctionKind::Sinh | FunctionKind::Cosh => {
+                        // With r the small rest, cosh(r) and sinh(r) from e^r and e^(−r),
+                        // then the addition theorems about the constant c.
+                        let half = Expr::rational(Rational::new(1, 2).unwrap_or_default());
+                        let up = self.exp_of_small(&rest)?;
+                        let down = self.exp_of_small(&self.scale(&rest, Expr::integer(-1))?)?;
+                        let negative_down = self.scale(&down, Expr::integer(-1))?;
+                        let cosh_small = self.scale(&self.add(&up, &down)?, half)?;
+                        let sinh_small = self.scale(&self.add(&up, &negative_down)?, half)?;
+                        let (first, second) = if kind == FunctionKind::Sinh {
+                            (sinh(constant), cosh(constant))
+                        } else {
+                            (cosh(constant), sinh(constant))
+                        };
+                        self.add(
+                            &self.scale(&cosh_small, first)?,
+                            &self.scale(&sinh_small, second)?,
+                        )
                     }
                     FunctionKind::Sin | FunctionKind::Cos | FunctionKind::Tan => {
                         let (sine, cosine) = self.sin_cos_of_small(&rest)?;

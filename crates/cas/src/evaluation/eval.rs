@@ -102,6 +102,8 @@ fn evaluate_level(
                 FunctionKind::Sign if x == 0.0 => 0.0,
                 FunctionKind::Sign => x.signum(),
                 FunctionKind::Atan => x.atan(),
+                FunctionKind::Sinh => x.sinh(),
+                FunctionKind::Cosh => x.cosh(),
                 FunctionKind::Atan2 => x.atan2(evaluate(args[1], values, memo)?),
                 FunctionKind::Heaviside if x == 0.0 => 0.5,
                 FunctionKind::Heaviside => f64::from(u8::from(x > 0.0)),

@@ -199,6 +199,31 @@ impl<T> Verified<T> {
     }
 }
 
+/// `shorter` (an equal form of `computed`) with the check `check` passed on it, unless it
+/// does not pass or passes only numerically where `computed` passes exactly: then `computed`
+/// with its own check. The transforms and `integrate` return their shortest forms this way.
+pub(crate) fn checked_preferring<E>(
+    computed: Expr,
+    shorter: Expr,
+    check: impl Fn(Expr) -> Result<Check, E>,
+) -> Result<Verified<Expr>, E> {
+    let verified = |value: Expr, check: Check| Verified { value, check };
+    let shorter_check = if shorter == computed {
+        None
+    } else {
+        check(shorter).ok()
+    };
+    match shorter_check {
+        Some(passed @ Check::Exact { .. }) => Ok(verified(shorter, passed)),
+        // Numeric evidence for the shorter form: the computed form is kept if it is exact.
+        Some(numeric) => match check(computed)? {
+            exact @ Check::Exact { .. } => Ok(verified(computed, exact)),
+            _ => Ok(verified(shorter, numeric)),
+        },
+        None => Ok(verified(computed, check(computed)?)),
+    }
+}
+
 /// How strongly a residual was found to be zero.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Evidence {

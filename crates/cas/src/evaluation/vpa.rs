@@ -440,6 +440,8 @@ impl Evaluator {
                 argument.ln(p, ROUNDING, consts)
             }
             FunctionKind::Atan => argument.atan(p, ROUNDING, consts),
+            FunctionKind::Sinh => argument.sinh(p, ROUNDING, consts),
+            FunctionKind::Cosh => argument.cosh(p, ROUNDING, consts),
             FunctionKind::Abs => {
                 if argument.is_negative() {
                     argument.neg()

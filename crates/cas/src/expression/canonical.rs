@@ -65,7 +65,7 @@
 //! # Functions (`function`)
 //!
 //! 1. Exact special values: `sin(0) = 0`, `cos(0) = 1`, `tan(0) = 0`,
-//!    `atan(0) = 0`, `exp(0) = 1`, `log(1) = 0`, `exp(log(x)) = x`,
+//!    `atan(0) = 0`, `sinh(0) = 0`, `cosh(0) = 1`, `exp(0) = 1`, `log(1) = 0`, `exp(log(x)) = x`,
 //!    `atan2(0, c) = 0` for `c > 0`, and, in `constant.rs`, the values at
 //!    multiples of π (π is a symbol flagged as a constant, see [`pi`]):
 //!    - 1b. `sin`, `cos`, `tan` of `q·π` with `q` rational of denominator
@@ -91,8 +91,8 @@
 //!    coefficient, or a sum whose first term in canonical order has a negative
 //!    coefficient — then, with `u` the negation distributed over a sum,
 //!    `sin(−u) = −sin(u)`, `tan(−u) = −tan(u)`, `atan(−u) = −atan(u)`,
-//!    `sign(−u) = −sign(u)`, `cos(−u) = cos(u)`, `|−u| = |u|`,
-//!    `dirac(−u) = dirac(u)`. This makes `sin(b − a) = −sin(a − b)`.
+//!    `sign(−u) = −sign(u)`, `sinh(−u) = −sinh(u)`, `cos(−u) = cos(u)`,
+//!    `|−u| = |u|`, `dirac(−u) = dirac(u)`, `cosh(−u) = cosh(u)`. This makes `sin(b − a) = −sin(a − b)`.
 //! 4. `abs`, `sign`, `heaviside`, `dirac` of arguments whose sign is known
 //!    from the assumptions (`sign.rs`): `|x| = x` for x ≥ 0, `sign(x) = 1`
 //!    for x > 0, `heaviside(0) = 1/2`, and so on.
@@ -697,17 +697,17 @@ pub(crate) fn function(kind: FunctionKind, args: &[Expr]) -> Result<Expr, MathEr
     }
     let sign = || sign_of(argument);
     let simplified = match kind {
-        F::Sin | F::Tan | F::Atan if argument.is_zero() => Some(Expr::zero()),
-        F::Cos | F::Exp if argument.is_zero() => Some(Expr::one()),
+        F::Sin | F::Tan | F::Atan | F::Sinh if argument.is_zero() => Some(Expr::zero()),
+        F::Cos | F::Exp | F::Cosh if argument.is_zero() => Some(Expr::one()),
         F::Log if argument.is_one() => Some(Expr::zero()),
         F::Exp => match argument.node() {
             Node::Function(F::Log, inner) => Some(inner[0]),
             _ => None,
         },
-        F::Sin | F::Tan | F::Atan | F::Sign if looks_negative(argument) => {
+        F::Sin | F::Tan | F::Atan | F::Sign | F::Sinh if looks_negative(argument) => {
             Some(neg(function(kind, &[negate_distributing(argument)?])?)?)
         }
-        F::Cos | F::Abs | F::Dirac if looks_negative(argument) => {
+        F::Cos | F::Abs | F::Dirac | F::Cosh if looks_negative(argument) => {
             Some(function(kind, &[negate_distributing(argument)?])?)
         }
         F::Abs => match sign() {
@@ -772,6 +772,8 @@ fn evaluate_float(kind: FunctionKind, args: &[Expr]) -> Option<Expr> {
             }
         }
         FunctionKind::Atan => x.atan(),
+        FunctionKind::Sinh => x.sinh(),
+        FunctionKind::Cosh => x.cosh(),
         FunctionKind::Atan2 => x.atan2(numbers[1].to_f64()),
         FunctionKind::Heaviside => {
             if x == 0.0 {

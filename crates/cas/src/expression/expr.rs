@@ -130,11 +130,15 @@ pub enum FunctionKind {
     Heaviside,
     /// Dirac delta.
     Dirac,
+    /// Hyperbolic sine, `sinh(u) = (eᵘ − e⁻ᵘ)/2`.
+    Sinh,
+    /// Hyperbolic cosine, `cosh(u) = (eᵘ + e⁻ᵘ)/2`.
+    Cosh,
 }
 
 impl FunctionKind {
     /// All kinds, in their canonical order.
-    pub const ALL: [FunctionKind; 11] = [
+    pub const ALL: [FunctionKind; 13] = [
         FunctionKind::Sin,
         FunctionKind::Cos,
         FunctionKind::Tan,
@@ -146,6 +150,8 @@ impl FunctionKind {
         FunctionKind::Atan2,
         FunctionKind::Heaviside,
         FunctionKind::Dirac,
+        FunctionKind::Sinh,
+        FunctionKind::Cosh,
     ];
 
     /// The name used in input form, e.g. `sin`.
@@ -162,6 +168,8 @@ impl FunctionKind {
             FunctionKind::Atan2 => "atan2",
             FunctionKind::Heaviside => "heaviside",
             FunctionKind::Dirac => "dirac",
+            FunctionKind::Sinh => "sinh",
+            FunctionKind::Cosh => "cosh",
         }
     }
 

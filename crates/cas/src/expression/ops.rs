@@ -61,6 +61,20 @@ impl Expr {
     pub fn sqrt(self) -> Expr {
         sqrt(self)
     }
+
+    /// True if a function of `kind` occurs in `self`.
+    pub(crate) fn contains_function_kind(self, kind: FunctionKind) -> bool {
+        let mut stack = vec![self];
+        while let Some(current) = stack.pop() {
+            if let crate::expr::View::Function { kind: found, .. } = current.view()
+                && found == kind
+            {
+                return true;
+            }
+            stack.extend(current.children());
+        }
+        false
+    }
 }
 
 /// The sum of all `terms` (zero for none), checked.
@@ -130,6 +144,12 @@ unary_functions! {
     heaviside => Heaviside;
     /// The Dirac delta.
     dirac => Dirac;
+    /// The hyperbolic sine, with `sinh(-x) = -sinh(x)` and `sinh(0) = 0` applied on
+    /// construction; `rewrite(…, RewriteTarget::Exp)` writes it as `(eˣ − e⁻ˣ)/2`.
+    sinh => Sinh;
+    /// The hyperbolic cosine, with `cosh(-x) = cosh(x)` and `cosh(0) = 1` applied on
+    /// construction; `rewrite(…, RewriteTarget::Exp)` writes it as `(eˣ + e⁻ˣ)/2`.
+    cosh => Cosh;
 }
 
 /// The two-argument arctangent of `y / x` (angle of the point `(x, y)`).
@@ -138,19 +158,6 @@ pub fn atan2(y: impl Into<Expr>, x: impl Into<Expr>) -> Expr {
         canonical::function(FunctionKind::Atan2, &[y.into(), x.into()]),
         "atan2",
     )
-}
-
-/// The hyperbolic sine, built as (eˣ − e⁻ˣ)/2: the engine has no separate node for it, so
-/// every rule for exponentials (differentiation, Laplace transforms, evaluation) applies.
-pub fn sinh(argument: impl Into<Expr>) -> Expr {
-    let argument = argument.into();
-    (exp(argument) - exp(-argument)) / 2
-}
-
-/// The hyperbolic cosine, built as (eˣ + e⁻ˣ)/2 (see [`sinh`]).
-pub fn cosh(argument: impl Into<Expr>) -> Expr {
-    let argument = argument.into();
-    (exp(argument) + exp(-argument)) / 2
 }
 
 /// The square root `x^(1/2)`: `sqrt(8) = 2√2`, `sqrt(ω⁴) = ω²` for real ω.

@@ -332,7 +332,7 @@ impl Parser<'_> {
         }
         self.depth -= 1;
         let kind = FunctionKind::from_name(&name);
-        let built_in = matches!(name.as_str(), "sqrt" | "sinh" | "cosh");
+        let built_in = name == "sqrt";
         if primes > 0 || (kind.is_none() && !built_in) {
             if args.len() != 1 {
                 return Err(ParseError::Unexpected {
@@ -351,8 +351,6 @@ impl Parser<'_> {
         }
         match kind {
             Some(kind) => self.math(start, canonical::function(kind, &args)),
-            None if name == "sinh" => Ok(crate::ops::sinh(args[0])),
-            None if name == "cosh" => Ok(crate::ops::cosh(args[0])),
             None => {
                 let half = Expr::rational(Rational::new(1, 2).unwrap_or_default());
                 self.math(start, canonical::pow(args[0], half))

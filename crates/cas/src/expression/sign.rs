@@ -464,6 +464,12 @@ fn function_interval(kind: FunctionKind, args: &[Expr]) -> Option<Interval> {
         FunctionKind::Exp => {
             interval_of(args[0]).map(|range| range.monotone(f64::exp, 0.0, (0.0, 1.0)))
         }
+        // sinh is increasing with sinh(0) = 0; cosh is increasing in |u| with cosh(0) = 1.
+        FunctionKind::Sinh => interval_of(args[0])
+            .map(|range| range.monotone(f64::sinh, f64::NEG_INFINITY, (0.0, 0.0))),
+        FunctionKind::Cosh => {
+            interval_of(args[0]).map(|range| range.abs().monotone(f64::cosh, 0.0, (0.0, 1.0)))
+        }
         FunctionKind::Log => {
             let range = interval_of(args[0])?;
             matches!(range.sign(), SignOutcome::Positive)

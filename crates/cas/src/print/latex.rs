@@ -187,6 +187,8 @@ fn function_name(kind: FunctionKind) -> &'static str {
         FunctionKind::Atan2 => "\\operatorname{atan2}",
         FunctionKind::Heaviside => "\\operatorname{H}",
         FunctionKind::Dirac => "\\delta",
+        FunctionKind::Sinh => "\\sinh",
+        FunctionKind::Cosh => "\\cosh",
     }
 }
 

@@ -282,8 +282,9 @@ fn product_of(mut factors: Vec<Layout>) -> Layout {
 }
 
 impl Layout {
-    /// The function and arguments of `sin(x)^n`, `cos(x)^n` or `tan(x)^n` with a whole
-    /// exponent n ≥ 2, which mathematics writes with the exponent on the name (cos²φ, and so
+    /// The function and arguments of `sin(x)^n`, `cos(x)^n`, `tan(x)^n`, `sinh(x)^n` or
+    /// `cosh(x)^n` with a whole exponent n ≥ 2, which mathematics writes with the exponent on
+    /// the name (cos²φ, and so
     /// the LaTeX and Typst forms); `None` for every other shape. The plain form keeps
     /// MATLAB's `cos(phi)^2`.
     pub(crate) fn as_power_of_trig_call(&self) -> Option<(FunctionKind, &[Layout], &Layout)> {
@@ -293,7 +294,11 @@ impl Layout {
         match (&**base, &**exponent) {
             (
                 Layout::Call(
-                    kind @ (FunctionKind::Sin | FunctionKind::Cos | FunctionKind::Tan),
+                    kind @ (FunctionKind::Sin
+                    | FunctionKind::Cos
+                    | FunctionKind::Tan
+                    | FunctionKind::Sinh
+                    | FunctionKind::Cosh),
                     args,
                 ),
                 Layout::Integer(digits),

@@ -168,5 +168,7 @@ fn function_name(kind: FunctionKind) -> &'static str {
         FunctionKind::Atan2 => "op(\"atan2\")",
         FunctionKind::Heaviside => "op(\"H\")",
         FunctionKind::Dirac => "delta",
+        FunctionKind::Sinh => "sinh",
+        FunctionKind::Cosh => "cosh",
     }
 }

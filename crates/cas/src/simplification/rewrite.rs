@@ -1,10 +1,13 @@
 //! MATLAB's `rewrite` for the conversions the engine's expression model can hold: tangents
-//! as sines over cosines, and sines and cosines as tangents of the half angle.
+//! as sines over cosines, sines and cosines as tangents of the half angle, and hyperbolic
+//! sines and cosines as exponentials.
 //!
 //! The other conversions a student meets are absent on purpose: exp ↔ sin/cos needs the
-//! imaginary unit, which the engine does not have (its expressions are real), and sinh/cosh
-//! have no nodes of their own (`sinh` and `cosh` build exponentials, so `exp` is already
-//! their rewritten form).
+//! imaginary unit, which the engine does not have (its expressions are real).
+//!
+//! [`hyperbolic_as_exponentials`] is the rewrite to exponentials for the engine's own use:
+//! the zero test, the Laplace transform and the integrator see `sinh` and `cosh` only in that
+//! form, so every rule for exponentials applies to them.
 //!
 //! Invariant: the result equals the input wherever both are defined; it is checked with
 //! `is_zero` before it is returned.
@@ -24,6 +27,8 @@ pub enum RewriteTarget {
     /// `sin(u) → 2 tan(u/2)/(1 + tan²(u/2))`, `cos(u) → (1 − tan²(u/2))/(1 + tan²(u/2))`
     /// (MATLAB's `rewrite(f, 'tan')`).
     Tan,
+    /// `sinh(u) → (eᵘ − e⁻ᵘ)/2`, `cosh(u) → (eᵘ + e⁻ᵘ)/2` (MATLAB's `rewrite(f, 'exp')`).
+    Exp,
 }
 
 /// Why `rewrite` failed.
@@ -87,15 +92,41 @@ fn rewrite_node(f: Expr, target: RewriteTarget) -> Result<Expr, MathError> {
             };
             numerator.try_div(denominator)?
         }
+        (RewriteTarget::Exp, FunctionKind::Sinh | FunctionKind::Cosh) => {
+            let up = crate::canonical::function(FunctionKind::Exp, &[argument])?;
+            let negative = crate::canonical::neg(argument)?;
+            let down = crate::canonical::function(FunctionKind::Exp, &[negative])?;
+            let sum = if kind == FunctionKind::Sinh {
+                up.try_sub(down)?
+            } else {
+                up.try_add(down)?
+            };
+            sum.try_div(Expr::integer(2))?
+        }
         _ => inner,
     })
+}
+
+/// `value` with every `sinh(u)` written `(eᵘ − e⁻ᵘ)/2` and every `cosh(u)` written
+/// `(eᵘ + e⁻ᵘ)/2`, inside every part; `value` itself when it has neither.
+pub(crate) fn hyperbolic_as_exponentials(value: Expr) -> Result<Expr, MathError> {
+    if !has_hyperbolic(value) {
+        return Ok(value);
+    }
+    rewrite_node(value, RewriteTarget::Exp)
+}
+
+/// True if `sinh` or `cosh` occurs in `value`.
+pub(crate) fn has_hyperbolic(value: Expr) -> bool {
+    value.contains_function_kind(FunctionKind::Sinh)
+        || value.contains_function_kind(FunctionKind::Cosh)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::assume::sym;
-    use crate::ops::exp;
+    use crate::ops::{cosh, exp, sinh};
 
     #[test]
     fn rewrites_reach_inside_other_expressions() {
@@ -110,5 +141,20 @@ mod tests {
             (1 - half.pow(2)) / (1 + half.pow(2))
         );
         assert_eq!(rewrite(x.pow(2), RewriteTarget::Tan).unwrap(), x.pow(2));
+    }
+
+    #[test]
+    fn hyperbolic_functions_rewrite_to_exponentials() {
+        // By the definitions sinh u = (eᵘ − e⁻ᵘ)/2 and cosh u = (eᵘ + e⁻ᵘ)/2.
+        let x = sym("x");
+        assert_eq!(
+            rewrite(sinh(2 * x), RewriteTarget::Exp).unwrap(),
+            (exp(2 * x) - exp(-2 * x)) / 2
+        );
+        assert_eq!(
+            rewrite(x * cosh(x), RewriteTarget::Exp).unwrap(),
+            x * (exp(x) + exp(-x)) / 2
+        );
+        assert_eq!(rewrite(sin(x), RewriteTarget::Exp).unwrap(), sin(x));
     }
 }

@@ -12,12 +12,15 @@
 //! the kernels as they are, and with every `exp(k·u)` (rational `k`) written as a power of one
 //! `exp(u/L)`, so that `e^(−2t) + e^(−t)/2` becomes `(2·e^t + 1)·e^(−2t)/2`. [`shortest_form`]
 //! also tries each form with the exponentials of a product merged into one,
-//! `e^(−T·a)·e^(−T·s) = e^(−T·(a + s))`.
+//! `e^(−T·a)·e^(−T·s) = e^(−T·(a + s))`, and then each form so far with the pairs of
+//! exponentials of opposite arguments in a sum written as hyperbolic functions,
+//! `a·r·e^u + b·r·e^(−u) = (a + b)·r·cosh(u) + (a − b)·r·sinh(u)` (same factor `r`, `u` not a
+//! number), so that `e^(2t)/4 − e^(−2t)/4` becomes `sinh(2t)/2`.
 //!
 //! Invariant: every form considered equals the input for all values of its symbols (rational
 //! arithmetic over the kernels, factorisation over Q, `exp(k·u) = exp(u)^k`,
-//! `exp(a)·exp(b) = exp(a + b)`); ties keep the earlier form, the input first, so a result
-//! that is already shortest comes back unchanged.
+//! `exp(a)·exp(b) = exp(a + b)`, `e^(±u) = cosh(u) ± sinh(u)`); ties keep the earlier form,
+//! the input first, so a result that is already shortest comes back unchanged.
 
 use std::collections::BTreeMap;
 
@@ -294,7 +297,8 @@ fn product_count(
 }
 
 /// The input, `simplify`'s candidates and the forms of the module documentation, each also
-/// with its exponentials merged: the one of fewest [`operation_count`] (then least
+/// with its exponentials merged, and each of those with its exponential pairs written as
+/// `sinh` and `cosh`: the one of fewest [`operation_count`] (then least
 /// [`expression_size`], then the earliest), if it has fewer operations than the input;
 /// otherwise the input. Powers `exp(u)^k` of the candidates are written `exp(k·u)`.
 ///
@@ -318,6 +322,12 @@ pub fn shortest_form(value: Expr) -> Result<Expr, SimplifyError> {
         let merged = merged_exponentials(forms[index])?;
         if !forms.contains(&merged) {
             forms.push(merged);
+        }
+    }
+    for index in 0..forms.len() {
+        let hyperbolic = hyperbolic_pairs(forms[index])?;
+        if !forms.contains(&hyperbolic) {
+            forms.push(hyperbolic);
         }
     }
     // Only a form with fewer operations than the input replaces it.
@@ -636,4 +646,129 @@ fn merged_exponentials(value: Expr) -> Result<Expr, SimplifyError> {
     let argument = simplify(canonical::add(&arguments)?)?;
     others.push(canonical::function(FunctionKind::Exp, &[argument])?);
     Ok(canonical::mul(&others)?)
+}
+
+/// One term `coefficient · other · exp(argument)` of a sum, with the argument's sign taken out:
+/// `unit` does not look negative and `argument = ±unit`.
+struct ExponentialTerm {
+    coefficient: Expr,
+    other: Expr,
+    unit: Expr,
+    positive: bool,
+}
+
+/// A term `coefficient · rest` of a sum as an [`ExponentialTerm`], if `rest` is one
+/// exponential of a non-numeric argument times factors without another exponential of that
+/// kind (`exp(u)` to the first power).
+fn exponential_term(
+    rest: Expr,
+    coefficient: Expr,
+) -> Result<Option<ExponentialTerm>, SimplifyError> {
+    let (argument, other) = match rest.node() {
+        Node::Function(FunctionKind::Exp, args) => (args[0], Expr::one()),
+        Node::Mul(seq) => {
+            let exponentials: Vec<usize> = seq
+                .pairs
+                .iter()
+                .enumerate()
+                .filter(|(_, pair)| {
+                    matches!(pair.rest.node(), Node::Function(FunctionKind::Exp, _))
+                })
+                .map(|(index, _)| index)
+                .collect();
+            let [index] = exponentials[..] else {
+                return Ok(None);
+            };
+            let pair = &seq.pairs[index];
+            if !pair.coefficient.is_one() {
+                return Ok(None);
+            }
+            let Node::Function(_, args) = pair.rest.node() else {
+                return Ok(None);
+            };
+            let mut factors = vec![Expr::number(seq.number.clone())];
+            for (position, other) in seq.pairs.iter().enumerate() {
+                if position != index {
+                    factors.push(canonical::pow(other.rest, other.coefficient)?);
+                }
+            }
+            (args[0], canonical::mul(&factors)?)
+        }
+        _ => return Ok(None),
+    };
+    if argument.is_number() {
+        return Ok(None);
+    }
+    let positive = !canonical::looks_negative(argument);
+    let unit = if positive {
+        argument
+    } else {
+        negated(argument)
+    };
+    Ok(Some(ExponentialTerm {
+        coefficient,
+        other,
+        unit,
+        positive,
+    }))
+}
+
+/// `value` with each pair `a·r·e^u + b·r·e^(−u)` of a sum (the same factor `r`, `u` not a
+/// number) written `(a + b)·r·cosh(u) + (a − b)·r·sinh(u)`, in every part.
+fn hyperbolic_pairs(value: Expr) -> Result<Expr, SimplifyError> {
+    let rebuilt = crate::rebuild::map_children(value, hyperbolic_pairs)?;
+    let Node::Add(seq) = rebuilt.node() else {
+        return Ok(rebuilt);
+    };
+    let mut parsed = Vec::with_capacity(seq.pairs.len());
+    for pair in seq.pairs.iter() {
+        parsed.push(exponential_term(pair.rest, pair.coefficient)?);
+    }
+    let mut used = vec![false; parsed.len()];
+    let mut terms = vec![Expr::number(seq.number.clone())];
+    let mut changed = false;
+    for first in 0..parsed.len() {
+        if used[first] {
+            continue;
+        }
+        used[first] = true;
+        let partner = parsed[first].as_ref().and_then(|own| {
+            (first + 1..parsed.len()).find(|&later| {
+                !used[later]
+                    && parsed[later].as_ref().is_some_and(|other| {
+                        other.positive != own.positive
+                            && other.unit == own.unit
+                            && other.other == own.other
+                    })
+            })
+        });
+        let (Some(later), Some(own)) = (partner, parsed[first].as_ref()) else {
+            let pair = &seq.pairs[first];
+            terms.push(canonical::mul(&[pair.coefficient, pair.rest])?);
+            continue;
+        };
+        used[later] = true;
+        changed = true;
+        let Some(other) = parsed[later].as_ref() else {
+            continue;
+        };
+        // a is the coefficient of e^u, b that of e^(−u).
+        let (a, b) = if own.positive {
+            (own.coefficient, other.coefficient)
+        } else {
+            (other.coefficient, own.coefficient)
+        };
+        let cosine = canonical::function(FunctionKind::Cosh, &[own.unit])?;
+        let sine = canonical::function(FunctionKind::Sinh, &[own.unit])?;
+        terms.push(canonical::mul(&[
+            canonical::add(&[a, b])?,
+            own.other,
+            cosine,
+        ])?);
+        terms.push(canonical::mul(&[canonical::sub(a, b)?, own.other, sine])?);
+    }
+    if !changed {
+        return Ok(rebuilt);
+    }
+    Ok(canonical::add(&terms)?)
 }

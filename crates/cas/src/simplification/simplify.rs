@@ -22,7 +22,9 @@
 //!    of odd multiplicity); so `√(x² + 2x + 1) = |x + 1|` for real `x` and
 //!    `√(8 − 4α²) = 2√(2 − α²)`.
 //! 2. If the zero-equivalence normal form of [`is_zero`] is a number, that
-//!    number is the result (`sin²x + cos²x − 1 → 0`, `e^x e^(−x) → 1`).
+//!    number is the result (`sin²x + cos²x − 1 → 0`, `e^x e^(−x) → 1`,
+//!    `cosh²x − sinh²x → 1`: that normal form writes `sinh` and `cosh` as
+//!    exponentials; the candidates below keep them as kernels).
 //! 3. Candidate A: the rational normal form at the top level (one fraction
 //!    over Q in the kernels, gcd cancelled; `rational_function.rs`).
 //! 4. Candidate B: A reduced modulo `sin²(u) + cos²(u) = 1` for every angle
@@ -318,11 +320,14 @@ fn has_undefined_function_at_two_arguments(value: Expr) -> bool {
     })
 }
 
-/// The normal form of `is_zero`: [`ZeroNormaliser`] with base angles taken
+/// The normal form of `is_zero`: `sinh` and `cosh` written as exponentials, then
+/// [`ZeroNormaliser`] with base angles taken
 /// from the whole expression, repeated (at most four times) while the
 /// normalisation of inner parts reveals base angles not yet in the map, so
 /// that every level uses the same base angles.
 fn zero_normal_form(value: Expr) -> Result<Expr, SimplifyError> {
+    // sinh and cosh are exponentials here, so that cosh² − sinh² − 1 is the zero it is.
+    let value = crate::rewrite::hyperbolic_as_exponentials(value)?;
     let mut base_angles = BaseAngles::of(value);
     let mut result = value;
     for _ in 0..4 {

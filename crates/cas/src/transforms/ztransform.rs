@@ -72,8 +72,9 @@ fn failed(operation: &'static str) -> impl Fn(String) -> ZTransformError {
 /// ```
 pub fn ztrans(f: Expr, n: Expr, z: Expr) -> Result<Expr, ZTransformError> {
     let operation = "ztrans";
-    let expanded = f
-        .expand()
+    // sinh and cosh are transformed as the exponentials they are.
+    let expanded = crate::rewrite::hyperbolic_as_exponentials(f)
+        .and_then(Expr::expand)
         .map_err(|error| failed(operation)(error.to_string()))?;
     let terms: Vec<Expr> = match expanded.view() {
         View::Add { constant, terms } => std::iter::once(Expr::number(constant.clone()))

@@ -45,6 +45,8 @@ FUNCTIONS = {
     "tan": sp.tan,
     "atan": sp.atan,
     "atan2": sp.atan2,
+    "sinh": sp.sinh,
+    "cosh": sp.cosh,
     "sqrt": sp.sqrt,
 }
 

@@ -72,7 +72,9 @@ pub(crate) fn read_operator(
     allow_variable: bool,
 ) -> Result<LinearOperator, DsolveError> {
     let function_text = format!("{name}({})", t.to_input());
-    let difference = equation.difference()?.expand()?;
+    // A forcing term in sinh or cosh is read as the exponentials it is.
+    let difference =
+        crate::rewrite::hyperbolic_as_exponentials(equation.difference()?)?.expand()?;
     let kernels: Vec<Expr> = (0..=MAX_ORDER)
         .map(|order| derivative_of_unknown(name, order, t))
         .collect();

@@ -321,7 +321,10 @@ struct Piece {
 fn transform_parts(f: Expr, t: Expr, w: Expr) -> Result<TransformParts, FourierError> {
     let operation = "fourier";
     let fail = failed(operation);
-    let expanded = f.expand().map_err(|error| fail(error.to_string()))?;
+    // sinh and cosh are transformed as the exponentials they are.
+    let expanded = crate::rewrite::hyperbolic_as_exponentials(f)
+        .and_then(Expr::expand)
+        .map_err(|error| fail(error.to_string()))?;
     let mut parts = TransformParts {
         pieces: Vec::new(),
         smooth: Parts::zero(),
@@ -420,22 +423,6 @@ fn impulse(term: Expr, t: Expr) -> Result<Option<(Expr, Expr)>, FourierError> {
         .subs(t, shift)
         .map_err(|error| fail(error.to_string()))?;
     Ok(Some((coefficient, shift)))
-}
-
-impl Expr {
-    /// True if a function of `kind` occurs in `self`.
-    fn contains_function_kind(self, kind: FunctionKind) -> bool {
-        let mut stack = vec![self];
-        while let Some(current) = stack.pop() {
-            if let View::Function { kind: found, .. } = current.view()
-                && found == kind
-            {
-                return true;
-            }
-            stack.extend(current.children());
-        }
-        false
-    }
 }
 
 /// c·y⁽ⁿ⁾(t) ↦ c·(iω)ⁿ·Y(ω); `None` for a term without an unknown function.

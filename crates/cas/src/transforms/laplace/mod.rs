@@ -145,7 +145,7 @@ pub fn laplace_verified(f: Expr, t: Expr, s: Expr) -> Result<Verified<Expr>, Lap
     let mut check = None;
     let plain_image = if !plain.is_zero() || with_unknowns.is_zero() {
         let shorter = shortest_image(plain, t, s).unwrap_or(plain_image);
-        let checked = checked_preferring(plain_image, shorter, |image| {
+        let checked = crate::verify::checked_preferring(plain_image, shorter, |image| {
             check_forward_transform(plain, image, t, s)
         })?;
         check = Some(checked.check);
@@ -335,6 +335,8 @@ fn unknown_functions_of(value: Expr) -> Vec<(String, u32)> {
 
 /// The Laplace transform by the table, unchecked.
 pub(crate) fn laplace_unverified(f: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
+    // sinh(a·t) and cosh(a·t) are transformed as the exponentials they are.
+    let f = crate::rewrite::hyperbolic_as_exponentials(f)?;
     let mut parts = Vec::new();
     for term in terms_of(f.expand()?) {
         parts.push(laplace_term(term, t, s)?);
@@ -601,7 +603,7 @@ pub fn ilaplace(image: Expr, s: Expr, t: Expr) -> Result<Expr, LaplaceError> {
 pub fn ilaplace_verified(image: Expr, s: Expr, t: Expr) -> Result<Verified<Expr>, LaplaceError> {
     let computed = ilaplace_unverified(image, s, t)?;
     let shorter = crate::shortest_form::shortest_form(computed).unwrap_or(computed);
-    checked_preferring(computed, shorter, |value| {
+    crate::verify::checked_preferring(computed, shorter, |value| {
         check_inverse_transform(image, value, s, t)
     })
 }
@@ -639,31 +641,6 @@ fn shortest_image(f: Expr, t: Expr, s: Expr) -> Result<Expr, LaplaceError> {
         images.push(crate::shortest_form::shortest_form(image).unwrap_or(image));
     }
     Ok(crate::ops::try_sum(&images)?)
-}
-
-/// `shorter` (an equal form of `computed`) with the check `check` passed on it, unless it
-/// does not pass or passes only numerically where `computed` passes exactly: then `computed`
-/// with its own check.
-fn checked_preferring(
-    computed: Expr,
-    shorter: Expr,
-    check: impl Fn(Expr) -> Result<Check, LaplaceError>,
-) -> Result<Verified<Expr>, LaplaceError> {
-    let verified = |value: Expr, check: Check| Verified { value, check };
-    let shorter_check = if shorter == computed {
-        None
-    } else {
-        check(shorter).ok()
-    };
-    match shorter_check {
-        Some(passed @ Check::Exact { .. }) => Ok(verified(shorter, passed)),
-        // Numeric evidence for the shorter form: the computed form is kept if it is exact.
-        Some(numeric) => match check(computed)? {
-            exact @ Check::Exact { .. } => Ok(verified(computed, exact)),
-            _ => Ok(verified(shorter, numeric)),
-        },
-        None => Ok(verified(computed, check(computed)?)),
-    }
 }
 
 /// Confirms that `f` is the inverse transform of `image`: L{f} − image = 0.
