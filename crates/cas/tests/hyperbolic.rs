@@ -225,3 +225,30 @@ fn an_ode_with_a_hyperbolic_forcing_term_is_solved_and_checked() {
     let residual = diff(solution.solution, t).unwrap() + solution.solution - cosh(t);
     assert_eq!(is_zero(residual), ZeroTest::Proved(true));
 }
+
+#[test]
+fn the_checks_of_hyperbolic_results_are_exact() {
+    // Each residual cancels once sinh and cosh are exponentials; none needs sample points.
+    let (t, s, x) = (time(), sym("s"), sym("x"));
+    let exact = |check: symlab_cas::Check| matches!(check, symlab_cas::Check::Exact { .. });
+    let back = symlab_cas::ilaplace_verified(1 / (s.pow(2) - 4), s, t).unwrap();
+    assert!(exact(back.check.clone()), "{}", back.check);
+    let antiderivative = symlab_cas::integrate_verified(x * cosh(x) + exp(x), x).unwrap();
+    assert!(
+        exact(antiderivative.check.clone()),
+        "{}",
+        antiderivative.check
+    );
+    let image = symlab_cas::laplace_verified(t * sinh(2 * t), t, s).unwrap();
+    assert!(exact(image.check.clone()), "{}", image.check);
+    let forced = symlab_cas::eq(
+        symlab_cas::func_derivative("y", 1, t) + symlab_cas::func("y", t),
+        cosh(t),
+    );
+    let solution = symlab_cas::dsolve(&forced, "y", t).unwrap();
+    assert!(
+        matches!(solution.check, symlab_cas::OdeCheck::Proved),
+        "{:?}",
+        solution.check
+    );
+}

@@ -6,8 +6,8 @@
 use std::collections::HashMap;
 
 use symlab_cas::{
-    Expr, IntegrationError, abs, atan, cos, diff, exp, integrate, integrate_definite, log, rat,
-    simplify, sin, sqrt, sym, tan,
+    Expr, IntegrationError, ZeroTest, abs, atan, cos, diff, exp, integrate, integrate_definite,
+    log, prove_equal, rat, simplify, sin, sqrt, sym, tan,
 };
 
 /// The antiderivative of `integrand` differentiates back to it.
@@ -125,39 +125,45 @@ fn polynomials_times_powers_of_logarithms_differentiate_back() {
 #[test]
 fn logarithm_closed_forms_by_hand() {
     let x = sym("x");
+    // `integrate` returns its shortest form, so each hand-derived antiderivative is compared
+    // by the zero test (no constant of integration is added on either side).
+    let assert_same = |integral: Expr, by_hand: Expr| {
+        assert_eq!(
+            prove_equal(integral, by_hand),
+            ZeroTest::Proved(true),
+            "{} against {}",
+            integral.to_plain(),
+            by_hand.to_plain()
+        );
+    };
     // By parts with u = log x, dv = dx: x·log x − x.
-    assert_eq!(
-        integrate(log(x), x).unwrap(),
-        (x * log(x) - x).expand().unwrap()
-    );
+    assert_same(integrate(log(x), x).unwrap(), x * log(x) - x);
     // u = log x, dv = x dx: x²/2·log x − ∫ x/2 dx = x²/2·log x − x²/4.
-    assert_eq!(
+    assert_same(
         integrate(x * log(x), x).unwrap(),
-        (x.pow(2) * log(x) / 2 - x.pow(2) / 4).expand().unwrap()
+        x.pow(2) * log(x) / 2 - x.pow(2) / 4,
     );
     // Twice by parts: x³/3·log²x − 2x³/9·log x + 2x³/27.
-    assert_eq!(
+    assert_same(
         integrate(x.pow(2) * log(x).pow(2), x).unwrap(),
-        (x.pow(3) * log(x).pow(2) / 3 - 2 * x.pow(3) * log(x) / 9 + 2 * x.pow(3) / 27)
-            .expand()
-            .unwrap()
+        x.pow(3) * log(x).pow(2) / 3 - 2 * x.pow(3) * log(x) / 9 + 2 * x.pow(3) / 27,
     );
     // The substitution u = log x: log²x / 2.
-    assert_eq!(integrate(log(x) / x, x).unwrap(), log(x).pow(2) / 2);
+    assert_same(integrate(log(x) / x, x).unwrap(), log(x).pow(2) / 2);
     // u = log x, dv = dx/x²: −log(x)/x − 1/x.
-    assert_eq!(
+    assert_same(
         integrate(log(x) / x.pow(2), x).unwrap(),
-        (-log(x) / x - 1 / x).expand().unwrap()
+        -log(x) / x - 1 / x,
     );
     // By parts with u = atan x, dv = dx: x·atan x − ∫ x/(1 + x²) dx = x·atan x − log(x² + 1)/2.
-    assert_eq!(
+    assert_same(
         integrate(atan(x), x).unwrap(),
-        x * atan(x) - log(x.pow(2) + 1) / 2
+        x * atan(x) - log(x.pow(2) + 1) / 2,
     );
     // (2x + 1)·log(2x + 1)/2 − (2x + 1)/2, without the constant −1/2.
-    assert_eq!(
+    assert_same(
         integrate(log(2 * x + 1), x).unwrap(),
-        (x + rat(1, 2)) * log(2 * x + 1) - x
+        (x + rat(1, 2)) * log(2 * x + 1) - x,
     );
 }
 

@@ -30,7 +30,7 @@ use symlab_cas::{
 };
 
 /// How many entries have a count at most SymPy's today (the goal is 95 % of the corpus).
-const MINIMUM_ENTRIES_AT_MOST_SYMPY: usize = 98;
+const MINIMUM_ENTRIES_AT_MOST_SYMPY: usize = 99;
 
 /// The largest symlab count / SymPy count over the corpus today (the goal is 1.5).
 const MAXIMUM_RATIO: f64 = 6.0 / 2.0;
@@ -313,6 +313,10 @@ fn operation_count_follows_sympy_count_ops_by_hand() {
     // e^(−T·(a + s)): exp, the product T·(a + s) and its sum; the division, the multiplication
     // and s + a.
     assert_eq!(operation_count(parsed("exp(-T*(a + s))/(s + a)")), 6);
+    // sinh(2t)/2: the function, the product 2t and the division, as for any function.
+    assert_eq!(operation_count(parsed("sinh(2*t)/2")), 3);
+    // cosh(t) − t²/2: subtraction, cosh, the division and the power.
+    assert_eq!(operation_count(parsed("cosh(t) - t^2/2")), 4);
 }
 
 /// One measured entry: name, symlab's count, SymPy's count of the parsed result and of its

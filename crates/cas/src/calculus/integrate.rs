@@ -15,8 +15,8 @@
 //! term must be one of:
 //!
 //! 1. **Exponential–trigonometric–polynomial**: `c · xⁿ · Π exp(uᵢ) ·
-//!    Π sin/cos(vⱼ)^kⱼ` (`sinh` and `cosh` written as exponentials first, and
-//!    written back in the result where that is shorter) with `c` free of `x`, `n ≥ 0` an integer and all `uᵢ`,
+//!    Π sin/cos(vⱼ)^kⱼ` (`sinh` and `cosh` written as exponentials first; the
+//!    result's shortest form gives them back) with `c` free of `x`, `n ≥ 0` an integer and all `uᵢ`,
 //!    `vⱼ` linear in `x` (coefficients may be symbolic). The exponentials are
 //!    merged into one `exp(αx + β)`, the trigonometric product is turned
 //!    into a sum of single sines and cosines by the product-to-sum formulas,
@@ -148,7 +148,9 @@ pub fn integrate(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> 
 
 /// An antiderivative of `value` with the check it passed: its derivative minus the integrand
 /// reduces to 0 (or, where the rational normal form does not decide it, is 0 at sample
-/// points). A result that fails is [`IntegrationError::Unverified`].
+/// points). A result that fails is [`IntegrationError::Unverified`]. The antiderivative is
+/// returned in its [`shortest_form`](crate::shortest_form::shortest_form) when that passes
+/// the check exactly (`x²·(2·log(x) − 1)/4` for `∫ x·log(x) dx`), else as computed.
 ///
 /// ```
 /// use symlab_cas::{integrate_verified, sym};
@@ -159,12 +161,8 @@ pub fn integrate(value: Expr, variable: Expr) -> Result<Expr, IntegrationError> 
 /// ```
 pub fn integrate_verified(value: Expr, variable: Expr) -> Result<Verified<Expr>, IntegrationError> {
     let antiderivative = integrate_unverified(value, variable)?;
-    // sinh and cosh were integrated as exponentials: their pairs are written back if shorter.
-    let shorter = if crate::rewrite::has_hyperbolic(value) {
-        crate::shortest_form::shortest_form(antiderivative).unwrap_or(antiderivative)
-    } else {
-        antiderivative
-    };
+    // The shortest form, e.g. exponential pairs back as the sinh and cosh they came from.
+    let shorter = crate::shortest_form::shortest_form(antiderivative).unwrap_or(antiderivative);
     crate::verify::checked_preferring(antiderivative, shorter, |candidate| {
         crate::verify::check_antiderivative(value, candidate, variable).map_err(|mismatch| {
             IntegrationError::Unverified {

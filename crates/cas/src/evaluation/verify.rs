@@ -278,15 +278,17 @@ impl Mismatch {
 /// only sampled, so that a check never costs much more than the operation it confirms.
 const MAX_NORMAL_FORM_SIZE: usize = 4000;
 
-/// Decides that `residual` (the relation of `method`) is zero: by expansion, then by the
+/// Decides that `residual` (the relation of `method`, with `sinh` and `cosh` written as
+/// exponentials) is zero: by expansion, then by the
 /// rational normal form (for residuals up to [`MAX_NORMAL_FORM_SIZE`] nodes; with the kernels
 /// as they are, then with the exponentials of one argument in one base), then by the numeric
 /// spot check at a dozen sample points.
 pub(crate) fn residual_vanishes(residual: Expr, method: CheckMethod) -> Result<Evidence, Mismatch> {
     let failed =
         |reason: String| Mismatch::new(format!("{} is not 0: {reason}", method.relation()));
-    let expanded = residual
-        .expand()
+    // sinh and cosh as the exponentials they are, so that they cancel against them.
+    let expanded = crate::rewrite::hyperbolic_as_exponentials(residual)
+        .and_then(Expr::expand)
         .map_err(|error| failed(format!("expanding it failed ({error})")))?;
     if expanded.is_zero() {
         return Ok(Evidence::Exact);

@@ -117,7 +117,7 @@ pub(crate) fn hyperbolic_as_exponentials(value: Expr) -> Result<Expr, MathError>
 }
 
 /// True if `sinh` or `cosh` occurs in `value`.
-pub(crate) fn has_hyperbolic(value: Expr) -> bool {
+fn has_hyperbolic(value: Expr) -> bool {
     value.contains_function_kind(FunctionKind::Sinh)
         || value.contains_function_kind(FunctionKind::Cosh)
 }
