@@ -169,6 +169,17 @@ fn shortest_form_writes_exponential_pairs_as_hyperbolic_functions() {
     // Exponentials of arguments that are not opposite stay as they are.
     let unpaired = 2 * exp(2 * x) + exp(-x);
     assert_eq!(shortest_form(unpaired).unwrap(), unpaired);
+    assert_eq!(shortest_form(exp(x) - exp(-y)).unwrap(), exp(x) - exp(-y));
+    // A common factor pairs too: x·e^y − x·e^(−y) = 2x·sinh(y); with different factors
+    // (x·e^y − e^(−y)) there is no pair.
+    assert_eq!(
+        shortest_form(x * exp(y) - x * exp(-y)).unwrap(),
+        2 * x * sinh(y)
+    );
+    assert_eq!(
+        shortest_form(x * exp(y) - exp(-y)).unwrap(),
+        x * exp(y) - exp(-y)
+    );
 }
 
 #[test]

@@ -650,20 +650,20 @@ fn merged_exponentials(value: Expr) -> Result<Expr, SimplifyError> {
 
 /// One term `coefficient · other · exp(argument)` of a sum, with the argument's sign taken out:
 /// `unit` does not look negative and `argument = ±unit`.
-struct ExponentialTerm {
+struct ExponentialSummand {
     coefficient: Expr,
     other: Expr,
     unit: Expr,
     positive: bool,
 }
 
-/// A term `coefficient · rest` of a sum as an [`ExponentialTerm`], if `rest` is one
+/// A term `coefficient · rest` of a sum as an [`ExponentialSummand`], if `rest` is one
 /// exponential of a non-numeric argument times factors without another exponential of that
 /// kind (`exp(u)` to the first power).
-fn exponential_term(
+fn exponential_summand(
     rest: Expr,
     coefficient: Expr,
-) -> Result<Option<ExponentialTerm>, SimplifyError> {
+) -> Result<Option<ExponentialSummand>, SimplifyError> {
     let (argument, other) = match rest.node() {
         Node::Function(FunctionKind::Exp, args) => (args[0], Expr::one()),
         Node::Mul(seq) => {
@@ -705,7 +705,7 @@ fn exponential_term(
     } else {
         negated(argument)
     };
-    Ok(Some(ExponentialTerm {
+    Ok(Some(ExponentialSummand {
         coefficient,
         other,
         unit,
@@ -722,7 +722,7 @@ fn hyperbolic_pairs(value: Expr) -> Result<Expr, SimplifyError> {
     };
     let mut parsed = Vec::with_capacity(seq.pairs.len());
     for pair in seq.pairs.iter() {
-        parsed.push(exponential_term(pair.rest, pair.coefficient)?);
+        parsed.push(exponential_summand(pair.rest, pair.coefficient)?);
     }
     let mut used = vec![false; parsed.len()];
     let mut terms = vec![Expr::number(seq.number.clone())];
@@ -733,39 +733,34 @@ fn hyperbolic_pairs(value: Expr) -> Result<Expr, SimplifyError> {
         }
         used[first] = true;
         let partner = parsed[first].as_ref().and_then(|own| {
-            (first + 1..parsed.len()).find(|&later| {
-                !used[later]
-                    && parsed[later].as_ref().is_some_and(|other| {
-                        other.positive != own.positive
-                            && other.unit == own.unit
-                            && other.other == own.other
-                    })
+            (first + 1..parsed.len()).find_map(|later| {
+                let other = parsed[later].as_ref()?;
+                (!used[later]
+                    && other.positive != own.positive
+                    && other.unit == own.unit
+                    && other.other == own.other)
+                    .then_some((later, own, other))
             })
         });
-        let (Some(later), Some(own)) = (partner, parsed[first].as_ref()) else {
+        let Some((later, own, other)) = partner else {
             let pair = &seq.pairs[first];
             terms.push(canonical::mul(&[pair.coefficient, pair.rest])?);
             continue;
         };
         used[later] = true;
         changed = true;
-        let Some(other) = parsed[later].as_ref() else {
-            continue;
-        };
         // a is the coefficient of e^u, b that of e^(−u).
         let (a, b) = if own.positive {
             (own.coefficient, other.coefficient)
         } else {
             (other.coefficient, own.coefficient)
         };
-        let cosine = canonical::function(FunctionKind::Cosh, &[own.unit])?;
-        let sine = canonical::function(FunctionKind::Sinh, &[own.unit])?;
-        terms.push(canonical::mul(&[
-            canonical::add(&[a, b])?,
-            own.other,
-            cosine,
-        ])?);
-        terms.push(canonical::mul(&[canonical::sub(a, b)?, own.other, sine])?);
+        let hyperbolic_cosine = canonical::function(FunctionKind::Cosh, &[own.unit])?;
+        let hyperbolic_sine = canonical::function(FunctionKind::Sinh, &[own.unit])?;
+        let sum = canonical::add(&[a, b])?;
+        let difference = canonical::sub(a, b)?;
+        terms.push(canonical::mul(&[sum, own.other, hyperbolic_cosine])?);
+        terms.push(canonical::mul(&[difference, own.other, hyperbolic_sine])?);
     }
     if !changed {
         return Ok(rebuilt);
