@@ -69,6 +69,8 @@ const TOKENS: &[&str] = &[
     "atan2(",
     "heaviside(",
     "dirac(",
+    "sinh(",
+    "cosh(",
     "q(",
     "y'(",
     "y''(",
@@ -112,7 +114,9 @@ fn expression_text() -> impl Strategy<Value = String> {
                 .prop_map(|(base, power)| format!("({base})^({power})")),
             (
                 proptest::sample::select(
-                    &["sin", "cos", "tan", "exp", "log", "sqrt", "abs", "sign"][..]
+                    &[
+                        "sin", "cos", "tan", "exp", "log", "sqrt", "abs", "sign", "sinh", "cosh"
+                    ][..]
                 ),
                 inner.clone()
             )

@@ -62,10 +62,15 @@ impl Expr {
         sqrt(self)
     }
 
-    /// True if a function of `kind` occurs in `self`.
+    /// True if a function of `kind` occurs in `self`. Each shared part is visited once, so
+    /// the walk is linear in the number of distinct nodes.
     pub(crate) fn contains_function_kind(self, kind: FunctionKind) -> bool {
+        let mut visited = std::collections::HashSet::new();
         let mut stack = vec![self];
         while let Some(current) = stack.pop() {
+            if !visited.insert(current) {
+                continue;
+            }
             if let crate::expr::View::Function { kind: found, .. } = current.view()
                 && found == kind
             {

@@ -15,7 +15,7 @@
 //!
 //! Integers are exact; a number with a decimal point or exponent is a float.
 //! `sin`, `cos`, `tan`, `atan`, `exp`, `log`, `abs`, `sign`, `atan2`,
-//! `heaviside`, `dirac` and `sqrt` are known functions, and the name `pi` is
+//! `heaviside`, `dirac`, `sinh`, `cosh` and `sqrt` are known functions, and the name `pi` is
 //! the constant π (unless a symbol of that name is declared with
 //! [`parse_with`]); any other name followed by
 //! parentheses is an undefined function of one argument, and primes before

@@ -12,6 +12,8 @@
 //! Invariant: the result equals the input wherever both are defined; it is checked with
 //! `is_zero` before it is returned.
 
+use std::collections::HashMap;
+
 use thiserror::Error;
 
 use crate::error::MathError;
@@ -56,7 +58,7 @@ pub enum RewriteError {
 /// assert_eq!(rewrite(sin(x), RewriteTarget::Tan).unwrap(), 2 * half / (1 + half.pow(2)));
 /// ```
 pub fn rewrite(f: Expr, target: RewriteTarget) -> Result<Expr, RewriteError> {
-    let rewritten = rewrite_node(f, target)?;
+    let rewritten = rewrite_node(f, target, &mut HashMap::new())?;
     if rewritten != f {
         match is_zero(f - rewritten) {
             ZeroTest::Proved(true) | ZeroTest::NumericallyZero { .. } => {}
@@ -70,8 +72,28 @@ pub fn rewrite(f: Expr, target: RewriteTarget) -> Result<Expr, RewriteError> {
     Ok(rewritten)
 }
 
-fn rewrite_node(f: Expr, target: RewriteTarget) -> Result<Expr, MathError> {
-    let inner = crate::stack::deep(|| f.map_children(|child| rewrite_node(child, target)))?;
+/// `f` rewritten part by part; `memo` holds the parts already rewritten, so that a shared
+/// part is rewritten once.
+fn rewrite_node(
+    f: Expr,
+    target: RewriteTarget,
+    memo: &mut HashMap<Expr, Expr>,
+) -> Result<Expr, MathError> {
+    if let Some(&known) = memo.get(&f) {
+        return Ok(known);
+    }
+    let rewritten = rewrite_own_node(f, target, memo)?;
+    memo.insert(f, rewritten);
+    Ok(rewritten)
+}
+
+/// `f` with its children rewritten, then `f`'s own function if the target converts it.
+fn rewrite_own_node(
+    f: Expr,
+    target: RewriteTarget,
+    memo: &mut HashMap<Expr, Expr>,
+) -> Result<Expr, MathError> {
+    let inner = crate::stack::deep(|| f.map_children(|child| rewrite_node(child, target, memo)))?;
     let View::Function { kind, args } = inner.view() else {
         return Ok(inner);
     };
@@ -113,7 +135,7 @@ pub(crate) fn hyperbolic_as_exponentials(value: Expr) -> Result<Expr, MathError>
     if !has_hyperbolic(value) {
         return Ok(value);
     }
-    rewrite_node(value, RewriteTarget::Exp)
+    rewrite_node(value, RewriteTarget::Exp, &mut HashMap::new())
 }
 
 /// True if `sinh` or `cosh` occurs in `value`.
