@@ -16,10 +16,11 @@
 //!
 //! 1. **Exponential–trigonometric–polynomial**: `c · xⁿ · Π exp(uᵢ) ·
 //!    Π sin/cos(vⱼ)^kⱼ` (`sinh` and `cosh` written as exponentials first; the
-//!    result's shortest form gives them back) with `c` free of `x`, `n ≥ 0` an integer and all `uᵢ`,
-//!    `vⱼ` linear in `x` (coefficients may be symbolic). The exponentials are
-//!    merged into one `exp(αx + β)`, the trigonometric product is turned
-//!    into a sum of single sines and cosines by the product-to-sum formulas,
+//!    result's shortest form gives them back) with `c` free of `x`, `n ≥ 0` an
+//!    integer and all `uᵢ`, `vⱼ` linear in `x` (coefficients may be symbolic).
+//!    The exponentials are merged into one `exp(αx + β)`, the trigonometric
+//!    product is turned into a sum of single sines and cosines by the
+//!    product-to-sum formulas,
 //!    and each `xⁿ e^{αx+β} cos(ωx + φ)` (or `sin`) is integrated in closed
 //!    form from `∫ xⁿ e^{zx} dx = e^{zx} Σₖ (−1)ᵏ n!/(n−k)! x^{n−k} / z^{k+1}`
 //!    with `z = α + iω`, taking real and imaginary parts (repeated

@@ -6,8 +6,9 @@
 //! imaginary unit, which the engine does not have (its expressions are real).
 //!
 //! [`hyperbolic_as_exponentials`] is the rewrite to exponentials for the engine's own use:
-//! the zero test, the Laplace transform and the integrator see `sinh` and `cosh` only in that
-//! form, so every rule for exponentials applies to them.
+//! the zero test, the checks' residuals, `laplace`, `fourier`, `ztrans`, the integrator and
+//! the forcing term of `dsolve` see `sinh` and `cosh` only in that form, so every rule for
+//! exponentials applies to them (decision record: `docs/decisions/hyperbolic-functions.md`).
 //!
 //! Invariant: the result equals the input wherever both are defined; it is checked with
 //! `is_zero` before it is returned.

@@ -321,10 +321,9 @@ fn has_undefined_function_at_two_arguments(value: Expr) -> bool {
 }
 
 /// The normal form of `is_zero`: `sinh` and `cosh` written as exponentials, then
-/// [`ZeroNormaliser`] with base angles taken
-/// from the whole expression, repeated (at most four times) while the
-/// normalisation of inner parts reveals base angles not yet in the map, so
-/// that every level uses the same base angles.
+/// [`ZeroNormaliser`] with base angles taken from the whole expression, repeated (at most
+/// four times) while the normalisation of inner parts reveals base angles not yet in the
+/// map, so that every level uses the same base angles.
 fn zero_normal_form(value: Expr) -> Result<Expr, SimplifyError> {
     // sinh and cosh are exponentials here, so that cosh² − sinh² − 1 is the zero it is.
     let value = crate::rewrite::hyperbolic_as_exponentials(value)?;
