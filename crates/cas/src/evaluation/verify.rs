@@ -199,6 +199,31 @@ impl<T> Verified<T> {
     }
 }
 
+/// `shorter` (an equal form of `computed`) with the check `check` passed on it, unless it
+/// does not pass or passes only numerically where `computed` passes exactly: then `computed`
+/// with its own check. The transforms and `integrate` return their shortest forms this way.
+pub(crate) fn checked_preferring<E>(
+    computed: Expr,
+    shorter: Expr,
+    check: impl Fn(Expr) -> Result<Check, E>,
+) -> Result<Verified<Expr>, E> {
+    let verified = |value: Expr, check: Check| Verified { value, check };
+    let shorter_check = if shorter == computed {
+        None
+    } else {
+        check(shorter).ok()
+    };
+    match shorter_check {
+        Some(passed @ Check::Exact { .. }) => Ok(verified(shorter, passed)),
+        // Numeric evidence for the shorter form: the computed form is kept if it is exact.
+        Some(numeric) => match check(computed)? {
+            exact @ Check::Exact { .. } => Ok(verified(computed, exact)),
+            _ => Ok(verified(shorter, numeric)),
+        },
+        None => Ok(verified(computed, check(computed)?)),
+    }
+}
+
 /// How strongly a residual was found to be zero.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Evidence {
@@ -253,15 +278,17 @@ impl Mismatch {
 /// only sampled, so that a check never costs much more than the operation it confirms.
 const MAX_NORMAL_FORM_SIZE: usize = 4000;
 
-/// Decides that `residual` (the relation of `method`) is zero: by expansion, then by the
+/// Decides that `residual` (the relation of `method`, with `sinh` and `cosh` written as
+/// exponentials) is zero: by expansion, then by the
 /// rational normal form (for residuals up to [`MAX_NORMAL_FORM_SIZE`] nodes; with the kernels
 /// as they are, then with the exponentials of one argument in one base), then by the numeric
 /// spot check at a dozen sample points.
 pub(crate) fn residual_vanishes(residual: Expr, method: CheckMethod) -> Result<Evidence, Mismatch> {
     let failed =
         |reason: String| Mismatch::new(format!("{} is not 0: {reason}", method.relation()));
-    let expanded = residual
-        .expand()
+    // sinh and cosh as the exponentials they are, so that they cancel against them.
+    let expanded = crate::rewrite::hyperbolic_as_exponentials(residual)
+        .and_then(Expr::expand)
         .map_err(|error| failed(format!("expanding it failed ({error})")))?;
     if expanded.is_zero() {
         return Ok(Evidence::Exact);
