@@ -11,7 +11,7 @@
 //!   ([`inline_typst_comment`], [`inline_typst_in_comment`]);
 //! - after anything that replaced source text, the comment `<!-- symlab-source-line N -->`: the
 //!   text after it is line N of the chapter's file ([`source_line_marker`],
-//!   [`source_line_in_marker`]);
+//!   [`source_line_markers`]);
 //! - an author's labelled display as `$$…$$<!--symlab-equation:LABEL:(NUMBER)-->`
 //!   ([`labelled_display_marker`], [`labelled_display_after`]);
 //! - a resolved cross-reference as the Markdown link `[TEXT](symlab-ref:LABEL)`

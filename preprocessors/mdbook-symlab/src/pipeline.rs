@@ -1,17 +1,17 @@
 //! The preprocessor's pipeline: the stages that turn a book's chapters into their processed
 //! Markdown, in the order [`process_book`] runs them.
 //!
-//! 1. [`scan_chapters`]: each chapter's blocks and prose (`blocks`), checked for placement
+//! 1. `scan_chapters`: each chapter's blocks and prose (`blocks`), checked for placement
 //!    (`inline_values`), and its program generated (`generate`), with the cache key of that
-//!    program ([`CacheKeyInputs`]).
-//! 2. [`load_cached_outputs`]: a chapter whose key has an entry in the cache takes its outputs
+//!    program (`CacheKeyInputs`).
+//! 2. `load_cached_outputs`: a chapter whose key has an entry in the cache takes its outputs
 //!    from there and is neither compiled nor run.
-//! 3. [`compile_changed_chapters`]: every other chapter with blocks, in ONE cargo build of the
+//! 3. `compile_changed_chapters`: every other chapter with blocks, in ONE cargo build of the
 //!    generated workspace (`compile`); a chapter that does not compile becomes a failure with its
 //!    diagnostics at Markdown lines.
-//! 4. [`run_chapters`]: the compiled programs, `jobs` at a time, under their limits (`run`).
-//! 5. [`store_outputs`]: the outputs of the chapters that ran, into the cache.
-//! 6. [`render_chapters`]: labels numbered over the whole book (`cross_references`), then each
+//! 4. `run_chapters`: the compiled programs, `jobs` at a time, under their limits (`run`).
+//! 5. `store_outputs`: the outputs of the chapters that ran, into the cache.
+//! 6. `render_chapters`: labels numbered over the whole book (`cross_references`), then each
 //!    chapter's blocks and inline values replaced by what they showed (`render`).
 //!
 //! **Invariant:** the book is changed only when every stage succeeded for every chapter: any
