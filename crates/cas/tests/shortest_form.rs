@@ -7,17 +7,21 @@
 //! `SYMLAB_WRITE_SHORTEST_FORM_CORPUS=1 cargo test -p symlab-cas --test shortest_form`; the test
 //! `corpus_is_current` fails while it is stale. `tests/reference/shortest_form_reference.py`
 //! parses each `input` with SymPy and writes `shortest_form_reference.json`: SymPy's
-//! `count_ops` of the result as parsed (`printed_ops`) and of `simplify()` of it
-//! (`simplified_ops`).
+//! `count_ops` of the result as parsed (`printed_ops`), of `simplify()` of it
+//! (`simplified_ops`), and of the SymPy function the entry is held to (`reference_ops`, field
+//! `reference` of the corpus): `simplify()` for every result except those of `factor`, which
+//! are held to SymPy's `factor()` of the same value. A `factor` call asks for the product, so
+//! its shortest form is not the measure (`simplify` multiplies `(x − 1)·(x + 1)·(x² + 1)` back
+//! out to `x⁴ − 1`); like is compared with like.
 //!
 //! The measure is the engine's [`operation_count`], SymPy's `count_ops` rule written once on
 //! symlab's tree (the measure `shortest_form` minimises). It is checked here by hand on a few
 //! trees and against SymPy's `printed_ops` on every entry.
 //!
-//! The goal is symlab's count ≤ SymPy's simplified count on at least 95 % of the entries and
-//! never more than 1.5 times it. Where the engine is not there yet, the test reports the
-//! failing entries and asserts the current bounds ([`MINIMUM_ENTRIES_AT_MOST_SYMPY`],
-//! [`MAXIMUM_RATIO`]) so that the measure cannot get worse.
+//! The goal is symlab's count ≤ SymPy's reference count on at least 95 % of the entries and
+//! never more than 1.5 times it. The test reports the entries above SymPy's count and asserts
+//! the current bounds ([`MINIMUM_ENTRIES_AT_MOST_SYMPY`], [`MAXIMUM_RATIO`]), both inside the
+//! goal, so that the measure cannot get worse.
 
 use std::collections::HashMap;
 
@@ -30,10 +34,10 @@ use symlab_cas::{
 };
 
 /// How many entries have a count at most SymPy's today (the goal is 95 % of the corpus).
-const MINIMUM_ENTRIES_AT_MOST_SYMPY: usize = 99;
+const MINIMUM_ENTRIES_AT_MOST_SYMPY: usize = 100;
 
 /// The largest symlab count / SymPy count over the corpus today (the goal is 1.5).
-const MAXIMUM_RATIO: f64 = 6.0 / 2.0;
+const MAXIMUM_RATIO: f64 = 14.0 / 11.0;
 
 const CORPUS_PATH: &str = "tests/reference/shortest_form_corpus.json";
 const CORPUS: &str = include_str!("reference/shortest_form_corpus.json");
@@ -47,6 +51,9 @@ struct Entry {
     source: &'static str,
     parameters: Vec<(String, &'static str)>,
     value: Expr,
+    /// The SymPy function whose result's count this entry is held to: `simplify`, or `factor`
+    /// for a `factor` result, whose product form is what the call asks for.
+    reference: &'static str,
 }
 
 /// The book's printed results (chapters on symbolic basics, Laplace transformation, ordinary
@@ -68,6 +75,11 @@ fn book_entries() -> Vec<Entry> {
     let mut entries = Vec::new();
     let mut push = |name: &str, parameters: Vec<(String, &'static str)>, value: Expr| {
         entries.push(Entry {
+            reference: if name.starts_with("factor_") {
+                "factor"
+            } else {
+                "simplify"
+            },
             name: format!("book_{name}"),
             source: "book",
             parameters,
@@ -223,6 +235,7 @@ fn reference_entries(file: &'static str, text: &str) -> Vec<Entry> {
             source: file,
             parameters,
             value,
+            reference: "simplify",
         });
     }
     entries
@@ -250,6 +263,7 @@ fn corpus_document(entries: &[Entry]) -> String {
                 "parameters": parameters,
                 "plain": print_plain(entry.value),
                 "input": print_input(entry.value),
+                "reference": entry.reference,
             })
         })
         .collect();
@@ -350,7 +364,7 @@ fn measure() -> Vec<Measured> {
                 ours: operation_count(entry.value),
                 ours_simplified: simplify(entry.value).map_or(usize::MAX, operation_count),
                 printed: number("printed_ops"),
-                simplified: number("simplified_ops"),
+                simplified: number("reference_ops"),
                 plain: print_plain(entry.value),
                 name: entry.name,
             }
@@ -409,7 +423,7 @@ fn results_are_as_short_as_sympy_simplify() {
     println!(
         "{at_most} of {} ({:.1} %) at most SymPy's count, largest ratio {maximum:.2}; \
          after symlab's simplify {simplified_at_most} ({:.1} %)\n\
-         | entry | symlab | symlab simplify | SymPy simplify | ratio | symlab's result |\n{}",
+         | entry | symlab | symlab simplify | SymPy reference | ratio | symlab's result |\n{}",
         measured.len(),
         100.0 * share,
         100.0 * simplified_at_most as f64 / measured.len() as f64,

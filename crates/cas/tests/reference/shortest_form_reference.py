@@ -3,8 +3,10 @@
 
 Reads `shortest_form_corpus.json` (symlab's results in its ASCII input form, written by the Rust
 test) and writes `shortest_form_reference.json` next to this script: for every result,
-`printed_ops = count_ops(expr)` of the result as SymPy parses it and
-`simplified_ops = count_ops(simplify(expr))`, SymPy's shortest form of the same value.
+`printed_ops = count_ops(expr)` of the result as SymPy parses it,
+`simplified_ops = count_ops(simplify(expr))`, SymPy's shortest form of the same value, and
+`reference_ops`, the count the entry is held to: that of `simplify(expr)`, or of `factor(expr)`
+for an entry whose `reference` is "factor" (a `factor` result, compared with SymPy's `factor`).
 
 Symbols: a parameter marked 'positive' is positive, 'unit' is positive (it lies in (0, 1)), `t`
 is positive, every other symbol is real.
@@ -78,6 +80,13 @@ def main():
     for case in corpus["cases"]:
         expr = parse(case["input"], case["parameters"])
         simplified = sp.simplify(expr)
+        reference = case.get("reference", "simplify")
+        if reference == "factor":
+            referenced = sp.factor(expr)
+        elif reference == "simplify":
+            referenced = simplified
+        else:
+            raise ValueError(f"{case['name']}: unknown reference {reference!r}")
         cases.append(
             {
                 "name": case["name"],
@@ -85,6 +94,8 @@ def main():
                 "printed_ops": int(sp.count_ops(expr)),
                 "simplified_ops": int(sp.count_ops(simplified)),
                 "simplified": sp.sstr(simplified),
+                "reference": reference,
+                "reference_ops": int(sp.count_ops(referenced)),
             }
         )
     document = {
@@ -92,7 +103,7 @@ def main():
         "sympy_version": sp.__version__,
         "mpmath_version": mpmath.__version__,
         "python_version": platform.python_version(),
-        "description": "count_ops of each corpus result as parsed (printed_ops) and of its simplify() (simplified_ops).",
+        "description": "count_ops of each corpus result as parsed (printed_ops), of its simplify() (simplified_ops), and of the SymPy function it is held to (reference_ops: simplify(), or factor() for a factor result).",
         "cases": cases,
     }
     OUT.write_text(json.dumps(document, indent=1, ensure_ascii=False) + "\n")
