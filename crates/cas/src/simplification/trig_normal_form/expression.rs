@@ -79,8 +79,8 @@ impl TrigRewriter {
                     .map(|&argument| self.rewrite(argument))
                     .collect::<Result<Vec<_>, _>>()?;
                 match (self.rewrite, kind) {
-                    (Rewrite::SplitAngles, FunctionKind::Sin) => split_sine(args[0])?,
-                    (Rewrite::SplitAngles, FunctionKind::Cos) => split_cosine(args[0])?,
+                    (Rewrite::SplitAngles, FunctionKind::Sin) => split_sine_and_cosine(args[0])?.0,
+                    (Rewrite::SplitAngles, FunctionKind::Cos) => split_sine_and_cosine(args[0])?.1,
                     _ => rebuild_function(kind, &args, value)?,
                 }
             }
@@ -160,30 +160,21 @@ fn split_angle(angle: Expr) -> Result<Option<(Expr, Expr)>, MathError> {
     }
 }
 
-/// Step 1 for `sin(angle)`.
-fn split_sine(angle: Expr) -> Result<Expr, MathError> {
+/// Step 1 for `sin(angle)` and `cos(angle)` together: the addition theorems applied along
+/// `split_angle`, each part's sine and cosine computed once for both.
+fn split_sine_and_cosine(angle: Expr) -> Result<(Expr, Expr), MathError> {
     match split_angle(angle)? {
-        None => Ok(sin(angle)),
+        None => Ok((sin(angle), cos(angle))),
         Some((first, rest)) => {
-            let (sin_first, cos_first) = (split_sine(first)?, split_cosine(first)?);
-            let (sin_rest, cos_rest) = (split_sine(rest)?, split_cosine(rest)?);
-            sin_first
+            let (sin_first, cos_first) = split_sine_and_cosine(first)?;
+            let (sin_rest, cos_rest) = split_sine_and_cosine(rest)?;
+            let sine = sin_first
                 .try_mul(cos_rest)?
-                .try_add(cos_first.try_mul(sin_rest)?)
-        }
-    }
-}
-
-/// Step 1 for `cos(angle)`.
-fn split_cosine(angle: Expr) -> Result<Expr, MathError> {
-    match split_angle(angle)? {
-        None => Ok(cos(angle)),
-        Some((first, rest)) => {
-            let (sin_first, cos_first) = (split_sine(first)?, split_cosine(first)?);
-            let (sin_rest, cos_rest) = (split_sine(rest)?, split_cosine(rest)?);
-            cos_first
+                .try_add(cos_first.try_mul(sin_rest)?)?;
+            let cosine = cos_first
                 .try_mul(cos_rest)?
-                .try_sub(sin_first.try_mul(sin_rest)?)
+                .try_sub(sin_first.try_mul(sin_rest)?)?;
+            Ok((sine, cosine))
         }
     }
 }
