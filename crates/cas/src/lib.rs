@@ -59,8 +59,8 @@ use expression::{
 };
 use matrix::state_space;
 use simplification::{
-    kernels, partial_fractions, polynomial_parts, rational_function, rewrite, shortest_form,
-    simplify, transform, trig, trig_normal_form,
+    angle_addition, kernels, partial_fractions, polynomial_parts, rational_function, rewrite,
+    shortest_form, simplify, transform, trig, trig_normal_form,
 };
 use solve::{dsolve, vector_field};
 use transforms::{fourier, laplace, ztransform};

@@ -6,8 +6,10 @@
 //! `kernels.rs` is the one place an expression becomes a polynomial over Q in general kernels,
 //! and `trig_normal_form/` the one place it becomes a sparse polynomial in sines, cosines and
 //! atoms (the trig normal form, whose reduction modulo `sin² + cos² = 1` `trig.rs` applies to
-//! the former).
+//! the former); `angle_addition.rs` is the one statement of the addition theorems that both
+//! use.
 
+pub(crate) mod angle_addition;
 pub(crate) mod kernels;
 pub(crate) mod partial_fractions;
 pub(crate) mod polynomial_parts;

@@ -249,7 +249,7 @@ pub enum ZeroTest {
 /// Decides whether `value` is zero: first by a normal form (sines, cosines,
 /// tangents and exponentials rewritten in base angles common to the whole
 /// expression, the rational normal form over the kernels, reduction modulo
-/// `sin² + cos² = 1` with cosines at most linear and of roots by their
+/// `sin² + cos² = 1` with sines at most linear and of roots by their
 /// defining relation, recursively inside function arguments); if that does
 /// not give a number, by the numeric spot check [`Expr::spot_check_zero`]
 /// on the normal form. A non-zero sample is reported as
@@ -324,7 +324,7 @@ fn has_undefined_function_at_two_arguments(value: Expr) -> bool {
 /// [`ZeroNormaliser`] with base angles taken from the whole expression, repeated (at most
 /// four times) while the normalisation of inner parts reveals base angles not yet in the
 /// map, so that every level uses the same base angles.
-fn zero_normal_form(value: Expr) -> Result<Expr, SimplifyError> {
+pub(crate) fn zero_normal_form(value: Expr) -> Result<Expr, SimplifyError> {
     // sinh and cosh are exponentials here, so that cosh² − sinh² − 1 is the zero it is.
     let value = crate::rewrite::hyperbolic_as_exponentials(value)?;
     let mut base_angles = BaseAngles::of(value);
@@ -372,12 +372,12 @@ impl ZeroNormaliser {
         let inner = self.normalise_kernels(value)?;
         let (expanded, missing) = expand_with_base_angles(inner, &self.base_angles)?;
         self.missing.merge(&missing);
-        let (ring, fraction) = top_level_fraction(expanded)?;
-        let mut fraction = fraction;
-        for angle in angles_of(&ring) {
-            fraction = reduce_fraction(&fraction, angle, ReducedForm::Sine);
+        let (mut ring, mut fraction) = top_level_fraction(expanded)?;
+        // Sines at most linear, as in the trig normal form (a squared sine without its cosine
+        // gets it), so that the two normal forms agree on the polynomials both hold.
+        for angle in angles_with_partners(&mut ring, &fraction)? {
+            fraction = reduce_fraction(&fraction, angle, ReducedForm::Cosine);
         }
-        let mut ring = ring;
         let fraction = reduce_root_powers(&mut ring, &fraction)?;
         let result = ring.fraction_to_expr(&fraction)?;
         self.memo.insert(value, result);

@@ -3,7 +3,7 @@
 //! contraction of products into `cos(a ∓ b)`, `sin(a ∓ b)`, `cos 2u`, `sin 2u`.
 //!
 //! Invariant: every rewrite here is an identity valid for all complex values
-//! of the kernels (addition theorems, de Moivre's formula, the Pythagorean
+//! of the kernels (the addition theorems, the Pythagorean
 //! identity), so no function here changes the value of an expression.
 //!
 //! The reduction is step 3 of the trig normal form (`trig_normal_form/`, the one
@@ -25,6 +25,7 @@ use std::collections::{BTreeMap, HashMap};
 use num_integer::Integer;
 use symlab_poly::{Poly, Rational};
 
+use crate::angle_addition::{self, ExpressionArithmetic, SineAndCosine};
 use crate::canonical;
 use crate::expr::{Expr, FunctionKind, Node};
 use crate::kernels::{KernelRing, PolyFraction, SimplifyError};
@@ -141,8 +142,8 @@ pub(crate) fn reduce_fraction(
 /// `c₀ + Σ kᵢ·tᵢ` (rational `kᵢ`, atoms `tᵢ`, an exact `c₀` counting as a
 /// multiple of the atom 1) rewritten through functions of
 /// the base angles `tᵢ / Lᵢ`, where `Lᵢ` is the least common denominator of
-/// the coefficients of `tᵢ` in the whole expression: addition theorems,
-/// de Moivre's formula for integer multiples, `tan = sin / cos`, and
+/// the coefficients of `tᵢ` in the whole expression: the addition theorems
+/// (`angle_addition.rs`) for sums and integer multiples, `tan = sin / cos`, and
 /// `exp(a + b) = exp(a)·exp(b)`, `exp(k·t) = exp(t)^k`. Only the outermost
 /// functions are rewritten; their arguments are kept as they are.
 pub(crate) fn expand_to_base_angles(value: Expr) -> Result<Expr, SimplifyError> {
@@ -338,28 +339,22 @@ impl BaseAngleExpander {
             }
             return Ok(canonical::mul(&factors)?);
         }
-        // cos u + i sin u as a product over the atoms (addition theorem).
-        let mut cosine = Expr::number(Number::one());
-        let mut sine = Expr::zero();
-        let constant = Expr::number(combination.constant.clone());
+        // The constant part first, then each atom's multiple of its base angle.
+        let mut parts = Vec::with_capacity(combination.atoms.len() + 1);
         if !combination.constant.is_exact_zero() {
-            cosine = canonical::function(FunctionKind::Cos, &[constant])?;
-            sine = canonical::function(FunctionKind::Sin, &[constant])?;
+            let constant = Expr::number(combination.constant.clone());
+            parts.push((angle_addition::of_expression(constant)?, 1));
         }
         for (atom, coefficient) in &combination.atoms {
             let (base, multiple) = self.base_and_multiple(*atom, coefficient)?;
-            let (atom_cosine, atom_sine) = multiple_angle(base, &multiple)?;
-            let next_cosine = canonical::sub(
-                canonical::mul(&[cosine, atom_cosine])?,
-                canonical::mul(&[sine, atom_sine])?,
-            )?;
-            let next_sine = canonical::add(&[
-                canonical::mul(&[cosine, atom_sine])?,
-                canonical::mul(&[sine, atom_cosine])?,
-            ])?;
-            cosine = next_cosine.expand()?;
-            sine = next_sine.expand()?;
+            parts.push((multiple_angle(base, &multiple)?, 1));
         }
+        let SineAndCosine { sine, cosine } =
+            angle_addition::of_combination(&mut ExpressionArithmetic { expanded: true }, parts)?
+                .unwrap_or(SineAndCosine {
+                    sine: Expr::zero(),
+                    cosine: Expr::one(),
+                });
         Ok(match kind {
             FunctionKind::Sin => sine,
             FunctionKind::Cos => cosine,
@@ -368,46 +363,32 @@ impl BaseAngleExpander {
     }
 }
 
-/// `(cos(m·b), sin(m·b))` for an integer `m`, by de Moivre's formula
-/// `cos(mb) + i sin(mb) = (cos b + i sin b)^m` when `|m|` is small.
-fn multiple_angle(base: Expr, multiple: &Rational) -> Result<(Expr, Expr), SimplifyError> {
-    let cosine_of_base = canonical::function(FunctionKind::Cos, &[base])?;
-    let sine_of_base = canonical::function(FunctionKind::Sin, &[base])?;
-    let magnitude = multiple.abs();
-    let small = magnitude
+/// `sin(m·b)` and `cos(m·b)` for a rational `m`: by the addition theorems for an integer
+/// `m` with `|m| ≤ MAX_EXPANDED_MULTIPLE`, as functions of the angle `m·b` otherwise.
+fn multiple_angle(base: Expr, multiple: &Rational) -> Result<SineAndCosine<Expr>, SimplifyError> {
+    let small = multiple
         .to_i64()
-        .map(i64::unsigned_abs)
-        .filter(|&m| m <= MAX_EXPANDED_MULTIPLE);
-    let (cosine, sine) = match small {
-        Some(count) => {
-            let (mut cosine, mut sine) = (Expr::one(), Expr::zero());
-            for _ in 0..count {
-                let next_cosine = canonical::sub(
-                    canonical::mul(&[cosine, cosine_of_base])?,
-                    canonical::mul(&[sine, sine_of_base])?,
-                )?;
-                let next_sine = canonical::add(&[
-                    canonical::mul(&[cosine, sine_of_base])?,
-                    canonical::mul(&[sine, cosine_of_base])?,
-                ])?;
-                cosine = next_cosine.expand()?;
-                sine = next_sine.expand()?;
-            }
-            (cosine, sine)
-        }
+        .filter(|&m| m != 0 && m.unsigned_abs() <= MAX_EXPANDED_MULTIPLE);
+    Ok(match small {
+        Some(multiple) => angle_addition::of_multiple(
+            &mut ExpressionArithmetic { expanded: true },
+            &angle_addition::of_expression(base)?,
+            multiple,
+        )?,
         None => {
-            let angle = canonical::mul(&[Expr::rational(magnitude.clone()), base])?;
-            (
-                canonical::function(FunctionKind::Cos, &[angle])?,
-                canonical::function(FunctionKind::Sin, &[angle])?,
-            )
+            let magnitude = multiple.abs();
+            let angle = canonical::mul(&[Expr::rational(magnitude), base])?;
+            let SineAndCosine { sine, cosine } = angle_addition::of_expression(angle)?;
+            SineAndCosine {
+                sine: if multiple.is_negative() {
+                    canonical::neg(sine)?
+                } else {
+                    sine
+                },
+                cosine,
+            }
         }
-    };
-    if multiple.is_negative() {
-        Ok((cosine, canonical::neg(sine)?))
-    } else {
-        Ok((cosine, sine))
-    }
+    })
 }
 
 /// How a product of two cosines is recombined (or not).

@@ -9,6 +9,7 @@
 
 use std::collections::HashMap;
 
+use crate::angle_addition::{self, ExpressionArithmetic, SineAndCosine};
 use crate::error::MathError;
 use crate::expr::{Expr, FunctionKind, View};
 use crate::ops::{cos, sin, try_function, try_sum};
@@ -126,55 +127,49 @@ fn rebuild_function(kind: FunctionKind, args: &[Expr], original: Expr) -> Result
     try_function(kind, args).unwrap_or(Ok(original))
 }
 
-/// An angle split into a first part and the rest, `angle = first + rest`, or `None` if it is
-/// an atom for step 1.
-fn split_angle(angle: Expr) -> Result<Option<(Expr, Expr)>, MathError> {
-    match angle.view() {
-        View::Add { constant, terms } => {
-            let first = if constant.is_zero() && !terms.is_empty() {
-                terms[0].rest.try_mul(terms[0].coefficient)?
-            } else {
-                Expr::number(constant.clone())
-            };
-            Ok(Some((first, angle.try_sub(first)?)))
-        }
-        View::Mul {
-            coefficient,
-            factors,
-        } => {
-            let Some(multiple) = Expr::number(coefficient.clone()).as_i64() else {
-                return Ok(None);
-            };
-            if multiple.abs() < 2 || multiple.abs() > MAX_ANGLE_MULTIPLE || factors.is_empty() {
-                return Ok(None);
-            }
-            let unit = angle.try_div(Expr::integer(multiple))?;
-            let step = if multiple > 0 {
-                unit
-            } else {
-                unit.try_mul(Expr::integer(-1))?
-            };
-            Ok(Some((step, angle.try_sub(step)?)))
-        }
-        _ => Ok(None),
+/// Step 1 for `sin(angle)` and `cos(angle)` together: the angle read as a sum of parts with
+/// integer multiples ([`angle_parts`]) and put together by the addition theorems
+/// (`angle_addition.rs`).
+fn split_sine_and_cosine(angle: Expr) -> Result<(Expr, Expr), MathError> {
+    let mut parts = Vec::new();
+    for (part, multiple) in angle_parts(angle)? {
+        parts.push((angle_addition::of_expression(part)?, multiple));
+    }
+    let mut arithmetic = ExpressionArithmetic { expanded: false };
+    match angle_addition::of_combination(&mut arithmetic, parts)? {
+        Some(SineAndCosine { sine, cosine }) => Ok((sine, cosine)),
+        None => Ok((sin(angle), cos(angle))),
     }
 }
 
-/// Step 1 for `sin(angle)` and `cos(angle)` together: the addition theorems applied along
-/// `split_angle`, each part's sine and cosine computed once for both.
-fn split_sine_and_cosine(angle: Expr) -> Result<(Expr, Expr), MathError> {
-    match split_angle(angle)? {
-        None => Ok((sin(angle), cos(angle))),
-        Some((first, rest)) => {
-            let (sin_first, cos_first) = split_sine_and_cosine(first)?;
-            let (sin_rest, cos_rest) = split_sine_and_cosine(rest)?;
-            let sine = sin_first
-                .try_mul(cos_rest)?
-                .try_add(cos_first.try_mul(sin_rest)?)?;
-            let cosine = cos_first
-                .try_mul(cos_rest)?
-                .try_sub(sin_first.try_mul(sin_rest)?)?;
-            Ok((sine, cosine))
+/// The parts of an angle for step 1, each with its integer multiple: the constant and the
+/// terms of a sum, and for a term (or the whole angle) `n·u` with `2 ≤ |n| ≤`
+/// [`MAX_ANGLE_MULTIPLE`] the part `u` with the multiple `n`; any other angle is one part.
+fn angle_parts(angle: Expr) -> Result<Vec<(Expr, i64)>, MathError> {
+    let with_multiple = |term: Expr| -> Result<(Expr, i64), MathError> {
+        if let View::Mul {
+            coefficient,
+            factors,
+        } = term.view()
+            && !factors.is_empty()
+            && let Some(multiple) = Expr::number(coefficient.clone()).as_i64()
+            && (2..=MAX_ANGLE_MULTIPLE).contains(&multiple.abs())
+        {
+            return Ok((term.try_div(Expr::integer(multiple))?, multiple));
         }
+        Ok((term, 1))
+    };
+    match angle.view() {
+        View::Add { constant, terms } => {
+            let mut parts = Vec::with_capacity(terms.len() + 1);
+            if !constant.is_zero() {
+                parts.push((Expr::number(constant.clone()), 1));
+            }
+            for term in terms {
+                parts.push(with_multiple(term.rest.try_mul(term.coefficient)?)?);
+            }
+            Ok(parts)
+        }
+        _ => Ok(vec![with_multiple(angle)?]),
     }
 }

@@ -14,7 +14,8 @@
 //!
 //! 1. Angles that are sums are split by the addition theorems
 //!    `sin(a + b) = sin a cos b + cos a sin b`, `cos(a + b) = cos a cos b − sin a sin b`, and
-//!    integer multiples `n·a` (|n| ≤ [`MAX_ANGLE_MULTIPLE`]) as `(n − 1)·a + a`.
+//!    integer multiples `n·a` (|n| ≤ [`MAX_ANGLE_MULTIPLE`]) as `(n − 1)·a + a`; both routes
+//!    apply the theorems of `angle_addition.rs`, each in its own arithmetic.
 //! 2. The result is expanded: products multiplied out, like terms collected, zero coefficients
 //!    dropped.
 //! 3. The Pythagorean reduction: in every monomial, a power `eᵏ` (`k ≥ 2`) of the *eliminated*

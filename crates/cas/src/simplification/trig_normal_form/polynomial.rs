@@ -24,12 +24,14 @@
 //! Polynomials and kernel ids of one table must not be used with another table.
 
 use std::collections::HashMap;
+use std::convert::Infallible;
 use std::hash::BuildHasherDefault;
 use std::rc::Rc;
 
 use rustc_hash::FxHasher;
 use symlab_poly::Rational;
 
+use crate::angle_addition::{self, AngleArithmetic, SineAndCosine};
 use crate::calculus::time;
 use crate::error::MathError;
 use crate::expr::{Expr, FunctionKind, Pair, View};
@@ -475,15 +477,14 @@ impl TrigKernelTable {
     }
 
     /// `(sin angle, cos angle)` for an angle that is an integer combination of atoms, by the
-    /// multiple-angle and addition theorems.
+    /// addition theorems (`angle_addition.rs`).
     fn sine_and_cosine_of_angle(
         &mut self,
         angle: Expr,
     ) -> Option<(TrigPolynomial, TrigPolynomial)> {
         let mut combination: Vec<(Expr, i64)> = Vec::new();
         linear_combination(angle, 1, &mut combination)?;
-        let mut sine = TrigPolynomial::zero();
-        let mut cosine = TrigPolynomial::constant(Rational::one());
+        let mut parts = Vec::with_capacity(combination.len());
         for (atom, multiple) in combination {
             if multiple == 0 {
                 continue;
@@ -493,35 +494,18 @@ impl TrigKernelTable {
             }
             let id = self.atom(atom)?;
             let (sine_id, cosine_id) = self.sine_and_cosine(id);
-            let unit_sine = self.monomial_polynomial(TrigMonomial(vec![(sine_id, 1)]));
-            let unit_cosine = self.monomial_polynomial(TrigMonomial(vec![(cosine_id, 1)]));
-            let unit = (unit_sine, unit_cosine);
-            let mut multiple_angle = unit.clone();
-            for _ in 1..multiple.abs() {
-                multiple_angle = self.angle_sum(&multiple_angle, &unit);
-            }
-            if multiple < 0 {
-                multiple_angle.0 = TrigPolynomial::zero().minus(&multiple_angle.0);
-            }
-            (sine, cosine) = self.angle_sum(&(sine, cosine), &multiple_angle);
+            let unit = SineAndCosine {
+                sine: self.monomial_polynomial(TrigMonomial(vec![(sine_id, 1)])),
+                cosine: self.monomial_polynomial(TrigMonomial(vec![(cosine_id, 1)])),
+            };
+            parts.push((unit, multiple));
         }
+        let Ok(total) = angle_addition::of_combination(self, parts);
+        let SineAndCosine { sine, cosine } = total.unwrap_or_else(|| SineAndCosine {
+            sine: TrigPolynomial::zero(),
+            cosine: TrigPolynomial::constant(Rational::one()),
+        });
         Some((sine, cosine))
-    }
-
-    /// `(sin(a + b), cos(a + b))` from `(sin a, cos a)` and `(sin b, cos b)` by the addition
-    /// theorems.
-    fn angle_sum(
-        &self,
-        (sine_a, cosine_a): &(TrigPolynomial, TrigPolynomial),
-        (sine_b, cosine_b): &(TrigPolynomial, TrigPolynomial),
-    ) -> (TrigPolynomial, TrigPolynomial) {
-        let sine = self
-            .multiply(sine_a, cosine_b)
-            .plus(&self.multiply(cosine_a, sine_b));
-        let cosine = self
-            .multiply(cosine_a, cosine_b)
-            .minus(&self.multiply(sine_a, sine_b));
-        (sine, cosine)
     }
 
     /// `left · right` (steps 2 and 3 of the normal form).
@@ -756,6 +740,39 @@ impl TrigKernelTable {
 }
 
 /// The exponent of the kernel `id` in a monomial (0 if it does not occur).
+/// The polynomials of a table as the arithmetic of the addition theorems (step 1).
+impl AngleArithmetic for TrigKernelTable {
+    type Value = TrigPolynomial;
+    type Error = Infallible;
+
+    fn product(
+        &mut self,
+        left: &TrigPolynomial,
+        right: &TrigPolynomial,
+    ) -> Result<TrigPolynomial, Infallible> {
+        Ok(self.multiply(left, right))
+    }
+    fn sum(
+        &mut self,
+        mut left: TrigPolynomial,
+        right: TrigPolynomial,
+    ) -> Result<TrigPolynomial, Infallible> {
+        left.add_scaled(&right, &Rational::one());
+        Ok(left)
+    }
+    fn difference(
+        &mut self,
+        mut left: TrigPolynomial,
+        right: TrigPolynomial,
+    ) -> Result<TrigPolynomial, Infallible> {
+        left.add_scaled(&right, &-Rational::one());
+        Ok(left)
+    }
+    fn negative(&mut self, value: TrigPolynomial) -> Result<TrigPolynomial, Infallible> {
+        Ok(TrigPolynomial::zero().minus(&value))
+    }
+}
+
 fn exponent_in(monomial: &TrigMonomial, id: TrigKernelId) -> i32 {
     monomial
         .iter()

@@ -1,7 +1,7 @@
 //! Tests of the trig normal form: identities it must prove, the Pythagorean reduction by
 //! hand, and seeded property tests that compare the polynomial route with the expression
 //! route (two independent implementations of one unique form) on random trig polynomials,
-//! their derivatives and substitutions.
+//! their derivatives and substitutions, and with `is_zero`'s normal form on polynomials.
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
@@ -139,6 +139,22 @@ fn tree() -> impl Strategy<Value = Tree> {
     })
 }
 
+/// [`tree`] without division: the polynomials in atoms, sines and cosines.
+fn polynomial_tree() -> impl Strategy<Value = Tree> {
+    tree().prop_filter("a polynomial", |tree| !tree.divides())
+}
+
+impl Tree {
+    fn divides(&self) -> bool {
+        match self {
+            Tree::Reciprocal(_) => true,
+            Tree::Add(left, right) | Tree::Mul(left, right) => left.divides() || right.divides(),
+            Tree::Pow(base, _) => base.divides(),
+            Tree::Atom(_) | Tree::Integer(_) | Tree::Half | Tree::Sin(_) | Tree::Cos(_) => false,
+        }
+    }
+}
+
 fn config() -> Config {
     Config {
         cases: 512,
@@ -161,6 +177,21 @@ proptest! {
         prop_assert!(polynomial.is_some(), "not representable: {}", value.to_input());
         let fast = table.to_expr(&polynomial.unwrap()).unwrap();
         prop_assert_eq!(fast, trig_normal_form_by_rewriting(value).unwrap(), "{}", value.to_input());
+    }
+
+    /// `is_zero`'s normal form (rational functions over kernels, `trig.rs`) keeps sines at
+    /// most linear like this one, so on the polynomials both hold the two give one handle.
+    #[test]
+    fn the_zero_normal_form_is_this_normal_form_on_polynomials(tree in polynomial_tree()) {
+        let value = tree.build();
+        let zero_normal_form = crate::simplify::zero_normal_form(value);
+        prop_assert!(zero_normal_form.is_ok(), "{}", value.to_input());
+        prop_assert_eq!(
+            zero_normal_form.unwrap(),
+            trig_normal_form(value).unwrap(),
+            "{}",
+            value.to_input()
+        );
     }
 
     /// Partial and time derivatives on polynomials agree with the engine's `diff` and
