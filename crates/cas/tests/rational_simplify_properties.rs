@@ -375,7 +375,7 @@ fn wide_tree() -> impl Strategy<Value = WideTree> {
     ];
     leaf.prop_recursive(3, 16, 2, |inner| {
         prop_oneof![
-            (0usize..10, inner.clone())
+            (0..symlab_cas::FunctionKind::ALL.len(), inner.clone())
                 .prop_map(|(index, a)| WideTree::Function(index, Box::new(a))),
             inner.clone().prop_map(|a| WideTree::Applied(Box::new(a))),
             (inner.clone(), inner.clone())

@@ -42,7 +42,7 @@ pub struct Formula {
     pub text: String,
 }
 
-/// A table cell: prose or a formula.
+/// A table cell: prose, code or a formula.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(tag = "cell", rename_all = "snake_case")]
 pub enum Cell {
@@ -50,6 +50,12 @@ pub enum Cell {
     Text {
         /// The text.
         text: String,
+    },
+    /// Source code, set in the code font and escaped by every renderer; the PDF may break
+    /// its lines after `.`, `::`, `(` and `,` without adding a character.
+    Code {
+        /// The code.
+        code: String,
     },
     /// A formula, typeset inline.
     Math {

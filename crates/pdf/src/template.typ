@@ -106,9 +106,22 @@
   raw(text, block: true, lang: lang),
 )
 
+// Code in a table cell often has no space to break at: there a line may break after `.`, `::`,
+// `(` and `,` before a name or an argument. The break is spacing too narrow to see (Typst drops
+// spacing of exactly 0pt, and a zero-width space would be a character of the PDF's text), so the
+// text, copied or searched, is the code as written.
+#let symlab-breakable-code(it) = {
+  show regex("(\.|::|\(|,)[^\s.,:()]"): piece => {
+    let clusters = piece.text.clusters()
+    clusters.slice(0, -1).join() + h(0.001pt) + clusters.last()
+  }
+  it
+}
+
 #let symlab-table-style(columns, align, header, body) = {
   set text(size: 0.92em)
   set par(justify: false)
+  show raw.where(block: false): symlab-breakable-code
   block(width: 100%, breakable: true, table(
     columns: columns,
     align: align,

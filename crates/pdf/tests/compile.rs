@@ -34,7 +34,7 @@ let x = linsolve(&a, &b)?;
 ```symlab-typst
 #symlab-equation($ x_1 $, $ 47/31 $)
 #symlab-output("printed: \"quoted\" text")
-#symlab-table(("name", "value",), (("mass", $0.881$,),), caption: "A table")
+#symlab-table(("name", "value",), (("mass", $0.881$,), ("call", raw("CompiledFunction::compile(&[x.pow(2)+1,y.pow(3)],&[x,y])?.eval(&[2.0,3.0]).into_iter().map(f64::sqrt).collect::<Vec<_>>()"),),), caption: "A table")
 #symlab-figure("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200\" height=\"100\"><rect width=\"200\" height=\"100\" fill=\"#0072b2\"/></svg>", caption: "A figure")
 #symlab-filmstrip((("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"80\" height=\"60\"><circle cx=\"20\" cy=\"30\" r=\"9\"/></svg>", "t = 0.00 s"), ("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"80\" height=\"60\"><circle cx=\"60\" cy=\"30\" r=\"9\"/></svg>", "t = 1.00 s"),), caption: "A motion")
 #symlab-error("the block failed as expected")
@@ -144,6 +144,16 @@ fn a_processed_book_compiles_to_a_pdf_with_its_text() {
         );
     }
     assert!(compact.contains("4731"), "47/31 in:\n{text}");
+    // Code without spaces in a table cell breaks after `.`, `::`, `(` or `,` instead of running
+    // past the column, and its text stays the code: no character is added at the breaks.
+    let code = "CompiledFunction::compile(&[x.pow(2)+1,y.pow(3)],&[x,y])?.eval(&[2.0,3.0])\
+        .into_iter().map(f64::sqrt).collect::<Vec<_>>()";
+    assert!(compact.contains(code), "the code cell in:\n{text}");
+    assert!(
+        !text.contains(code),
+        "the code cell is on one line:\n{text}"
+    );
+    assert!(!text.contains('\u{200b}'), "a zero-width space in:\n{text}");
     assert_eq!(
         render_pdf(&context, &options).unwrap().bytes,
         pdf.bytes,

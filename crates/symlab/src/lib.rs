@@ -38,7 +38,7 @@ pub use report::{
     show_entries_labelled,
 };
 pub use symlab_outputs::{Cell, Formula, InlineContent};
-pub use table::{IntoCell, Table, cell};
+pub use table::{IntoCell, Table, cell, code_cell};
 pub use typeset::{Typeset, escape_latex_text, text_formula};
 
 /// The whole engine, for what the prelude does not name.
@@ -53,7 +53,7 @@ pub use symlab_mechanics as mechanics;
 pub mod prelude {
     pub use crate::{
         BlockError, BlockResult, Figure, Formula, FplotError, Show, Table, Typeset, cell, checked,
-        fplot, fplot_add, math, md, show, show_entries, show_entries_labelled,
+        code_cell, fplot, fplot_add, math, md, show, show_entries, show_entries_labelled,
     };
     // Partial fractions and an ODE as a first-order system.
     pub use symlab_cas::{

@@ -1,4 +1,4 @@
-//! Tables of text and formulas, shown with `show!(table)`.
+//! Tables of text, code and formulas, shown with `show!(table)`.
 //!
 //! **Invariant:** every row has as many cells as the header; `row` pads short rows with empty
 //! text cells and keeps extra cells, widening the header with empty cells, so nothing a block
@@ -59,6 +59,13 @@ impl<T: Typeset> IntoCell for T {
 /// Makes a cell from text or from any typeset value: `cell("Length")`, `cell(l_1)`.
 pub fn cell(value: impl IntoCell) -> Cell {
     value.into_cell()
+}
+
+/// Makes a code cell, set in the code font like inline code in the prose:
+/// `code_cell("x.pow(2).diff(x)")`. Its lines break after `.`, `::`, `(` and `,` in the PDF,
+/// where a long call has no space to break at.
+pub fn code_cell(code: impl Into<String>) -> Cell {
+    Cell::Code { code: code.into() }
 }
 
 impl Table {

@@ -621,6 +621,7 @@ fn render_pdf_outputs(shown: &[Shown], block_index: usize, numbers: &ChapterNumb
 fn pdf_cell(cell: &Cell) -> String {
     match cell {
         Cell::Text { text } => typst_string(text),
+        Cell::Code { code } => format!("raw({})", typst_string(code)),
         Cell::Math { formula } => format!("${}$", formula.typst),
     }
 }
@@ -632,6 +633,7 @@ fn optional_string(text: Option<&str>) -> String {
 fn render_cell(cell: &Cell) -> Result<String, String> {
     match cell {
         Cell::Text { text } => Ok(escape_html(text)),
+        Cell::Code { code } => Ok(format!("<code>{}</code>", escape_html(code))),
         Cell::Math { formula } => mathml(formula, false),
     }
 }

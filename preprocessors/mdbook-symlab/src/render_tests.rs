@@ -260,6 +260,32 @@ fn html_in_tables_and_labels_is_text() {
 }
 
 #[test]
+fn code_cells_are_code_in_html_and_raw_in_the_pdf() {
+    let record = Record::Table {
+        header: vec![Cell::Text {
+            text: "call".into(),
+        }],
+        rows: vec![vec![Cell::Code {
+            code: "a.b(\"<c>\")".into(),
+        }]],
+        caption: None,
+        reference_label: None,
+    };
+    let html = render_record(&record).unwrap();
+    assert!(
+        html.contains("<td><code>a.b(&quot;&lt;c&gt;&quot;)</code></td>"),
+        "{html}"
+    );
+    let block = block("```rust,symlab\nshow!(table);\n```\n");
+    let shown = vec![Shown::Record { record }];
+    let pdf = render_block(&block, &shown, Target::Pdf).unwrap();
+    assert!(
+        pdf.contains("#symlab-table((\"call\",), ((raw(\"a.b(\\\"<c>\\\")\"),),)"),
+        "{pdf}"
+    );
+}
+
+#[test]
 fn the_pdf_renderer_gets_the_engines_typst_and_no_latex() {
     let block = block("```rust,symlab\n# let hidden = 1;\nshow!(x);\n```\n");
     let formula = Formula {
