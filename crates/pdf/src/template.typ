@@ -106,14 +106,20 @@
   raw(text, block: true, lang: lang),
 )
 
-// Code in a table cell often has no space to break at: there a line may break after `.`, `::`,
-// `(` and `,` before a name or an argument. The break is spacing too narrow to see (Typst drops
-// spacing of exactly 0pt, and a zero-width space would be a character of the PDF's text), so the
-// text, copied or searched, is the code as written.
+// Code in a table cell often has no space to break at: there a line may break after `.`, `::`
+// and `,`, and before the `(` of a call with arguments (Unicode's line breaking forbids a break right after an
+// opening bracket). The break is spacing too narrow to see (Typst drops spacing of exactly 0pt,
+// and a zero-width space would be a character of the PDF's text), so the text, copied or
+// searched, is the code as written.
 #let symlab-breakable-code(it) = {
-  show regex("(\.|::|\(|,)[^\s.,:()]"): piece => {
+  let gap = h(0.001pt)
+  show regex("(\\.|::|,)[^\\s.,:()]"): piece => {
     let clusters = piece.text.clusters()
-    clusters.slice(0, -1).join() + h(0.001pt) + clusters.last()
+    clusters.slice(0, -1).join() + gap + clusters.last()
+  }
+  show regex("[\\w!]\\([^)]"): piece => {
+    let clusters = piece.text.clusters()
+    clusters.first() + gap + clusters.slice(1).join()
   }
   it
 }
