@@ -19,6 +19,9 @@
 //! Translating a polynomial back goes through the canonical constructors, so
 //! relations between kernels the polynomial layer does not know
 //! (`(√x)² = x`) are applied on the way back.
+//!
+//! The trig normal form reads expressions into a ring of its own, sparse trig polynomials
+//! (`trig_normal_form/polynomial.rs`); why there are two (`docs/decisions/two-polynomial-rings.md`).
 
 use std::collections::HashMap;
 

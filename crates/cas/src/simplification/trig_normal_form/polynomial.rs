@@ -22,6 +22,9 @@
 //! power reduced by [`pythagorean_reduction`]).
 //!
 //! Polynomials and kernel ids of one table must not be used with another table.
+//!
+//! This is the quotient ring of trig polynomials, not the rational functions of `kernels.rs`
+//! (`symlab_poly::Poly`): why the two stay apart (`docs/decisions/two-polynomial-rings.md`).
 
 use std::collections::HashMap;
 use std::convert::Infallible;
