@@ -200,7 +200,7 @@ impl SkewCheck {
     }
 }
 
-/// Checks `S + Sᵀ = 0` entry by entry with the engine's zero test ([`zero_check`](crate::zero_check)).
+/// Checks `S + Sᵀ = 0` entry by entry with the engine's zero test ([`zero_check`]).
 pub fn skew_symmetry(matrix: &Matrix) -> Result<SkewCheck, MechanicsError> {
     require_shape(matrix, (3, 3), "an angular-velocity matrix")?;
     let mut unproved = None;

@@ -153,7 +153,7 @@ impl RotationCheck {
 }
 
 /// Checks RᵀR = I and det R = 1 entry by entry with the engine's zero test
-/// ([`zero_check`](crate::zero_check)).
+/// ([`zero_check`]).
 ///
 /// ```
 /// use symlab_cas::{coord, matrix};

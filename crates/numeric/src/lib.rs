@@ -15,7 +15,7 @@
 //! * [`integrate_ode`], [`ode45`], [`ode23s`] — initial value problems with adaptive steps:
 //!   Dormand–Prince 5(4) (through the `ode_solvers` crate) and MATLAB's `ode23s` Rosenbrock
 //!   method for stiff systems;
-//! * [`vpasolve`] — a root of a square nonlinear system from a start point: damped Newton
+//! * [`vpasolve()`] — a root of a square nonlinear system from a start point: damped Newton
 //!   with the engine's exact Jacobian, verified by the residual;
 //! * [`MassMatrixModel`], [`LinearSystem`] — simulation of mechanical models
 //!   `M(q)·q̈ = f(q, q̇, u)` (compiled, `M(q)` factorised by LU at every step) and of linear

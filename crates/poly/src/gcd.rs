@@ -588,7 +588,7 @@ const INTERPOLATION_MAX_POINTS: i64 = 64;
 /// too large are unlucky and skipped; a smaller one restarts the process.
 /// The candidate's primitive part is accepted only if it divides both
 /// inputs, which makes it the gcd: it is a common divisor with the leading
-/// monomial of every image, so it is the gcd up to a factor in Q[w],
+/// monomial of every image, so it is the gcd up to a factor in Q\[w\],
 /// which the content removal excludes.
 ///
 /// Inputs are nonzero, primitive, with the same variables; `None` when the
@@ -688,7 +688,7 @@ fn interpolation_gcd(a: &Poly, b: &Poly, degree_bounds: &[u32]) -> Option<Poly> 
 }
 
 /// `poly` seen as a polynomial in all variables but `variable` with
-/// coefficients in Q[variable]: `(exponents with variable set to 0,
+/// coefficients in Q\[variable\]: `(exponents with variable set to 0,
 /// coefficient)`, leading monomial (in lex order) first.
 fn coefficients_over_other_variables(poly: &Poly, variable: usize) -> Vec<(Vec<u32>, Poly)> {
     let n_vars = poly.n_vars();

@@ -14,10 +14,10 @@
 //!    references), structure queries (`degree`, `coefficients_in`, …),
 //!    calculus and evaluation, and division: [`Poly::exact_div`],
 //!    [`Poly::div_rem`], [`Poly::pseudo_rem`], [`Poly::resultant`].
-//! 3. **Algorithms.** [`gcd`], [`cofactors`] and [`lcm`] (Brown's modular
+//! 3. **Algorithms.** [`gcd()`], [`cofactors`] and [`lcm`] (Brown's modular
 //!    gcd over word-size primes first, then the heuristic gcd and an exact
 //!    subresultant fallback; always verified);
-//!    [`square_free`], [`factor`] and [`rational_roots`]; [`groebner_basis`]
+//!    [`square_free`], [`factor()`] and [`rational_roots`]; [`groebner_basis`]
 //!    (lexicographic, Buchberger with his criteria, bounded by [`GroebnerLimits`]).
 //!
 //! # Conventions
@@ -38,7 +38,7 @@
 //! * Costs grow with the degree, not only with the number of terms:
 //!   division, remainders and root finding walk through the powers of one
 //!   variable, so `x^1000000 - 1` is representable but slow to factor.
-//! * [`gcd`] first runs Brown's dense modular algorithm (`modular.rs`)
+//! * [`gcd()`] first runs Brown's dense modular algorithm (`modular.rs`)
 //!   when the coefficients are machine integers after clearing
 //!   denominators, both inputs have the same variables, and the dense size
 //!   (the product of `degree + 1` over the variables) is at most 2¹⁶ and at
@@ -47,12 +47,12 @@
 //!   over Q are used, whose cost also grows like the dense size (about
 //!   40 ms for random eight-variable inputs of degree 4 in a release
 //!   build); there is no sparse (Zippel) interpolation yet.
-//! * [`factor`] splits contents, multiplicities, linear and quadratic
+//! * [`factor()`] splits contents, multiplicities, linear and quadratic
 //!   univariate factors, polynomials quadratic in some variable with a
 //!   square discriminant, and homogeneous polynomials; it does not split
 //!   every multivariate polynomial into irreducibles (no Hensel lifting),
 //!   nor univariate products of irreducible cubics or higher. The
-//!   documentation of [`factor`] lists exactly what is found.
+//!   documentation of [`factor()`] lists exactly what is found.
 //!
 //! # Example
 //!

@@ -335,7 +335,7 @@ impl Matrix {
         self.map(Expr::expand)
     }
 
-    /// Every entry simplified (see [`crate::simplify`]), MATLAB's `simplify(A)`.
+    /// Every entry simplified (see [`crate::simplify()`]), MATLAB's `simplify(A)`.
     pub fn simplify(&self) -> Result<Matrix, crate::SimplifyError> {
         self.map(crate::simplify)
     }

@@ -35,7 +35,7 @@ pub fn print_plain(value: Expr) -> String {
     out
 }
 
-/// The ASCII input form that [`crate::parse`] reads back, e.g. `x/(2*alpha)`.
+/// The ASCII input form that [`crate::parse()`] reads back, e.g. `x/(2*alpha)`.
 pub fn print_input(value: Expr) -> String {
     let mut out = String::new();
     plain::render(&layout::layout(value), plain::Style::Input, &mut out);
@@ -307,7 +307,7 @@ impl Equation {
         format!("{} = {}", print_plain(self.lhs), print_plain(self.rhs))
     }
 
-    /// The ASCII input form, `lhs = rhs`, which [`crate::parse`] reads back.
+    /// The ASCII input form, `lhs = rhs`, which [`crate::parse()`] reads back.
     pub fn to_input(&self) -> String {
         format!("{} = {}", print_input(self.lhs), print_input(self.rhs))
     }

@@ -1,5 +1,5 @@
 //! The plain-text back ends: Unicode (`5·x₁ + 3·x₂`, `φ̇₁`) for reading, and
-//! the ASCII input form (`5*x1 + 3*x2`, `phi_1'(t)`) that [`crate::parse`]
+//! the ASCII input form (`5*x1 + 3*x2`, `phi_1'(t)`) that [`crate::parse()`]
 //! reads back to the same expression.
 //!
 //! Invariant: the input form is exact — rationals as `p/q`, floats in Rust's

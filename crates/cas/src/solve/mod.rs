@@ -1,5 +1,5 @@
 //! Solving: linear systems `A·x = b` ([`linsolve`]), equations in unknowns ([`solve`]) and
-//! polynomial roots ([`roots`]), each with an outcome that says what was found and a
+//! polynomial roots ([`roots()`]), each with an outcome that says what was found and a
 //! substitution check ([`Verification`]). Its folder also holds differential equations
 //! (`dsolve/`) and the reduction of an ODE to a first-order system (`vector_field.rs`).
 //!

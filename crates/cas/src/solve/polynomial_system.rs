@@ -1,6 +1,6 @@
 //! Systems of polynomial equations with rational coefficients in several unknowns, solved
 //! through a lexicographic Gröbner basis (`symlab_poly::groebner_basis`, first unknown most
-//! significant) and back-substitution with [`roots`].
+//! significant) and back-substitution with [`crate::roots()`].
 //!
 //! The back-substitution is the extension step of Gianni and Kalkbrener (P. Gianni, "Properties
 //! of Gröbner bases under specializations", EUROCAL 1987; M. Kalkbrener 1987): for a partial

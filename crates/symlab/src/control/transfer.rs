@@ -180,7 +180,7 @@ impl TransferFunction {
     }
 }
 
-/// Σ coefficients[k]·s^(degree − k), expanded.
+/// Σ `coefficients[k]`·s^(degree − k), expanded.
 fn polynomial(coefficients: &[Expr], s: Expr) -> Expr {
     let degree = coefficients.len().saturating_sub(1);
     let mut sum = Expr::from(0);

@@ -19,7 +19,7 @@
 //!    constant-coefficient route and mapped back with x = log t (so the solutions hold for
 //!    t > 0: tʳ, tʳ·log t, t^a·cos(b·log t)).
 //!
-//! Integrals come from [`crate::integrate`]; an integrand it declines (and that is not of
+//! Integrals come from [`crate::integrate()`]; an integrand it declines (and that is not of
 //! the form c·u'(t)·e^{u(t)}) is a [`DsolveError::Integral`] naming it.
 //!
 //! **Invariant:** every explicit solution returned has been substituted into the equation and
@@ -889,7 +889,7 @@ fn zero_check(value: Expr) -> OdeCheck {
     }
 }
 
-/// An antiderivative from [`crate::integrate`], or, for an integrand it declines, the power
+/// An antiderivative from [`crate::integrate()`], or, for an integrand it declines, the power
 /// rule for c·xʳ (r rational, r ≠ −1) or c·e^{u(t)} for c·u'(t)·e^{u(t)} (the substitution
 /// w = u(t)); anything else is a clear error.
 fn antiderivative(integrand: Expr, variable: Expr) -> Result<Expr, DsolveError> {

@@ -8,8 +8,8 @@
 //! 1. `factor` (the polynomial layer's multivariate factorisation): contents in every variable,
 //!    the square-free decomposition, quadratic factors with a square discriminant.
 //! 2. For a piece still of degree ≥ 3 in s, its linear factors q·s + p by the rational root
-//!    theorem over Q[parameters] (Gauss's lemma: in a primitive polynomial Σ cₖ sᵏ, a linear
-//!    factor q·s + p has p | c₀ and q | cₙ in Q[parameters]). The candidates are ± the
+//!    theorem over Q\[parameters\] (Gauss's lemma: in a primitive polynomial Σ cₖ sᵏ, a linear
+//!    factor q·s + p has p | c₀ and q | cₙ in Q\[parameters\]). The candidates are ± the
 //!    products of the irreducible factors of c₀ and cₙ (with multiplicity) times the divisors
 //!    of their integer contents, each tested exactly by Σ cₖ (−p)ᵏ qⁿ⁻ᵏ = 0 and divided out.
 //!
@@ -76,7 +76,7 @@ fn needs_splitting(polynomial: Expr, s: Expr) -> Result<bool, LaplaceError> {
 }
 
 /// The linear factors of `polynomial` in `s` found by the rational root theorem over
-/// Q[parameters] (step 2 of the module doc), each with its multiplicity, and the remaining
+/// Q\[parameters\] (step 2 of the module doc), each with its multiplicity, and the remaining
 /// cofactor (multiplicity 1).
 fn linear_factors(polynomial: Expr, s: Expr) -> Result<Vec<(Expr, u32)>, LaplaceError> {
     let mut remaining = polynomial;
