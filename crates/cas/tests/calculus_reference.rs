@@ -12,43 +12,43 @@
 //! reason, every other case must pass, and every listed case must still fail, so that the list
 //! stays true as the engine grows.
 
-use serde_json::Value;
-use symlab_cas::{
-    Approach, Expr, Limit, Parsed, RewriteTarget, ZeroTest, coeffs, coeffs_with_terms, curl,
-    divergence, gradient, hessian, is_zero, iztrans, limit, limit_directed, numden, parse_with,
-    positive, rewrite, series, sym, taylor, vpa, ztrans,
-};
+mod support;
 
-/// A case symlab does not do yet: it must fail.
-struct KnownGap {
-    section: &'static str,
-    case: &'static str,
-    reason: &'static str,
-}
+use serde_json::Value;
+use support::{KnownGap, cases, check_cases, parse, reference_document, text_field};
+use symlab_cas::{
+    Approach, Expr, Limit, RewriteTarget, ZeroTest, coeffs, coeffs_with_terms, curl, divergence,
+    gradient, hessian, is_zero, iztrans, limit, limit_directed, numden, positive, rewrite, series,
+    sym, taylor, vpa, ztrans,
+};
 
 /// The cases symlab cannot do; every other case must pass.
 const KNOWN_GAPS: &[KnownGap] = &[
     KnownGap {
-        section: "ztrans",
+        group: "ztrans",
         case: "sin_1",
         reason: "iztrans declines: ilaplace cannot tell the sign of cos(1)² − 1, so the poles come \
                  out with √−1 and its own check cannot evaluate the result at real sample points",
+        fails_with: "",
     },
     KnownGap {
-        section: "ztrans",
+        group: "ztrans",
         case: "cos_2",
         reason: "iztrans declines: ilaplace cannot tell the sign of cos(2)² − 1, so the poles come \
                  out as cos 2 ± √−1·|sin 2| and the values cannot be proved equal",
+        fails_with: "",
     },
     KnownGap {
-        section: "ztrans",
+        group: "ztrans",
         case: "damped_cos",
         reason: "iztrans declines: as for cos_2, the sign of cos(1)² − 1 is not known to ilaplace",
+        fails_with: "",
     },
     KnownGap {
-        section: "ztrans",
+        group: "ztrans",
         case: "damped_sin",
         reason: "iztrans declines: as for cos_2, the sign of cos(2)² − 1 is not known to ilaplace",
+        fails_with: "",
     },
 ];
 
@@ -59,16 +59,7 @@ fn symbols() -> [Expr; 4] {
 }
 
 fn read(text: &str) -> Expr {
-    match parse_with(text, &symbols()) {
-        Ok(Parsed::Expr(value)) => value,
-        other => panic!("`{text}` does not parse as an expression: {other:?}"),
-    }
-}
-
-fn text<'a>(case: &'a Value, field: &str) -> &'a str {
-    case[field]
-        .as_str()
-        .unwrap_or_else(|| panic!("case {case} has no text field {field}"))
+    parse(text, &symbols()).unwrap_or_else(|error| panic!("{error}"))
 }
 
 fn texts(value: &Value) -> Vec<&str> {
@@ -119,25 +110,35 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
     let order = || case["order"].as_i64().unwrap_or_default();
     match section {
         "taylor" => {
-            let mine = taylor(read(text(case, "f")), x, read(text(case, "point")), order())
-                .map_err(|error| error.to_string())?;
-            same(mine, read(text(case, "expected")))
+            let mine = taylor(
+                read(text_field(case, "f")),
+                x,
+                read(text_field(case, "point")),
+                order(),
+            )
+            .map_err(|error| error.to_string())?;
+            same(mine, read(text_field(case, "expected")))
         }
         "series" => {
-            let mine = series(read(text(case, "f")), x, read(text(case, "point")), order())
-                .map_err(|error| error.to_string())?;
-            same(mine.polynomial, read(text(case, "expected")))
+            let mine = series(
+                read(text_field(case, "f")),
+                x,
+                read(text_field(case, "point")),
+                order(),
+            )
+            .map_err(|error| error.to_string())?;
+            same(mine.polynomial, read(text_field(case, "expected")))
         }
         "limit" => {
-            let f = read(text(case, "f"));
-            let (point, direction) = (text(case, "point"), text(case, "direction"));
+            let f = read(text_field(case, "f"));
+            let (point, direction) = (text_field(case, "point"), text_field(case, "direction"));
             let mine = if direction == "+-" {
                 limit(f, x, read(point))
             } else {
                 limit_directed(f, x, point_of(point, direction))
             }
             .map_err(|error| error.to_string())?;
-            match (text(case, "expected"), mine) {
+            match (text_field(case, "expected"), mine) {
                 ("oo", Limit::PlusInfinity)
                 | ("-oo", Limit::MinusInfinity)
                 | ("dne", Limit::DoesNotExist) => Ok(()),
@@ -148,11 +149,13 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
             }
         }
         "gradient" => {
-            let mine = gradient(read(text(case, "f")), &variables).map_err(|e| e.to_string())?;
+            let mine =
+                gradient(read(text_field(case, "f")), &variables).map_err(|e| e.to_string())?;
             same_lists(mine.entries(), &texts(&case["expected"]))
         }
         "hessian" => {
-            let mine = hessian(read(text(case, "f")), &variables).map_err(|e| e.to_string())?;
+            let mine =
+                hessian(read(text_field(case, "f")), &variables).map_err(|e| e.to_string())?;
             let rows = case["expected"].as_array().ok_or("no rows")?;
             let expected: Vec<&str> = rows.iter().flat_map(texts).collect();
             same_lists(mine.entries(), &expected)
@@ -160,7 +163,7 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
         "divergence" => {
             let field: Vec<Expr> = texts(&case["field"]).into_iter().map(read).collect();
             let mine = divergence(&field, &variables).map_err(|e| e.to_string())?;
-            same(mine, read(text(case, "expected")))
+            same(mine, read(text_field(case, "expected")))
         }
         "curl" => {
             let field: Vec<Expr> = texts(&case["field"]).into_iter().map(read).collect();
@@ -168,7 +171,7 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
             same_lists(mine.entries(), &texts(&case["expected"]))
         }
         "coeffs" => {
-            let p = read(text(case, "p"));
+            let p = read(text_field(case, "p"));
             let mine = coeffs(p, x).map_err(|e| e.to_string())?;
             same_lists(&mine, &texts(&case["expected"]))?;
             let mut terms: Vec<Expr> = coeffs_with_terms(p, x)
@@ -191,7 +194,7 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
         }
         "numden" => {
             let (numerator, denominator) =
-                numden(read(text(case, "f"))).map_err(|e| e.to_string())?;
+                numden(read(text_field(case, "f"))).map_err(|e| e.to_string())?;
             same_lists(&[numerator, denominator], &texts(&case["expected"]))
         }
         "rewrite_sincos" | "rewrite_tan" => {
@@ -200,8 +203,8 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
             } else {
                 RewriteTarget::SinCos
             };
-            let mine = rewrite(read(text(case, "f")), target).map_err(|e| e.to_string())?;
-            let expected = read(text(case, "expected"));
+            let mine = rewrite(read(text_field(case, "f")), target).map_err(|e| e.to_string())?;
+            let expected = read(text_field(case, "expected"));
             if mine == expected {
                 Ok(())
             } else {
@@ -210,8 +213,8 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
         }
         "vpa" => {
             let digits = case["digits"].as_u64().unwrap_or_default() as usize;
-            let mine = vpa(read(text(case, "f")), digits).map_err(|e| e.to_string())?;
-            let expected = text(case, "expected");
+            let mine = vpa(read(text_field(case, "f")), digits).map_err(|e| e.to_string())?;
+            let expected = text_field(case, "expected");
             if mine.to_scientific() == expected {
                 Ok(())
             } else {
@@ -223,8 +226,8 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
         }
         "ztrans" => {
             let [n, z] = [sym("n"), sym("z")];
-            let f = read(text(case, "f"));
-            let image = read(text(case, "expected"));
+            let f = read(text_field(case, "f"));
+            let image = read(text_field(case, "expected"));
             let mine = ztrans(f, n, z).map_err(|e| format!("ztrans: {e}"))?;
             same(mine, image).map_err(|e| format!("ztrans: {e}"))?;
             // The inverse, compared with SymPy's values f(0), …, f(11).
@@ -242,44 +245,13 @@ fn run_case(section: &str, case: &Value) -> Result<(), String> {
 }
 
 fn run_section(section: &str, minimum_cases: usize) {
-    let document: Value = serde_json::from_str(REFERENCE).expect("the reference file is JSON");
-    assert!(
-        document["sympy_version"].is_string(),
-        "the SymPy version is recorded"
+    let document = reference_document(REFERENCE);
+    check_cases(
+        section,
+        cases(&document, section, minimum_cases),
+        KNOWN_GAPS,
+        |case| run_case(section, case),
     );
-    let cases = document[section]
-        .as_array()
-        .unwrap_or_else(|| panic!("no section {section}"));
-    assert!(
-        cases.len() >= minimum_cases,
-        "{section} has {} cases, fewer than {minimum_cases}",
-        cases.len()
-    );
-    let mut problems = Vec::new();
-    for case in cases {
-        let name = text(case, "name");
-        let gap = KNOWN_GAPS
-            .iter()
-            .find(|gap| gap.section == section && gap.case == name);
-        match (run_case(section, case), gap) {
-            (Ok(()), None) => {}
-            (Ok(()), Some(gap)) => problems.push(format!(
-                "{section}/{name} passes now; remove it from KNOWN_GAPS ({})",
-                gap.reason
-            )),
-            (Err(_), Some(_)) => {}
-            (Err(error), None) => problems.push(format!("{section}/{name}: {error}")),
-        }
-    }
-    for gap in KNOWN_GAPS.iter().filter(|gap| gap.section == section) {
-        if !cases.iter().any(|case| text(case, "name") == gap.case) {
-            problems.push(format!(
-                "KNOWN_GAPS names {}/{}, which is not a case",
-                section, gap.case
-            ));
-        }
-    }
-    assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
 #[test]
@@ -339,11 +311,11 @@ fn every_forward_z_transform_agrees_with_sympy() {
     let [n, z] = [sym("n"), sym("z")];
     let mut problems = Vec::new();
     for case in document["ztrans"].as_array().expect("a ztrans section") {
-        let outcome = ztrans(read(text(case, "f")), n, z)
+        let outcome = ztrans(read(text_field(case, "f")), n, z)
             .map_err(|error| error.to_string())
-            .and_then(|mine| same(mine, read(text(case, "expected"))));
+            .and_then(|mine| same(mine, read(text_field(case, "expected"))));
         if let Err(error) = outcome {
-            problems.push(format!("ztrans/{}: {error}", text(case, "name")));
+            problems.push(format!("ztrans/{}: {error}", text_field(case, "name")));
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));

@@ -5,41 +5,28 @@
 //! `tests/reference/ilaplace_quadratics_reference.py` (which records the pinned versions).
 //!
 //! At every sample point symlab's result must agree with the Talbot value (and with SymPy's
-//! expression where the file has one) to [`RELATIVE_TOLERANCE`]·max(1, |reference|), and the
-//! result must carry the check it passed.
+//! expression where the file has one) to `RELATIVE_TOLERANCE`·max(1, |reference|) (10⁻⁹,
+//! `support/mod.rs`), and the result must carry the check it passed.
+
+mod support;
 
 use std::collections::HashMap;
 
 use serde_json::Value;
-use symlab_cas::{
-    Check, CheckMethod, Expr, Parsed, ilaplace_verified, parse_with, positive, sym, time,
-};
-
-/// The largest accepted |symlab − reference| / max(1, |reference|) at a sample point.
-const RELATIVE_TOLERANCE: f64 = 1e-9;
+use support::{RELATIVE_TOLERANCE, cases, check_cases, parse, reference_document};
+use symlab_cas::{Check, CheckMethod, Expr, ilaplace_verified, positive, sym, time};
 
 const REFERENCE: &str = include_str!("reference/ilaplace_quadratics.json");
 
 #[test]
 fn inverse_transforms_with_quadratic_factors_agree_with_sympy_and_talbot() {
-    let document: Value = serde_json::from_str(REFERENCE).expect("the reference file is JSON");
-    assert!(document["sympy_version"].is_string() && document["mpmath_version"].is_string());
-    let cases = document["cases"].as_array().expect("a `cases` array");
-    assert!(cases.len() >= 19, "only {} cases", cases.len());
-    let failures: Vec<String> = cases
-        .iter()
-        .filter_map(|case| {
-            check(case)
-                .err()
-                .map(|reason| format!("{}: {reason}", case["name"]))
-        })
-        .collect();
-    assert!(
-        failures.is_empty(),
-        "{} of {} cases fail:\n{}",
-        failures.len(),
-        cases.len(),
-        failures.join("\n")
+    let document = reference_document(REFERENCE);
+    assert!(document["mpmath_version"].is_string(), "the mpmath version");
+    check_cases(
+        "ilaplace_quadratics.json",
+        cases(&document, "cases", 19),
+        &[],
+        check,
     );
 }
 
@@ -106,12 +93,4 @@ fn check(case: &Value) -> Result<(), String> {
         }
     }
     Ok(())
-}
-
-fn parse(text: &str, symbols: &[Expr]) -> Result<Expr, String> {
-    match parse_with(text, symbols) {
-        Ok(Parsed::Expr(value)) => Ok(value),
-        Ok(Parsed::Equation(_)) => Err(format!("{text} is an equation")),
-        Err(error) => Err(format!("{text} does not parse: {error}")),
-    }
 }

@@ -7,23 +7,28 @@
 //! `tests/reference/sympy_logarithms_and_exponentials.py` (which records the SymPy version; rerun
 //! it to regenerate them). Antiderivatives may differ by a constant, so they are compared through
 //! F(x) − F(x₀); matrix exponentials entry by entry. At each sample point the two must agree to
-//! |symlab − sympy| ≤ [`RELATIVE_TOLERANCE`]·max(1, |sympy|). Every case must pass.
+//! |symlab − sympy| ≤ `RELATIVE_TOLERANCE`·max(1, |sympy|) (10⁻⁹, `support/mod.rs`). Every case
+//! must pass.
 
-use std::collections::HashMap;
+mod support;
 
 use serde_json::Value;
-use symlab_cas::{Expr, Matrix, Parsed, integrate, parse_with, positive, sym, time};
+use support::{cases, check_cases, compare, parse, points, reference_document, text_field};
+use symlab_cas::{Expr, Matrix, integrate, sym, time};
 
-/// The largest accepted |symlab − sympy| / max(1, |sympy|) at a sample point.
-const RELATIVE_TOLERANCE: f64 = 1e-9;
-
-const LOG_INTEGRALS: &str = include_str!("reference/log_integrals.json");
-const MATRIX_EXPONENTIALS: &str = include_str!("reference/matrix_exponentials.json");
+const LOG_INTEGRALS: (&str, &str) = (
+    "log_integrals.json",
+    include_str!("reference/log_integrals.json"),
+);
+const MATRIX_EXPONENTIALS: (&str, &str) = (
+    "matrix_exponentials.json",
+    include_str!("reference/matrix_exponentials.json"),
+);
 
 #[test]
 fn antiderivatives_of_polynomials_times_logarithms_agree_with_sympy() {
     let x = sym("x");
-    let problems = run(LOG_INTEGRALS, 19, |case, symbols| {
+    run(LOG_INTEGRALS, 19, |case, symbols| {
         let integrand = parse(text_field(case, "integrand"), symbols)?;
         let expected = parse(text_field(case, "sympy"), symbols)?;
         let ours = integrate(integrand, x).map_err(|error| error.to_string())?;
@@ -44,13 +49,12 @@ fn antiderivatives_of_polynomials_times_logarithms_agree_with_sympy() {
         }
         Ok(())
     });
-    assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
 #[test]
 fn matrix_exponentials_agree_with_sympy() {
     let t = time();
-    let problems = run(MATRIX_EXPONENTIALS, 12, |case, symbols| {
+    run(MATRIX_EXPONENTIALS, 12, |case, symbols| {
         let matrix = parse_matrix(&case["matrix"], symbols)?;
         let expected = parse_matrix(&case["sympy"], symbols)?;
         let ours = matrix.expm(t).map_err(|error| error.to_string())?;
@@ -76,84 +80,26 @@ fn matrix_exponentials_agree_with_sympy() {
         }
         Ok(())
     });
-    assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
-/// Runs `check` on every case of a reference file and returns the failures, one line each.
+/// Runs `check` on every case of a reference file, with the case's parameters and the time as
+/// its symbols; every case must pass.
 fn run(
-    text: &str,
+    (file, text): (&str, &str),
     minimum_cases: usize,
     check: impl Fn(&Value, &[Expr]) -> Result<(), String>,
-) -> Vec<String> {
-    let document: Value = serde_json::from_str(text).expect("the reference file is JSON");
-    assert!(document["sympy_version"].is_string(), "the SymPy version");
-    let cases = document["cases"].as_array().expect("a `cases` array");
-    assert!(
-        cases.len() >= minimum_cases,
-        "{} cases, fewer than {minimum_cases}",
-        cases.len()
+) {
+    let document = reference_document(text);
+    check_cases(
+        file,
+        cases(&document, "cases", minimum_cases),
+        &[],
+        |case| {
+            let mut symbols = support::parameters(case)?;
+            symbols.push(time());
+            check(case, &symbols)
+        },
     );
-    let mut problems = Vec::new();
-    for case in cases {
-        let name = text_field(case, "name");
-        let outcome = parameters(case).and_then(|symbols| check(case, &symbols));
-        if let Err(error) = outcome {
-            problems.push(format!("{name}: {error}"));
-        }
-    }
-    problems
-}
-
-fn compare(value: f64, reference: f64, what: &str) -> Result<(), String> {
-    if (value - reference).abs() <= RELATIVE_TOLERANCE * reference.abs().max(1.0) {
-        Ok(())
-    } else {
-        Err(format!("{what}: ours {value}, SymPy's {reference}"))
-    }
-}
-
-/// The case's parameters as symbols with their assumptions, and the time variable.
-fn parameters(case: &Value) -> Result<Vec<Expr>, String> {
-    let mut symbols = case["parameters"]
-        .as_object()
-        .ok_or("no `parameters` object")?
-        .iter()
-        .map(|(name, assumption)| match assumption.as_str() {
-            Some("positive") => Ok(sym(name).assume(positive())),
-            _ => Err(format!("unknown assumption {assumption} for {name}")),
-        })
-        .collect::<Result<Vec<_>, String>>()?;
-    symbols.push(time());
-    Ok(symbols)
-}
-
-/// The sample points of a case, as values of the symbols named in them.
-fn points(case: &Value, symbols: &[Expr]) -> Result<Vec<HashMap<Expr, f64>>, String> {
-    let points = case["points"].as_array().ok_or("no `points` array")?;
-    if points.is_empty() {
-        return Err("no sample points".into());
-    }
-    points
-        .iter()
-        .map(|point| {
-            point
-                .as_object()
-                .ok_or("a point is not an object")?
-                .iter()
-                .map(|(name, value)| {
-                    let symbol = symbols
-                        .iter()
-                        .copied()
-                        .find(|symbol| symbol.as_symbol().is_some_and(|data| data.name() == name))
-                        .unwrap_or_else(|| sym(name));
-                    Ok((
-                        symbol,
-                        value.as_f64().ok_or("a point value is not a number")?,
-                    ))
-                })
-                .collect()
-        })
-        .collect()
 }
 
 fn parse_matrix(rows: &Value, symbols: &[Expr]) -> Result<Matrix, String> {
@@ -170,18 +116,4 @@ fn parse_matrix(rows: &Value, symbols: &[Expr]) -> Result<Matrix, String> {
         })
         .collect::<Result<Vec<_>, String>>()?;
     Matrix::try_from_rows(rows).map_err(|error| error.to_string())
-}
-
-fn parse(text: &str, symbols: &[Expr]) -> Result<Expr, String> {
-    match parse_with(text, symbols) {
-        Ok(Parsed::Expr(value)) => Ok(value),
-        Ok(Parsed::Equation(_)) => Err(format!("{text} is an equation, not an expression")),
-        Err(error) => Err(format!("{text} does not parse: {error}")),
-    }
-}
-
-fn text_field<'a>(case: &'a Value, field: &str) -> &'a str {
-    case[field]
-        .as_str()
-        .unwrap_or_else(|| panic!("a case without the text field `{field}`: {case}"))
 }

@@ -13,28 +13,28 @@
 //! Nothing is skipped silently: a case symlab cannot do is listed in [`KNOWN_GAPS`] with the
 //! reason, every other case must pass, and every listed case must still fail.
 
+mod support;
+
 use std::collections::HashMap;
 
 use serde_json::Value;
-use symlab_cas::{
-    Expr, InitialValues, OdeCheck, Parsed, SolveOutcome, dsolve_classified, parse_with, sym, time,
+use support::{
+    KnownGap, RELATIVE_TOLERANCE, agree_at_points, cases, check_cases, initial_values, parse,
+    parse_equation, points, reference_document, text_field,
 };
-
-/// The largest accepted |symlab − sympy| / max(1, |sympy|).
-const RELATIVE_TOLERANCE: f64 = 1e-9;
-
-/// A case symlab does not do yet: it must fail, with an error containing `fails_with`.
-struct KnownGap {
-    case: &'static str,
-    reason: &'static str,
-    fails_with: &'static str,
-}
+use symlab_cas::{Expr, InitialValues, OdeCheck, SolveOutcome, dsolve_classified, sym, time};
 
 /// The cases symlab cannot do; every other case must pass.
 const KNOWN_GAPS: &[KnownGap] = &[];
 
-const ODES: &str = include_str!("reference/classified_odes.json");
-const SYSTEMS: &str = include_str!("reference/polynomial_systems.json");
+const ODES: (&str, &str) = (
+    "classified_odes.json",
+    include_str!("reference/classified_odes.json"),
+);
+const SYSTEMS: (&str, &str) = (
+    "polynomial_systems.json",
+    include_str!("reference/polynomial_systems.json"),
+);
 
 #[test]
 fn classified_initial_value_problems_agree_with_sympy() {
@@ -46,60 +46,21 @@ fn polynomial_systems_agree_with_sympy() {
     run(SYSTEMS, 30, check_system);
 }
 
-fn run(text: &str, minimum_cases: usize, check: fn(&Value) -> Result<(), String>) {
-    let document: Value = serde_json::from_str(text).expect("the reference file is JSON");
-    assert!(document["sympy_version"].is_string());
-    let cases = document["cases"].as_array().expect("a `cases` array");
-    assert!(
-        cases.len() >= minimum_cases,
-        "{} cases, fewer than {minimum_cases}",
-        cases.len()
-    );
-    let mut problems = Vec::new();
-    for case in cases {
-        let name = text_field(case, "name");
-        let gap = KNOWN_GAPS.iter().find(|gap| gap.case == name);
-        match (check(case), gap) {
-            (Ok(()), None) => {}
-            (Err(error), Some(gap)) if error.contains(gap.fails_with) => {}
-            (Err(error), None) => problems.push(format!("{name}: {error}")),
-            (Err(error), Some(gap)) => problems.push(format!(
-                "{name} (a known gap: {}) fails differently now: {error}",
-                gap.reason
-            )),
-            (Ok(()), Some(gap)) => problems.push(format!(
-                "{name} passes now: remove it from KNOWN_GAPS (listed because: {})",
-                gap.reason
-            )),
-        }
-    }
-    assert!(
-        problems.is_empty(),
-        "{} of {} cases disagree:\n{}",
-        problems.len(),
-        cases.len(),
-        problems.join("\n")
+fn run((file, text): (&str, &str), minimum_cases: usize, check: fn(&Value) -> Result<(), String>) {
+    let document = reference_document(text);
+    check_cases(
+        file,
+        cases(&document, "cases", minimum_cases),
+        KNOWN_GAPS,
+        check,
     );
 }
 
 fn check_ode(case: &Value) -> Result<(), String> {
     let t = time();
-    let Parsed::Equation(equation) = parse_with(text_field(case, "equation"), &[])
-        .map_err(|error| format!("the equation does not parse: {error}"))?
-    else {
-        return Err("the equation has no `=`".into());
-    };
-    let point = parse(text_field(case, "point"))?;
-    let initial = case["initial"]
-        .as_array()
-        .ok_or("no `initial` array")?
-        .iter()
-        .map(|pair| {
-            let order = pair[0].as_u64().ok_or("an initial order is not a number")?;
-            let value = parse(pair[1].as_str().ok_or("an initial value is not text")?)?;
-            Ok((order as u32, value))
-        })
-        .collect::<Result<Vec<_>, String>>()?;
+    let equation = parse_equation(text_field(case, "equation"), &[])?;
+    let point = parse(text_field(case, "point"), &[])?;
+    let initial = initial_values(case, &[])?;
     let solved = dsolve_classified(&equation, "y", t, &InitialValues::at(point, &initial))
         .map_err(|error| error.to_string())?;
     let class = format!("{:?}", solved.class);
@@ -117,25 +78,8 @@ fn check_ode(case: &Value) -> Result<(), String> {
     let ours = solved
         .solution()
         .ok_or_else(|| format!("not one explicit solution: {:?}", solved.form))?;
-    let expected = parse(text_field(case, "sympy"))?;
-    for sample in case["points"].as_array().ok_or("no `points` array")? {
-        let at = sample["t"].as_f64().ok_or("a point without t")?;
-        let values = HashMap::from([(t, at)]);
-        let reference = expected
-            .eval_f64(&values)
-            .map_err(|error| format!("SymPy's result at t = {at}: {error}"))?;
-        let value = ours
-            .eval_f64(&values)
-            .map_err(|error| format!("our result {} at t = {at}: {error}", ours.to_input()))?;
-        if (value - reference).abs() > RELATIVE_TOLERANCE * reference.abs().max(1.0) {
-            return Err(format!(
-                "at t = {at}: ours {} = {value}, SymPy's {} = {reference}",
-                ours.to_input(),
-                expected.to_input()
-            ));
-        }
-    }
-    Ok(())
+    let expected = parse(text_field(case, "sympy"), &[])?;
+    agree_at_points(ours, expected, &points(case, &[t])?)
 }
 
 fn check_system(case: &Value) -> Result<(), String> {
@@ -149,12 +93,7 @@ fn check_system(case: &Value) -> Result<(), String> {
         .as_array()
         .ok_or("no `equations`")?
         .iter()
-        .map(
-            |text| match parse_with(text.as_str().unwrap_or(""), &unknowns) {
-                Ok(Parsed::Equation(equation)) => Ok(equation),
-                other => Err(format!("{text} is not an equation: {other:?}")),
-            },
-        )
+        .map(|text| parse_equation(text.as_str().unwrap_or(""), &unknowns))
         .collect::<Result<Vec<_>, String>>()?;
     let outcome = symlab_cas::solve(&equations, &unknowns).map_err(|error| error.to_string())?;
     let SolveOutcome::PolynomialSystem(system) = &outcome else {
@@ -199,18 +138,4 @@ fn check_system(case: &Value) -> Result<(), String> {
         return Err(format!("ours {ours:?}, SymPy's {expected:?}"));
     }
     Ok(())
-}
-
-fn parse(text: &str) -> Result<Expr, String> {
-    match parse_with(text, &[]) {
-        Ok(Parsed::Expr(value)) => Ok(value),
-        Ok(Parsed::Equation(_)) => Err(format!("{text} is an equation, not an expression")),
-        Err(error) => Err(format!("{text} does not parse: {error}")),
-    }
-}
-
-fn text_field<'a>(case: &'a Value, field: &str) -> &'a str {
-    case[field]
-        .as_str()
-        .unwrap_or_else(|| panic!("a case without the text field `{field}`: {case}"))
 }
