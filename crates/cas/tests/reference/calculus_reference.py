@@ -24,7 +24,8 @@ import pathlib
 
 import mpmath
 import sympy as sp
-from sympy.printing.str import StrPrinter
+
+import reference_files
 
 OUT = pathlib.Path(__file__).resolve().parent / "calculus.json"
 
@@ -42,36 +43,6 @@ NAMES = {
 }
 
 
-class InputForm(StrPrinter):
-    """SymPy's `str` with the spellings symlab's parser reads."""
-
-    def _print_Exp1(self, expr):
-        return "exp(1)"
-
-    def _print_Pi(self, expr):
-        return "pi"
-
-    def _print_Heaviside(self, expr):
-        return "heaviside(%s)" % self._print(expr.args[0])
-
-    def _print_DiracDelta(self, expr):
-        if len(expr.args) > 1:
-            raise ValueError("derivative of the Dirac delta: %s" % expr)
-        return "dirac(%s)" % self._print(expr.args[0])
-
-    def _print_sign(self, expr):
-        return "sign(%s)" % self._print(expr.args[0])
-
-    def _print_Abs(self, expr):
-        return "abs(%s)" % self._print(expr.args[0])
-
-    def _print_Float(self, expr):
-        raise ValueError("float in a reference result: %s" % expr)
-
-    def _print_ImaginaryUnit(self, expr):
-        raise ValueError("I in a reference result")
-
-
 def read(text):
     return sp.sympify(text, locals=NAMES)
 
@@ -80,7 +51,7 @@ def show(expr):
     expr = sp.sympify(expr)
     if expr.has(sp.sinh, sp.cosh, sp.tanh):
         expr = expr.rewrite(sp.exp)
-    return InputForm().doprint(expr)
+    return reference_files.InputFormPrinter().doprint(expr)
 
 
 # ---- taylor: (name, f, point, order) ----

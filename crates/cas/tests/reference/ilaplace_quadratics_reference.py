@@ -17,13 +17,12 @@ Run (from the repository root), with the versions pinned here:
 The output depends only on those versions (recorded in the file): no randomness, no clock.
 """
 
-import json
 import pathlib
-import platform
 
 import mpmath
 import sympy as sp
-from sympy.printing.str import StrPrinter
+
+import reference_files
 
 OUT = pathlib.Path(__file__).resolve().parent
 
@@ -46,27 +45,8 @@ mpmath.mp.dps = 30
 MAX_SYMPY_TEXT = 4000
 
 
-class InputFormPrinter(StrPrinter):
-    """SymPy's `str` with the spellings symlab's parser reads; floats, pi and I are refused."""
-
-    def _print_Exp1(self, expr):
-        return "exp(1)"
-
-    def _print_Float(self, expr):
-        raise ValueError("float in a reference result: %s" % expr)
-
-    def _print_Pi(self, expr):
-        raise ValueError("pi in a reference result")
-
-    def _print_ImaginaryUnit(self, expr):
-        raise ValueError("I in a reference result")
-
-
 def to_input(expr):
-    for function in sp.sympify(expr).atoms(sp.Function):
-        if not isinstance(function, (sp.exp, sp.sin, sp.cos)):
-            raise ValueError("unsupported function %s in %s" % (function.func, expr))
-    return InputFormPrinter().doprint(expr)
+    return reference_files.input_form(expr, (sp.exp, sp.sin, sp.cos), refuse_pi=True)
 
 
 def real_form(expr):
@@ -141,21 +121,14 @@ CASES = [
 ]
 
 
-names = [c["name"] for c in CASES]
-assert len(set(names)) == len(names), "case names must be unique"
-document = {
-    "generator": "crates/cas/tests/reference/ilaplace_quadratics_reference.py",
-    "sympy_version": sp.__version__,
-    "mpmath_version": mpmath.__version__,
-    "python_version": platform.python_version(),
-    "description": "Inverse Laplace transforms with irreducible quadratic factors: 'input' is the "
-    "image of s, 'sympy' SymPy's inverse of t; each point gives parameter values, t, and "
-    "'talbot', the inverse at t found numerically by mpmath's Talbot method (30 digits). "
-    "'sympy' is null where SymPy's result is longer than %d characters." % MAX_SYMPY_TEXT,
-}
-lines = [json.dumps(c, ensure_ascii=False) for c in CASES]
-head = json.dumps(document, indent=1, ensure_ascii=False)[:-2]
-text = head + ',\n "cases": [\n  ' + ",\n  ".join(lines) + "\n ]\n}\n"
-json.loads(text)
-(OUT / "ilaplace_quadratics.json").write_text(text)
+reference_files.write_cases(
+    OUT / "ilaplace_quadratics.json",
+    "crates/cas/tests/reference/ilaplace_quadratics_reference.py",
+    "Inverse Laplace transforms with irreducible quadratic factors: 'input' is the image of s, "
+    "'sympy' SymPy's inverse of t; each point gives parameter values, t, and 'talbot', the "
+    "inverse at t found numerically by mpmath's Talbot method (30 digits). 'sympy' is null where "
+    "SymPy's result is longer than %d characters." % MAX_SYMPY_TEXT,
+    CASES,
+    versions={"mpmath_version": mpmath.__version__},
+)
 print("%d cases, SymPy %s, mpmath %s" % (len(CASES), sp.__version__, mpmath.__version__))

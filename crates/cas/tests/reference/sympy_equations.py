@@ -22,16 +22,16 @@ Run (from the repository root; the versions are pinned so that the data do not m
 The output depends only on the SymPy version (recorded in both files): no randomness, no clock.
 """
 
-import json
 import pathlib
-import platform
 import signal
 import sys
 
 import sympy as sp
-from sympy.printing.str import StrPrinter
+
+import reference_files
 
 OUT = pathlib.Path(__file__).resolve().parent
+GENERATOR = "crates/cas/tests/reference/sympy_equations.py"
 
 t = sp.Symbol("t", positive=True)
 x, y_, z, w = sp.symbols("x y z w")
@@ -40,37 +40,13 @@ y = sp.Function("y")
 T_SAMPLES = [0.15, 0.35, 0.6, 0.8, 1.2, 1.7, 2.75]
 
 
-class InputFormPrinter(StrPrinter):
-    """SymPy's `str` with the spellings symlab's parser reads."""
-
-    def _print_Exp1(self, expr):
-        return "exp(1)"
-
-    def _print_Derivative(self, expr):
-        function, *variables = expr.args
-        order = sum(count for _, count in variables)
-        return "%s%s(%s)" % (function.func.__name__, "'" * order, self._print(function.args[0]))
-
-    def _print_Float(self, expr):
-        raise ValueError("float in a reference result: %s" % expr)
-
-    def _print_ImaginaryUnit(self, expr):
-        raise ValueError("I in a reference result")
-
-
 def to_input(expr):
     expr = sp.sympify(expr)
     if expr.has(sp.sinh, sp.cosh, sp.tanh, sp.coth):
         expr = expr.rewrite(sp.exp)
-    allowed = (sp.exp, sp.sin, sp.cos, sp.tan, sp.log, sp.atan)
-    for function in expr.atoms(sp.Function):
-        if isinstance(function, sp.core.function.AppliedUndef):
-            continue
-        if not isinstance(function, allowed):
-            raise ValueError("unsupported function %s in %s" % (function.func, expr))
     if expr.has(sp.Piecewise, sp.Integral, sp.RootOf):
         raise ValueError("unevaluated or conditional result: %s" % expr)
-    return InputFormPrinter().doprint(expr)
+    return reference_files.input_form(expr, (sp.exp, sp.sin, sp.cos, sp.tan, sp.log, sp.atan))
 
 
 def D(k):
@@ -288,36 +264,20 @@ SYSTEM_CASES = [
 ]
 
 
-def write(filename, cases, description):
-    cases = [case for case in cases if case is not None]
-    names = [case["name"] for case in cases]
-    assert len(set(names)) == len(names), "case names must be unique"
-    document = {
-        "generator": "crates/cas/tests/reference/sympy_equations.py",
-        "sympy_version": sp.__version__,
-        "python_version": platform.python_version(),
-        "description": description,
-        "cases": cases,
-    }
-    lines = [json.dumps(case, ensure_ascii=False) for case in document.pop("cases")]
-    head = json.dumps(document, indent=1, ensure_ascii=False)[:-2]
-    text = head + ',\n "cases": [\n  ' + ",\n  ".join(lines) + "\n ]\n}\n"
-    json.loads(text)
-    (OUT / filename).write_text(text)
-
-
-write(
-    "classified_odes.json",
-    ODE_CASES,
+reference_files.write_cases(
+    OUT / "classified_odes.json",
+    GENERATOR,
     "Initial value problems y^(k)(point) = v for y(t) by class ('class' is the class symlab is "
     "expected to solve it as); 'sympy' is SymPy's solution (checked by checkodesol), compared at "
     "'points' where it is real.",
+    [case for case in ODE_CASES if case is not None],
 )
-write(
-    "polynomial_systems.json",
-    SYSTEM_CASES,
+reference_files.write_cases(
+    OUT / "polynomial_systems.json",
+    GENERATOR,
     "Polynomial systems over Q; 'real_solutions' are SymPy's real solutions (sorted, as floats "
     "from 30-digit evaluation), 'complex_solutions' the number of non-real ones.",
+    [case for case in SYSTEM_CASES if case is not None],
 )
 print(
     "%d ODEs, %d systems, SymPy %s; left out: %s"

@@ -17,14 +17,14 @@ Run (from the repository root):
 The output depends only on the SymPy version (recorded in both files): no randomness, no clock.
 """
 
-import json
 import pathlib
-import platform
 
 import sympy as sp
-from sympy.printing.str import StrPrinter
+
+import reference_files
 
 OUT = pathlib.Path(__file__).resolve().parent
+GENERATOR = "crates/cas/tests/reference/sympy_logarithms_and_exponentials.py"
 
 x = sp.Symbol("x", positive=True)
 t = sp.Symbol("t", positive=True)
@@ -39,25 +39,8 @@ X_BASE = 1.6
 X_SAMPLES = [1.9, 2.45, 3.7, 5.2]
 
 
-class InputFormPrinter(StrPrinter):
-    """SymPy's `str` with the spellings symlab's parser reads."""
-
-    def _print_Exp1(self, expr):
-        return "exp(1)"
-
-    def _print_Float(self, expr):
-        raise ValueError("float in a reference result: %s" % expr)
-
-    def _print_ImaginaryUnit(self, expr):
-        raise ValueError("I in a reference result")
-
-
 def to_input(expr):
-    expr = sp.sympify(expr)
-    for function in expr.atoms(sp.Function):
-        if not isinstance(function, (sp.exp, sp.sin, sp.cos, sp.log, sp.atan)):
-            raise ValueError("unsupported function %s in %s" % (function.func, expr))
-    return InputFormPrinter().doprint(expr)
+    return reference_files.input_form(expr, (sp.exp, sp.sin, sp.cos, sp.log, sp.atan))
 
 
 def parameters_of(*exprs):
@@ -159,34 +142,20 @@ EXPONENTIAL_CASES = [
 ]
 
 
-def write(filename, cases, description):
-    names = [case["name"] for case in cases]
-    assert len(set(names)) == len(names), "case names must be unique"
-    document = {
-        "generator": "crates/cas/tests/reference/sympy_logarithms_and_exponentials.py",
-        "sympy_version": sp.__version__,
-        "python_version": platform.python_version(),
-        "description": description,
-    }
-    lines = [json.dumps(case, ensure_ascii=False) for case in cases]
-    head = json.dumps(document, indent=1, ensure_ascii=False)[:-2]
-    text = head + ',\n "cases": [\n  ' + ",\n  ".join(lines) + "\n ]\n}\n"
-    json.loads(text)
-    (OUT / filename).write_text(text)
-
-
-write(
-    "log_integrals.json",
-    INTEGRAL_CASES,
+reference_files.write_cases(
+    OUT / "log_integrals.json",
+    GENERATOR,
     "Antiderivatives: 'sympy' is SymPy's integral of 'integrand' in x (checked by "
     "differentiating back); compare F(x) − F(base_point) at each point. Parameters are "
     "positive symbols.",
+    INTEGRAL_CASES,
 )
-write(
-    "matrix_exponentials.json",
-    EXPONENTIAL_CASES,
+reference_files.write_cases(
+    OUT / "matrix_exponentials.json",
+    GENERATOR,
     "Matrix exponentials: 'sympy' is SymPy's exp(A*t) for the matrix A, in real form, checked "
     "by d/dt e^(At) = A e^(At) and e^(A*0) = I. Parameters are positive symbols, t > 0.",
+    EXPONENTIAL_CASES,
 )
 print(
     "%d integrals, %d matrix exponentials, SymPy %s"

@@ -16,14 +16,14 @@ Run (from the repository root):
 The output depends only on the SymPy version (recorded in both files): no randomness, no clock.
 """
 
-import json
 import pathlib
-import platform
 
 import sympy as sp
-from sympy.printing.str import StrPrinter
+
+import reference_files
 
 OUT = pathlib.Path(__file__).resolve().parent
+GENERATOR = "crates/cas/tests/reference/sympy_reference.py"
 
 # Forward transforms read f(t) with a plain t (SymPy would turn DiracDelta(t) into 0 for a
 # positive t); inverse transforms and ODE solutions use a positive t, so that SymPy drops the
@@ -55,48 +55,14 @@ S_OFFSETS = [0.5, 1.75, 3.0, 6.5, 1.1]
 ALLOWED_FUNCTIONS = (sp.exp, sp.sin, sp.cos, sp.Heaviside, sp.DiracDelta, sp.log)
 
 
-class InputFormPrinter(StrPrinter):
-    """SymPy's `str` with the spellings symlab's parser reads."""
-
-    def _print_Heaviside(self, expr):
-        return "heaviside(%s)" % self._print(expr.args[0])
-
-    def _print_DiracDelta(self, expr):
-        if len(expr.args) > 1:
-            raise ValueError("derivative of the Dirac delta: %s" % expr)
-        return "dirac(%s)" % self._print(expr.args[0])
-
-    def _print_Exp1(self, expr):
-        return "exp(1)"
-
-    def _print_Derivative(self, expr):
-        function, *variables = expr.args
-        order = sum(count for _, count in variables)
-        return "%s%s(%s)" % (function.func.__name__, "'" * order, self._print(function.args[0]))
-
-    def _print_Float(self, expr):
-        raise ValueError("float in a reference result: %s" % expr)
-
-    def _print_Pi(self, expr):
-        raise ValueError("pi in a reference result")
-
-    def _print_ImaginaryUnit(self, expr):
-        raise ValueError("I in a reference result")
-
-
 def to_input(expr):
     """The input form of a real SymPy result, after removing functions symlab does not parse."""
     expr = sp.sympify(expr)
     if expr.has(sp.sinh, sp.cosh, sp.tanh):
         expr = expr.rewrite(sp.exp)
-    for function in expr.atoms(sp.Function):
-        if isinstance(function, sp.core.function.AppliedUndef):
-            continue
-        if not isinstance(function, ALLOWED_FUNCTIONS):
-            raise ValueError("unsupported function %s in %s" % (function.func, expr))
     if expr.has(sp.Piecewise, sp.LaplaceTransform, sp.InverseLaplaceTransform):
         raise ValueError("unevaluated or conditional result: %s" % expr)
-    return InputFormPrinter().doprint(expr)
+    return reference_files.input_form(expr, ALLOWED_FUNCTIONS, refuse_pi=True)
 
 
 def real_form(expr):
@@ -296,35 +262,19 @@ ODE_CASES = [
 ]
 
 
-def write(filename, cases, description):
-    names = [case["name"] for case in cases]
-    assert len(set(names)) == len(names), "case names must be unique"
-    document = {
-        "generator": "crates/cas/tests/reference/sympy_reference.py",
-        "sympy_version": sp.__version__,
-        "python_version": platform.python_version(),
-        "description": description,
-        "cases": cases,
-    }
-    # One case per line: small, and a regenerated file diffs case by case.
-    lines = [json.dumps(case, ensure_ascii=False) for case in document.pop("cases")]
-    head = json.dumps(document, indent=1, ensure_ascii=False)[:-2]
-    text = head + ',\n "cases": [\n  ' + ",\n  ".join(lines) + "\n ]\n}\n"
-    json.loads(text)
-    (OUT / filename).write_text(text)
-
-
-write(
-    "laplace_pairs.json",
-    LAPLACE_CASES,
+reference_files.write_cases(
+    OUT / "laplace_pairs.json",
+    GENERATOR,
     "Laplace pairs: 'forward' maps the time function 'input' of t to 'sympy' of s, 'inverse' "
     "maps the image 'input' of s to 'sympy' of t (compared at t > 0 only). Parameters are "
     "positive symbols.",
+    LAPLACE_CASES,
 )
-write(
-    "odes.json",
-    ODE_CASES,
+reference_files.write_cases(
+    OUT / "odes.json",
+    GENERATOR,
     "Initial value problems: 'equation' for y(t) with 'initial' = [[k, y^(k)(0)], ...]; "
     "'sympy' is SymPy's solution (checked by checkodesol). Parameters are positive symbols.",
+    ODE_CASES,
 )
 print("%d Laplace pairs, %d ODEs, SymPy %s" % (len(LAPLACE_CASES), len(ODE_CASES), sp.__version__))
