@@ -50,9 +50,12 @@ import numpy
 import scipy
 import sympy as sp
 from scipy.integrate import solve_ivp
-from sympy.printing.str import StrPrinter
 
 OUT = pathlib.Path(__file__).resolve().parent
+# The printer of symlab's input syntax, shared with the reference scripts.
+sys.path.insert(0, str(OUT.parent / "reference"))
+import reference_files  # noqa: E402
+
 mp.mp.dps = 30
 
 t = sp.Symbol("t")
@@ -65,30 +68,8 @@ R = sp.Rational
 CASES_PER_CLASS = 320
 
 
-class InputFormPrinter(StrPrinter):
-    """SymPy's `str` with the spellings symlab's parser reads."""
-
-    def _print_Heaviside(self, expr):
-        return "heaviside(%s)" % self._print(expr.args[0])
-
-    def _print_DiracDelta(self, expr):
-        return "dirac(%s)" % self._print(expr.args[0])
-
-    def _print_Abs(self, expr):
-        return "abs(%s)" % self._print(expr.args[0])
-
-    def _print_Exp1(self, expr):
-        return "exp(1)"
-
-    def _print_Float(self, expr):
-        raise ValueError("float in an input: %s" % expr)
-
-    def _print_ImaginaryUnit(self, expr):
-        raise ValueError("I in an input")
-
-
 def to_input(expr):
-    text = InputFormPrinter().doprint(sp.sympify(expr))
+    text = reference_files.InputFormPrinter().doprint(sp.sympify(expr))
     return text.replace("**", "^")
 
 
