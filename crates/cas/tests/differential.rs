@@ -256,7 +256,7 @@ fn run_class(class: &str, text: &str, check: fn(&Value) -> Result<Outcome, Strin
 
 fn laplace_case(case: &Value) -> Result<Outcome, String> {
     let (t, s) = (time(), sym("s"));
-    let input = expression(text(case, "input")?, &[])?;
+    let input = parse(text(case, "input")?, &[])?;
     let image = match laplace(input, t, s) {
         Ok(image) => image,
         Err(error) => return Ok(Outcome::Declined(error.to_string())),
@@ -266,7 +266,7 @@ fn laplace_case(case: &Value) -> Result<Outcome, String> {
 
 fn ilaplace_case(case: &Value) -> Result<Outcome, String> {
     let (t, s) = (time(), sym("s"));
-    let input = expression(text(case, "input")?, &[])?;
+    let input = parse(text(case, "input")?, &[])?;
     let function = match ilaplace(input, s, t) {
         Ok(function) => function,
         Err(error) => return Ok(Outcome::Declined(error.to_string())),
@@ -276,8 +276,8 @@ fn ilaplace_case(case: &Value) -> Result<Outcome, String> {
 
 fn dsolve_case(case: &Value) -> Result<Outcome, String> {
     let t = time();
-    let equation = ode_equation(case)?;
-    let initial = initial_values(case)?;
+    let equation = parse_equation(text(case, "equation")?, &[])?;
+    let initial = initial_values(case, &[])?;
     let solution = match dsolve_with_initial_values(&equation, "y", t, &initial) {
         Ok(solution) => solution,
         Err(error) => return Ok(Outcome::Declined(error.to_string())),
@@ -292,9 +292,9 @@ fn dsolve_case(case: &Value) -> Result<Outcome, String> {
 /// for).
 fn ode_class_case(case: &Value) -> Result<Outcome, String> {
     let t = time();
-    let equation = ode_equation(case)?;
-    let point = expression(text(case, "point")?, &[])?;
-    let initial = InitialValues::at(point, &initial_values(case)?);
+    let equation = parse_equation(text(case, "equation")?, &[])?;
+    let point = parse(text(case, "point")?, &[])?;
+    let initial = InitialValues::at(point, &initial_values(case, &[])?);
     let solved = match dsolve_classified(&equation, "y", t, &initial) {
         Ok(solved) => solved,
         Err(error) => return Ok(Outcome::Declined(error.to_string())),
@@ -347,7 +347,7 @@ fn ode_class_case(case: &Value) -> Result<Outcome, String> {
 
 fn integrate_case(case: &Value) -> Result<Outcome, String> {
     let x = sym("x");
-    let integrand = expression(text(case, "integrand")?, &[])?;
+    let integrand = parse(text(case, "integrand")?, &[])?;
     let must_decline = match text(case, "kind")? {
         "elementary" => false,
         "nonelementary" => true,
@@ -383,7 +383,7 @@ fn integrate_case(case: &Value) -> Result<Outcome, String> {
     // The definite integral over the interval must be the quadrature's.
     let interval = case["interval"].as_array().ok_or("no `interval`")?;
     let bound = |index: usize| {
-        expression(
+        parse(
             interval
                 .get(index)
                 .and_then(Value::as_str)
@@ -419,7 +419,7 @@ fn linsolve_case(case: &Value) -> Result<Outcome, String> {
             row.as_array()
                 .ok_or("a row is not an array")?
                 .iter()
-                .map(|entry| expression(entry.as_str().ok_or("an entry is not text")?, &[k]))
+                .map(|entry| parse(entry.as_str().ok_or("an entry is not text")?, &[k]))
                 .collect::<Result<Vec<_>, String>>()
         })
         .collect::<Result<Vec<_>, String>>()?;
@@ -429,7 +429,7 @@ fn linsolve_case(case: &Value) -> Result<Outcome, String> {
             .as_array()
             .ok_or("no `b`")?
             .iter()
-            .map(|entry| expression(entry.as_str().ok_or("an entry is not text")?, &[k]))
+            .map(|entry| parse(entry.as_str().ok_or("an entry is not text")?, &[k]))
             .collect::<Result<Vec<_>, String>>()?,
     );
     let analysis = match linsolve(&a, &b) {
@@ -551,7 +551,7 @@ fn integer_matrix(case: &Value) -> Result<Matrix, String> {
             row.as_array()
                 .ok_or("a row is not an array")?
                 .iter()
-                .map(|entry| expression(entry.as_str().ok_or("an entry is not text")?, &[]))
+                .map(|entry| parse(entry.as_str().ok_or("an entry is not text")?, &[]))
                 .collect::<Result<Vec<_>, String>>()
         })
         .collect::<Result<Vec<_>, String>>()?;
@@ -724,7 +724,7 @@ fn expm_case(case: &Value) -> Result<Outcome, String> {
 
 fn limit_case(case: &Value) -> Result<Outcome, String> {
     let x = sym("x");
-    let input = expression(text(case, "input")?, &[])?;
+    let input = parse(text(case, "input")?, &[])?;
     let point = text(case, "point")?;
     let found = match text(case, "approach")? {
         "infinity" => {
@@ -736,7 +736,7 @@ fn limit_case(case: &Value) -> Result<Outcome, String> {
             limit_directed(input, x, approach)
         }
         approach => {
-            let at = expression(point, &[])?;
+            let at = parse(point, &[])?;
             match approach {
                 "both" => limit(input, x, at),
                 "right" => limit_directed(input, x, Approach::Right(at)),
@@ -774,8 +774,8 @@ fn limit_case(case: &Value) -> Result<Outcome, String> {
 
 fn taylor_case(case: &Value) -> Result<Outcome, String> {
     let x = sym("x");
-    let input = expression(text(case, "input")?, &[])?;
-    let point = expression(text(case, "point")?, &[])?;
+    let input = parse(text(case, "input")?, &[])?;
+    let point = parse(text(case, "point")?, &[])?;
     let order = case["order"].as_i64().ok_or("no `order`")?;
     let polynomial = match taylor(input, x, point, order) {
         Ok(polynomial) => polynomial,
@@ -786,7 +786,7 @@ fn taylor_case(case: &Value) -> Result<Outcome, String> {
 
 fn fourier_case(case: &Value) -> Result<Outcome, String> {
     let (x, w) = (sym("x"), sym("w"));
-    let input = expression(text(case, "input")?, &[])?;
+    let input = parse(text(case, "input")?, &[])?;
     let transform = match fourier(input, x, w) {
         Ok(transform) => transform,
         Err(error) => return Ok(Outcome::Declined(error.to_string())),
@@ -813,8 +813,8 @@ fn fourier_case(case: &Value) -> Result<Outcome, String> {
 fn ifourier_case(case: &Value) -> Result<Outcome, String> {
     let (x, w) = (sym("x"), sym("w"));
     let transform = FourierTransform::new(
-        expression(text(case, "real")?, &[])?,
-        expression(text(case, "imaginary")?, &[])?,
+        parse(text(case, "real")?, &[])?,
+        parse(text(case, "imaginary")?, &[])?,
     );
     let signal = match ifourier(transform, w, x) {
         Ok(signal) => signal,
@@ -914,3 +914,7 @@ fn polynomial_system_case(case: &Value) -> Result<Outcome, String> {
 #[path = "differential/helpers.rs"]
 mod helpers;
 use helpers::*;
+
+/// What every test against SymPy's reference files shares, in `support/mod.rs`.
+mod support;
+use support::{initial_values, parse, parse_equation};

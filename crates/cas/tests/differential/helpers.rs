@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 
 use serde_json::Value;
-use symlab_cas::{Equation, Expr, Matrix, Parsed, parse_with};
+use symlab_cas::{Expr, Matrix};
 
 use super::{Outcome, RELATIVE_TOLERANCE};
 
@@ -58,45 +58,10 @@ pub(crate) fn matrix_scale(matrix: &Matrix, values: &HashMap<Expr, f64>) -> Resu
     })
 }
 
-/// The case's `equation`, an ODE in y(t).
-pub(crate) fn ode_equation(case: &Value) -> Result<Equation, String> {
-    match parse_with(text(case, "equation")?, &[]) {
-        Ok(Parsed::Equation(equation)) => Ok(equation),
-        Ok(Parsed::Expr(_)) => Err("the equation has no `=`".into()),
-        Err(error) => Err(format!("the equation does not parse: {error}")),
-    }
-}
-
-/// The case's `initial` pairs [k, y⁽ᵏ⁾ at the initial point].
-pub(crate) fn initial_values(case: &Value) -> Result<Vec<(u32, Expr)>, String> {
-    case["initial"]
-        .as_array()
-        .ok_or("no `initial` array")?
-        .iter()
-        .map(|pair| {
-            let order = pair[0].as_u64().ok_or("an initial order is not a number")?;
-            let value = expression(pair[1].as_str().ok_or("an initial value is not text")?, &[])?;
-            Ok((
-                u32::try_from(order).map_err(|error| error.to_string())?,
-                value,
-            ))
-        })
-        .collect()
-}
-
 pub(crate) fn points(case: &Value) -> Result<&[Value], String> {
     match case["points"].as_array() {
         Some(points) if !points.is_empty() => Ok(points),
         _ => Err("no sample points".into()),
-    }
-}
-
-/// Parses an expression of the input; a text that does not parse is a broken case.
-pub(crate) fn expression(input: &str, symbols: &[Expr]) -> Result<Expr, String> {
-    match parse_with(input, symbols) {
-        Ok(Parsed::Expr(value)) => Ok(value),
-        Ok(Parsed::Equation(_)) => Err(format!("{input} is an equation, not an expression")),
-        Err(error) => Err(format!("{input} does not parse: {error}")),
     }
 }
 
