@@ -156,6 +156,62 @@ pub(crate) fn render_svg(
     Ok(with_accessible_name(&svg, accessible_name))
 }
 
+/// A plot's 2-D chart in the house layout: margins, label areas and, when drawn, the title.
+pub(crate) fn cartesian_chart<'area, 'svg>(
+    area: &'area plotters::drawing::DrawingArea<
+        plotters::prelude::SVGBackend<'svg>,
+        plotters::coord::Shift,
+    >,
+    title: Option<&str>,
+    x_range: std::ops::Range<f64>,
+    y_range: std::ops::Range<f64>,
+) -> Result<LinearChart<'area, 'svg>, PlotError> {
+    let mut builder = plotters::prelude::ChartBuilder::on(area);
+    builder
+        .margin(12 * OVERSAMPLING)
+        .x_label_area_size(60 * OVERSAMPLING)
+        .y_label_area_size(92 * OVERSAMPLING);
+    if let Some(title) = title {
+        builder.caption(title, font(TITLE_POINTS));
+    }
+    builder
+        .build_cartesian_2d(x_range, y_range)
+        .map_err(drawing_error)
+}
+
+/// A chart with two linear `f64` axes on a plot's SVG canvas.
+pub(crate) type LinearChart<'area, 'svg> = plotters::chart::ChartContext<
+    'area,
+    plotters::prelude::SVGBackend<'svg>,
+    plotters::coord::cartesian::Cartesian2d<
+        plotters::coord::types::RangedCoordf64,
+        plotters::coord::types::RangedCoordf64,
+    >,
+>;
+
+/// The grid, tick labels and axis descriptions of a [`cartesian_chart`], in the house style.
+pub(crate) fn draw_grid(
+    chart: &mut LinearChart<'_, '_>,
+    x_label: Option<&str>,
+    y_label: Option<&str>,
+) -> Result<(), PlotError> {
+    use plotters::style::{BLACK, Color};
+    let mut mesh = chart.configure_mesh();
+    mesh.light_line_style(BLACK.mix(0.06))
+        .bold_line_style(BLACK.mix(0.18))
+        .x_label_formatter(&tick_label)
+        .y_label_formatter(&tick_label);
+    if let Some(label) = x_label {
+        mesh.x_desc(label);
+    }
+    if let Some(label) = y_label {
+        mesh.y_desc(label);
+    }
+    mesh.label_style(font(LABEL_POINTS))
+        .draw()
+        .map_err(drawing_error)
+}
+
 /// The SVG document with `role="img"`, an `aria-label` and a `<title>` naming it: the text
 /// alternative a screen reader announces for an inline SVG. A document that already has a
 /// `<title>` or an `aria-label`, or has no `<svg` element, is returned unchanged.

@@ -7,9 +7,9 @@
 use plotters::prelude::*;
 
 use crate::{
-    LABEL_POINTS, OVERSAMPLING, PlotError, TITLE_POINTS, accessible_name, check_series,
-    dashed_legend_swatch, draw_legend, drawing_error, emptiest_corner, font, legend_swatch,
-    padded_range, render_svg, series_style, tick_label,
+    OVERSAMPLING, PlotError, accessible_name, cartesian_chart, check_series, dashed_legend_swatch,
+    draw_grid, draw_legend, drawing_error, emptiest_corner, legend_swatch, padded_range,
+    render_svg, series_style,
 };
 
 /// A 2-D plot of one or more line series.
@@ -161,31 +161,9 @@ impl LinePlot {
         };
         let legend_at = legend.position;
         render_svg(self.size, &self.accessible_name(), |area| {
-            let mut builder = ChartBuilder::on(area);
-            builder
-                .margin(12 * OVERSAMPLING)
-                .x_label_area_size(60 * OVERSAMPLING)
-                .y_label_area_size(92 * OVERSAMPLING);
-            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
-                builder.caption(title, font(TITLE_POINTS));
-            }
-            let mut chart = builder
-                .build_cartesian_2d(x_range, y_range)
-                .map_err(drawing_error)?;
-            let mut mesh = chart.configure_mesh();
-            mesh.light_line_style(BLACK.mix(0.06))
-                .bold_line_style(BLACK.mix(0.18))
-                .x_label_formatter(&tick_label)
-                .y_label_formatter(&tick_label);
-            if let Some(label) = &self.x_label {
-                mesh.x_desc(label);
-            }
-            if let Some(label) = &self.y_label {
-                mesh.y_desc(label);
-            }
-            mesh.label_style(font(LABEL_POINTS))
-                .draw()
-                .map_err(drawing_error)?;
+            let title = self.title.as_deref().filter(|_| self.title_drawn);
+            let mut chart = cartesian_chart(area, title, x_range, y_range)?;
+            draw_grid(&mut chart, self.x_label.as_deref(), self.y_label.as_deref())?;
             for (index, series) in self.series.iter().enumerate() {
                 let style = series_style(index);
                 let points = series.x.iter().copied().zip(series.y.iter().copied());

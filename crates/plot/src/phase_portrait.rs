@@ -8,9 +8,8 @@
 use plotters::prelude::*;
 
 use crate::{
-    LABEL_POINTS, OVERSAMPLING, PlotError, TITLE_POINTS, accessible_name, check_series,
-    draw_legend, drawing_error, emptiest_corner, font, legend_swatch, render_svg, series_style,
-    tick_label,
+    OVERSAMPLING, PlotError, accessible_name, cartesian_chart, check_series, draw_grid,
+    draw_legend, drawing_error, emptiest_corner, legend_swatch, render_svg, series_style,
 };
 
 /// A phase portrait over a fixed window of the plane.
@@ -173,31 +172,9 @@ impl PhasePortraitPlot {
             })
             .collect();
         render_svg(self.size, &self.accessible_name(), |area| {
-            let mut builder = ChartBuilder::on(area);
-            builder
-                .margin(12 * OVERSAMPLING)
-                .x_label_area_size(60 * OVERSAMPLING)
-                .y_label_area_size(92 * OVERSAMPLING);
-            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
-                builder.caption(title, font(TITLE_POINTS));
-            }
-            let mut chart = builder
-                .build_cartesian_2d(x_low..x_high, y_low..y_high)
-                .map_err(drawing_error)?;
-            let mut mesh = chart.configure_mesh();
-            mesh.light_line_style(BLACK.mix(0.06))
-                .bold_line_style(BLACK.mix(0.18))
-                .x_label_formatter(&tick_label)
-                .y_label_formatter(&tick_label);
-            if let Some(label) = &self.x_label {
-                mesh.x_desc(label);
-            }
-            if let Some(label) = &self.y_label {
-                mesh.y_desc(label);
-            }
-            mesh.label_style(font(LABEL_POINTS))
-                .draw()
-                .map_err(drawing_error)?;
+            let title = self.title.as_deref().filter(|_| self.title_drawn);
+            let mut chart = cartesian_chart(area, title, x_low..x_high, y_low..y_high)?;
+            draw_grid(&mut chart, self.x_label.as_deref(), self.y_label.as_deref())?;
             let arrow_style = BLACK.mix(0.45).stroke_width(OVERSAMPLING);
             chart
                 .draw_series(

@@ -8,8 +8,8 @@
 use plotters::prelude::*;
 
 use crate::{
-    LABEL_POINTS, OVERSAMPLING, PALETTE, PlotError, TITLE_POINTS, accessible_name, check_series,
-    draw_legend, drawing_error, emptiest_corner, font, render_svg, tick_label,
+    LABEL_POINTS, OVERSAMPLING, PALETTE, PlotError, accessible_name, cartesian_chart, check_series,
+    draw_grid, draw_legend, drawing_error, emptiest_corner, font, render_svg,
 };
 
 /// A pole–zero map: points of the complex plane as (real part, imaginary part).
@@ -112,17 +112,8 @@ impl PoleZeroPlot {
         )
         .position;
         render_svg(self.size, &self.accessible_name(), |area| {
-            let mut builder = ChartBuilder::on(area);
-            builder
-                .margin(12 * OVERSAMPLING)
-                .x_label_area_size(60 * OVERSAMPLING)
-                .y_label_area_size(92 * OVERSAMPLING);
-            if let Some(title) = self.title.as_ref().filter(|_| self.title_drawn) {
-                builder.caption(title, font(TITLE_POINTS));
-            }
-            let mut chart = builder
-                .build_cartesian_2d(re_low..re_high, im_low..im_high)
-                .map_err(drawing_error)?;
+            let title = self.title.as_deref().filter(|_| self.title_drawn);
+            let mut chart = cartesian_chart(area, title, re_low..re_high, im_low..im_high)?;
             let stable = RGBColor(0, 158, 115);
             let unstable = RGBColor(213, 94, 0);
             chart
@@ -137,17 +128,11 @@ impl PoleZeroPlot {
                     ),
                 ])
                 .map_err(drawing_error)?;
-            chart
-                .configure_mesh()
-                .light_line_style(BLACK.mix(0.06))
-                .bold_line_style(BLACK.mix(0.18))
-                .x_label_formatter(&tick_label)
-                .y_label_formatter(&tick_label)
-                .x_desc(format!("real part in {unit}"))
-                .y_desc(format!("imaginary part in {unit}"))
-                .label_style(font(LABEL_POINTS))
-                .draw()
-                .map_err(drawing_error)?;
+            draw_grid(
+                &mut chart,
+                Some(&format!("real part in {unit}")),
+                Some(&format!("imaginary part in {unit}")),
+            )?;
             let axis = BLACK.mix(0.6).stroke_width(OVERSAMPLING);
             chart
                 .draw_series([
