@@ -41,13 +41,14 @@
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
+use symlab_outputs::escape_markup;
 
 use symlab_cas::Expr;
 
 use crate::drawing::{DrawingError, ModelDrawing, evaluate_point};
 use crate::drawing_svg::{
     BODY_COLOUR, Bounds, COORDINATE_COLOUR, FRAME_COLOUR, Ink, Page, Resolved, assign_angle_rings,
-    distance, escape_xml, num,
+    distance, num,
 };
 
 /// The colours of successive motions when several are overlaid.
@@ -454,7 +455,7 @@ fn write_time(out: &mut String, time: f64) {
     let _ = write!(
         out,
         "<text x=\"12\" y=\"24\" fill=\"currentColor\">{}</text>",
-        escape_xml(&time_label(time))
+        escape_markup(&time_label(time))
     );
 }
 
@@ -482,7 +483,7 @@ fn write_legend(
             num(y),
             num(x - 28.0),
             num(y),
-            escape_xml(label)
+            escape_markup(label)
         );
         row += 1;
     }

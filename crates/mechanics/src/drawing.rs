@@ -40,8 +40,9 @@
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
+use symlab_outputs::escape_markup;
 
-use crate::drawing_svg::{Bounds, Ink, Page, Resolved, assign_angle_rings, escape_xml};
+use crate::drawing_svg::{Bounds, Ink, Page, Resolved, assign_angle_rings};
 
 use symlab_cas::{Expr, Matrix, View, sym};
 
@@ -208,13 +209,13 @@ impl Label {
     pub(crate) fn svg_content(&self) -> String {
         let mut content = format!(
             "<tspan font-style=\"italic\">{}</tspan>",
-            escape_xml(&self.base)
+            escape_markup(&self.base)
         );
         if let Some(subscript) = &self.subscript {
             let _ = write!(
                 content,
                 "<tspan font-size=\"11\" dy=\"4\">{}</tspan>",
-                escape_xml(subscript)
+                escape_markup(subscript)
             );
         }
         content

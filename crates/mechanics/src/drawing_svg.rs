@@ -2,11 +2,12 @@
 //! and written as SVG.
 //!
 //! **Invariant:** page coordinates are written with one decimal ([`num`]), text is escaped
-//! ([`escape_xml`]), and everything is drawn with `currentColor` or one of the mid-tone colours
+//! ([`escape_markup`]), and everything is drawn with `currentColor` or one of the mid-tone colours
 //! below, so a drawing reads on light and dark pages alike.
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
+use symlab_outputs::escape_markup;
 
 use symlab_cas::Expr;
 
@@ -564,7 +565,7 @@ impl Page {
     /// A complete SVG document of this size around `body`, with `head` (a style sheet, say)
     /// first and the title as its accessible name.
     pub(crate) fn document(&self, title: &str, attributes: &str, body: &str) -> String {
-        let title = escape_xml(title);
+        let title = escape_markup(title);
         format!(
             "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 {w} {h}\" width=\"{w}\" height=\"{h}\" \
              role=\"img\" aria-label=\"{title}\" font-family=\"sans-serif\" font-size=\"15\"{attributes}>\n\
@@ -583,21 +584,6 @@ pub(crate) fn num(value: f64) -> String {
     } else {
         format!("{rounded}")
     }
-}
-
-/// Text made safe for SVG content and attribute values.
-pub(crate) fn escape_xml(text: &str) -> String {
-    let mut escaped = String::with_capacity(text.len());
-    for character in text.chars() {
-        match character {
-            '&' => escaped.push_str("&amp;"),
-            '<' => escaped.push_str("&lt;"),
-            '>' => escaped.push_str("&gt;"),
-            '"' => escaped.push_str("&quot;"),
-            other => escaped.push(other),
-        }
-    }
-    escaped
 }
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {

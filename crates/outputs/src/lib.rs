@@ -343,6 +343,27 @@ impl StreamReader {
     }
 }
 
+/// Text made safe for the content and attribute values of HTML and XML (SVG): `&`, `<`, `>`,
+/// `"` and `'` become character references, everything else stays.
+///
+/// ```
+/// assert_eq!(symlab_outputs::escape_markup("a<b & 'c\""), "a&lt;b &amp; &#39;c&quot;");
+/// ```
+pub fn escape_markup(text: &str) -> String {
+    let mut escaped = String::with_capacity(text.len());
+    for character in text.chars() {
+        match character {
+            '&' => escaped.push_str("&amp;"),
+            '<' => escaped.push_str("&lt;"),
+            '>' => escaped.push_str("&gt;"),
+            '"' => escaped.push_str("&quot;"),
+            '\'' => escaped.push_str("&#39;"),
+            _ => escaped.push(character),
+        }
+    }
+    escaped
+}
+
 /// A Typst string literal holding `text` exactly: what a renderer writes when a record's text
 /// (a caption, a table cell, a title) becomes Typst source. Shared by the preprocessor's `pdf`
 /// rendering and the PDF renderer, so both quote the same way.
@@ -370,6 +391,15 @@ pub fn typst_string(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn markup_escaping_covers_every_special_character() {
+        assert_eq!(
+            escape_markup("<script>&\"'</script>"),
+            "&lt;script&gt;&amp;&quot;&#39;&lt;/script&gt;"
+        );
+        assert_eq!(escape_markup("plain ä"), "plain ä");
+    }
 
     #[test]
     fn text_and_records_keep_their_order_across_chunk_boundaries() {

@@ -55,6 +55,8 @@ macro_rules! titled_plot_methods {
     };
 }
 
+use symlab_outputs::escape_markup;
+
 mod bode;
 mod line;
 mod phase_portrait;
@@ -227,7 +229,7 @@ pub fn with_accessible_name(svg: &str, accessible_name: &str) -> String {
     if opening.contains("aria-label") || svg.contains("<title") {
         return svg.to_string();
     }
-    let name = escape_xml(accessible_name);
+    let name = escape_markup(accessible_name);
     let self_closing = opening.ends_with('/');
     let opening = opening.trim_end_matches('/');
     let rest = &svg[tag_end + 1..];
@@ -236,22 +238,6 @@ pub fn with_accessible_name(svg: &str, accessible_name: &str) -> String {
         "{}{opening} role=\"img\" aria-label=\"{name}\">\n<title>{name}</title>{closing}{rest}",
         &svg[..start]
     )
-}
-
-/// Text made safe for XML content and attribute values.
-pub(crate) fn escape_xml(text: &str) -> String {
-    let mut escaped = String::with_capacity(text.len());
-    for character in text.chars() {
-        match character {
-            '&' => escaped.push_str("&amp;"),
-            '<' => escaped.push_str("&lt;"),
-            '>' => escaped.push_str("&gt;"),
-            '"' => escaped.push_str("&quot;"),
-            '\'' => escaped.push_str("&apos;"),
-            other => escaped.push(other),
-        }
-    }
-    escaped
 }
 
 /// The accessible name of a plot: its title, or what it shows: "`kind` of `shown` against

@@ -34,10 +34,10 @@ use symlab_outputs::Record;
 
 use crate::blocks::{ChapterScan, line_starts};
 use crate::error::LocatedProblem;
-use crate::math::escape_html;
 use crate::render::Target;
 use crate::run::{ChapterOutputs, Shown};
 use crate::solutions::Edition;
+use symlab_outputs::escape_markup;
 
 /// What a label names, read from its prefix.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -328,12 +328,12 @@ impl BookLabels {
             let replacement = match target {
                 Target::Html => format!(
                     "<a class=\"symlab-reference\" href=\"{}\">{}</a>",
-                    escape_html(&page_link(
+                    escape_markup(&page_link(
                         &place.path,
                         &definition.chapter_path,
                         &reference.label
                     )),
-                    escape_html(&text)
+                    escape_markup(&text)
                 ),
                 Target::Pdf => {
                     symlab_outputs::pdf_exchange::reference_link(&text, &reference.label)
@@ -673,7 +673,7 @@ pub fn page_link(from: &Path, to: &Path, id: &str) -> String {
 /// ` id="LABEL"` for a numbered output that has a label, else nothing.
 pub fn html_anchor(numbered: Option<&Numbered>) -> String {
     match numbered.and_then(|numbered| numbered.label.as_ref()) {
-        Some(label) => format!(" id=\"{}\"", escape_html(label)),
+        Some(label) => format!(" id=\"{}\"", escape_markup(label)),
         None => String::new(),
     }
 }
@@ -689,7 +689,7 @@ pub fn numbered_display_html(element: &str, numbered: &Numbered, mathml: &str) -
     format!(
         "<{element} class=\"{class}\"{}>{mathml}<span class=\"symlab-equation-number\">({})</span></{element}>",
         html_anchor(Some(numbered)),
-        escape_html(&numbered.number)
+        escape_markup(&numbered.number)
     )
 }
 
@@ -699,14 +699,14 @@ pub fn table_caption_html(numbered: Option<&Numbered>, caption: Option<&str>) ->
     match (numbered, caption) {
         (Some(numbered), caption) => format!(
             "<p class=\"symlab-caption\"><span class=\"symlab-number\">Table {}{}</span>{}</p>",
-            escape_html(&numbered.number),
+            escape_markup(&numbered.number),
             if caption.is_some() { ":" } else { "" },
             caption
-                .map(|caption| format!(" {}", escape_html(caption)))
+                .map(|caption| format!(" {}", escape_markup(caption)))
                 .unwrap_or_default()
         ),
         (None, Some(caption)) => {
-            format!("<p class=\"symlab-caption\">{}</p>", escape_html(caption))
+            format!("<p class=\"symlab-caption\">{}</p>", escape_markup(caption))
         }
         (None, None) => String::new(),
     }
@@ -719,7 +719,7 @@ pub fn figure_chapter_style(prefix: &str) -> String {
     if prefix.is_empty() {
         String::new()
     } else {
-        format!(" style=\"--symlab-chapter: '{}'\"", escape_html(prefix))
+        format!(" style=\"--symlab-chapter: '{}'\"", escape_markup(prefix))
     }
 }
 

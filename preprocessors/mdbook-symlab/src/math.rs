@@ -105,22 +105,6 @@ fn protect_from_markdown(markup: &str) -> String {
     protected
 }
 
-/// Escapes text for HTML element content and attribute values.
-pub fn escape_html(text: &str) -> String {
-    let mut escaped = String::with_capacity(text.len());
-    for character in text.chars() {
-        match character {
-            '&' => escaped.push_str("&amp;"),
-            '<' => escaped.push_str("&lt;"),
-            '>' => escaped.push_str("&gt;"),
-            '"' => escaped.push_str("&quot;"),
-            '\'' => escaped.push_str("&#39;"),
-            _ => escaped.push(character),
-        }
-    }
-    escaped
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -168,14 +152,6 @@ mod tests {
     #[test]
     fn malformed_latex_is_an_error() {
         assert!(latex_to_mathml("\\frac{1}{", false).is_err());
-    }
-
-    #[test]
-    fn html_escaping_covers_markup() {
-        assert_eq!(
-            escape_html("<script>&\"'"),
-            "&lt;script&gt;&amp;&quot;&#39;"
-        );
     }
 
     #[test]

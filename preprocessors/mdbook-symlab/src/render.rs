@@ -37,9 +37,10 @@ use symlab_outputs::{Cell, Formula, Record, math_placeholder, typst_string};
 
 use crate::blocks::{ChapterScan, CodeLine, SymlabBlock};
 use crate::cross_references::{self as references, ChapterNumbers, Numbered};
-use crate::math::{escape_html, latex_to_mathml};
+use crate::math::latex_to_mathml;
 use crate::run::{ChapterOutputs, Shown};
 use crate::solutions::{Edition, SectionKind};
+use symlab_outputs::escape_markup;
 
 /// Which output a replacement is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -151,7 +152,7 @@ fn flush_text(out: &mut String, pending_text: &mut String) {
 /// Escapes preformatted text; blank lines inside an HTML block are fine in `<pre>`, which ends
 /// only at `</pre>`, but `</pre>` itself in the text must not end it early: escaping `<` does that.
 fn escape_pre(text: &str) -> String {
-    escape_html(text)
+    escape_markup(text)
 }
 
 fn mathml(formula: &Formula, display: bool) -> Result<String, String> {
@@ -239,7 +240,7 @@ fn render_numbered_record(record: &Record, numbered: Option<&Numbered>) -> Resul
             if let Some(caption) = caption {
                 html.push_str(&format!(
                     "<figcaption>{}</figcaption>",
-                    escape_html(caption)
+                    escape_markup(caption)
                 ));
             }
             html.push_str("</figure>");
@@ -258,7 +259,7 @@ fn render_numbered_record(record: &Record, numbered: Option<&Numbered>) -> Resul
             if let Some(caption) = caption {
                 html.push_str(&format!(
                     "<figcaption>{}</figcaption>",
-                    escape_html(caption)
+                    escape_markup(caption)
                 ));
             }
             html.push_str("</figure>");
@@ -632,8 +633,8 @@ fn optional_string(text: Option<&str>) -> String {
 
 fn render_cell(cell: &Cell) -> Result<String, String> {
     match cell {
-        Cell::Text { text } => Ok(escape_html(text)),
-        Cell::Code { code } => Ok(format!("<code>{}</code>", escape_html(code))),
+        Cell::Text { text } => Ok(escape_markup(text)),
+        Cell::Code { code } => Ok(format!("<code>{}</code>", escape_markup(code))),
         Cell::Math { formula } => mathml(formula, false),
     }
 }
