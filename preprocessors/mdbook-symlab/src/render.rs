@@ -231,40 +231,17 @@ fn render_numbered_record(record: &Record, numbered: Option<&Numbered>) -> Resul
             html
         }
         Record::Figure { svg, caption, .. } => {
-            let svg: Vec<&str> = svg.lines().filter(|line| !line.trim().is_empty()).collect();
-            let mut html = format!(
-                "<figure class=\"symlab-figure\"{}>{}",
-                anchor(),
-                svg.join("\n")
-            );
-            if let Some(caption) = caption {
-                html.push_str(&format!(
-                    "<figcaption>{}</figcaption>",
-                    escape_markup(caption)
-                ));
-            }
-            html.push_str("</figure>");
-            html
+            figure_html("symlab-figure", &anchor(), "", svg, caption.as_deref())
         }
-        Record::AnimatedFigure { svg, caption, .. } => {
-            // The pause control is a checkbox: the page's style sheet stops every animation of
-            // the figure while it is checked, without a script.
-            let svg: Vec<&str> = svg.lines().filter(|line| !line.trim().is_empty()).collect();
-            let mut html = format!(
-                "<figure class=\"symlab-figure symlab-animated\"{}>\
-                 <label class=\"symlab-pause\"><input type=\"checkbox\"> <span>pause</span></label>\n{}",
-                anchor(),
-                svg.join("\n")
-            );
-            if let Some(caption) = caption {
-                html.push_str(&format!(
-                    "<figcaption>{}</figcaption>",
-                    escape_markup(caption)
-                ));
-            }
-            html.push_str("</figure>");
-            html
-        }
+        // The pause control is a checkbox: the page's style sheet stops every animation of the
+        // figure while it is checked, without a script.
+        Record::AnimatedFigure { svg, caption, .. } => figure_html(
+            "symlab-figure symlab-animated",
+            &anchor(),
+            "<label class=\"symlab-pause\"><input type=\"checkbox\"> <span>pause</span></label>\n",
+            svg,
+            caption.as_deref(),
+        ),
         Record::ExpectedFailure { message } => {
             format!(
                 "<pre class=\"symlab-error\">error: {}</pre>",
@@ -617,6 +594,30 @@ fn render_pdf_outputs(shown: &[Shown], block_index: usize, numbers: &ChapterNumb
     }
     flush_typst(&mut out, &mut typst);
     out
+}
+
+/// A figure's HTML: the SVG without blank lines (a blank line would end mdBook's HTML block),
+/// after `controls`, and the caption as text.
+fn figure_html(
+    class: &str,
+    anchor: &str,
+    controls: &str,
+    svg: &str,
+    caption: Option<&str>,
+) -> String {
+    let svg: Vec<&str> = svg.lines().filter(|line| !line.trim().is_empty()).collect();
+    let mut html = format!(
+        "<figure class=\"{class}\"{anchor}>{controls}{}",
+        svg.join("\n")
+    );
+    if let Some(caption) = caption {
+        html.push_str(&format!(
+            "<figcaption>{}</figcaption>",
+            escape_markup(caption)
+        ));
+    }
+    html.push_str("</figure>");
+    html
 }
 
 fn pdf_cell(cell: &Cell) -> String {
