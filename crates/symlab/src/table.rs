@@ -127,6 +127,21 @@ mod tests {
     use super::*;
 
     #[test]
+    fn code_cells_keep_their_code_as_written() {
+        let mut table = Table::new(["call"]);
+        table.row([code_cell("diff(x.pow(2), x)?")]);
+        let Record::Table { rows, .. } = table.to_record() else {
+            panic!("a table shows as a table record");
+        };
+        assert_eq!(
+            rows[0][0],
+            Cell::Code {
+                code: "diff(x.pow(2), x)?".to_string()
+            }
+        );
+    }
+
+    #[test]
     fn rows_are_padded_and_the_header_widens_for_long_rows() {
         let mut table = Table::new(["a", "b"]);
         table.row([cell("only one")]);
