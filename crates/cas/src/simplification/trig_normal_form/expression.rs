@@ -153,7 +153,7 @@ fn angle_parts(angle: Expr) -> Result<Vec<(Expr, i64)>, MathError> {
         } = term.view()
             && !factors.is_empty()
             && let Some(multiple) = Expr::number(coefficient.clone()).as_i64()
-            && (2..=MAX_ANGLE_MULTIPLE).contains(&multiple.abs())
+            && (2..=MAX_ANGLE_MULTIPLE.unsigned_abs()).contains(&multiple.unsigned_abs())
         {
             return Ok((term.try_div(Expr::integer(multiple))?, multiple));
         }

@@ -309,6 +309,19 @@ fn what_the_polynomials_cannot_hold_is_refused() {
     }
 }
 
+/// The largest-magnitude multiple an `i64` holds is one part of the angle, not an overflow:
+/// sin(x + m·y) = sin x·cos(m·y) + cos x·sin(m·y) with m = −2⁶³.
+#[test]
+fn a_multiple_of_the_least_integer_is_kept_whole() {
+    let [x, y] = [sym("x"), sym("y")];
+    let multiple = Expr::integer(i64::MIN) * y;
+    let split = trig_normal_form_by_rewriting(sin(x + multiple)).unwrap();
+    let by_hand = (sin(x) * cos(multiple) + cos(x) * sin(multiple))
+        .expand()
+        .unwrap();
+    assert_eq!(split, trig_normal_form_by_rewriting(by_hand).unwrap());
+}
+
 #[test]
 fn a_power_too_large_to_multiply_out_is_an_error_not_a_stall() {
     let [x, y, z] = [sym("x"), sym("y"), sym("z")];
