@@ -40,11 +40,11 @@
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
-use symlab_outputs::escape_markup;
 
 use crate::drawing_svg::{Bounds, Ink, Page, Resolved, assign_angle_rings};
 
 use symlab_cas::{Expr, Matrix, View, sym};
+use symlab_outputs::escape_markup;
 
 use crate::frames::Frame;
 use crate::rotation::Axis;

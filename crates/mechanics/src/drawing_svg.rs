@@ -7,9 +7,9 @@
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
-use symlab_outputs::escape_markup;
 
 use symlab_cas::Expr;
+use symlab_outputs::escape_markup;
 
 use crate::drawing::{DrawingError, Element, Label, LabelKind, Projection, Side, evaluate_point};
 

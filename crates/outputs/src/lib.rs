@@ -52,7 +52,8 @@ pub enum Cell {
         text: String,
     },
     /// Source code, set in the code font and escaped by every renderer; the PDF may break
-    /// its lines after `.`, `::`, `(` and `,` without adding a character.
+    /// its lines after `.`, `::` and `,` and before the `(` of a call, without adding a
+    /// character.
     Code {
         /// The code.
         code: String,

@@ -144,8 +144,9 @@ fn a_processed_book_compiles_to_a_pdf_with_its_text() {
         );
     }
     assert!(compact.contains("4731"), "47/31 in:\n{text}");
-    // Code without spaces in a table cell breaks after `.`, `::`, `(` or `,` instead of running
-    // past the column, and its text stays the code: no character is added at the breaks.
+    // Code without spaces in a table cell breaks after `.`, `::` or `,` or before a call's `(`
+    // instead of running past the column, and its text stays the code: no character is added
+    // at the breaks.
     let code = "CompiledFunction::compile(&[x.pow(2)+1,y.pow(3)],&[x,y])?.eval(&[2.0,3.0])\
         .into_iter().map(f64::sqrt).collect::<Vec<_>>()";
     assert!(compact.contains(code), "the code cell in:\n{text}");

@@ -62,8 +62,8 @@ pub fn cell(value: impl IntoCell) -> Cell {
 }
 
 /// Makes a code cell, set in the code font like inline code in the prose:
-/// `code_cell("x.pow(2).diff(x)")`. Its lines break after `.`, `::`, `(` and `,` in the PDF,
-/// where a long call has no space to break at.
+/// `code_cell("diff(x.pow(2), x)?")`. In the PDF its lines may break after `.`, `::` and `,`
+/// and before the `(` of a call, where a long call has no space to break at.
 pub fn code_cell(code: impl Into<String>) -> Cell {
     Cell::Code { code: code.into() }
 }

@@ -30,14 +30,13 @@ use std::ops::Range;
 use std::path::{Component, Path, PathBuf};
 
 use pulldown_cmark::{Event, Options, Parser, Tag, TagEnd};
-use symlab_outputs::Record;
+use symlab_outputs::{Record, escape_markup};
 
 use crate::blocks::{ChapterScan, line_starts};
 use crate::error::LocatedProblem;
 use crate::render::Target;
 use crate::run::{ChapterOutputs, Shown};
 use crate::solutions::Edition;
-use symlab_outputs::escape_markup;
 
 /// What a label names, read from its prefix.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]

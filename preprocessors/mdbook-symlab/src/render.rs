@@ -33,14 +33,13 @@
 //! an element of the page.
 
 use symlab_outputs::pdf_exchange::{self, longest_backtick_run};
-use symlab_outputs::{Cell, Formula, Record, math_placeholder, typst_string};
+use symlab_outputs::{Cell, Formula, Record, escape_markup, math_placeholder, typst_string};
 
 use crate::blocks::{ChapterScan, CodeLine, SymlabBlock};
 use crate::cross_references::{self as references, ChapterNumbers, Numbered};
 use crate::math::latex_to_mathml;
 use crate::run::{ChapterOutputs, Shown};
 use crate::solutions::{Edition, SectionKind};
-use symlab_outputs::escape_markup;
 
 /// Which output a replacement is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

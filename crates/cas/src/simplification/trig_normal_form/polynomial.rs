@@ -742,7 +742,6 @@ impl TrigKernelTable {
     }
 }
 
-/// The exponent of the kernel `id` in a monomial (0 if it does not occur).
 /// The polynomials of a table as the arithmetic of the addition theorems (step 1).
 impl AngleArithmetic for TrigKernelTable {
     type Value = TrigPolynomial;
@@ -776,6 +775,7 @@ impl AngleArithmetic for TrigKernelTable {
     }
 }
 
+/// The exponent of the kernel `id` in a monomial (0 if it does not occur).
 fn exponent_in(monomial: &TrigMonomial, id: TrigKernelId) -> i32 {
     monomial
         .iter()
