@@ -107,10 +107,10 @@
 )
 
 // Code in a table cell often has no space to break at: there a line may break after `.`, `::`
-// and `,`, and before the `(` of a call with arguments (Unicode's line breaking forbids a break right after an
-// opening bracket). The break is spacing too narrow to see (Typst drops spacing of exactly 0pt,
-// and a zero-width space would be a character of the PDF's text), so the text, copied or
-// searched, is the code as written.
+// and `,`, and before the `(` of a call with arguments (Unicode's line breaking forbids a break
+// right after an opening bracket). The break is spacing too narrow to see (Typst drops spacing
+// of exactly 0pt, and a zero-width space would be a character of the PDF's text), so the text,
+// copied or searched, is the code as written.
 #let symlab-breakable-code(it) = {
   let gap = h(0.001pt)
   show regex("(\\.|::|,)[^\\s.,:()]"): piece => {

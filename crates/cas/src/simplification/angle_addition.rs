@@ -153,8 +153,8 @@ pub(crate) fn of_expression(angle: Expr) -> Result<SineAndCosine<Expr>, MathErro
 mod tests {
     use super::*;
 
-    /// Complex numbers `cos u + i·sin u` as plain pairs of `f64`: the theorems must give
-    /// the sine and cosine of the summed angle.
+    /// Plain `f64` arithmetic on numeric sines and cosines: the theorems must give the sine
+    /// and cosine of the summed angle, as `f64::sin` and `f64::cos` compute them.
     struct Floats;
 
     impl AngleArithmetic for Floats {
